@@ -1,0 +1,126 @@
+// Replaying a recorded log through the whole daemon: the real waked on ephemeral loopback ports,
+// fed the log's lines over UDP in order, and the fleet it then tracks, as one FleetState and
+// the counters of /metrics.
+//
+// Decoding a log needs no daemon (wake-decode and its goldens do that); what only a replay
+// through waked shows is what the tracker makes of a real device's sentences together: which
+// sentence sets the position last, whether true heading wins over course, which MMSIs become
+// vessels and with which sizes and names, and what was rejected on the way. The fleet must
+// not depend on timing, so the daemon runs with vessel classes that go stale at once
+// (stale_after_s = 0: a stale vessel holds its pose, no dead reckoning after an observation)
+// and are never removed, and the lines go out in small batches, each waited for on
+// wake_datagrams_total, so that the kernel drops none of them.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "wake/v1/stream.pb.h"
+
+namespace wake::replay {
+
+/// A tests/replay/**/*.ref file: its header comment names the recording; `log = PATH` is the
+/// log, relative to the corpora folder (../shared/corpora); `origin = LAT, LON` the world
+/// frame's origin (absent: the first position heard).
+struct ReplayReference {
+    std::filesystem::path file;
+    std::string log_name;       ///< as written, e.g. "gpsd-daemon/saab-r4.log"
+    std::filesystem::path log;  ///< the log's absolute path
+    std::optional<double> origin_lat_deg;
+    std::optional<double> origin_lon_deg;
+};
+
+/// Reads a reference; `error` says why not (file:line: problem) when it returns nothing.
+std::optional<ReplayReference> read_reference(const std::filesystem::path& ref,
+                                              const std::filesystem::path& corpora_dir,
+                                              std::string& error);
+
+struct ReplayResult {
+    std::string error;  ///< empty when the replay went through
+    std::size_t lines_sent = 0;
+    wake::v1::FleetState fleet;
+    std::string metrics;  ///< the /metrics body once every datagram sent was counted
+};
+
+/// Starts `waked_bin`, sends the log's lines (not `#` comments, not blank lines, as gpsd's
+/// test harness skips them) one datagram each, waits until waked has counted them all, takes
+/// one FleetState with every vessel and the metrics, and stops waked by its PID.
+ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayReference& ref);
+
+/// The golden text of a replay: one JSON line per vessel sorted by key, then the datagram,
+/// sentence and reject counters with the source's URI replaced by "replay" (its port is
+/// ephemeral), then the vessel count. Rounded so that it is the same on every machine: lat/lon
+/// to 1e-7 degrees (1 cm), heading and speed to 0.01.
+std::string fleet_chk(const ReplayReference& ref, const ReplayResult& result);
+
+// What FleetState says is unknown: heading and speed are absent for a vessel whose sources
+// gave none, position for one heard only through static data (proto/wake/v1/stream.proto).
+// Written against both schemas while the fields are becoming proto3 `optional`: without
+// has_*() every field counts as present.
+namespace detail {
+template <class V>
+std::optional<double> lat(const V& v) {
+    if constexpr (requires { v.has_lat_deg(); }) {
+        if (!v.has_lat_deg()) return std::nullopt;
+    }
+    return v.lat_deg();
+}
+template <class V>
+std::optional<double> lon(const V& v) {
+    if constexpr (requires { v.has_lon_deg(); }) {
+        if (!v.has_lon_deg()) return std::nullopt;
+    }
+    return v.lon_deg();
+}
+template <class V>
+std::optional<double> heading(const V& v) {
+    if constexpr (requires { v.has_heading_deg(); }) {
+        if (!v.has_heading_deg()) return std::nullopt;
+    }
+    return v.heading_deg();
+}
+template <class V>
+std::optional<double> speed(const V& v) {
+    if constexpr (requires { v.has_speed_kn(); }) {
+        if (!v.has_speed_kn()) return std::nullopt;
+    }
+    return v.speed_kn();
+}
+template <class V>
+std::optional<bool> emitting(const V& v) {
+    if constexpr (requires { v.emitting(); }) {
+        return v.emitting();
+    } else {
+        return std::nullopt;
+    }
+}
+}  // namespace detail
+
+using Vessel = wake::v1::FleetState::Vessel;
+inline std::optional<double> lat_deg_of(const Vessel& v) {
+    return detail::lat(v);
+}
+inline std::optional<double> lon_deg_of(const Vessel& v) {
+    return detail::lon(v);
+}
+inline std::optional<double> heading_deg_of(const Vessel& v) {
+    return detail::heading(v);
+}
+inline std::optional<double> speed_kn_of(const Vessel& v) {
+    return detail::speed(v);
+}
+/// Nothing while FleetState has no `emitting`.
+inline std::optional<bool> emitting_of(const Vessel& v) {
+    return detail::emitting(v);
+}
+
+/// The vessel with this key, or null.
+const wake::v1::FleetState::Vessel* find_vessel(const wake::v1::FleetState& fleet,
+                                                const std::string& key);
+
+/// The value of the first sample of /metrics whose name and labels start with `prefix`
+/// (`wake_vessels `, `wake_datagrams_total{`); nothing if none.
+std::optional<double> metric_value(const std::string& body, const std::string& prefix);
+
+}  // namespace wake::replay
