@@ -38,7 +38,7 @@ endforeach()
 add_custom_target(regold-replay ${regold_commands} DEPENDS wake-fleet-replay waked VERBATIM)
 
 add_executable(gpsd_fleet_cross_check_test gpsd_fleet_cross_check_test.cpp)
-target_link_libraries(gpsd_fleet_cross_check_test PRIVATE wake_fleet_replay GTest::gtest
+target_link_libraries(gpsd_fleet_cross_check_test PRIVATE wake_fleet_replay wake::daemon GTest::gtest
                       GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(gpsd_fleet_cross_check_test PRIVATE
     WAKED_BIN="$<TARGET_FILE:waked>" WAKE_CORPORA_DIR="${replay_corpora_dir}"

@@ -13,8 +13,9 @@
 //   - AIS vessels, for every MMSI gpsd reported in a message type we track (1, 2, 3, 18, 19
 //     positions; 5, 19, 24 static data): the last position gpsd reported available (we keep a
 //     position when a later report says "not available"), the last true heading, else the last
-//     course (as for the own ship), the last speed, the name and the hull size; a vessel gpsd
-//     never placed must have no position in our fleet either (no ghost at the origin).
+//     course (as for the own ship), the last speed, the name and the hull size (without one in
+//     any report, the default of the class the ship type picks); a vessel gpsd never placed
+//     must have no position in our fleet either (no ghost at the origin).
 //   - the fleet holds nothing else: no vessel for a base station (type 4) or an aid to
 //     navigation (21), and the own ship's AIS (!AIVDO) MMSI is the own ship, not a second one.
 // Without ../shared/corpora these tests skip, saying so.
@@ -30,8 +31,12 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
+#include <vector>
 
+#include "daemon/tracker.hpp"
 #include "fleet_replay.hpp"
+#include "model/vessel_class.hpp"
 
 namespace {
 
@@ -57,6 +62,7 @@ struct GpsdVessel {
     std::optional<double> course_deg;   ///< COG (3600 or 360.0: not available)
     std::optional<double> speed_kn;     ///< SOG (1023 or 102.3: not available)
     std::optional<std::string> name;
+    std::optional<std::uint32_t> ship_type;
     std::optional<double> length_m, beam_m;
     int reports = 0;
 };
@@ -95,6 +101,7 @@ void read_ais(const Json& j, GpsdVessel& v) {
         if (s < 102.3) v.speed_kn = s;
     }
     if (j.contains("shipname")) v.name = j.at("shipname").get<std::string>();
+    if (j.contains("shiptype")) v.ship_type = j.at("shiptype").get<std::uint32_t>();
     if (j.contains("to_bow") && j.contains("to_stern") && j.contains("to_port") &&
         j.contains("to_starboard")) {
         const double length = number(j, "to_bow") + number(j, "to_stern");
@@ -142,6 +149,17 @@ GpsdOutput read_gpsd_output(const fs::path& chk) {
 /// The heading we must show: true heading once heard, else course over ground.
 std::optional<double> expected_heading(const GpsdVessel& v) {
     return v.heading_deg ? v.heading_deg : v.course_deg;
+}
+
+/// A built-in vessel class by name; the first ("default") for an empty or unknown name, as the
+/// fleet picks it.
+const wake::model::VesselClass& class_named(std::string_view name) {
+    static const std::vector<wake::model::VesselClass> classes =
+        wake::model::builtin_vessel_classes();
+    for (const auto& c : classes) {
+        if (c.name == name) return c;
+    }
+    return classes.front();
 }
 
 double angle_difference_deg(double a, double b) {
@@ -252,6 +270,15 @@ TEST_P(GpsdFleetCrossCheck, FleetAgreesWithGpsdsReports) {
         if (g.length_m) {
             EXPECT_DOUBLE_EQ(v->length_m(), *g.length_m);
             EXPECT_DOUBLE_EQ(v->beam_m(), *g.beam_m);
+        } else {
+            // No hull size in any report: the default of the class its ship type picks
+            // (docs/daemon.md, Tracking).
+            const auto cls = wake::daemon::class_for_ship_type(g.ship_type.value_or(0));
+            const auto& c = class_named(cls);
+            EXPECT_DOUBLE_EQ(v->length_m(), c.default_length_m)
+                << "ship type " << g.ship_type.value_or(0) << ", class \"" << c.name << "\"";
+            EXPECT_DOUBLE_EQ(v->beam_m(), c.default_beam_m)
+                << "ship type " << g.ship_type.value_or(0) << ", class \"" << c.name << "\"";
         }
     }
     EXPECT_EQ(static_cast<std::size_t>(fleet.vessels_size()), expected_vessels)
