@@ -12,7 +12,9 @@
 //     keep the last course heard: a hull does not lose its heading when it stops.
 //   - AIS vessels, for every MMSI gpsd reported in a message type we track (1, 2, 3, 18, 19
 //     positions; 5, 19, 24 static data): the last position gpsd reported available (we keep a
-//     position when a later report says "not available"), the last true heading, else the last
+//     position when a later report says "not available"), moved from the antenna, which gpsd
+//     reports, to the hull centre, which FleetState gives, by the AIS antenna offsets known at
+//     that report and along the heading known then; the last true heading, else the last
 //     course (as for the own ship), the last speed, the name and the hull size (without one in
 //     any report, the default of the class the ship type picks); a vessel gpsd never placed
 //     must have no position in our fleet either (no ghost at the origin).
@@ -21,6 +23,7 @@
 // Without ../shared/corpora these tests skip, saying so.
 #include <gtest/gtest.h>
 
+#include <GeographicLib/LocalCartesian.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -28,6 +31,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <string>
@@ -57,6 +61,9 @@ const std::set<int> tracked_types{1, 2, 3, 5, 18, 19, 24};
 /// What gpsd's reports say about one MMSI, the last available value of each field.
 struct GpsdVessel {
     bool own_ship = false;  ///< reported from an !--VDO line
+    /// Where gpsd placed the vessel last: its GNSS antenna, the AIS reference point.
+    std::optional<double> antenna_lat_deg, antenna_lon_deg;
+    /// The same fix moved to the hull centre as our tracker places it (see hull_centre()).
     std::optional<double> lat_deg, lon_deg;
     std::optional<double> heading_deg;  ///< true heading (511: not available)
     std::optional<double> course_deg;   ///< COG (3600 or 360.0: not available)
@@ -64,6 +71,8 @@ struct GpsdVessel {
     std::optional<std::string> name;
     std::optional<std::uint32_t> ship_type;
     std::optional<double> length_m, beam_m;
+    double antenna_forward_m = 0.0;  ///< of the hull centre, from to_bow/to_stern
+    double antenna_starboard_m = 0.0;
     int reports = 0;
 };
 
@@ -77,18 +86,48 @@ double number(const Json& j, const char* key) {
     return j.at(key).get<double>();
 }
 
+/// The heading we must show: true heading once heard, else course over ground.
+std::optional<double> expected_heading(const GpsdVessel& v) {
+    return v.heading_deg ? v.heading_deg : v.course_deg;
+}
+
+/// FleetState places a vessel's hull centre, where gpsd reports the AIS reference point (the
+/// GNSS antenna, to_bow/to_stern/to_port/to_starboard from the hull's extremes). The tracker
+/// moves each fix by the antenna offsets known at that moment, along the heading known then
+/// (none yet: north), so the expected centre is worked out report by report, here in the local
+/// tangent plane at the fix (offsets of tens of metres: exact to well under a millimetre).
+void place_hull_centre(GpsdVessel& v) {
+    const double psi = expected_heading(v).value_or(0.0) * std::numbers::pi / 180.0;
+    const double east =
+        -v.antenna_forward_m * std::sin(psi) - v.antenna_starboard_m * std::cos(psi);
+    const double north =
+        -v.antenna_forward_m * std::cos(psi) + v.antenna_starboard_m * std::sin(psi);
+    const GeographicLib::LocalCartesian at_fix{*v.antenna_lat_deg, *v.antenna_lon_deg, 0.0};
+    double lat = 0.0;
+    double lon = 0.0;
+    double height = 0.0;
+    at_fix.Reverse(east, north, 0.0, lat, lon, height);
+    v.lat_deg = lat;
+    v.lon_deg = lon;
+}
+
+/// One AIS report, in the order the tracker takes its fields: static data, heading, position.
 /// gpsd's AIS JSON is scaled (degrees, knots) or unscaled (the message's integers: 1/10000
 /// minute, 1/10 knot, 1/10 degree), as its "scaled" member says.
 void read_ais(const Json& j, GpsdVessel& v) {
     const bool scaled = j.value("scaled", false);
     ++v.reports;
-    if (j.contains("lat") && j.contains("lon") &&
-        position_types.contains(j.at("type").get<int>())) {
-        const double lat = scaled ? number(j, "lat") : number(j, "lat") / 600000.0;
-        const double lon = scaled ? number(j, "lon") : number(j, "lon") / 600000.0;
-        if (std::abs(lat) <= 90.0 && std::abs(lon) <= 180.0) {  // 91 and 181: not available
-            v.lat_deg = lat;
-            v.lon_deg = lon;
+    if (j.contains("shipname")) v.name = j.at("shipname").get<std::string>();
+    if (j.contains("shiptype")) v.ship_type = j.at("shiptype").get<std::uint32_t>();
+    if (j.contains("to_bow") && j.contains("to_stern") && j.contains("to_port") &&
+        j.contains("to_starboard")) {
+        const double length = number(j, "to_bow") + number(j, "to_stern");
+        const double beam = number(j, "to_port") + number(j, "to_starboard");
+        if (length > 0.0 && beam > 0.0) {  // 0: not available
+            v.length_m = length;
+            v.beam_m = beam;
+            v.antenna_forward_m = 0.5 * (number(j, "to_stern") - number(j, "to_bow"));
+            v.antenna_starboard_m = 0.5 * (number(j, "to_port") - number(j, "to_starboard"));
         }
     }
     if (j.contains("heading") && number(j, "heading") < 360.0) v.heading_deg = number(j, "heading");
@@ -100,15 +139,14 @@ void read_ais(const Json& j, GpsdVessel& v) {
         const double s = scaled ? number(j, "speed") : number(j, "speed") / 10.0;
         if (s < 102.3) v.speed_kn = s;
     }
-    if (j.contains("shipname")) v.name = j.at("shipname").get<std::string>();
-    if (j.contains("shiptype")) v.ship_type = j.at("shiptype").get<std::uint32_t>();
-    if (j.contains("to_bow") && j.contains("to_stern") && j.contains("to_port") &&
-        j.contains("to_starboard")) {
-        const double length = number(j, "to_bow") + number(j, "to_stern");
-        const double beam = number(j, "to_port") + number(j, "to_starboard");
-        if (length > 0.0 && beam > 0.0) {  // 0: not available
-            v.length_m = length;
-            v.beam_m = beam;
+    if (j.contains("lat") && j.contains("lon") &&
+        position_types.contains(j.at("type").get<int>())) {
+        const double lat = scaled ? number(j, "lat") : number(j, "lat") / 600000.0;
+        const double lon = scaled ? number(j, "lon") : number(j, "lon") / 600000.0;
+        if (std::abs(lat) <= 90.0 && std::abs(lon) <= 180.0) {  // 91 and 181: not available
+            v.antenna_lat_deg = lat;
+            v.antenna_lon_deg = lon;
+            place_hull_centre(v);
         }
     }
 }
@@ -144,11 +182,6 @@ GpsdOutput read_gpsd_output(const fs::path& chk) {
         }
     }
     return out;
-}
-
-/// The heading we must show: true heading once heard, else course over ground.
-std::optional<double> expected_heading(const GpsdVessel& v) {
-    return v.heading_deg ? v.heading_deg : v.course_deg;
 }
 
 /// A built-in vessel class by name; the first ("default") for an empty or unknown name, as the
@@ -227,6 +260,10 @@ TEST_P(GpsdFleetCrossCheck, FleetAgreesWithGpsdsReports) {
         }
     }
     if (own_mmsi) {
+        // The own ship's fixes are compared unmoved: an own-ship static report (!AIVDO type 5)
+        // would move them to the hull centre, and none of these logs has one.
+        ASSERT_FALSE(gpsd.vessels.at(*own_mmsi).length_m.has_value())
+            << "own-ship antenna offsets: compare the hull centre";
         EXPECT_EQ(own->mmsi(), *own_mmsi) << "the !AIVDO MMSI is the own ship's";
         EXPECT_EQ(wake::replay::find_vessel(fleet, std::to_string(*own_mmsi)), nullptr)
             << "the own ship tracked twice";
@@ -245,8 +282,10 @@ TEST_P(GpsdFleetCrossCheck, FleetAgreesWithGpsdsReports) {
         const auto lon = wake::replay::lon_deg_of(*v);
         if (g.lat_deg) {
             ASSERT_TRUE(lat && lon) << "gpsd placed it, we do not";
-            EXPECT_NEAR(*lat, *g.lat_deg, position_tolerance_deg);
-            EXPECT_NEAR(*lon, *g.lon_deg, position_tolerance_deg);
+            EXPECT_NEAR(*lat, *g.lat_deg, position_tolerance_deg)
+                << "gpsd's antenna at " << *g.antenna_lat_deg << ", " << *g.antenna_lon_deg;
+            EXPECT_NEAR(*lon, *g.lon_deg, position_tolerance_deg)
+                << "gpsd's antenna at " << *g.antenna_lat_deg << ", " << *g.antenna_lon_deg;
         } else {
             EXPECT_FALSE(lat.has_value())
                 << "gpsd never placed it, we show it at " << *lat << ", " << v->lon_deg();
