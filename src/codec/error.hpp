@@ -15,7 +15,7 @@ enum class Error : std::uint8_t {
     // Framing of one NMEA 0183 sentence (shared by `$` sentences and `!` AIS fragments).
     empty,                ///< nothing but line terminators
     no_start,             ///< does not begin with `$` or `!`
-    too_long,             ///< more than 82 characters with `$` and CRLF (NMEA 0183 v4.10 §5.3)
+    too_long,             ///< longer than the limit (130 characters with `$` and CRLF by default)
     bad_character,        ///< a byte outside 0x20..0x7E inside the sentence
     no_checksum,          ///< no `*hh`, and the caller requires checksums
     bad_checksum_syntax,  ///< `*` not followed by exactly two hex digits and the line end

@@ -17,8 +17,15 @@ namespace wake::codec::nmea {
 
 using codec::Error;
 
-/// NMEA 0183 v4.10 §5.3: at most 82 characters from the `$` or `!` to the CRLF inclusive.
-inline constexpr std::size_t max_sentence_length = 82;
+/// NMEA 0183 v4.10 §5.3 allows at most 82 characters from the `$` or `!` to the CRLF
+/// inclusive, but real receivers send more: Trimble RTK receivers write 90-character GGAs
+/// (../shared/corpora/gpsd-daemon/nmea-rtk.log), consumer receivers 81-character ones, AIS
+/// receivers 84- to 88-character first fragments (gpsd's sample.aivdm). gpsd accepts up to
+/// NMEA_MAX characters (102 in 3.22, 130 in its current include/gpsd.h, which lists receivers
+/// that emit 91- to 119-character sentences); so do we by default, tag blocks apart. The limit
+/// still bounds what is scanned per line.
+inline constexpr std::size_t standard_sentence_length = 82;
+inline constexpr std::size_t max_sentence_length = 130;
 
 /// More fields than any sentence decoded here can hold (GGA has 14); bounds the field table.
 inline constexpr std::size_t max_fields = 32;

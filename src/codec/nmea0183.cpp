@@ -269,10 +269,39 @@ Result<void> vtg(Fields f, Observation& o) noexcept {
     return {};
 }
 
+/// Whether an RMC's eleventh field is a mode indicator standing where the variation's E/W
+/// should be: receivers that leave the direction field out altogether write 11 fields, the
+/// mode last. Motorola T805 (SiRF III): `...,181207,0,A*77`
+/// (../shared/corpora/gpsd-daemon/motorola-t805.log); Saab R4: `...,010611,,A*6A`
+/// (saab-r4.log). gpsd decodes both. E and W are never mode letters, so it is unambiguous.
+bool rmc_mode_in_direction_field(Fields f) noexcept {
+    return f.size() == 11 && f[10].size() == 1 && f[10][0] != 'E' && f[10][0] != 'W';
+}
+
+/// The variation of an RMC: gpsd's leniency where the meaning is clear. An empty value with a
+/// direction letter (`,,W,` from a u-blox-style receiver) and a 0 without a direction are "no
+/// variation" and "0°"; a non-zero value without a direction has no sign and is dropped.
+Number rmc_variation(std::string_view value, std::string_view dir) noexcept {
+    if (value.empty()) {
+        if (dir.empty() || dir == "E" || dir == "W") return std::optional<double>{};
+        return Error::bad_field;
+    }
+    if (dir.empty()) {
+        Number n = number(value);
+        if (!n) return n;
+        if (**n < 0.0 || **n > 180.0) return Error::out_of_range;
+        return **n == 0.0 ? n : Number{std::optional<double>{}};
+    }
+    return east_west(value, dir);
+}
+
 /// RMC: time, status, lat, N/S, lon, E/W, SOG kn, COG true, date, variation, E/W, mode (2.3+),
-/// navigational status (4.1+, not used).
+/// navigational status (4.1+, not used). Older senders stop after the variation's E/W (11
+/// fields); some leave the E/W out and put the mode there (rmc_mode_in_direction_field).
 Result<void> rmc(Fields f, Observation& o) noexcept {
     WAKE_CHECK(status(f[1]));
+    const bool shifted = rmc_mode_in_direction_field(f);
+    if (shifted) WAKE_CHECK(mode(f[10]));
     if (f.size() > 11) WAKE_CHECK(mode(f[11]));
     WAKE_TRY(time, utc_time(f[0]));
     WAKE_TRY(lat, coordinate(f[2], f[3], 90.0, 'N', 'S'));
@@ -280,7 +309,7 @@ Result<void> rmc(Fields f, Observation& o) noexcept {
     WAKE_TRY(sog, speed(f[6]));
     WAKE_TRY(cog, angle_deg(f[7]));
     WAKE_TRY(date, rmc_date(f[8]));
-    WAKE_TRY(variation, east_west(f[9], f[10]));
+    WAKE_TRY(variation, rmc_variation(f[9], shifted ? std::string_view{} : f[10]));
     if (!*lat || !*lon) return Error::empty_field;  // status A promises a position
     o.lat_deg = *lat;
     o.lon_deg = *lon;
@@ -293,7 +322,10 @@ Result<void> rmc(Fields f, Observation& o) noexcept {
 }
 
 /// GGA: time, lat, N/S, lon, E/W, fix quality (0 invalid .. 8 simulation), satellites, HDOP,
-/// altitude, M, geoid separation, M, age of differential data, station id.
+/// altitude, M, geoid separation, M, age of differential data, station id. Only the first six
+/// are read: receivers that send nothing after the fix quality but commas, one short of the
+/// standard's 14 fields (Saab R4: `$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,,*6A`,
+/// ../shared/corpora/gpsd-daemon/saab-r4.log), are decoded as gpsd decodes them.
 Result<void> gga(Fields f, Observation& o) noexcept {
     if (f[5].size() != 1 || !is_digit(f[5][0])) return Error::bad_field;
     if (f[5][0] == '0') return Error::invalid_status;
@@ -360,8 +392,8 @@ struct SentenceKind {
 };
 
 constexpr SentenceKind kinds[] = {
-    {"GGA", 14, gga}, {"GLL", 6, gll}, {"HDG", 5, hdg}, {"HDT", 2, hdt}, {"RMC", 11, rmc},
-    {"ROT", 2, rot},  {"THS", 2, ths}, {"VHW", 8, vhw}, {"VTG", 8, vtg}, {"ZDA", 6, zda},
+    {"GGA", 6, gga}, {"GLL", 6, gll}, {"HDG", 5, hdg}, {"HDT", 2, hdt}, {"RMC", 11, rmc},
+    {"ROT", 2, rot}, {"THS", 2, ths}, {"VHW", 8, vhw}, {"VTG", 8, vtg}, {"ZDA", 6, zda},
 };
 static_assert(std::size(kinds) == supported_formatters.size());
 

@@ -40,9 +40,14 @@ Daemon::Daemon(asio::io_context& io, DaemonConfig config)
           std::chrono::duration<double>(1.0 / config_.tick_hz))) {
     for (const SourceConfig& s : config_.sources) {
         const std::size_t index = source_info_.size();
-        source_info_.push_back({s.uri, s.priority, s.own_key});
+        source_info_.push_back({s.uri, s.priority, s.own_key, s.own_class});
+        ingest::UdpSourceOptions options;
+        options.uri = s.uri;
+        options.require_checksum = s.require_checksum;
+        options.receive_buffer_bytes = s.receive_buffer_bytes;
+        options.decoder.sentence.max_sentence_length = s.max_sentence_length;
         sources_.push_back(std::make_unique<ingest::UdpSource>(
-            ingest::UdpSourceOptions{s.uri, s.require_checksum}, io.get_executor(),
+            std::move(options), io.get_executor(),
             [this, index](const codec::Observation& obs, double t) {
                 tracker_.ingest(obs, source_info_[index], t);
             },
@@ -81,11 +86,14 @@ bool Daemon::start(std::string& error) {
             return false;
         }
     }
-    for (const auto& s : sources_) {
-        if (const std::error_code ec = s->start()) {
-            error = s->name() + ": " + ec.message();
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        if (const std::error_code ec = sources_[i]->start()) {
+            error = sources_[i]->name() + ": " + ec.message();
             return false;
         }
+        // Vessels and metrics name a source by where it really listens (an ephemeral port is
+        // only known now).
+        source_info_[i].name = sources_[i]->bound_uri();
     }
     await_signal();
     next_tick_ = std::chrono::steady_clock::now() + period_;
@@ -194,14 +202,26 @@ void Daemon::tick() {
     // when someone is connected to receive it.
     const model::GeoFrame* frame = tracker_.frame();
     if (frame != nullptr && stream_->client_count() > 0) {
-        stream::fill_snapshot(fleet_, *frame, snapshot_);
+        // No frame given: the plane's lat/lon are only near the origin exact; the tracker's
+        // are exact everywhere.
+        stream::fill_snapshot(fleet_, nullptr, snapshot_);
         snapshot_.origin_lat_deg = frame->origin().lat_deg;
         snapshot_.origin_lon_deg = frame->origin().lon_deg;
         for (stream::SnapshotVessel& v : snapshot_.vessels()) {
-            if (const TrackedVessel* t = tracker_.find(v.key)) {
-                v.mmsi = t->mmsi;
-                v.name = t->name;
-                v.sources = t->sources;
+            const TrackedVessel* t = tracker_.find(v.key);
+            if (t == nullptr) continue;
+            v.mmsi = t->mmsi;
+            v.name = t->name;
+            v.sources = t->sources;
+            const model::WakeVessel* wv = fleet_.find(v.key);
+            if (v.has_position && t->has_position) {
+                const GeoPose g = tracker_.geodetic(*t, wv->vessel().pose());
+                v.lat_deg = g.lat_deg;
+                v.lon_deg = g.lon_deg;
+                v.heading_deg = g.heading_true_deg;
+            } else {
+                v.has_position = false;
+                v.heading_deg = Tracker::true_heading_deg(*t, wv->vessel().pose().heading_rad);
             }
         }
     } else {
@@ -232,7 +252,7 @@ void Daemon::log_summaries() {
                        std::string{codec::error_name(static_cast<codec::Error>(r))} + "=" +
                        std::to_string(s.rejects[r]);
         }
-        spdlog::warn("{}: {} rejected since start ({} new): {}", sources_[i]->name(), rejected,
+        spdlog::warn("{}: {} rejected since start ({} new): {}", source_info_[i].name, rejected,
                      rejected - rejects_logged_[i], reasons);
         rejects_logged_[i] = rejected;
     }
@@ -245,26 +265,58 @@ void Daemon::log_summaries() {
 
 std::string Daemon::metrics_text() const {
     MetricsText m;
-    m.family("wake_datagrams_total", "counter", "UDP datagrams received, per source");
-    for (const auto& s : sources_) {
-        m.sample("wake_datagrams_total", static_cast<double>(s->stats().datagrams),
-                 "source=\"" + MetricsText::escape(s->name()) + "\"");
+    // Sources are labelled with the URI they are bound to (the port a udp://…:0 got).
+    std::vector<std::string> label;
+    for (const SourceInfo& info : source_info_) {
+        label.push_back("source=\"" + MetricsText::escape(info.name) + "\"");
+    }
+    const auto per_source = [&](const std::string& name, const char* help, auto value) {
+        m.family(name, "counter", help);
+        for (std::size_t i = 0; i < sources_.size(); ++i) {
+            m.sample(name, static_cast<double>(value(*sources_[i])), label[i]);
+        }
+    };
+    per_source("wake_datagrams_total", "UDP datagrams received, per source",
+               [](const ingest::UdpSource& s) { return s.stats().datagrams; });
+    per_source("wake_source_bytes_total", "Bytes received, per source",
+               [](const ingest::UdpSource& s) { return s.stats().bytes; });
+    per_source("wake_source_receive_errors_total", "Socket receive errors, per source",
+               [](const ingest::UdpSource& s) { return s.stats().receive_errors; });
+    per_source("wake_source_kernel_drops_total",
+               "Datagrams the kernel dropped with the receive queue full (SO_RXQ_OVFL)",
+               [](const ingest::UdpSource& s) { return s.stats().kernel_drops; });
+    per_source("wake_lines_total",
+               "Sentences and records received; each is decoded, rejected or buffered",
+               [](const ingest::UdpSource& s) { return s.stats().lines; });
+    per_source("wake_ais_fragments_buffered_total",
+               "AIS fragments held until their message is whole",
+               [](const ingest::UdpSource& s) { return s.stats().fragments_buffered; });
+    m.family("wake_ais_reassembly_drops_total", "counter",
+             "Multi-sentence AIS messages dropped unfinished, per source and reason");
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        const codec::ais::AssemblerStats& a = sources_[i]->ais_stats();
+        m.sample("wake_ais_reassembly_drops_total", static_cast<double>(a.timed_out),
+                 label[i] + ",reason=\"timed_out\"");
+        m.sample("wake_ais_reassembly_drops_total", static_cast<double>(a.evicted),
+                 label[i] + ",reason=\"evicted\"");
+        m.sample("wake_ais_reassembly_drops_total", static_cast<double>(a.abandoned),
+                 label[i] + ",reason=\"abandoned\"");
     }
     m.family("wake_sentences_total", "counter",
              "Decoded sentences and messages, per source and kind");
-    for (const auto& s : sources_) {
-        for (const auto& [kind, n] : s->stats().by_sentence) {
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        for (const auto& [kind, n] : sources_[i]->stats().by_sentence) {
             m.sample("wake_sentences_total", static_cast<double>(n),
-                     "source=\"" + MetricsText::escape(s->name()) + "\",sentence=\"" +
-                         MetricsText::escape(kind) + "\"");
+                     label[i] + ",sentence=\"" + MetricsText::escape(kind) + "\"");
         }
     }
     m.family("wake_rejects_total", "counter", "Rejected input, per source and reason");
-    for (const auto& s : sources_) {
-        for (std::size_t r = 0; r < s->stats().rejects.size(); ++r) {
-            if (s->stats().rejects[r] == 0) continue;
-            m.sample("wake_rejects_total", static_cast<double>(s->stats().rejects[r]),
-                     "source=\"" + MetricsText::escape(s->name()) + "\",reason=\"" +
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        const ingest::SourceStats& st = sources_[i]->stats();
+        for (std::size_t r = 0; r < st.rejects.size(); ++r) {
+            if (st.rejects[r] == 0) continue;
+            m.sample("wake_rejects_total", static_cast<double>(st.rejects[r]),
+                     label[i] + ",reason=\"" +
                          std::string{codec::error_name(static_cast<codec::Error>(r))} + "\"");
         }
     }
@@ -276,6 +328,9 @@ std::string Daemon::metrics_text() const {
     }
     m.family("wake_vessels", "gauge", "Vessels tracked");
     m.sample("wake_vessels", static_cast<double>(fleet_.vessels().size()));
+    m.family("wake_vessels_beyond_radius", "gauge",
+             "Vessels farther from the origin than world_radius_km: tracked, not emitting");
+    m.sample("wake_vessels_beyond_radius", static_cast<double>(tracker_.beyond_radius()));
     m.family("wake_vessel_evictions_total", "counter",
              "Vessels evicted to stay within max_vessels");
     m.sample("wake_vessel_evictions_total", static_cast<double>(tracker_.evictions()));

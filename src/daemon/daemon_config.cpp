@@ -18,6 +18,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
     std::string classes_file;
     double max_vessels = static_cast<double>(c.tracker.max_vessels);
     double seed = 1.0;
+    double world_radius_km = c.tracker.world_radius_m / 1000.0;
     bool sources_given = false;
     top.number("tick_hz", c.tick_hz, 1.0, 1000.0)
         .number("seed", seed, 0.0, 4294967295.0)
@@ -26,6 +27,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
         .number("log_interval_s", c.log_interval_s, 0.1, 3600.0)
         .number("max_vessels", max_vessels, 1.0, 100000.0)
         .number("field_hold_s", c.tracker.field_hold_s, 0.0, 3600.0)
+        .number("world_radius_km", world_radius_km, 1.0, 20000.0)
         .text("classes", classes_file)
         .table("origin",
                [&](const toml::table& t, const std::string& path) {
@@ -44,6 +46,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
         .finish();
     c.seed = static_cast<std::uint64_t>(seed);
     c.tracker.max_vessels = static_cast<std::size_t>(max_vessels);
+    c.tracker.world_radius_m = world_radius_km * 1000.0;
     if (c.stream.rfind("tcp://", 0) != 0) top.fail("stream", "expected tcp://HOST:PORT");
     if (!c.metrics.empty() && c.metrics.rfind("http://", 0) != 0) {
         top.fail("metrics", "expected http://HOST:PORT or \"\"");
@@ -70,7 +73,12 @@ DaemonConfig load_daemon_config(const std::string& file) {
         }
     }
     (void)sources_given;
-    // [source."udp://…"]: options per source.
+    // [source."udp://…"]: options per source. Class names are checked once the classes are in.
+    struct ClassRef {
+        std::string name;
+        TableReader reader;
+    };
+    std::vector<ClassRef> own_classes;
     top.table("source", [&](const toml::table& all, const std::string& path) {
         for (const auto& [uri, node] : all) {
             const toml::table* t = node.as_table();
@@ -85,12 +93,19 @@ DaemonConfig load_daemon_config(const std::string& file) {
                 throw config::ConfigError(file, node.source().begin.line, p, "not in sources");
             }
             double prio = 0.0;
+            double rcvbuf = 0.0;
+            auto max_length = static_cast<double>(s->max_sentence_length);
             bool require = false;
             TableReader r{*t, file, p};
             r.number("priority", prio, -1000.0, 1000.0)
                 .text("own_key", s->own_key)
+                .text("own_class", s->own_class)
+                .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0)
+                .number("max_sentence_length", max_length, 82.0, 1024.0)
                 .known("require_checksum")
                 .finish();
+            s->receive_buffer_bytes = static_cast<int>(rcvbuf);
+            s->max_sentence_length = static_cast<std::size_t>(max_length);
             if (const toml::node* rc = t->get("require_checksum")) {
                 const auto b = rc->value_exact<bool>();
                 if (!b) r.fail("require_checksum", "expected true or false");
@@ -99,6 +114,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
             s->priority = static_cast<int>(prio);
             s->require_checksum = require;
             if (s->own_key.empty()) r.fail("own_key", "must not be empty");
+            if (!s->own_class.empty()) own_classes.push_back({s->own_class, r});
         }
     });
 
@@ -109,6 +125,15 @@ DaemonConfig load_daemon_config(const std::string& file) {
         c.classes = config::load_vessel_classes(p.string());
     }
     config::apply_vessel_classes(doc, file, c.classes);
+    const auto known_class = [&](const std::string& name) {
+        return std::any_of(c.classes.begin(), c.classes.end(),
+                           [&](const model::VesselClass& vc) { return vc.name == name; });
+    };
+    for (const ClassRef& ref : own_classes) {
+        if (!known_class(ref.name)) {
+            ref.reader.fail("own_class", "unknown vessel class \"" + ref.name + "\"");
+        }
+    }
 
     // [[vessel]]: sizes and classes of vessels known by MMSI or name.
     if (const toml::node* n = doc.get("vessel")) {
@@ -123,18 +148,18 @@ DaemonConfig load_daemon_config(const std::string& file) {
             KnownVessel k;
             double mmsi = 0.0;
             TableReader r{*t, file, path};
-            r.number("mmsi", mmsi, 0.0, 999999999.0)
+            r.text("key", k.key)
+                .number("mmsi", mmsi, 0.0, 999999999.0)
                 .text("name", k.name)
                 .number("length_m", k.length_m, 1.0, 500.0)
                 .number("beam_m", k.beam_m, 0.5, 100.0)
                 .text("class", k.vessel_class)
                 .finish();
             k.mmsi = static_cast<std::uint32_t>(mmsi);
-            if (k.mmsi == 0 && k.name.empty()) r.fail("mmsi", "a vessel needs an mmsi or a name");
-            if (!k.vessel_class.empty() &&
-                std::none_of(c.classes.begin(), c.classes.end(), [&](const model::VesselClass& vc) {
-                    return vc.name == k.vessel_class;
-                })) {
+            if (k.key.empty() && k.mmsi == 0 && k.name.empty()) {
+                r.fail("mmsi", "a vessel needs a key, an mmsi or a name");
+            }
+            if (!k.vessel_class.empty() && !known_class(k.vessel_class)) {
                 r.fail("class", "unknown vessel class \"" + k.vessel_class + "\"");
             }
             c.tracker.known.push_back(std::move(k));

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/framing.hpp"
 #include "daemon/tracker.hpp"
 #include "model/geo_frame.hpp"
 #include "model/vessel_class.hpp"
@@ -15,7 +16,11 @@ struct SourceConfig {
     std::string uri;              ///< udp://HOST:PORT
     int priority = 0;             ///< higher wins a field (tracker.hpp)
     std::string own_key = "own";  ///< vessel key of this feed's own-ship sentences
+    std::string own_class{};      ///< vessel class of that ship; empty: the default class
     bool require_checksum = false;
+    int receive_buffer_bytes = 0;  ///< SO_RCVBUF; 0: the kernel's default
+    /// Longest sentence accepted, with `$`/`!` and CRLF, tag block apart (codec/framing.hpp).
+    std::size_t max_sentence_length = codec::nmea::max_sentence_length;
 };
 
 struct DaemonConfig {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <GeographicLib/Constants.hpp>
+
 #include "model/vessel_class.hpp"
 
 namespace wake::daemon {
@@ -25,6 +27,8 @@ const char* reject_reason_name(RejectReason r) noexcept {
             return "size_out_of_range";
         case RejectReason::no_identity:
             return "no_identity";
+        case RejectReason::fleet_full:
+            return "fleet_full";
     }
     return "?";
 }
@@ -106,37 +110,61 @@ std::string Tracker::key_of(const codec::Observation& obs, const SourceInfo& sou
     return source.own_key;
 }
 
-TrackedVessel& Tracker::admit(const std::string& key, double now_s) {
-    if (const auto it = vessels_.find(key); it != vessels_.end()) return it->second;
-    if (config_.max_vessels > 0 && vessels_.size() >= config_.max_vessels) {
-        // A flood of newcomers: the vessel heard from least recently makes room.
-        const auto stalest =
-            std::min_element(vessels_.begin(), vessels_.end(), [](const auto& a, const auto& b) {
-                return a.second.last_update_s < b.second.last_update_s;
-            });
-        fleet_.remove(stalest->first);
-        vessels_.erase(stalest);
+TrackedVessel* Tracker::admit(const std::string& key, double now_s) {
+    if (const auto it = entries_.find(key); it != entries_.end()) return &it->second.vessel;
+    if (config_.max_vessels > 0 && entries_.size() >= config_.max_vessels) {
+        // A flood of newcomers: the unpinned vessel heard from least recently makes room.
+        if (lru_.empty()) return nullptr;
+        const std::string stalest = lru_.front();
+        fleet_.remove(stalest);
+        entries_.erase(stalest);
+        lru_.pop_front();
         ++evictions_;
     }
-    TrackedVessel& t = vessels_[key];
+    const auto [it, inserted] = entries_.try_emplace(key);
+    it->second.lru = lru_.insert(lru_.end(), key);
+    TrackedVessel& t = it->second.vessel;
     t.key = key;
     t.last_update_s = now_s;
     fleet_.vessel(key);
-    return t;
+    return &t;
+}
+
+void Tracker::touch(Map::iterator it) {
+    if (it->second.lru == lru_.end()) return;  // pinned
+    lru_.splice(lru_.end(), lru_, it->second.lru);
+}
+
+void Tracker::pin(Map::iterator it) {
+    if (it->second.vessel.pinned) return;
+    it->second.vessel.pinned = true;
+    lru_.erase(it->second.lru);
+    it->second.lru = lru_.end();
+}
+
+const KnownVessel* Tracker::known_for(const TrackedVessel& t) const {
+    for (const KnownVessel& k : config_.known) {
+        if (!k.key.empty()) {
+            if (k.key == t.key) return &k;
+        } else if (k.mmsi != 0) {
+            if (k.mmsi == t.mmsi) return &k;
+        } else if (!k.name.empty() && k.name == t.name) {
+            return &k;
+        }
+    }
+    return nullptr;
 }
 
 void Tracker::apply_class(TrackedVessel& t) {
     std::string_view cls = class_for_ship_type(t.ship_type);
+    if (!t.source_class.empty()) cls = t.source_class;
     double length = 0.0;
     double beam = 0.0;
-    for (const KnownVessel& k : config_.known) {
-        if ((k.mmsi != 0 && k.mmsi == t.mmsi) ||
-            (k.mmsi == 0 && !k.name.empty() && k.name == t.name)) {
-            if (!k.vessel_class.empty()) cls = k.vessel_class;
-            length = k.length_m;
-            beam = k.beam_m;
-            break;
-        }
+    if (const KnownVessel* k = known_for(t)) {
+        if (!k->vessel_class.empty()) cls = k->vessel_class;
+        length = k->length_m;
+        beam = k->beam_m;
+        if (!t.pinned) pin(entries_.find(t.key));
     }
     model::WakeVessel* wv = fleet_.find(t.key);
     if (wv == nullptr) return;
@@ -198,9 +226,21 @@ std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const
         return reason;
     }
     const std::string key = key_of(obs, source);
-    const bool fresh = !vessels_.contains(key);
-    TrackedVessel& t = admit(key, now_s);
+    const bool fresh = !entries_.contains(key);
+    TrackedVessel* admitted = admit(key, now_s);
+    if (admitted == nullptr) {
+        ++rejects_[static_cast<std::size_t>(RejectReason::fleet_full)];
+        return RejectReason::fleet_full;
+    }
+    TrackedVessel& t = *admitted;
+    const auto entry = entries_.find(key);
+    if (fresh && obs.identity == codec::Identity::own_ship && !obs.vessel_key) {
+        // A feed's own ship: never evicted by a flood of AIS targets, sized by its source.
+        pin(entry);
+        t.source_class = source.own_class;
+    }
     if (fresh) apply_class(t);
+    touch(entry);
     const int prio = source.priority;
     const double hold = config_.field_hold_s;
     t.last_update_s = now_s;
@@ -210,20 +250,38 @@ std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const
     }
     apply_static(t, obs, prio, now_s);
 
+    model::WakeVessel* wv = fleet_.find(key);
+    model::Vessel& vessel = wv->vessel();
     model::VesselObservation m;
     m.time_s = now_s;
+
+    // A new fix first: its meridian convergence turns every heading of this observation.
+    const bool take_position = obs.lat_deg && obs.lon_deg && may_set(t.position, prio, now_s, hold);
+    model::Enu fix;
+    if (take_position) {
+        if (!frame_) frame_.emplace(*obs.lat_deg, *obs.lon_deg);
+        const model::Geodetic g{*obs.lat_deg, *obs.lon_deg, 0.0};
+        fix = frame_->to_enu(g);
+        const double convergence = frame_->convergence_rad(g);
+        // A heading held from before turns with the frame's north at the new place.
+        if (vessel.has_heading() && convergence != t.convergence_rad) {
+            m.heading_rad = vessel.pose().heading_rad + (convergence - t.convergence_rad);
+        }
+        t.convergence_rad = convergence;
+    }
+
     // Heading: true heading; else magnetic with variation; else, until a heading is heard, COG.
     std::optional<double> heading = obs.heading_true_deg;
     if (!heading && obs.heading_magnetic_deg && obs.magnetic_variation_deg) {
         heading = std::fmod(*obs.heading_magnetic_deg + *obs.magnetic_variation_deg + 360.0, 360.0);
     }
     if (heading && may_set(t.heading, prio, now_s, hold)) {
-        m.heading_rad = *heading * model::deg_to_rad;
+        m.heading_rad = *heading * model::deg_to_rad + t.convergence_rad;
         mark(t.heading, prio, now_s);
         t.heading_is_true = true;
     } else if (!heading && obs.cog_true_deg && !t.heading_is_true &&
                may_set(t.heading, prio, now_s, hold)) {
-        m.heading_rad = *obs.cog_true_deg * model::deg_to_rad;
+        m.heading_rad = *obs.cog_true_deg * model::deg_to_rad + t.convergence_rad;
         mark(t.heading, prio, now_s);
     }
     // Speed through water is what makes a wake; SOG stands in while no STW is heard.
@@ -240,41 +298,100 @@ std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const
         m.rate_of_turn_radps = *obs.rot_deg_per_min / 60.0 * model::deg_to_rad;
         mark(t.rot, prio, now_s);
     }
-    model::WakeVessel* wv = fleet_.find(key);
-    if (obs.lat_deg && obs.lon_deg && may_set(t.position, prio, now_s, hold)) {
+    if (take_position) {
         t.lat_deg = *obs.lat_deg;
         t.lon_deg = *obs.lon_deg;
         t.has_position = true;
+        t.fix_east_m = fix.east_m;
+        t.fix_north_m = fix.north_m;
         mark(t.position, prio, now_s);
-        if (!frame_) frame_.emplace(*obs.lat_deg, *obs.lon_deg);
-        const model::Enu p = frame_->to_enu({*obs.lat_deg, *obs.lon_deg, 0.0});
         // The model's position is the hull centre; AIS reports give where the antenna sits.
-        const double psi = m.heading_rad ? *m.heading_rad : wv->vessel().pose().heading_rad;
+        const double psi = m.heading_rad ? *m.heading_rad : vessel.pose().heading_rad;
         const double fe = std::sin(psi);
         const double fn = std::cos(psi);
-        m.east_m = p.east_m - t.antenna_forward_m * fe - t.antenna_starboard_m * fn;
-        m.north_m = p.north_m - t.antenna_forward_m * fn + t.antenna_starboard_m * fe;
+        m.east_m = fix.east_m - t.antenna_forward_m * fe - t.antenna_starboard_m * fn;
+        m.north_m = fix.north_m - t.antenna_forward_m * fn + t.antenna_starboard_m * fe;
+        t.beyond_radius = std::hypot(fix.east_m, fix.north_m) > config_.world_radius_m;
+        vessel.allow_emission(!t.beyond_radius);
     }
-    wv->vessel().observe(m);
+    vessel.observe(m);
     ++accepted_;
     return std::nullopt;
 }
 
+double Tracker::true_heading_deg(const TrackedVessel& t, double frame_heading_rad) {
+    const double deg =
+        model::wrap_two_pi(frame_heading_rad - t.convergence_rad) / model::deg_to_rad;
+    return deg >= 360.0 ? 0.0 : deg;  // 2π − ε may round up to 360 after the division
+}
+
+GeoPose Tracker::geodetic(const TrackedVessel& t, const model::Pose& pose) const {
+    // The pose's offset from the fix, in the frame, turned into east and north at the fix.
+    const double de = pose.east_m - t.fix_east_m;
+    const double dn = pose.north_m - t.fix_north_m;
+    const double c = std::cos(t.convergence_rad);
+    const double s = std::sin(t.convergence_rad);
+    const double east = de * c - dn * s;
+    const double north = de * s + dn * c;
+    // Then into degrees with the ellipsoid's radii of curvature at the fix: first order in the
+    // offset, which stays within metres to a few hundred metres between fixes, so the error
+    // (offset² / radius) is under a centimetre; no offset gives the fix exactly.
+    const double a = GeographicLib::Constants::WGS84_a();
+    const double f = GeographicLib::Constants::WGS84_f();
+    const double e2 = f * (2.0 - f);
+    const double phi = t.lat_deg * model::deg_to_rad;
+    const double sin_phi = std::sin(phi);
+    const double w = std::sqrt(1.0 - e2 * sin_phi * sin_phi);
+    const double meridian_m = a * (1.0 - e2) / (w * w * w);
+    const double normal_m = a / w;
+    GeoPose g;
+    g.lat_deg = t.lat_deg;
+    g.lon_deg = t.lon_deg;
+    if (east != 0.0 || north != 0.0) {
+        g.lat_deg += north / meridian_m / model::deg_to_rad;
+        const double cos_phi = std::cos(phi);
+        if (cos_phi > 1e-9) g.lon_deg += east / (normal_m * cos_phi) / model::deg_to_rad;
+        if (g.lon_deg > 180.0) g.lon_deg -= 360.0;
+        if (g.lon_deg < -180.0) g.lon_deg += 360.0;
+        g.lat_deg = std::clamp(g.lat_deg, -90.0, 90.0);
+    }
+    g.heading_true_deg = true_heading_deg(t, pose.heading_rad);
+    return g;
+}
+
+std::size_t Tracker::beyond_radius() const noexcept {
+    std::size_t n = 0;
+    for (const auto& [key, e] : entries_) n += e.vessel.beyond_radius ? 1U : 0U;
+    return n;
+}
+
 void Tracker::prune() {
-    std::erase_if(vessels_, [this](const auto& kv) { return fleet_.find(kv.first) == nullptr; });
+    for (auto it = entries_.begin(); it != entries_.end();) {
+        if (fleet_.find(it->first) != nullptr) {
+            ++it;
+            continue;
+        }
+        if (it->second.lru != lru_.end()) lru_.erase(it->second.lru);
+        it = entries_.erase(it);
+    }
 }
 
 void Tracker::reconfigure(TrackerConfig config) {
     config_ = std::move(config);
-    for (auto& [key, t] : vessels_) {
+    for (auto& [key, e] : entries_) {
+        TrackedVessel& t = e.vessel;
         t.size.set = t.size.set && t.length_m > 0.0;  // AIS sizes stay; the table is re-read
         apply_class(t);
+        const bool beyond =
+            t.has_position && std::hypot(t.fix_east_m, t.fix_north_m) > config_.world_radius_m;
+        t.beyond_radius = beyond;
+        if (model::WakeVessel* wv = fleet_.find(key)) wv->vessel().allow_emission(!beyond);
     }
 }
 
 const TrackedVessel* Tracker::find(std::string_view key) const {
-    const auto it = vessels_.find(std::string{key});
-    return it == vessels_.end() ? nullptr : &it->second;
+    const auto it = entries_.find(std::string{key});
+    return it == entries_.end() ? nullptr : &it->second.vessel;
 }
 
 }  // namespace wake::daemon

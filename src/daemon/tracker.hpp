@@ -6,11 +6,22 @@
 // only after the field has gone unrefreshed for `field_hold_s`, so a backup sensor takes over
 // when the main one falls silent but does not fight it while it talks. Impossible values are
 // bad input, rejected whole and counted by reason. Memory is bounded: at most `max_vessels`,
-// a newcomer past that evicts the vessel heard from least recently.
+// a newcomer past that evicts the vessel heard from least recently (kept in LRU order, so a
+// flood of new MMSIs costs constant time per newcomer), except that a source's own ship and
+// the vessels the configuration names are never evicted.
+//
+// Positions: the tracker keeps every vessel's geodetic fix as reported, and gives the model
+// its place in the world frame (the tangent plane at the origin). The plane's north is true
+// north only on the origin's meridian, so headings are turned by the meridian convergence at
+// the fix on the way in and back on the way out (geodetic()), and lat/lon are never read back
+// from the plane: what a client is told is the fix itself, moved by the model's dead reckoning
+// since it. Beyond `world_radius_m` from the origin a vessel is tracked and streamed but makes
+// no wake: float32 particles there lose their precision and the plane its shape.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,20 +42,24 @@ enum class RejectReason : std::uint8_t {
     rot_out_of_range,      ///< |rate of turn| > 720°/min (AIS tops out near 709)
     size_out_of_range,     ///< a dimension < 0 or > 1000 m
     no_identity,           ///< an AIS report with MMSI 0
+    fleet_full,            ///< a newcomer while every tracked vessel is one never evicted
 };
-inline constexpr std::size_t reject_reason_count = 7;
+inline constexpr std::size_t reject_reason_count = 8;
 [[nodiscard]] const char* reject_reason_name(RejectReason r) noexcept;
 
 /// Where an observation came from, as far as the tracker cares.
 struct SourceInfo {
-    std::string name;             ///< the source's URI, for the vessel's source list
+    std::string name;             ///< the source's bound URI, for the vessel's source list
     int priority = 0;             ///< higher wins
     std::string own_key = "own";  ///< key of the ship this source's own-ship sentences describe
+    std::string own_class{};      ///< vessel class of that ship; empty: the default class
 };
 
-/// A vessel the configuration knows by MMSI or name: its size and class.
+/// A vessel the configuration knows by key, MMSI or name (the first of them given decides):
+/// its size and class. Such a vessel is never evicted.
 struct KnownVessel {
-    std::uint32_t mmsi = 0;  ///< 0: match by name
+    std::string key;         ///< "own", "own/GP0001" (a source's own ship), "244123000", …
+    std::uint32_t mmsi = 0;  ///< 0 and no key: match by name
     std::string name;
     double length_m = 0.0;  ///< 0: unknown
     double beam_m = 0.0;
@@ -54,7 +69,16 @@ struct KnownVessel {
 struct TrackerConfig {
     std::size_t max_vessels = 512;
     double field_hold_s = 5.0;
+    /// Vessels farther from the origin are tracked and streamed but emit nothing.
+    double world_radius_m = 100'000.0;
     std::vector<KnownVessel> known;
+};
+
+/// Where a vessel is, as a client is told: WGS84 and true heading.
+struct GeoPose {
+    double lat_deg = 0.0;
+    double lon_deg = 0.0;
+    double heading_true_deg = 0.0;  ///< [0, 360)
 };
 
 /// What the tracker knows beside the model vessel: identity, static data, provenance.
@@ -64,11 +88,20 @@ struct TrackedVessel {
     std::string name;
     std::string callsign;
     std::uint32_t ship_type = 0;
-    double lat_deg = 0.0;
+    double lat_deg = 0.0;  ///< the last fix as reported (the antenna's place, for AIS)
     double lon_deg = 0.0;
     bool has_position = false;
     double last_update_s = 0.0;
     std::vector<std::string> sources;  ///< at most max_sources_per_vessel, first come
+    /// Never evicted: a source's own ship, or a vessel the configuration names.
+    bool pinned = false;
+    std::string source_class;  ///< an own ship's class, from its source
+    /// The fix in the world frame (where the model's pose was put, before the antenna
+    /// offsets), and the meridian convergence there (GeoFrame::convergence_rad).
+    double fix_east_m = 0.0;
+    double fix_north_m = 0.0;
+    double convergence_rad = 0.0;
+    bool beyond_radius = false;
 
     // Per-field merge state: who set it (priority) and when.
     struct Field {
@@ -98,18 +131,24 @@ public:
 
     /// Forgets vessels the model has dropped (call after each model tick).
     void prune();
+    /// WGS84 position and true heading of `t` with the model pose `pose`: its fix, moved by
+    /// however far the pose is from where the fix put it (antenna offsets, dead reckoning).
+    /// Exactly the fix when the pose has not moved from it. Only for vessels with a position.
+    [[nodiscard]] GeoPose geodetic(const TrackedVessel& t, const model::Pose& pose) const;
+    /// True heading of a model heading (the world frame's) for `t`, degrees in [0, 360).
+    [[nodiscard]] static double true_heading_deg(const TrackedVessel& t, double frame_heading_rad);
     /// New configuration (SIGHUP): the known-vessel table and limits; vessels are kept.
     void reconfigure(TrackerConfig config);
 
     [[nodiscard]] const TrackedVessel* find(std::string_view key) const;
-    [[nodiscard]] const std::unordered_map<std::string, TrackedVessel>& vessels() const noexcept {
-        return vessels_;
-    }
+    [[nodiscard]] std::size_t size() const noexcept { return entries_.size(); }
     [[nodiscard]] const std::array<std::uint64_t, reject_reason_count>& rejects() const noexcept {
         return rejects_;
     }
     [[nodiscard]] std::uint64_t evictions() const noexcept { return evictions_; }
     [[nodiscard]] std::uint64_t accepted() const noexcept { return accepted_; }
+    /// Vessels now farther from the origin than world_radius_m.
+    [[nodiscard]] std::size_t beyond_radius() const noexcept;
     /// The world frame; null until an origin is known.
     [[nodiscard]] const model::GeoFrame* frame() const noexcept {
         return frame_ ? &*frame_ : nullptr;
@@ -120,14 +159,27 @@ public:
                                             const SourceInfo& source);
 
 private:
-    TrackedVessel& admit(const std::string& key, double now_s);
+    struct Entry;
+    using Map = std::unordered_map<std::string, Entry>;
+
+    /// The vessel with `key`, admitted if new (nullptr: no room, every vessel pinned).
+    TrackedVessel* admit(const std::string& key, double now_s);
+    void touch(Map::iterator it);
     void apply_static(TrackedVessel& t, const codec::Observation& obs, int priority, double now_s);
     void apply_class(TrackedVessel& t);
+    [[nodiscard]] const KnownVessel* known_for(const TrackedVessel& t) const;
+    void pin(Map::iterator it);
 
     model::Fleet& fleet_;
     std::optional<model::GeoFrame> frame_;
     TrackerConfig config_;
-    std::unordered_map<std::string, TrackedVessel> vessels_;
+    // Unpinned vessels in order of their last update, least recent first: the eviction order.
+    std::list<std::string> lru_;
+    struct Entry {
+        TrackedVessel vessel;
+        std::list<std::string>::iterator lru;  // lru_.end() when pinned
+    };
+    Map entries_;
     std::array<std::uint64_t, reject_reason_count> rejects_{};
     std::uint64_t evictions_ = 0;
     std::uint64_t accepted_ = 0;

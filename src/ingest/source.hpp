@@ -27,8 +27,16 @@ inline constexpr std::size_t codec_error_count = codec::error_count;
 struct SourceStats {
     std::uint64_t datagrams = 0;
     std::uint64_t bytes = 0;
-    std::uint64_t observations = 0;  ///< decoded and handed on
+    /// Lines (NMEA 0183 and AIS sentences) and ShipState records that arrived. Each ends as
+    /// exactly one of: an observation handed on, a reject (by reason), or a fragment buffered
+    /// until its message is whole: lines = observations + rejected() + fragments_buffered.
+    std::uint64_t lines = 0;
+    std::uint64_t observations = 0;        ///< decoded and handed on
+    std::uint64_t fragments_buffered = 0;  ///< AIS fragments taken in to wait for the rest
     std::uint64_t receive_errors = 0;
+    /// Datagrams the kernel dropped because the socket's receive queue was full
+    /// (SO_RXQ_OVFL): input lost before it could be counted any other way.
+    std::uint64_t kernel_drops = 0;
     std::map<std::string, std::uint64_t, std::less<>> by_sentence;  ///< "RMC", "VDM:1", …
     std::array<std::uint64_t, codec_error_count> rejects{};         ///< by codec::Error
 

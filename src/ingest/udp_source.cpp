@@ -1,7 +1,11 @@
 // UDP source; see udp_source.hpp.
 #include "ingest/udp_source.hpp"
 
+#include <sys/socket.h>
+
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 
 #include <asio/ip/multicast.hpp>
 
@@ -48,7 +52,11 @@ UdpSource::UdpSource(UdpSourceOptions options, asio::any_io_executor executor, O
       socket_(executor),
       sink_(std::move(sink)),
       clock_(std::move(clock)),
-      decoder_(codec::DecoderOptions{{.require_checksum = options_.require_checksum}, {}}) {}
+      decoder_([&] {
+          codec::DecoderOptions d = options_.decoder;
+          d.sentence.require_checksum = options_.require_checksum;
+          return d;
+      }()) {}
 
 UdpSource::~UdpSource() {
     stop();
@@ -74,7 +82,18 @@ std::error_code UdpSource::start() {
         socket_.set_option(asio::ip::udp::socket::reuse_address(true), ec);
         if (ec) return ec;
     }
+    if (options_.receive_buffer_bytes > 0) {
+        socket_.set_option(asio::socket_base::receive_buffer_size(options_.receive_buffer_bytes),
+                           ec);
+        if (ec) return ec;
+    }
+    // Linux: every datagram then carries the count of those the kernel dropped on this
+    // socket for want of buffer space (socket(7), SO_RXQ_OVFL). Not fatal where missing.
+    const int on = 1;
+    (void)::setsockopt(socket_.native_handle(), SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on);
     socket_.bind(local, ec);
+    if (ec) return ec;
+    socket_.non_blocking(true, ec);
     if (ec) return ec;
     if (multicast) {
         socket_.set_option(asio::ip::multicast::join_group(address), ec);
@@ -113,17 +132,49 @@ std::string UdpSource::bound_uri() const {
 }
 
 void UdpSource::receive() {
-    socket_.async_receive_from(asio::buffer(buffer_), sender_,
-                               [this](const std::error_code& ec, std::size_t bytes) {
-                                   if (ec == asio::error::operation_aborted) return;
-                                   if (ec) {
-                                       // ICMP errors and the like: the socket stays usable.
-                                       ++stats_.receive_errors;
-                                   } else {
-                                       handle(bytes);
-                                   }
-                                   if (socket_.is_open()) receive();
-                               });
+    // Readiness, then recvmsg() by hand: asio's receive_from has no way to hand back the
+    // ancillary data that carries the kernel's drop count.
+    socket_.async_wait(asio::ip::udp::socket::wait_read, [this](const std::error_code& ec) {
+        if (ec == asio::error::operation_aborted || !socket_.is_open()) return;
+        if (ec) {
+            ++stats_.receive_errors;
+        } else {
+            drain();
+        }
+        if (socket_.is_open()) receive();
+    });
+}
+
+void UdpSource::drain() {
+    // Everything queued now, a bounded number at a time so that a flood cannot starve the
+    // tick that shares this thread.
+    constexpr int max_per_wakeup = 256;
+    for (int i = 0; i < max_per_wakeup; ++i) {
+        iovec iov{buffer_.data(), buffer_.size()};
+        alignas(cmsghdr) char control[CMSG_SPACE(sizeof(std::uint32_t))];
+        msghdr msg{};
+        msg.msg_iov = &iov;
+        msg.msg_iovlen = 1;
+        msg.msg_control = control;
+        msg.msg_controllen = sizeof control;
+        const ssize_t n = ::recvmsg(socket_.native_handle(), &msg, MSG_DONTWAIT);
+        if (n < 0) {
+            if (errno == EAGAIN || errno == EWOULDBLOCK) return;
+            if (errno == EINTR) continue;
+            ++stats_.receive_errors;  // ICMP errors and the like: the socket stays usable
+            return;
+        }
+        for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+            if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+                std::uint32_t dropped = 0;
+                std::memcpy(&dropped, CMSG_DATA(c), sizeof dropped);
+                // A running count since the option was set; unsigned difference survives wrap.
+                stats_.kernel_drops += static_cast<std::uint32_t>(dropped - kernel_drops_seen_);
+                kernel_drops_seen_ = dropped;
+            }
+        }
+        handle(static_cast<std::size_t>(n));
+    }
 }
 
 void UdpSource::accept(const codec::Observation& obs, double now) {
@@ -144,6 +195,7 @@ void UdpSource::handle(std::size_t bytes) {
     const std::string_view datagram{buffer_.data(), bytes};
     if (is_ship_state_datagram(datagram)) {
         decode_ship_state_datagram(datagram, [&](codec::Result<codec::Observation>&& r) {
+            ++stats_.lines;
             if (!r) {
                 ++stats_.rejects[static_cast<std::size_t>(r.error())];
                 return;
@@ -154,11 +206,15 @@ void UdpSource::handle(std::size_t bytes) {
     }
     decoder_.decode_datagram(datagram, now,
                              [&](codec::Result<std::optional<codec::Observation>>&& r) {
+                                 ++stats_.lines;
                                  if (!r) {
                                      ++stats_.rejects[static_cast<std::size_t>(r.error())];
                                      return;
                                  }
-                                 if (!r->has_value()) return;  // an AIS fragment waiting
+                                 if (!r->has_value()) {  // an AIS fragment waiting
+                                     ++stats_.fragments_buffered;
+                                     return;
+                                 }
                                  accept(**r, now);
                              });
 }

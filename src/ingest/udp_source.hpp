@@ -18,6 +18,12 @@ namespace wake::ingest {
 struct UdpSourceOptions {
     std::string uri;                ///< udp://HOST:PORT
     bool require_checksum = false;  ///< reject sentences without `*hh`
+    /// SO_RCVBUF in bytes; 0 leaves the kernel's default (net.core.rmem_default, often
+    /// 208 KiB: about 2,500 datagrams of Bridge Command's size). The kernel doubles it for its
+    /// bookkeeping and caps it at net.core.rmem_max unless the process may override that.
+    int receive_buffer_bytes = 0;
+    /// Passed on to the codec (accepted sentence length and so on).
+    codec::DecoderOptions decoder{};
 };
 
 /// HOST and PORT of a `udp://` URI; an error message if it is not one.
@@ -39,9 +45,14 @@ public:
     [[nodiscard]] std::string bound_uri() const override;
     [[nodiscard]] SourceState state() const noexcept override { return state_; }
     [[nodiscard]] const SourceStats& stats() const noexcept override { return stats_; }
+    /// AIS fragments dropped while waiting for the rest (timeout, eviction, reused key).
+    [[nodiscard]] const codec::ais::AssemblerStats& ais_stats() const noexcept {
+        return decoder_.ais_stats();
+    }
 
 private:
     void receive();
+    void drain();
     void handle(std::size_t bytes);
     void accept(const codec::Observation& obs, double now);
 
@@ -52,7 +63,7 @@ private:
     codec::Decoder decoder_;
     SourceState state_ = SourceState::stopped;
     SourceStats stats_;
-    asio::ip::udp::endpoint sender_;
+    std::uint32_t kernel_drops_seen_ = 0;  // SO_RXQ_OVFL's running count, as last read
     // The largest UDP payload over IPv4 (65,535 − 8 − 20 bytes).
     std::array<char, 65507> buffer_{};
 };

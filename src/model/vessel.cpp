@@ -42,6 +42,11 @@ Vessel::Vessel(std::string key, const VesselClass& cls, double time_s) noexcept
 
 void Vessel::set_class(const VesselClass& cls) noexcept {
     class_ = &cls;
+    // A hull nobody has measured takes the new class's size, not the old class's.
+    if (!size_observed_) {
+        length_m_ = cls.default_length_m;
+        beam_m_ = cls.default_beam_m;
+    }
     hull_ = HullGeometry::make(length_m_, beam_m_, cls);
 }
 
@@ -51,8 +56,14 @@ void Vessel::observe(const VesselObservation& obs) noexcept {
         pose_.north_m = *obs.north_m;
         has_position_ = true;
     }
-    if (obs.heading_rad) pose_.heading_rad = wrap_two_pi(*obs.heading_rad);
-    if (obs.speed_mps) speed_mps_ = *obs.speed_mps;
+    if (obs.heading_rad) {
+        pose_.heading_rad = wrap_two_pi(*obs.heading_rad);
+        has_heading_ = true;
+    }
+    if (obs.speed_mps) {
+        speed_mps_ = *obs.speed_mps;
+        has_speed_ = true;
+    }
     if (obs.rate_of_turn_radps) rot_radps_ = *obs.rate_of_turn_radps;
     bool resized = false;
     if (obs.length_m && *obs.length_m > 0.0 && *obs.length_m != length_m_) {
@@ -63,6 +74,7 @@ void Vessel::observe(const VesselObservation& obs) noexcept {
         beam_m_ = *obs.beam_m;
         resized = true;
     }
+    if (obs.length_m || obs.beam_m) size_observed_ = true;
     if (resized) hull_ = HullGeometry::make(length_m_, beam_m_, *class_);
     if (obs.time_s > last_update_s_) last_update_s_ = obs.time_s;
 }
@@ -83,8 +95,9 @@ VesselPhase Vessel::phase(double time_s) const noexcept {
 }
 
 bool Vessel::emitting(double time_s) const noexcept {
-    return has_position_ && phase(time_s) == VesselPhase::live &&
-           speed_mps_ >= class_->min_wake_speed_kn * knot_mps;
+    // No wake from a placeholder: a vessel needs a real position and heading to emit one.
+    return has_position_ && has_heading_ && emission_allowed_ &&
+           phase(time_s) == VesselPhase::live && speed_mps_ >= class_->min_wake_speed_kn * knot_mps;
 }
 
 }  // namespace wake::model

@@ -98,6 +98,14 @@ public:
     [[nodiscard]] const HullGeometry& hull() const noexcept { return hull_; }
     [[nodiscard]] double last_update_s() const noexcept { return last_update_s_; }
     [[nodiscard]] bool has_position() const noexcept { return has_position_; }
+    /// False until an observation gave a heading: the pose's 0 is then a placeholder, and a
+    /// wake drawn from it would point north whatever the ship does.
+    [[nodiscard]] bool has_heading() const noexcept { return has_heading_; }
+    [[nodiscard]] bool has_speed() const noexcept { return has_speed_; }
+    /// Whether the vessel may emit at all (the daemon turns it off for vessels beyond the
+    /// world frame's useful radius); tracking and dead reckoning go on either way.
+    void allow_emission(bool allowed) noexcept { emission_allowed_ = allowed; }
+    [[nodiscard]] bool emission_allowed() const noexcept { return emission_allowed_; }
 
 private:
     std::string key_;
@@ -110,6 +118,10 @@ private:
     HullGeometry hull_;
     double last_update_s_;
     bool has_position_ = false;
+    bool has_heading_ = false;
+    bool has_speed_ = false;
+    bool size_observed_ = false;  // false: the size is the class's default
+    bool emission_allowed_ = true;
 };
 
 /// Wraps an angle into [0, 2π).

@@ -17,6 +17,8 @@ struct SceneVessel {
     double heading_rad = 0.0;  ///< true, clockwise from north
     double length_m = 0.0;
     double beam_m = 0.0;
+    /// False: the heading is unknown, so the hull is drawn as a circle, without heading line.
+    bool has_heading = true;
 };
 
 struct SceneParticle {

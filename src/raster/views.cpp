@@ -4,10 +4,22 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace wake::raster {
 
 std::vector<std::pair<double, double>> hull_outline(const SceneVessel& v) {
+    std::vector<std::pair<double, double>> out;
+    if (!v.has_heading) {
+        // No heading, no orientation to draw: a disc of the beam's diameter marks the place.
+        constexpr int sides = 12;
+        for (int i = 0; i < sides; ++i) {
+            const double a = 2.0 * std::numbers::pi * i / sides;
+            out.emplace_back(v.east_m + 0.5 * v.beam_m * std::sin(a),
+                             v.north_m + 0.5 * v.beam_m * std::cos(a));
+        }
+        return out;
+    }
     // Vessel frame (x forward, y port): a stem point, shoulders at 80 % of the half length,
     // a slightly narrower transom.
     const double h = 0.5 * v.length_m;
@@ -16,7 +28,6 @@ std::vector<std::pair<double, double>> hull_outline(const SceneVessel& v) {
         {h, 0.0}, {0.6 * h, b}, {-h, 0.85 * b}, {-h, -0.85 * b}, {0.6 * h, -b}};
     const double s = std::sin(v.heading_rad);
     const double c = std::cos(v.heading_rad);
-    std::vector<std::pair<double, double>> out;
     for (const auto& [x, y] : body)
         out.emplace_back(v.east_m + x * s - y * c, v.north_m + x * c + y * s);
     return out;
@@ -67,6 +78,7 @@ Image render_top_view(const Scene& scene, int width, int height, const ViewBox& 
         std::vector<std::pair<double, double>> px;
         for (const auto& [e, n] : hull_outline(v)) px.emplace_back(proj.px(e), proj.py(n));
         img.fill_polygon(px, hull_colour);
+        if (!v.has_heading) continue;
         // Heading: a line from the hull's centre to a quarter length beyond the stem.
         const double reach = 0.75 * v.length_m;
         img.line(proj.px(v.east_m), proj.py(v.north_m),

@@ -24,6 +24,7 @@ constexpr std::size_t float32_bytes_per_particle = 12;
 constexpr std::size_t max_delta_bytes = 3;
 
 void put_floats_le(char* out, const float* in, std::size_t n) noexcept {
+    if (n == 0) return;  // out and in may be null then, which memcpy must not be given
     if constexpr (std::endian::native == std::endian::little) {
         std::memcpy(out, in, n * sizeof(float));
     } else {
@@ -35,6 +36,7 @@ void put_floats_le(char* out, const float* in, std::size_t n) noexcept {
 }
 
 void get_floats_le(float* out, const char* in, std::size_t n) noexcept {
+    if (n == 0) return;  // as put_floats_le
     if constexpr (std::endian::native == std::endian::little) {
         std::memcpy(out, in, n * sizeof(float));
     } else {
@@ -49,7 +51,11 @@ void get_floats_le(float* out, const char* in, std::size_t n) noexcept {
     }
 }
 
-void encode_int16(const SnapshotVessel& v, float requested_m,
+constexpr std::size_t int16_bytes_per_particle = 6;
+
+/// Both int16 encodings: the same box, origin and quanta; `delta` picks INT16_DELTA's varint
+/// differences over INT16's fixed little-endian triplets.
+void encode_int16(const SnapshotVessel& v, float requested_m, bool delta,
                   v1::ParticleFrame_VesselParticles& out) {
     const std::size_t n = v.particle_count();
     const float* xyz = v.xyz.data();
@@ -82,26 +88,37 @@ void encode_int16(const SnapshotVessel& v, float requested_m,
         }
     }
     const double inv = 1.0 / static_cast<double>(res_m);
-    out.set_encoding(v1::ENCODING_INT16);
+    out.set_encoding(delta ? v1::ENCODING_INT16_DELTA : v1::ENCODING_INT16);
     out.set_origin_east_m(origin[0]);
     out.set_origin_north_m(origin[1]);
     out.set_origin_up_m(origin[2]);
     out.set_resolution_m(res_m);
     std::string& bytes = *out.mutable_positions();
+    const auto quantum = [&](std::size_t i) {
+        const double q = std::nearbyint((static_cast<double>(xyz[i]) - origin[i % 3]) * inv);
+        // The clamp only ever acts on a non-finite input (NaN compares false: 0).
+        return static_cast<std::int32_t>(q >= -int16_limit && q <= int16_limit ? q : 0.0);
+    };
+    if (!delta) {
+        bytes.resize(n * int16_bytes_per_particle);
+        for (std::size_t i = 0; i < n * 3; ++i) {
+            const auto u = static_cast<std::uint16_t>(quantum(i));
+            bytes[2 * i] = static_cast<char>(u & 0xFFU);
+            bytes[2 * i + 1] = static_cast<char>(u >> 8U);
+        }
+        return;
+    }
     // Worst case 3 varint bytes per value; particles of one run sit close together, so most
     // deltas take one or two (about 4.5 bytes per particle in the harbour scene).
     bytes.resize(n * 3 * max_delta_bytes);
     char* w = bytes.data();
     std::int32_t previous[3] = {0, 0, 0};
     for (std::size_t i = 0; i < n * 3; ++i) {
-        const double q = std::nearbyint((static_cast<double>(xyz[i]) - origin[i % 3]) * inv);
-        // The clamp only ever acts on a non-finite input (NaN compares false: 0).
-        const auto c = static_cast<std::int32_t>(q >= -int16_limit && q <= int16_limit ? q : 0.0);
-        const std::int32_t delta = c - previous[i % 3];
+        const std::int32_t c = quantum(i);
+        const std::int32_t d = c - previous[i % 3];
         previous[i % 3] = c;
         // Zigzag, then base-128 varint, as protobuf's sint32.
-        auto z =
-            (static_cast<std::uint32_t>(delta) << 1U) ^ static_cast<std::uint32_t>(delta >> 31);
+        auto z = (static_cast<std::uint32_t>(d) << 1U) ^ static_cast<std::uint32_t>(d >> 31);
         while (z >= 0x80U) {
             *w++ = static_cast<char>((z & 0x7FU) | 0x80U);
             z >>= 7U;
@@ -115,7 +132,14 @@ void encode_int16(const SnapshotVessel& v, float requested_m,
 
 float clamp_resolution_m(float requested_m) noexcept {
     if (!(requested_m > 0.0F)) return default_resolution_m;
-    return std::clamp(requested_m, min_resolution_m, max_resolution_m);
+    // The steps as float literals, so that a client asking for exactly a step gets it back
+    // bit for bit.
+    constexpr float steps[] = {0.001F, 0.002F, 0.005F, 0.01F, 0.02F, 0.05F, 0.1F, 0.2F, 0.5F, 1.0F};
+    static_assert(steps[0] == min_resolution_m && steps[std::size(steps) - 1] == max_resolution_m);
+    for (const float step : steps) {
+        if (requested_m <= step) return step;
+    }
+    return max_resolution_m;
 }
 
 VesselFilter::VesselFilter(std::vector<std::string> keys) : keys_(std::move(keys)) {
@@ -143,16 +167,19 @@ void encode_fleet_state(const Snapshot& snap, const VesselFilter& filter, v1::Fl
         w.set_key(v.key);
         w.set_mmsi(v.mmsi);
         w.set_name(v.name);
-        w.set_lat_deg(v.lat_deg);
-        w.set_lon_deg(v.lon_deg);
-        w.set_east_m(v.east_m);
-        w.set_north_m(v.north_m);
-        w.set_heading_deg(v.heading_deg);
-        w.set_speed_kn(v.speed_kn);
+        if (v.has_position) {
+            w.set_lat_deg(v.lat_deg);
+            w.set_lon_deg(v.lon_deg);
+            w.set_east_m(v.east_m);
+            w.set_north_m(v.north_m);
+        }
+        if (v.has_heading) w.set_heading_deg(v.heading_deg);
+        if (v.has_speed) w.set_speed_kn(v.speed_kn);
         w.set_length_m(v.length_m);
         w.set_beam_m(v.beam_m);
         w.set_age_s(v.age_s);
         w.set_stale(v.stale);
+        w.set_emitting(v.emitting);
         for (const std::string& s : v.sources) w.add_sources(s);
     }
 }
@@ -167,8 +194,9 @@ void encode_particles(const SnapshotVessel& v, ParticleEncoding enc,
         w.set_count(r.count);
         w.set_age_s(r.age_s);
     }
-    if (enc.encoding == Encoding::int16) {
-        encode_int16(v, clamp_resolution_m(enc.resolution_m), out);
+    if (enc.encoding != Encoding::float32) {
+        encode_int16(v, clamp_resolution_m(enc.resolution_m), enc.encoding == Encoding::int16_delta,
+                     out);
         return;
     }
     out.set_encoding(v1::ENCODING_FLOAT32);
@@ -217,14 +245,32 @@ PositionsError decode_positions(const v1::ParticleFrame_VesselParticles& in,
         get_floats_le(xyz.data(), bytes.data(), xyz.size());
         return PositionsError::none;
     }
-    if (in.encoding() != v1::ENCODING_INT16) return PositionsError::unknown_encoding;
+    if (in.encoding() != v1::ENCODING_INT16 && in.encoding() != v1::ENCODING_INT16_DELTA) {
+        return PositionsError::unknown_encoding;
+    }
     const auto res = static_cast<double>(in.resolution_m());
     if (!(res > 0.0) || !std::isfinite(res)) return PositionsError::bad_resolution;
+    const double origin[3] = {in.origin_east_m(), in.origin_north_m(), in.origin_up_m()};
+    if (in.encoding() == v1::ENCODING_INT16) {
+        if (bytes.size() != count * int16_bytes_per_particle) return PositionsError::size_mismatch;
+        xyz.resize(count * 3);
+        for (std::size_t i = 0; i < xyz.size(); ++i) {
+            const auto u = static_cast<std::uint16_t>(
+                static_cast<unsigned char>(bytes[2 * i]) |
+                (static_cast<unsigned>(static_cast<unsigned char>(bytes[2 * i + 1])) << 8U));
+            const auto v = static_cast<std::int16_t>(u);
+            if (v < -int16_limit) {  // -32768 is never sent: the range is symmetric
+                xyz.clear();
+                return PositionsError::size_mismatch;
+            }
+            xyz[i] = static_cast<float>(origin[i % 3] + v * res);
+        }
+        return PositionsError::none;
+    }
     // At least one byte per value, at most max_delta_bytes: checked before anything is read.
     if (bytes.size() < count * 3 || bytes.size() > count * 3 * max_delta_bytes) {
         return PositionsError::size_mismatch;
     }
-    const double origin[3] = {in.origin_east_m(), in.origin_north_m(), in.origin_up_m()};
     xyz.resize(count * 3);
     std::int32_t value[3] = {0, 0, 0};
     std::size_t at = 0;
@@ -272,7 +318,7 @@ SharedBytes FrameEncoder::fleet_state(const VesselFilter& filter) {
 }
 
 SharedBytes FrameEncoder::particle_frame(const VesselFilter& filter, ParticleEncoding enc) {
-    if (enc.encoding == Encoding::int16) {
+    if (enc.encoding != Encoding::float32) {
         enc.resolution_m = clamp_resolution_m(enc.resolution_m);
     } else {
         enc.resolution_m = 0.0F;  // one FLOAT32 frame whatever resolution was asked for

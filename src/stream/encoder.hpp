@@ -28,7 +28,9 @@ class ParticleFrame_VesselParticles;
 
 namespace wake::stream {
 
-enum class Encoding : std::uint8_t { float32, int16 };
+/// The wire's Encoding values (proto/wake/v1/stream.proto): FLOAT32, INT16 (fixed 6-byte
+/// triplets), INT16_DELTA (zigzag varint deltas of the same quanta).
+enum class Encoding : std::uint8_t { float32, int16, int16_delta };
 
 /// INT16 quantum limits (proto/wake/v1/stream.proto, Subscribe.resolution_m).
 inline constexpr float default_resolution_m = 0.05F;
@@ -37,12 +39,15 @@ inline constexpr float max_resolution_m = 1.0F;
 /// Largest int16 magnitude used; -32768 is left out so the range is symmetric.
 inline constexpr int int16_limit = 32767;
 
-/// The requested resolution as the server uses it: 0 → the default, then clamped.
+/// The requested resolution as the server uses it: 0 → the default, then clamped and rounded
+/// up to the next step of the 1-2-5 series (0.001, 0.002, 0.005, 0.01, … 1 m). Clients asking
+/// for nearly the same quantum share one encoding per tick, so a crowd of subscribers that
+/// each ask for a slightly different one costs at most ten encodings, not one each.
 [[nodiscard]] float clamp_resolution_m(float requested_m) noexcept;
 
 struct ParticleEncoding {
     Encoding encoding = Encoding::float32;
-    float resolution_m = default_resolution_m;  ///< INT16 only; already clamped
+    float resolution_m = default_resolution_m;  ///< INT16 and INT16_DELTA; already clamped
     friend bool operator==(const ParticleEncoding&, const ParticleEncoding&) = default;
 };
 
@@ -74,7 +79,7 @@ void encode_particle_frame(const Snapshot& snap, const VesselFilter& filter, Par
 enum class PositionsError : std::uint8_t {
     none,
     unknown_encoding,
-    bad_resolution,  ///< INT16 with a resolution ≤ 0 or not finite
+    bad_resolution,  ///< INT16 or INT16_DELTA with a resolution ≤ 0 or not finite
     size_mismatch,   ///< positions are not run counts × bytes per particle
 };
 [[nodiscard]] const char* positions_error_name(PositionsError e) noexcept;

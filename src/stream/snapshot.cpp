@@ -55,16 +55,21 @@ void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
     }
 }
 
-void fill_kinematics(const model::WakeVessel& v, const model::GeoFrame& frame, double time_s,
+void fill_kinematics(const model::WakeVessel& v, const model::GeoFrame* frame, double time_s,
                      SnapshotVessel& out) {
     const model::Vessel& vessel = v.vessel();
     const model::Pose& pose = vessel.pose();
     out.key = vessel.key();
+    out.has_position = vessel.has_position();
+    out.has_heading = vessel.has_heading();
+    out.has_speed = vessel.has_speed();
     out.east_m = pose.east_m;
     out.north_m = pose.north_m;
-    const model::Geodetic g = frame.to_geodetic({pose.east_m, pose.north_m, 0.0});
-    out.lat_deg = g.lat_deg;
-    out.lon_deg = g.lon_deg;
+    if (frame != nullptr) {
+        const model::Geodetic g = frame->to_geodetic({pose.east_m, pose.north_m, 0.0});
+        out.lat_deg = g.lat_deg;
+        out.lon_deg = g.lon_deg;
+    }
     out.heading_deg = model::wrap_two_pi(pose.heading_rad) / model::deg_to_rad;
     // wrap_two_pi may round 2π − ε up to exactly 360 after the division.
     if (out.heading_deg >= 360.0) out.heading_deg = 0.0;
@@ -73,13 +78,16 @@ void fill_kinematics(const model::WakeVessel& v, const model::GeoFrame& frame, d
     out.beam_m = vessel.hull().beam_m;
     out.age_s = time_s - vessel.last_update_s();
     out.stale = vessel.phase(time_s) != model::VesselPhase::live;
+    out.emitting = vessel.emitting(time_s);
 }
 
-void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame& frame, Snapshot& out) {
+void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out) {
     out.time_s = fleet.time_s();
     out.tick = fleet.tick_count();
-    out.origin_lat_deg = frame.origin().lat_deg;
-    out.origin_lon_deg = frame.origin().lon_deg;
+    if (frame != nullptr) {
+        out.origin_lat_deg = frame->origin().lat_deg;
+        out.origin_lon_deg = frame->origin().lon_deg;
+    }
     out.clear();
     for (const auto& wv : fleet.vessels()) {
         SnapshotVessel& sv = out.add_vessel();

@@ -36,6 +36,10 @@ struct SnapshotVessel {
     std::string key;
     std::uint32_t mmsi = 0;  ///< 0: unknown
     std::string name;
+    // Presence, as FleetState carries it: what is not known is not sent.
+    bool has_position = false;  ///< lat/lon and east/north
+    bool has_heading = false;
+    bool has_speed = false;
     double lat_deg = 0.0;
     double lon_deg = 0.0;
     double east_m = 0.0;
@@ -46,6 +50,7 @@ struct SnapshotVessel {
     double beam_m = 0.0;
     double age_s = 0.0;  ///< since the last observation
     bool stale = false;
+    bool emitting = false;  ///< making a wake this tick
     std::vector<std::string> sources;
 
     /// World ENU metres, 3 floats per particle, in run order.
@@ -86,14 +91,20 @@ private:
 void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
                     SnapshotVessel& out);
 
-/// Sets key, position (ENU and, through `frame`, WGS84), heading, speed, size, age and
-/// staleness of `out` from the model at `time_s`. Leaves mmsi, name and sources, which the
-/// model does not know, to the caller.
-void fill_kinematics(const model::WakeVessel& v, const model::GeoFrame& frame, double time_s,
+/// Sets key, position (ENU and, with a `frame`, WGS84), heading, speed and their presence,
+/// size, age, staleness and emission of `out` from the model at `time_s`. Leaves mmsi, name
+/// and sources, which the model does not know, to the caller; without a frame also lat/lon.
+///
+/// The model lives in the tangent plane at the frame's origin and keeps no height, so the
+/// frame's WGS84 is exact only near the origin (about d³/2R² off at distance d) and its
+/// headings are the plane's, not true north's, away from the origin's meridian: a caller that
+/// tracks geodetic positions itself (the daemon) passes no frame and sets lat/lon and the true
+/// heading from what it tracked.
+void fill_kinematics(const model::WakeVessel& v, const model::GeoFrame* frame, double time_s,
                      SnapshotVessel& out);
 
 /// The whole fleet at its current tick: every vessel's kinematics and particles, in the fleet's
 /// order. mmsi, name and sources are emptied; callers that know them set them after.
-void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame& frame, Snapshot& out);
+void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out);
 
 }  // namespace wake::stream

@@ -53,8 +53,10 @@ bool is_garbage(DisconnectReason r) {
 std::string describe(const v1::Subscribe& s, const VesselFilter& filter, float resolution_m) {
     std::string out =
         filter.all() ? "all vessels" : std::to_string(filter.keys().size()) + " vessel(s)";
-    out += s.encoding() == v1::ENCODING_INT16 ? ", int16 at " + std::to_string(resolution_m) + " m"
-                                              : std::string{", float32"};
+    out += s.encoding() == v1::ENCODING_FLOAT32 ? std::string{", float32"}
+           : s.encoding() == v1::ENCODING_INT16
+               ? ", int16 at " + std::to_string(resolution_m) + " m"
+               : ", int16 deltas at " + std::to_string(resolution_m) + " m";
     out += s.max_rate_hz() > 0.0 ? ", at most " + std::to_string(s.max_rate_hz()) + " Hz"
                                  : std::string{", every tick"};
     out += s.include_particles() ? ", particles" : ", no particles";
@@ -195,7 +197,7 @@ private:
 
     bool subscribe(const v1::Subscribe& s) {
         const int encoding = s.encoding();
-        if (encoding != v1::ENCODING_FLOAT32 && encoding != v1::ENCODING_INT16) {
+        if (!v1::Encoding_IsValid(encoding)) {
             fail(DisconnectReason::bad_subscribe, "unknown encoding " + std::to_string(encoding));
             return false;
         }
@@ -210,7 +212,9 @@ private:
             return false;
         }
         filter_ = VesselFilter{{s.vessel_keys().begin(), s.vessel_keys().end()}};
-        encoding_.encoding = encoding == v1::ENCODING_INT16 ? Encoding::int16 : Encoding::float32;
+        encoding_.encoding = encoding == v1::ENCODING_INT16         ? Encoding::int16
+                             : encoding == v1::ENCODING_INT16_DELTA ? Encoding::int16_delta
+                                                                    : Encoding::float32;
         encoding_.resolution_m = clamp_resolution_m(s.has_resolution_m() ? s.resolution_m() : 0.0F);
         particles_ = s.include_particles();
         max_rate_hz_ = s.max_rate_hz();

@@ -149,7 +149,7 @@ void run_scenario(const char* title, const std::vector<Ship>& ships) {
     for (int i = 0; i < frames; ++i) {
         keep_alive();
         fleet.tick();
-        stream::fill_snapshot(fleet, frame, snap);
+        stream::fill_snapshot(fleet, &frame, snap);
         for (std::size_t e = 0; e < 2; ++e) add_frame(snap, encodings[e], dt_s, sizes[e]);
     }
 

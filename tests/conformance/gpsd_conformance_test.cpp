@@ -38,8 +38,8 @@ const std::filesystem::path golden = corpus_dir / "sample.aivdm.js.chk";
 const std::set<int> decoded_types{1, 2, 3, 5, 18, 19, 24};
 
 // gpsd's sample has a fragment of 88 characters (its channel-multiplexing test), beyond the
-// 82 of NMEA 0183, which gpsd accepts; wake-decode is told to accept it too.
-const std::string wake_decode = std::string{"'"} + WAKE_DECODE_BIN + "' --max-sentence-length 100";
+// 82 of NMEA 0183; gpsd accepts it, and so does wake-decode with its default limit.
+const std::string wake_decode = std::string{"'"} + WAKE_DECODE_BIN + "'";
 
 /// Lines a shell command prints on stdout (stderr discarded: gpsdecode reports corpus errors).
 std::vector<std::string> run(const std::string& command) {
@@ -221,7 +221,7 @@ TEST(ConformanceCodes, WakeDecodeAgreesWithGpsdecodeOnEveryCode) {
         for (const std::string& line : every_code()) out << line;
     }
     // Single sentences for type 5 and 19 are longer than NMEA 0183's 82 characters; gpsd takes
-    // them, and wake-decode is told to.
+    // them, and so does wake-decode by default.
     const std::string input = " < '" + probe.string() + "'";
     const std::vector<std::string> gpsd = run("gpsdecode -j" + input);
     const std::vector<std::string> wake = run(wake_decode + input);

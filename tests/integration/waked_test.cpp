@@ -180,7 +180,7 @@ TEST(Waked, MalformedInputIsCountedAndIgnored) {
     udp_send(w.source_port, own_ship(45.0, 8.0));
     ASSERT_TRUE(client.until([](const auto& f) { return find(f, "own") != nullptr; }, 5s));
     const std::string bad_checksum = "$HEHDT,300.0,T*00\r\n";
-    const std::string overlong = sentence("HEHDT," + std::string(90, '1') + ",T");
+    const std::string overlong = sentence("HEHDT," + std::string(140, '1') + ",T");
     const char raw[] = {'\x00', '\xff', '\x13', '\x37', 'g',  'a', 'r',
                         'b',    'a',    'g',    'e',    '\r', '\n'};
     const std::string binary{raw, sizeof raw};
@@ -426,6 +426,103 @@ TEST(Waked, ConfigErrorsExitTwoBeforeAnySocketOpens) {
     std::string text{std::istreambuf_iterator<char>{err}, {}};
     EXPECT_EQ(text,
               (dir / "bad.toml").string() + ":2: max_vessels: value -3 outside [1, 100000]\n");
+}
+
+}  // namespace
+
+namespace {
+
+/// The metrics body once `pred(body)` holds, or the last one read by the deadline.
+template <class Pred>
+std::string metrics_when(std::uint16_t port, Pred pred, std::chrono::milliseconds timeout) {
+    std::string body;
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        body = http_get(port, "/metrics");
+        if (pred(body)) break;
+    }
+    return body;
+}
+
+TEST(Waked, RealDevicesSentencesAreAcceptedAsGpsdAcceptsThem) {
+    // From gpsd's regression logs (../shared/corpora/gpsd-daemon/) and gpsd's AIS sample: each
+    // of these was refused (too_long, bad_field, too_few_fields, fragment_out_of_order).
+    Waked w = start_waked();
+    ASSERT_NE(w.stream_port, 0);
+    Client client{w.stream_port};
+    const std::string lines[] = {
+        // Trimble RTK (nmea-rtk.log): 90 and 87 characters. 7,000 km from the origin.
+        "$GNGGA,132819.60,4134.49795459,N,09345.03431408,W,2,10,0.9,278.161,M,-31.442,M,6.6,"
+        "0133*6A\r\n",
+        "$GNRMC,132819.60,A,4134.49795459,N,09345.03431408,W,0.148,124.888,180320,11.5985,E,"
+        "D*3F\r\n",
+        // Saab R4 (saab-r4.log): GGA of 13 fields, RMC with the mode where E/W belongs.
+        "$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,,*6A\r\n",
+        "$GPRMC,130711.00,A,5012.790800,N,00806.879600,W,0.5,3.0,010611,,A*6A\r\n",
+        // Motorola T805 (motorola-t805.log) and an empty variation with a direction.
+        "$GPRMC,212614.879,A,4839.9488,N,00214.8863,E,0.56,344.41,181207,0,A*77\r\n",
+        "$GPRMC,105029.80,A,5612.9978,N,00306.7359,W,0.174,318.057,081009,,W,A*14\r\n",
+        // An 86-character AIS first fragment and its second: a type 5, static data only.
+        "!AIVDM,2,1,0,A,56K2=I02ADS``C;W3J0PuE8Tr0pvs>222222221@6`8376630:2T81SP`3iQ`888,0*51\r\n",
+        "!AIVDM,2,2,0,A,8888880,2*24\r\n",
+    };
+    for (const std::string& line : lines) udp_send(w.source_port, line);
+    // The RTK fix again, last, so that it is the own ship's position.
+    udp_send(w.source_port, lines[1]);
+    const std::string body = metrics_when(
+        w.metrics_port, [](const std::string& b) { return metric(b, "wake_lines_total") >= 9; },
+        5s);
+    EXPECT_EQ(metric(body, "wake_lines_total"), 9.0) << body;
+    EXPECT_TRUE(std::isnan(metric(body, "wake_rejects_total"))) << "nothing rejected:\n" << body;
+    EXPECT_EQ(metric(body, "wake_ais_fragments_buffered_total"), 1.0) << body;
+    // Every line is decoded, rejected or buffered: 8 observations, 0 rejects, 1 fragment.
+    EXPECT_EQ(metric(body, "sentence=\"RMC\"") + metric(body, "sentence=\"GGA\"") +
+                  metric(body, "sentence=\"VDM:5\""),
+              8.0)
+        << body;
+
+    const auto f = client.until(
+        [](const auto& fs) {
+            const auto* own = find(fs, "own");
+            return own != nullptr && own->has_lat_deg() && own->lat_deg() < 45.0 &&
+                   find(fs, "431000932") != nullptr;
+        },
+        5s);
+    ASSERT_TRUE(f.has_value());
+    const auto* own = find(*f, "own");
+    // The RTK fix exactly, 7,000 km out (the plane's round trip was thousands of km off
+    // there), moved only by 0.148 kn of dead reckoning since: well under 1e-6°.
+    EXPECT_NEAR(own->lat_deg(), 41.0 + 34.49795459 / 60.0, 1e-6);
+    EXPECT_NEAR(own->lon_deg(), -(93.0 + 45.03431408 / 60.0), 1e-6);
+    EXPECT_NEAR(own->heading_deg(), 124.888, 1e-6) << "course over ground stands in";
+    EXPECT_FALSE(own->emitting()) << "beyond world_radius_km: tracked, not emitting";
+    const auto* ship = find(*f, "431000932");
+    EXPECT_EQ(ship->name(), "HOURIN NO.3");
+    EXPECT_FALSE(ship->has_lat_deg() || ship->has_lon_deg()) << "a ghost at the origin";
+    EXPECT_FALSE(ship->has_heading_deg());
+    EXPECT_FALSE(ship->has_speed_kn());
+    EXPECT_FALSE(ship->emitting());
+    EXPECT_EQ(ship->length_m(), 61.0) << "to_bow 53 + to_stern 8";
+    // Sources and metrics name the port the source is bound to, not the configured :0.
+    ASSERT_EQ(own->sources_size(), 1);
+    EXPECT_EQ(own->sources(0), "udp://127.0.0.1:" + std::to_string(w.source_port));
+    EXPECT_NE(body.find("source=\"udp://127.0.0.1:" + std::to_string(w.source_port) + "\""),
+              std::string::npos);
+    EXPECT_EQ(body.find("udp://127.0.0.1:0\""), std::string::npos) << body;
+}
+
+TEST(Waked, TheOwnShipTakesItsSizeFromTheTableByKey) {
+    // The demo's 200 m container ship was drawn as a 100 × 16 m default: NMEA carries no size.
+    Waked w = start_waked(
+        "[[vessel]]\nkey = \"own\"\nlength_m = 200\nbeam_m = 32\nclass = \"container\"\n");
+    ASSERT_NE(w.stream_port, 0);
+    Client client{w.stream_port};
+    udp_send(w.source_port, own_ship(90.0, 18.0));
+    const auto f = client.until([](const auto& fs) { return find(fs, "own") != nullptr; }, 5s);
+    ASSERT_TRUE(f.has_value());
+    EXPECT_EQ(find(*f, "own")->length_m(), 200.0);
+    EXPECT_EQ(find(*f, "own")->beam_m(), 32.0);
+    EXPECT_TRUE(find(*f, "own")->emitting());
 }
 
 }  // namespace

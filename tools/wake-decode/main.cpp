@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
     app.add_flag("--require-checksum", options.require_checksum,
                  "reject sentences without *hh (no_checksum)");
     app.add_option("--max-sentence-length", options.max_sentence_length,
-                   "longest sentence accepted, with $/! and CRLF; NMEA 0183 says 82, gpsd "
-                   "accepts more")
+                   "longest sentence accepted, with $/! and CRLF (default 130, as gpsd; NMEA "
+                   "0183 says 82)")
         ->check(CLI::Range(std::size_t{11}, std::size_t{4096}));
     CLI11_PARSE(app, argc, argv);
 

@@ -70,8 +70,10 @@ int main(int argc, char** argv) {
                    ? std::string{}
                    : std::string{"expected WxH, each 16..16384"};
     });
-    app.add_option("--encoding", encoding, "particle encoding asked for")
-        ->check(CLI::IsMember({"float32", "int16"}));
+    app.add_option("--encoding", encoding,
+                   "particle encoding asked for: float32 (12 bytes a particle), int16 (6) or "
+                   "int16-delta (about 4.5)")
+        ->check(CLI::IsMember({"float32", "int16", "int16-delta"}));
     app.add_option("--resolution", resolution_m, "int16 quantum in metres (server default 0.05)")
         ->check(CLI::Range(0.0F, 1.0F));
     app.add_option("--rate", rate_hz, "most frames per second of simulation time (0: every tick)")
@@ -100,8 +102,9 @@ int main(int argc, char** argv) {
     wake::v1::Subscribe subscribe;
     for (const std::string& v : vessels) subscribe.add_vessel_keys(v);
     subscribe.set_max_rate_hz(rate_hz);
-    subscribe.set_encoding(encoding == "int16" ? wake::v1::ENCODING_INT16
-                                               : wake::v1::ENCODING_FLOAT32);
+    subscribe.set_encoding(encoding == "int16"         ? wake::v1::ENCODING_INT16
+                           : encoding == "int16-delta" ? wake::v1::ENCODING_INT16_DELTA
+                                                       : wake::v1::ENCODING_FLOAT32);
     if (resolution_m > 0.0F) subscribe.set_resolution_m(resolution_m);
     subscribe.set_include_particles(true);
     if (const std::error_code ec = client.subscribe(subscribe, timeout)) {

@@ -73,11 +73,21 @@ std::string json_line(const v1::FleetState& fleet, const v1::ParticleFrame& part
     std::vector<float> xyz;
     for (const auto& v : fleet.vessels()) {
         json counts = {{"ship_wave", 0}, {"bow", 0}, {"stern", 0}};
-        json out = {{"key", v.key()},           {"mmsi", v.mmsi()},
-                    {"name", v.name()},         {"lat", v.lat_deg()},
-                    {"lon", v.lon_deg()},       {"heading_deg", v.heading_deg()},
-                    {"speed_kn", v.speed_kn()}, {"length_m", v.length_m()},
-                    {"beam_m", v.beam_m()},     {"stale", v.stale()}};
+        // Unknown values are null, never 0: a vessel heard only through static data has no
+        // position, and one with no heading sensor or course yet has no heading.
+        const auto known = [](bool has, double value) { return has ? json(value) : json(nullptr); };
+        json out = {{"key", v.key()},
+                    {"mmsi", v.mmsi()},
+                    {"name", v.name()},
+                    {"has_position", v.has_lat_deg() && v.has_lon_deg()},
+                    {"lat", known(v.has_lat_deg(), v.lat_deg())},
+                    {"lon", known(v.has_lon_deg(), v.lon_deg())},
+                    {"heading_deg", known(v.has_heading_deg(), v.heading_deg())},
+                    {"speed_kn", known(v.has_speed_kn(), v.speed_kn())},
+                    {"length_m", v.length_m()},
+                    {"beam_m", v.beam_m()},
+                    {"stale", v.stale()},
+                    {"emitting", v.emitting()}};
         if (const auto* vp = find_particles(particles, v.key())) {
             std::array<std::uint64_t, 3> n{};
             for (const auto& run : vp->runs()) {
@@ -113,9 +123,11 @@ std::string json_line(const v1::FleetState& fleet, const v1::ParticleFrame& part
 raster::Scene scene_of(const v1::FleetState& fleet, const v1::ParticleFrame& particles) {
     raster::Scene scene;
     for (const auto& v : fleet.vessels()) {
+        // A vessel without a position has nowhere to be drawn.
+        if (!v.has_east_m() || !v.has_north_m()) continue;
         scene.vessels.push_back({v.key(), v.east_m(), v.north_m(),
                                  v.heading_deg() * std::numbers::pi / 180.0, v.length_m(),
-                                 v.beam_m()});
+                                 v.beam_m(), v.has_heading_deg()});
     }
     std::vector<float> xyz;
     for (const auto& vp : particles.vessels()) {

@@ -33,14 +33,15 @@ private:
 };
 
 /// One JSON object, no newline: tick, time_s and per vessel of `fleet` its key, mmsi, name,
-/// lat, lon, heading_deg, speed_kn, length_m, beam_m, stale and particle counts per emitter;
+/// has_position, lat, lon, heading_deg, speed_kn (null while unknown), length_m, beam_m, stale,
+/// emitting and particle counts per emitter;
 /// with `positions`, also the positions per emitter as [[east, north, up], …] in ENU metres
 /// rounded to the millimetre. A vessel whose positions do not decode gets "particles_error".
 [[nodiscard]] std::string json_line(const v1::FleetState& fleet, const v1::ParticleFrame& particles,
                                     bool positions);
 
-/// The frame as a scene for wake::raster: vessels from `fleet`, particles decoded from
-/// `particles` with their emitter as kind.
+/// The frame as a scene for wake::raster: vessels of `fleet` that have a position, particles
+/// decoded from `particles` with their emitter as kind.
 [[nodiscard]] raster::Scene scene_of(const v1::FleetState& fleet,
                                      const v1::ParticleFrame& particles);
 

@@ -438,8 +438,9 @@ TEST(AisAssembler, JoinsInterleavedMessagesByChannelAndSequenceId) {
         "!AIVDM,2,2,2,A,0000002,2*24",
         "!AIVDM,2,2,6,B,00000000000,2*21",
     };
-    // The second line is 88 characters, beyond the 82 of NMEA 0183, as in gpsd's corpus.
-    ais::Decoder decoder{{}, {.max_sentence_length = 90}};
+    // The second line is 88 characters, beyond the 82 of NMEA 0183, as in gpsd's corpus: the
+    // default limit takes it, as gpsd does.
+    ais::Decoder decoder;
     int messages = 0;
     for (const char* line : lines) {
         const auto r = decoder.push(line, 0.0);
@@ -739,6 +740,25 @@ TEST(AisObservation, OtherTypesAreUnsupported) {
     const Result<Observation> o = ais::to_observation(decode_one(type4_line));
     ASSERT_FALSE(o.has_value());
     EXPECT_EQ(o.error(), Error::unsupported_type);
+}
+
+TEST(AisDecoder, AnEightySixCharacterFirstFragmentKeepsTheShipsName) {
+    // A first fragment of 86 characters with CRLF, as AIS receivers send them; with the old
+    // 82-character limit it was too_long, its second fragment then fragment_out_of_order, and
+    // the name was lost. gpsdecode -j names the ship HOURIN NO.3 from these two lines.
+    ais::Decoder decoder;
+    const auto first = decoder.push(
+        "!AIVDM,2,1,0,A,56K2=I02ADS``C;W3J0PuE8Tr0pvs>222222221@6`8376630:2T81SP`3iQ`888,0*51\r\n",
+        0.0);
+    ASSERT_TRUE(first.has_value()) << error_name(first.error());
+    EXPECT_FALSE(first->has_value()) << "the message has a second fragment";
+    const auto second = decoder.push("!AIVDM,2,2,0,A,8888880,2*24\r\n", 0.1);
+    ASSERT_TRUE(second.has_value()) << error_name(second.error());
+    ASSERT_TRUE(second->has_value());
+    const auto& m = as<ais::StaticVoyageData>(**second);
+    EXPECT_EQ(m.header.mmsi, 431000932U);
+    EXPECT_EQ(m.name, "HOURIN NO.3");
+    EXPECT_EQ(m.callsign, "JD2906");
 }
 
 }  // namespace

@@ -181,6 +181,80 @@ std::vector<AcceptCase> accept_cases() {
          "HE",
          "HDT",
          {.heading = 100.0}},
+        {"83 characters with CRLF: over NMEA 0183's 82, as gpsd accepts",
+         sentence("HEHDT,100." + std::string(65, '0') + ",T"),
+         "HE",
+         "HDT",
+         {.heading = 100.0}},
+        {"exactly 130 characters with CRLF, gpsd's NMEA_MAX",
+         sentence("HEHDT,100." + std::string(112, '0') + ",T"),
+         "HE",
+         "HDT",
+         {.heading = 100.0}},
+        // Real devices, from gpsd's regression logs (../shared/corpora/gpsd-daemon/), all of
+        // which gpsd decodes.
+        {"Trimble RTK GGA, 90 characters (nmea-rtk.log)",
+         "$GNGGA,132819.60,4134.49795459,N,09345.03431408,W,2,10,0.9,278.161,M,-31.442,M,6.6,"
+         "0133*6A\r\n",
+         "GN",
+         "GGA",
+         {.lat = 41.0 + 34.49795459 / 60.0,
+          .lon = -(93.0 + 45.03431408 / 60.0),
+          .time = 13 * 3600 + 28 * 60 + 19.6}},
+        {"RMC without the variation direction, mode in its place (Saab R4, saab-r4.log)",
+         "$GPRMC,130711.00,A,5012.790800,N,00806.879600,W,0.5,3.0,010611,,A*6A\r\n",
+         "GP",
+         "RMC",
+         {.lat = 50.0 + 12.7908 / 60.0,
+          .lon = -(8.0 + 6.8796 / 60.0),
+          .cog = 3.0,
+          .sog = 0.5,
+          .time = 13 * 3600 + 7 * 60 + 11.0,
+          .date = 20110601}},
+        {"RMC variation 0 without direction, mode in its place (Motorola T805, "
+         "motorola-t805.log)",
+         "$GPRMC,212614.879,A,4839.9488,N,00214.8863,E,0.56,344.41,181207,0,A*77\r\n",
+         "GP",
+         "RMC",
+         {.lat = 48.0 + 39.9488 / 60.0,
+          .lon = 2.0 + 14.8863 / 60.0,
+          .variation = 0.0,
+          .cog = 344.41,
+          .sog = 0.56,
+          .time = 21 * 3600 + 26 * 60 + 14.879,
+          .date = 20071218}},
+        {"RMC with an empty variation but a direction letter",
+         "$GPRMC,105029.80,A,5612.9978,N,00306.7359,W,0.174,318.057,081009,,W,A*14\r\n",
+         "GP",
+         "RMC",
+         {.lat = 56.0 + 12.9978 / 60.0,
+          .lon = -(3.0 + 6.7359 / 60.0),
+          .cog = 318.057,
+          .sog = 0.174,
+          .time = 10 * 3600 + 50 * 60 + 29.8,
+          .date = 20091008}},
+        {"RMC with a variation but no direction and no mode: sign unknown, dropped",
+         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,"),
+         "GP",
+         "RMC",
+         {.lat = lat_4807,
+          .lon = lon_01131,
+          .cog = 84.4,
+          .sog = 22.4,
+          .time = t_123519,
+          .date = 19940323}},
+        {"GGA cut right after the fix quality: the rest is optional",
+         sentence("GPGGA,123519,4807.038,N,01131.000,E,1"),
+         "GP",
+         "GGA",
+         {.lat = lat_4807, .lon = lon_01131, .time = t_123519}},
+        {"GGA with 13 fields, nothing after the fix quality (Saab R4, saab-r4.log)",
+         "$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,,*6A\r\n",
+         "GP",
+         "GGA",
+         {.lat = 50.0 + 12.7908 / 60.0,
+          .lon = -(8.0 + 6.8796 / 60.0),
+          .time = 13 * 3600 + 7 * 60 + 11.0}},
     };
 }
 
@@ -215,8 +289,16 @@ std::vector<RejectCase> reject_cases() {
         {"empty line", "", Error::empty},
         {"line terminators only", "\r\n", Error::empty},
         {"no start character", "GPHDT,274.1,T*0F\r\n", Error::no_start},
-        {"83 characters with CRLF (NMEA 0183 v4.10 §5.3 allows 82)",
-         sentence("HEHDT,100." + std::string(65, '0') + ",T"), Error::too_long},
+        {"131 characters with CRLF: over gpsd's NMEA_MAX and the default limit",
+         sentence("HEHDT,100." + std::string(113, '0') + ",T"), Error::too_long},
+        {"GGA cut before the fix quality", sentence("GPGGA,130711,5012.790800,N,00806.879600,W"),
+         Error::too_few_fields},
+        {"RMC with 11 fields whose last is neither E, W nor a mode",
+         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,X"),
+         Error::bad_field},
+        {"RMC with an empty variation and a letter that is no direction",
+         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,,Q,A"),
+         Error::bad_field},
         {"checksum off by one", with_bad_checksum("HEHDT,274.1,T"), Error::bad_checksum},
         {"checksum of one digit", "$HEHDT,274.1,T*2\r\n", Error::bad_checksum_syntax},
         {"checksum not hex", "$HEHDT,274.1,T*ZZ\r\n", Error::bad_checksum_syntax},
@@ -238,8 +320,6 @@ std::vector<RejectCase> reject_cases() {
         // Field counts.
         {"RMC with 2 fields", sentence("GPRMC,193221.00,A"), Error::too_few_fields},
         {"HDT without the T field", sentence("HEHDT,274.1"), Error::too_few_fields},
-        {"GGA cut after the fix quality", sentence("GPGGA,123519,4807.038,N,01131.000,E,1"),
-         Error::too_few_fields},
         {"ZDA without the zone fields", sentence("GPZDA,123519,31,01,2024"), Error::too_few_fields},
         {"VTG in the pre-NMEA 2.0 form", sentence("GPVTG,054.7,034.4,005.5,010.2"),
          Error::too_few_fields},
@@ -325,10 +405,16 @@ TEST(Nmea0183Parse, RequiresTheChecksumOnlyWhenAsked) {
     EXPECT_TRUE(nmea::parse(sentence("HEHDT,274.1,T"), strict).has_value());
 }
 
-TEST(Nmea0183Parse, TakesALongerLimitWhenGiven) {
-    const std::string line = sentence("HEHDT,100." + std::string(65, '0') + ",T");
-    EXPECT_FALSE(nmea::parse(line).has_value());
-    EXPECT_TRUE(nmea::parse(line, {.max_sentence_length = 83}).has_value());
+TEST(Nmea0183Parse, TakesTheLimitItIsGiven) {
+    const std::string line = sentence("HEHDT,100." + std::string(65, '0') + ",T");  // 83
+    EXPECT_TRUE(nmea::parse(line).has_value());
+    const Result<Observation> strict =
+        nmea::parse(line, {.max_sentence_length = nmea::standard_sentence_length});
+    ASSERT_FALSE(strict.has_value());
+    EXPECT_EQ(strict.error(), Error::too_long);
+    const std::string longer = sentence("HEHDT,100." + std::string(113, '0') + ",T");  // 131
+    EXPECT_FALSE(nmea::parse(longer).has_value());
+    EXPECT_TRUE(nmea::parse(longer, {.max_sentence_length = 131}).has_value());
 }
 
 TEST(Nmea0183Framing, ChecksumIsTheXorBetweenStartAndStar) {

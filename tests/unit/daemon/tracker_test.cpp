@@ -112,7 +112,7 @@ TEST(Tracker, RejectsImpossibleValuesByReason) {
     for (const auto n : r.tracker.rejects()) total += n;
     EXPECT_EQ(total, std::size(cases));
     EXPECT_EQ(r.tracker.rejects()[static_cast<std::size_t>(RejectReason::non_finite)], 2U);
-    EXPECT_TRUE(r.tracker.vessels().empty()) << "a rejected observation created a vessel";
+    EXPECT_TRUE(r.tracker.size() == 0) << "a rejected observation created a vessel";
 }
 
 TEST(Tracker, HigherPriorityWinsLowerTakesOverAfterTheHold) {
@@ -197,8 +197,8 @@ TEST(Tracker, AisDimensionsGiveSizeAndPutTheHullCentreOffTheAntenna) {
 TEST(Tracker, KnownVesselTableGivesSizeAndClass) {
     Rig r;
     TrackerConfig cfg;
-    cfg.known.push_back({0, "SMIT HUNTER", 32.0, 11.0, "tug"});
-    cfg.known.push_back({244999000, "", 140.0, 22.0, "ferry"});
+    cfg.known.push_back({"", 0, "SMIT HUNTER", 32.0, 11.0, "tug"});
+    cfg.known.push_back({"", 244999000, "", 140.0, 22.0, "ferry"});
     r.tracker.reconfigure(cfg);
     Observation byname = ais(244000002);
     byname.name = "SMIT HUNTER";
@@ -230,7 +230,7 @@ TEST(Tracker, AFloodOfNewcomersEvictsTheStalestAndStaysBounded) {
         o.lon_deg = 4.0;
         r.tracker.ingest(o, r.gps, static_cast<double>(i));
         r.tracker.ingest(keep, r.gps, static_cast<double>(i));  // heard from all along
-        ASSERT_LE(r.tracker.vessels().size(), 64U);
+        ASSERT_LE(r.tracker.size(), 64U);
         ASSERT_LE(r.fleet.vessels().size(), 64U);
     }
     EXPECT_NE(r.tracker.find("111111111"), nullptr) << "a live vessel was evicted";
@@ -269,6 +269,222 @@ TEST(Tracker, TheFirstPositionHeardBecomesTheOriginWhenNoneIsConfigured) {
     ASSERT_NE(tracker.frame(), nullptr);
     EXPECT_DOUBLE_EQ(tracker.frame()->origin().lat_deg, 50.0);
     EXPECT_NEAR(fleet.find("own")->vessel().pose().east_m, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace wake::daemon
+
+#include <GeographicLib/Geodesic.hpp>
+
+namespace wake::daemon {
+namespace {
+
+// The geodetic side of the tracker: fixes far from the origin, headings turned by the meridian
+// convergence, what is unknown kept unknown, and who is never evicted.
+
+struct FarCase {
+    const char* legend;
+    double lat_deg, lon_deg;
+};
+
+TEST(TrackerGeodetic, AFixComesBackExactlyHoweverFarFromTheOrigin) {
+    // The tangent plane dropped its up component, so the round trip through it was off by
+    // about d³/2R²: 1.9 m at 53 km, 4.2 m at 70 km, 3.8 km at 680 km.
+    const FarCase cases[] = {
+        {"at the origin", 51.95, 4.05},
+        {"53 km east", 51.95, 4.82},
+        {"70 km north-east", 52.40, 4.78},
+        {"680 km south-west", 47.5, -3.2},
+        {"the other side of the world (a worldwide AIS feed)", -33.86, 151.21},
+        {"near the pole", 89.5, 60.0},
+    };
+    for (const FarCase& c : cases) {
+        SCOPED_TRACE(c.legend);
+        Rig r;
+        Observation o = ais(244000001);
+        o.lat_deg = c.lat_deg;
+        o.lon_deg = c.lon_deg;
+        o.heading_true_deg = 30.0;
+        ASSERT_FALSE(r.tracker.ingest(o, r.gps, 0.0));
+        const TrackedVessel* t = r.tracker.find("244000001");
+        ASSERT_NE(t, nullptr);
+        const model::Vessel& v = r.fleet.find("244000001")->vessel();
+        const GeoPose g = r.tracker.geodetic(*t, v.pose());
+        EXPECT_NEAR(g.lat_deg, c.lat_deg, 1e-9);
+        EXPECT_NEAR(g.lon_deg, c.lon_deg, 1e-9);
+        EXPECT_NEAR(g.heading_true_deg, 30.0, 1e-9) << "the true heading, not the plane's";
+    }
+}
+
+TEST(TrackerGeodetic, HeadingsTurnWithTheMeridianConvergence) {
+    // 680 km from the origin's meridian true north is several degrees off the plane's north: a
+    // wake drawn along the raw true heading would be turned by as much.
+    Rig r;
+    Observation o = ais(244000002);
+    o.lat_deg = 51.95;
+    o.lon_deg = 14.0;  // 680 km east of the origin at 4.05 E
+    o.heading_true_deg = 0.0;
+    r.tracker.ingest(o, r.gps, 0.0);
+    const model::Vessel& v = r.fleet.find("244000002")->vessel();
+    // A point a kilometre due north of the fix, placed in the plane, lies along the model's
+    // heading.
+    const model::Enu here = r.tracker.frame()->to_enu({51.95, 14.0, 0.0});
+    const model::Enu north = r.tracker.frame()->to_enu({51.95 + 1000.0 / 111'250.0, 14.0, 0.0});
+    const double bearing = std::atan2(north.east_m - here.east_m, north.north_m - here.north_m);
+    // To 1e-4 rad: the kilometre chord and the plane bend the finite difference that much.
+    EXPECT_NEAR(model::wrap_two_pi(v.pose().heading_rad), model::wrap_two_pi(bearing), 1e-4);
+    EXPECT_GT(std::abs(bearing), 4.0 * model::deg_to_rad) << "the case must be far enough out";
+}
+
+TEST(TrackerGeodetic, DeadReckoningMovesTheFixAlongTheGeodesic) {
+    Rig r;
+    Observation o = ais(244000003);
+    o.lat_deg = 47.5;  // 680 km out
+    o.lon_deg = -3.2;
+    o.heading_true_deg = 45.0;
+    o.stw_kn = 12.0;
+    r.tracker.ingest(o, r.gps, 0.0);
+    for (int i = 0; i < 300; ++i) r.fleet.tick();  // 5 s: 30.9 m at 12 kn
+    const model::Vessel& v = r.fleet.find("244000003")->vessel();
+    const GeoPose g = r.tracker.geodetic(*r.tracker.find("244000003"), v.pose());
+    double lat = 0.0;
+    double lon = 0.0;
+    GeographicLib::Geodesic::WGS84().Direct(47.5, -3.2, 45.0, 12.0 * model::knot_mps * 5.0, lat,
+                                            lon);
+    const double dn = (g.lat_deg - lat) * 111'200.0;
+    const double de = (g.lon_deg - lon) * 111'200.0 * std::cos(47.5 * model::deg_to_rad);
+    EXPECT_LT(std::hypot(de, dn), 0.01) << "within a centimetre of the geodesic";
+    EXPECT_NEAR(g.heading_true_deg, 45.0, 1e-6);
+}
+
+TEST(TrackerGeodetic, BeyondTheWorldRadiusAVesselIsTrackedButMakesNoWake) {
+    Rig r;
+    TrackerConfig cfg;
+    cfg.world_radius_m = 100'000.0;
+    r.tracker.reconfigure(cfg);
+    for (const auto& [mmsi, lon] : {std::pair{244000004U, 4.5}, std::pair{244000005U, 6.0}}) {
+        Observation o = ais(mmsi);
+        o.lat_deg = 51.95;
+        o.lon_deg = lon;  // 31 km and 134 km east
+        o.heading_true_deg = 90.0;
+        o.sog_kn = 15.0;
+        r.tracker.ingest(o, r.gps, 0.0);
+    }
+    r.fleet.tick();
+    EXPECT_TRUE(r.fleet.find("244000004")->vessel().emitting(r.fleet.time_s()));
+    const model::WakeVessel* far = r.fleet.find("244000005");
+    ASSERT_NE(far, nullptr) << "still tracked";
+    EXPECT_FALSE(far->vessel().emitting(r.fleet.time_s()));
+    EXPECT_EQ(far->live_particles(), 0U);
+    EXPECT_EQ(r.tracker.beyond_radius(), 1U);
+}
+
+TEST(TrackerPresence, StaticDataAloneGivesNoPositionAndNoWake) {
+    // ais-raw-messages.log: an MMSI heard only through type 5 was streamed at the world origin
+    // with heading 0, often on top of the own ship.
+    Rig r;
+    Observation s = ais(244000006);
+    s.name = "PASSENGER 107";
+    s.ship_type = 60;
+    s.to_bow_m = 80.0;
+    s.to_stern_m = 27.0;
+    s.to_port_m = 8.0;
+    s.to_starboard_m = 8.0;
+    ASSERT_FALSE(r.tracker.ingest(s, r.gps, 0.0));
+    for (int i = 0; i < 10; ++i) r.fleet.tick();
+    const model::WakeVessel* v = r.fleet.find("244000006");
+    ASSERT_NE(v, nullptr);
+    EXPECT_FALSE(v->vessel().has_position());
+    EXPECT_FALSE(v->vessel().has_heading());
+    EXPECT_FALSE(v->vessel().emitting(r.fleet.time_s()));
+    EXPECT_EQ(v->live_particles(), 0U);
+    EXPECT_FALSE(r.tracker.find("244000006")->has_position);
+}
+
+TEST(TrackerPresence, NoWakeFromAnUnknownHeadingAndCourseStandsInForIt) {
+    Rig r;
+    Observation p = own();
+    p.lat_deg = 51.95;
+    p.lon_deg = 4.05;
+    p.stw_kn = 12.0;  // fast enough for a wake, but which way?
+    r.tracker.ingest(p, r.gps, 0.0);
+    r.fleet.tick();
+    const model::Vessel& v = r.fleet.find("own")->vessel();
+    EXPECT_TRUE(v.has_position());
+    EXPECT_FALSE(v.has_heading());
+    EXPECT_FALSE(v.emitting(r.fleet.time_s()));
+    Observation cog = own();
+    cog.cog_true_deg = 270.0;
+    r.tracker.ingest(cog, r.gps, r.fleet.time_s());
+    r.fleet.tick();
+    EXPECT_TRUE(v.has_heading());
+    EXPECT_TRUE(v.emitting(r.fleet.time_s()));
+    EXPECT_NEAR(Tracker::true_heading_deg(*r.tracker.find("own"), v.pose().heading_rad), 270.0,
+                1e-9);
+}
+
+TEST(TrackerEviction, AFloodNeverEvictsTheOwnShipOrAConfiguredVessel) {
+    // A 20,000-MMSI AIS flood once evicted the own ship.
+    Rig r;
+    TrackerConfig cfg;
+    cfg.max_vessels = 64;
+    cfg.known.push_back({"", 244123000, "", 200.0, 32.0, "container"});
+    r.tracker.reconfigure(cfg);
+    Observation mine = own();
+    mine.lat_deg = 51.95;
+    mine.lon_deg = 4.05;
+    r.tracker.ingest(mine, r.gps, 0.0);
+    Observation known = ais(244123000);
+    known.lat_deg = 51.96;
+    known.lon_deg = 4.06;
+    r.tracker.ingest(known, r.gps, 0.0);
+    for (std::uint32_t i = 0; i < 20000; ++i) {
+        Observation o = ais(300000000 + i);
+        o.lat_deg = 51.9;
+        o.lon_deg = 4.0;
+        r.tracker.ingest(o, r.gps, 1.0 + i * 1e-3);
+        ASSERT_LE(r.tracker.size(), 64U);
+    }
+    EXPECT_NE(r.tracker.find("own"), nullptr) << "the own ship was evicted";
+    EXPECT_NE(r.tracker.find("244123000"), nullptr) << "a configured vessel was evicted";
+    EXPECT_NE(r.tracker.find("300019999"), nullptr);
+    EXPECT_EQ(r.tracker.evictions(), 20000U - 62U);
+}
+
+TEST(TrackerEviction, WhenEveryVesselIsPinnedANewcomerIsRefusedAndCounted) {
+    Rig r;
+    TrackerConfig cfg;
+    cfg.max_vessels = 2;
+    r.tracker.reconfigure(cfg);
+    SourceInfo second{"udp://127.0.0.1:10112", 0, "own2"};
+    Observation h = own();
+    h.heading_true_deg = 5.0;
+    r.tracker.ingest(h, r.gps, 0.0);
+    r.tracker.ingest(h, second, 0.0);
+    EXPECT_EQ(r.tracker.ingest(ais(244000007), r.gps, 1.0), RejectReason::fleet_full);
+    EXPECT_EQ(r.tracker.rejects()[static_cast<std::size_t>(RejectReason::fleet_full)], 1U);
+    EXPECT_EQ(r.tracker.size(), 2U);
+}
+
+TEST(TrackerKnown, TheOwnShipIsSizedByKeyAndItsSourcesClass) {
+    // NMEA carries no size: the demo's 200 m container ship was drawn 100 × 16 m.
+    Rig r;
+    TrackerConfig cfg;
+    cfg.known.push_back({"own", 0, "", 200.0, 32.0, "container"});
+    r.tracker.reconfigure(cfg);
+    Observation h = own();
+    h.heading_true_deg = 90.0;
+    r.tracker.ingest(h, r.gps, 0.0);
+    const model::Vessel& v = r.fleet.find("own")->vessel();
+    EXPECT_EQ(v.hull().length_m, 200.0);
+    EXPECT_EQ(v.hull().beam_m, 32.0);
+    EXPECT_EQ(v.vessel_class().name, "container");
+
+    SourceInfo tugs{"udp://127.0.0.1:10113", 0, "tug-bridge", "tug"};
+    r.tracker.ingest(h, tugs, 0.0);
+    const model::Vessel& t = r.fleet.find("tug-bridge")->vessel();
+    EXPECT_EQ(t.vessel_class().name, "tug") << "the source names its own ship's class";
+    EXPECT_EQ(t.hull().length_m, t.vessel_class().default_length_m);
 }
 
 }  // namespace

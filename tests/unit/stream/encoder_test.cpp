@@ -71,26 +71,34 @@ TEST(StreamEncoder, Int16RoundTripIsWithinHalfAQuantum) {
         w.extent_m = c.extent_m;
         w.centre_east_m = 3000.0;
         const SnapshotVessel& v = testing::add_vessel(snap, "b", w);
-        v1::ParticleFrame_VesselParticles out;
-        encode_particles(v, {Encoding::int16, c.requested_m}, out);
-        EXPECT_EQ(out.encoding(), v1::ENCODING_INT16);
-        // 1 to 3 varint bytes per delta-coded value.
-        EXPECT_GE(out.positions().size(), v.particle_count() * 3);
-        EXPECT_LE(out.positions().size(), v.particle_count() * 9);
-        EXPECT_GE(out.resolution_m(), c.expected_min_m);
-        EXPECT_LE(out.resolution_m(), c.expected_max_m);
-        expect_runs_equal(v, out);
-        std::vector<float> xyz;
-        ASSERT_EQ(decode_positions(out, xyz), PositionsError::none);
-        ASSERT_EQ(xyz.size(), v.xyz.size());
-        // Half a quantum, plus the float rounding of a position a few kilometres out.
-        const double tolerance = 0.5 * static_cast<double>(out.resolution_m()) +
-                                 1e-3 * static_cast<double>(out.resolution_m()) + 5e-4;
-        double worst = 0.0;
-        for (std::size_t i = 0; i < xyz.size(); ++i) {
-            worst = std::max(worst, std::abs(static_cast<double>(xyz[i]) - v.xyz[i]));
+        for (const Encoding e : {Encoding::int16, Encoding::int16_delta}) {
+            SCOPED_TRACE(e == Encoding::int16 ? "INT16" : "INT16_DELTA");
+            v1::ParticleFrame_VesselParticles out;
+            encode_particles(v, {e, c.requested_m}, out);
+            if (e == Encoding::int16) {
+                EXPECT_EQ(out.encoding(), v1::ENCODING_INT16);
+                EXPECT_EQ(out.positions().size(), v.particle_count() * 6);
+            } else {
+                EXPECT_EQ(out.encoding(), v1::ENCODING_INT16_DELTA);
+                // 1 to 3 varint bytes per delta-coded value.
+                EXPECT_GE(out.positions().size(), v.particle_count() * 3);
+                EXPECT_LE(out.positions().size(), v.particle_count() * 9);
+            }
+            EXPECT_GE(out.resolution_m(), c.expected_min_m);
+            EXPECT_LE(out.resolution_m(), c.expected_max_m);
+            expect_runs_equal(v, out);
+            std::vector<float> xyz;
+            ASSERT_EQ(decode_positions(out, xyz), PositionsError::none);
+            ASSERT_EQ(xyz.size(), v.xyz.size());
+            // Half a quantum, plus the float rounding of a position a few kilometres out.
+            const double tolerance = 0.5 * static_cast<double>(out.resolution_m()) +
+                                     1e-3 * static_cast<double>(out.resolution_m()) + 5e-4;
+            double worst = 0.0;
+            for (std::size_t i = 0; i < xyz.size(); ++i) {
+                worst = std::max(worst, std::abs(static_cast<double>(xyz[i]) - v.xyz[i]));
+            }
+            EXPECT_LE(worst, tolerance);
         }
-        EXPECT_LE(worst, tolerance);
     }
 }
 
@@ -127,7 +135,12 @@ TEST(StreamEncoder, ResolutionIsClampedToASaneRange) {
         {"negative: the default", -1.0F, 0.05F},
         {"NaN: the default", std::numeric_limits<float>::quiet_NaN(), 0.05F},
         {"0.1 mm: raised to 1 mm", 0.0001F, 0.001F},
-        {"2 cm: as asked", 0.02F, 0.02F},
+        {"2 cm: a step, as asked", 0.02F, 0.02F},
+        {"1 mm: a step, as asked", 0.001F, 0.001F},
+        {"1.1 mm: up to the next step, 2 mm", 0.0011F, 0.002F},
+        {"3 cm: up to 5 cm", 0.03F, 0.05F},
+        {"5.1 cm: up to 10 cm", 0.051F, 0.1F},
+        {"30 cm: up to 50 cm", 0.3F, 0.5F},
         {"5 m: lowered to 1 m", 5.0F, 1.0F},
         {"infinite: lowered to 1 m", std::numeric_limits<float>::infinity(), 1.0F},
     };
@@ -135,6 +148,25 @@ TEST(StreamEncoder, ResolutionIsClampedToASaneRange) {
         SCOPED_TRACE(c.legend);
         EXPECT_EQ(clamp_resolution_m(c.requested_m), c.expected_m);
     }
+}
+
+TEST(StreamEncoder, ACrowdOfResolutionsSharesTheSteps) {
+    // 64 subscribers each asking for a different quantum once cost one encoding each, and a
+    // 54 ms tick; rounded to the 1-2-5 steps they share at most ten.
+    Snapshot snap;
+    SyntheticWake w;
+    w.ship_wave = 300;
+    w.bow = 50;
+    w.stern = 50;
+    testing::add_vessel(snap, "v", w);
+    FrameEncoder enc;
+    enc.begin_tick(snap);
+    for (int i = 0; i < 64; ++i) {
+        const float requested_m = 0.001F + 0.0155F * static_cast<float>(i);
+        (void)enc.particle_frame({}, {Encoding::int16_delta, requested_m});
+    }
+    EXPECT_LE(enc.messages_encoded(), 10U);
+    EXPECT_GE(enc.messages_encoded(), 5U) << "the steps between 1 mm and 1 m are all in use";
 }
 
 struct FilterCase {
@@ -271,7 +303,7 @@ struct DecodeRejectCase {
 
 TEST(StreamEncoder, Int16VarintsRunningPastTheEndAreRejected) {
     v1::ParticleFrame_VesselParticles in;
-    in.set_encoding(v1::ENCODING_INT16);
+    in.set_encoding(v1::ENCODING_INT16_DELTA);
     in.set_resolution_m(0.05F);
     in.mutable_positions()->assign(30, '\x80');  // continuation bits, never an end
     in.add_runs()->set_count(10);
@@ -284,20 +316,25 @@ TEST(StreamEncoder, DecodeRejectsInconsistentPositions) {
     const DecodeRejectCase cases[] = {
         {"FLOAT32 one byte short", v1::ENCODING_FLOAT32, 0.0F, 10 * 12 - 1,
          PositionsError::size_mismatch},
-        {"INT16 over 3 bytes a value", v1::ENCODING_INT16, 0.05F, 10 * 9 + 1,
+        {"INT16_DELTA over 3 bytes a value", v1::ENCODING_INT16_DELTA, 0.05F, 10 * 9 + 1,
          PositionsError::size_mismatch},
-        {"INT16 under a byte a value", v1::ENCODING_INT16, 0.05F, 10 * 3 - 1,
+        {"INT16_DELTA under a byte a value", v1::ENCODING_INT16_DELTA, 0.05F, 10 * 3 - 1,
          PositionsError::size_mismatch},
-        {"INT16 with bytes left after the last value", v1::ENCODING_INT16, 0.05F, 10 * 3 + 1,
-         PositionsError::size_mismatch},
-        {"INT16 without a resolution", v1::ENCODING_INT16, 0.0F, 10 * 3,
+        {"INT16_DELTA with bytes left after the last value", v1::ENCODING_INT16_DELTA, 0.05F,
+         10 * 3 + 1, PositionsError::size_mismatch},
+        {"INT16_DELTA without a resolution", v1::ENCODING_INT16_DELTA, 0.0F, 10 * 3,
          PositionsError::bad_resolution},
-        {"INT16 with a negative resolution", v1::ENCODING_INT16, -0.05F, 10 * 3,
+        {"INT16 with a negative resolution", v1::ENCODING_INT16, -0.05F, 10 * 6,
          PositionsError::bad_resolution},
+        {"INT16 one byte short of 6 a particle", v1::ENCODING_INT16, 0.05F, 10 * 6 - 1,
+         PositionsError::size_mismatch},
+        {"INT16 given INT16_DELTA's 3 bytes a particle", v1::ENCODING_INT16, 0.05F, 10 * 3,
+         PositionsError::size_mismatch},
         {"an encoding from the future", static_cast<v1::Encoding>(9), 0.05F, 10 * 3,
          PositionsError::unknown_encoding},
-        {"consistent INT16: 30 zero deltas", v1::ENCODING_INT16, 0.05F, 10 * 3,
+        {"consistent INT16_DELTA: 30 zero deltas", v1::ENCODING_INT16_DELTA, 0.05F, 10 * 3,
          PositionsError::none},
+        {"consistent INT16: 30 zeros", v1::ENCODING_INT16, 0.05F, 10 * 6, PositionsError::none},
     };
     for (const DecodeRejectCase& c : cases) {
         SCOPED_TRACE(c.legend);
@@ -315,6 +352,54 @@ TEST(StreamEncoder, DecodeRejectsInconsistentPositions) {
     }
 }
 
+TEST(StreamEncoder, AVesselWithoutParticlesDecodesToNone) {
+    // Found by fuzzing the client: the ServerMessage `12 02 1a 00` (after its size prefix 04),
+    // particles { vessels { } }, a FLOAT32 vessel with no particles, made decode_positions
+    // hand memcpy a null pointer. Every encoding must decode it to nothing, and an empty
+    // vessel must encode as well.
+    const std::string bytes{"\x12\x02\x1a\x00", 4};
+    v1::ServerMessage msg;
+    ASSERT_TRUE(msg.ParseFromString(bytes));
+    ASSERT_EQ(msg.particles().vessels_size(), 1);
+    std::vector<float> xyz{1.0F};
+    EXPECT_EQ(decode_positions(msg.particles().vessels(0), xyz), PositionsError::none);
+    EXPECT_TRUE(xyz.empty());
+    for (const Encoding e : {Encoding::float32, Encoding::int16, Encoding::int16_delta}) {
+        SnapshotVessel empty;
+        empty.key = "empty";
+        v1::ParticleFrame_VesselParticles out;
+        encode_particles(empty, {e, 0.05F}, out);
+        EXPECT_TRUE(out.positions().empty());
+        EXPECT_EQ(decode_positions(out, xyz), PositionsError::none);
+        EXPECT_TRUE(xyz.empty());
+    }
+}
+
+TEST(StreamEncoder, FleetStateLeavesOutWhatIsNotKnown) {
+    // A vessel heard only through AIS static data, and one with a position but no heading or
+    // speed yet: absent fields, never 0 (which would read as "at the origin, heading north").
+    Snapshot snap;
+    const SyntheticWake none{.ship_wave = 0, .bow = 0, .stern = 0};
+    SnapshotVessel& ghost = testing::add_vessel(snap, "static-only", none);
+    ghost.has_position = false;
+    ghost.has_heading = false;
+    ghost.has_speed = false;
+    SnapshotVessel& placed = testing::add_vessel(snap, "no-heading", none);
+    placed.has_heading = false;
+    placed.has_speed = false;
+    v1::FleetState out;
+    encode_fleet_state(snap, {}, out);
+    ASSERT_EQ(out.vessels_size(), 2);
+    const auto& g = out.vessels(0);
+    EXPECT_FALSE(g.has_lat_deg() || g.has_lon_deg() || g.has_east_m() || g.has_north_m());
+    EXPECT_FALSE(g.has_heading_deg() || g.has_speed_kn());
+    EXPECT_EQ(g.name(), "Vessel static-only") << "what is known is still sent";
+    const auto& p = out.vessels(1);
+    EXPECT_TRUE(p.has_lat_deg() && p.has_lon_deg() && p.has_east_m() && p.has_north_m());
+    EXPECT_FALSE(p.has_heading_deg());
+    EXPECT_FALSE(p.has_speed_kn());
+}
+
 TEST(StreamEncoder, BytesPerParticleOnA50000ParticleVessel) {
     // 60 Hz batches: 250 ship-wave, 67 bow and 25 stern particles a tick, as a vessel at its
     // reference speed spawns them, spread over a 600 m box.
@@ -324,6 +409,9 @@ TEST(StreamEncoder, BytesPerParticleOnA50000ParticleVessel) {
     FrameEncoder enc;
     enc.begin_tick(snap);
     const double int16 =
+        static_cast<double>(enc.particle_frame({}, {Encoding::int16_delta, 0.05F})->size()) /
+        50000.0;
+    const double int16_fixed =
         static_cast<double>(enc.particle_frame({}, {Encoding::int16, 0.05F})->size()) / 50000.0;
     const double float32 =
         static_cast<double>(enc.particle_frame({}, {Encoding::float32, 0.0F})->size()) / 50000.0;
@@ -336,6 +424,9 @@ TEST(StreamEncoder, BytesPerParticleOnA50000ParticleVessel) {
     // wake spread uniformly over its box.
     EXPECT_GE(int16, 3.0);
     EXPECT_LE(int16, 6.0);
+    // Fixed triplets: exactly 6 bytes a particle, plus the same runs and header.
+    EXPECT_GE(int16_fixed, 6.0);
+    EXPECT_LE(int16_fixed, 6.25);
     EXPECT_GE(float32, 12.0);
     EXPECT_LE(float32, 12.25);
 }

@@ -43,14 +43,14 @@ TEST(StreamSnapshotAllocation, RefillAfterWarmUpAllocatesNothing) {
     for (int t = 0; t < 9 * 60; ++t) {
         for (const char* k : keys) keep_alive(fleet, k);
         fleet.tick();
-        fill_snapshot(fleet, frame, snap);
+        fill_snapshot(fleet, &frame, snap);
     }
     std::uint64_t during = 0;
     for (int t = 0; t < 120; ++t) {
         for (const char* k : keys) keep_alive(fleet, k);
         fleet.tick();
         const std::uint64_t before = allocations.load();
-        fill_snapshot(fleet, frame, snap);
+        fill_snapshot(fleet, &frame, snap);
         during += allocations.load() - before;
     }
     EXPECT_EQ(during, 0U);

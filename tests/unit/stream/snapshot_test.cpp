@@ -38,7 +38,7 @@ TEST(StreamSnapshot, RunsOfARealFleetSumToTheLiveCounts) {
     const model::Fleet fleet = driven_fleet(classes, 4.0);
     const model::GeoFrame frame{50.8, -1.1};
     Snapshot snap;
-    fill_snapshot(fleet, frame, snap);
+    fill_snapshot(fleet, &frame, snap);
     ASSERT_EQ(snap.vessels().size(), 1U);
     const SnapshotVessel& v = snap.vessels()[0];
     const model::WakeVessel& wv = *fleet.vessels()[0];
@@ -92,7 +92,7 @@ TEST(StreamSnapshot, KinematicsFollowTheModelVessel) {
     const model::Fleet fleet = driven_fleet(classes, 2.0);
     const model::GeoFrame frame{50.8, -1.1};
     Snapshot snap;
-    fill_snapshot(fleet, frame, snap);
+    fill_snapshot(fleet, &frame, snap);
     EXPECT_EQ(snap.tick, fleet.tick_count());
     EXPECT_DOUBLE_EQ(snap.time_s, fleet.time_s());
     EXPECT_EQ(snap.origin_lat_deg, 50.8);
@@ -124,7 +124,8 @@ TEST(StreamSnapshot, AVesselNotObservedForItsStaleTimeIsStale) {
     const auto ticks = static_cast<int>(std::ceil((stale_after_s + 0.5) * fleet.clock().rate_hz));
     for (int i = 0; i < ticks; ++i) fleet.tick();
     Snapshot snap;
-    fill_snapshot(fleet, model::GeoFrame{0.0, 0.0}, snap);
+    const model::GeoFrame frame{0.0, 0.0};
+    fill_snapshot(fleet, &frame, snap);
     ASSERT_EQ(snap.vessels().size(), 1U);
     EXPECT_TRUE(snap.vessels()[0].stale);
     EXPECT_GT(snap.vessels()[0].age_s, stale_after_s);
@@ -135,12 +136,12 @@ TEST(StreamSnapshot, RefillReusesSlotsAndBuffers) {
     model::Fleet fleet = driven_fleet(classes, 9.0);  // past the longest life: stores full
     const model::GeoFrame frame{0.0, 0.0};
     Snapshot snap;
-    fill_snapshot(fleet, frame, snap);
+    fill_snapshot(fleet, &frame, snap);
     snap.vessels()[0].name = "Red Falcon";  // what the daemon adds after the fill
     const float* xyz = snap.vessels()[0].xyz.data();
     const std::size_t capacity = snap.vessels()[0].xyz.capacity();
     fleet.tick();
-    fill_snapshot(fleet, frame, snap);
+    fill_snapshot(fleet, &frame, snap);
     EXPECT_EQ(snap.vessels()[0].xyz.data(), xyz);
     EXPECT_EQ(snap.vessels()[0].xyz.capacity(), capacity);
     EXPECT_TRUE(snap.vessels()[0].name.empty()) << "a refill does not keep another tick's name";

@@ -60,6 +60,9 @@ inline SnapshotVessel& add_vessel(Snapshot& snap, const std::string& key, const 
     v.key = key;
     v.mmsi = 235000000U + static_cast<std::uint32_t>(key.size());
     v.name = "Vessel " + key;
+    v.has_position = true;
+    v.has_heading = true;
+    v.has_speed = true;
     v.lat_deg = 50.8;
     v.lon_deg = -1.1;
     v.east_m = w.centre_east_m;

@@ -78,15 +78,44 @@ TEST(TapFormat, JsonLineCarriesEveryVesselFieldAndCounts) {
     EXPECT_EQ(j["vessels"][1]["particles"]["ship_wave"], 0);
 }
 
+TEST(TapFormat, UnknownValuesAreNullAndUnplacedVesselsAreNotDrawn) {
+    // AIS static data alone (a passenger ship heard only through type 5, ais-raw-messages.log):
+    // no position, no heading, no speed. It was drawn at the origin, heading north.
+    stream::Snapshot snap = two_vessels();
+    stream::SnapshotVessel& ferry = snap.vessels()[0];
+    ferry.has_position = false;
+    ferry.has_heading = false;
+    ferry.has_speed = false;
+    stream::SnapshotVessel& tug = snap.vessels()[1];
+    tug.has_heading = false;
+    const Frame f = encoded(snap, stream::Encoding::float32);
+    const auto j = nlohmann::json::parse(json_line(f.fleet, f.particles, false));
+    const auto& v = j["vessels"][0];
+    EXPECT_EQ(v["has_position"], false);
+    EXPECT_TRUE(v["lat"].is_null());
+    EXPECT_TRUE(v["lon"].is_null());
+    EXPECT_TRUE(v["heading_deg"].is_null());
+    EXPECT_TRUE(v["speed_kn"].is_null());
+    EXPECT_EQ(v["name"], "Vessel ferry");
+    EXPECT_EQ(j["vessels"][1]["has_position"], true);
+    EXPECT_TRUE(j["vessels"][1]["heading_deg"].is_null());
+    EXPECT_EQ(j["vessels"][1]["speed_kn"], 15.0);
+    const raster::Scene scene = scene_of(f.fleet, f.particles);
+    ASSERT_EQ(scene.vessels.size(), 1U) << "a vessel without a position has no place";
+    EXPECT_EQ(scene.vessels[0].key, "tug");
+    EXPECT_FALSE(scene.vessels[0].has_heading);
+}
+
 TEST(TapFormat, DumpedPositionsDecodeFromEitherEncoding) {
     const stream::Snapshot snap = two_vessels();
     const stream::SnapshotVessel& ferry = snap.vessels()[0];
     const std::pair<stream::Encoding, double> cases[] = {
-        {stream::Encoding::float32, 0.0006},  // exact, then rounded to the millimetre
-        {stream::Encoding::int16, 0.0056},    // half of 1 cm, then the millimetre
+        {stream::Encoding::float32, 0.0006},      // exact, then rounded to the millimetre
+        {stream::Encoding::int16, 0.0056},        // half of 1 cm, then the millimetre
+        {stream::Encoding::int16_delta, 0.0056},  // the same quanta
     };
     for (const auto& [encoding, tolerance] : cases) {
-        SCOPED_TRACE(encoding == stream::Encoding::int16 ? "int16" : "float32");
+        SCOPED_TRACE(static_cast<int>(encoding));
         const Frame f = encoded(snap, encoding);
         const auto j = nlohmann::json::parse(json_line(f.fleet, f.particles, true));
         const auto& pos = j["vessels"][0]["positions"];
