@@ -69,9 +69,10 @@ std::string config_text(const ReplayReference& ref) {
 }
 
 /// waked with `config`, its source, stream and metrics on ephemeral loopback ports. The
-/// integration tests' start_waked() writes its own origin into the configuration, which a
-/// replay cannot use: the origin must lie near the log's area, as FleetState's lat/lon come back
-/// through the local tangent plane.
+/// integration tests' start_waked() writes its own origin (51.95 N 4.05 E) into the
+/// configuration, which a replay cannot use: vessels farther than world_radius_km (100) from the
+/// origin are tracked but not modelled, and the local frame stops being a good picture of the
+/// sea long before that, so each reference fixes an origin near its log's area.
 testing::WakedProcess start(const std::string& waked_bin, const std::string& config) {
     testing::WakedProcess w;
     w.dir = fs::temp_directory_path() /
@@ -361,13 +362,14 @@ std::string fleet_chk(const ReplayReference& ref, const ReplayResult& result) {
             << ",\"heading\":" << fixed_or_null(heading_deg_of(*v), 2)
             << ",\"speed\":" << fixed_or_null(speed_kn_of(*v), 2)
             << ",\"length\":" << fixed(v->length_m(), 1) << ",\"beam\":" << fixed(v->beam_m(), 1)
-            << ",\"stale\":" << (v->stale() ? "true" : "false");
-        if (const auto e = emitting_of(*v)) out << ",\"emitting\":" << (*e ? "true" : "false");
-        out << "}\n";
+            << ",\"stale\":" << (v->stale() ? "true" : "false")
+            << ",\"emitting\":" << (v->emitting() ? "true" : "false") << "}\n";
     }
     // The counters, family by family in this order, samples sorted within each.
-    const char* families[] = {"wake_datagrams_total", "wake_sentences_total", "wake_rejects_total",
-                              "wake_vessels"};
+    const char* families[] = {"wake_datagrams_total", "wake_source_kernel_drops_total",
+                              "wake_lines_total",     "wake_sentences_total",
+                              "wake_rejects_total",   "wake_ais_reassembly_drops_total",
+                              "wake_vessels",         "wake_vessels_beyond_radius"};
     const std::regex source_label{R"(source="udp://[^"]*")"};
     std::map<std::string, std::vector<std::string>> samples;
     std::istringstream in{result.metrics};

@@ -48,71 +48,26 @@ struct ReplayResult {
 /// one FleetState with every vessel and the metrics, and stops waked by its PID.
 ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayReference& ref);
 
-/// The golden text of a replay: one JSON line per vessel sorted by key, then the datagram,
-/// sentence and reject counters with the source's URI replaced by "replay" (its port is
-/// ephemeral), then the vessel count. Rounded so that it is the same on every machine: lat/lon
-/// to 1e-7 degrees (1 cm), heading and speed to 0.01.
+/// The golden text of a replay: one JSON line per vessel sorted by key, then the source's
+/// counters (datagrams, kernel drops, lines, sentences, rejects, AIS reassembly drops) with its
+/// URI replaced by "replay" (its port is ephemeral), then the vessel counts. Rounded so that it is
+/// the same on every machine: lat/lon to 1e-7 degrees (1 cm), heading and speed to 0.01.
 std::string fleet_chk(const ReplayReference& ref, const ReplayResult& result);
 
 // What FleetState says is unknown: heading and speed are absent for a vessel whose sources
 // gave none, position for one heard only through static data (proto/wake/v1/stream.proto).
-// Written against both schemas while the fields are becoming proto3 `optional`: without
-// has_*() every field counts as present.
-namespace detail {
-template <class V>
-std::optional<double> lat(const V& v) {
-    if constexpr (requires { v.has_lat_deg(); }) {
-        if (!v.has_lat_deg()) return std::nullopt;
-    }
-    return v.lat_deg();
-}
-template <class V>
-std::optional<double> lon(const V& v) {
-    if constexpr (requires { v.has_lon_deg(); }) {
-        if (!v.has_lon_deg()) return std::nullopt;
-    }
-    return v.lon_deg();
-}
-template <class V>
-std::optional<double> heading(const V& v) {
-    if constexpr (requires { v.has_heading_deg(); }) {
-        if (!v.has_heading_deg()) return std::nullopt;
-    }
-    return v.heading_deg();
-}
-template <class V>
-std::optional<double> speed(const V& v) {
-    if constexpr (requires { v.has_speed_kn(); }) {
-        if (!v.has_speed_kn()) return std::nullopt;
-    }
-    return v.speed_kn();
-}
-template <class V>
-std::optional<bool> emitting(const V& v) {
-    if constexpr (requires { v.emitting(); }) {
-        return v.emitting();
-    } else {
-        return std::nullopt;
-    }
-}
-}  // namespace detail
-
 using Vessel = wake::v1::FleetState::Vessel;
 inline std::optional<double> lat_deg_of(const Vessel& v) {
-    return detail::lat(v);
+    return v.has_lat_deg() ? std::optional{v.lat_deg()} : std::nullopt;
 }
 inline std::optional<double> lon_deg_of(const Vessel& v) {
-    return detail::lon(v);
+    return v.has_lon_deg() ? std::optional{v.lon_deg()} : std::nullopt;
 }
 inline std::optional<double> heading_deg_of(const Vessel& v) {
-    return detail::heading(v);
+    return v.has_heading_deg() ? std::optional{v.heading_deg()} : std::nullopt;
 }
 inline std::optional<double> speed_kn_of(const Vessel& v) {
-    return detail::speed(v);
-}
-/// Nothing while FleetState has no `emitting`.
-inline std::optional<bool> emitting_of(const Vessel& v) {
-    return detail::emitting(v);
+    return v.has_speed_kn() ? std::optional{v.speed_kn()} : std::nullopt;
 }
 
 /// The vessel with this key, or null.
