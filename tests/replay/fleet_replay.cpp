@@ -20,6 +20,7 @@
 #include <asio/io_context.hpp>
 #include <asio/ip/tcp.hpp>
 
+#include "model/vessel_class.hpp"
 #include "process.hpp"
 #include "stream/stream_client.hpp"
 #include "waked_harness.hpp"
@@ -40,11 +41,18 @@ constexpr auto batch_deadline = 10s;
 constexpr auto ready_deadline = 10s;
 constexpr auto fleet_deadline = 5s;
 
-// Every class waked has built in (src/model/vessel_class.cpp): stale at once so that nothing is
-// dead-reckoned after an observation, never removed during a replay, and one particle per
-// store, as a stale vessel emits none and a replay of hundreds of AIS vessels should not
-// allocate tens of megabytes each. A class added to the built-ins must be listed here too.
-constexpr const char* replay_classes[] = {"default", "container", "ferry", "tug"};
+// Every class waked has built in: stale at once so that nothing is dead-reckoned after an
+// observation, never removed during a replay, and one particle per store, as a stale vessel
+// emits none and a replay of hundreds of AIS vessels should not allocate tens of megabytes
+// each.
+std::string replay_classes() {
+    std::string out;
+    for (const model::VesselClass& c : model::builtin_vessel_classes()) {
+        out += "[class." + c.name + "]\nstale_after_s = 0\nremove_after_s = 86400\n" +
+               "ship_wave = { capacity = 1 }\nbow = { capacity = 1 }\nstern = { capacity = 1 }\n";
+    }
+    return out;
+}
 
 std::string trim(const std::string& s) {
     const auto b = s.find_first_not_of(" \t\r");
@@ -61,10 +69,7 @@ std::string config_text(const ReplayReference& ref) {
     if (ref.origin_lat_deg && ref.origin_lon_deg) {
         c << "[origin]\nlat = " << *ref.origin_lat_deg << "\nlon = " << *ref.origin_lon_deg << "\n";
     }
-    for (const char* name : replay_classes) {
-        c << "[class." << name << "]\nstale_after_s = 0\nremove_after_s = 86400\n"
-          << "ship_wave = { capacity = 1 }\nbow = { capacity = 1 }\nstern = { capacity = 1 }\n";
-    }
+    c << replay_classes();
     return c.str();
 }
 
