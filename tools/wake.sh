@@ -64,7 +64,7 @@ demo() {
     # Then the whole chain: waked, the bridge simulator feeding it, wake-tap watching.
     local pids=()
     trap 'kill "${pids[@]}" 2>/dev/null; wait 2>/dev/null' EXIT
-    "$bin/src/daemon/waked" --config config/waked.toml > "$out/waked.out" 2> "$out/waked.log" &
+    "$bin/src/daemon/waked" --config config/demo.toml > "$out/waked.out" 2> "$out/waked.log" &
     local waked_pid=$!
     pids+=("$waked_pid")
     local tries=0
@@ -83,7 +83,7 @@ demo() {
         --udp "$source" --seconds 40 2> "$out/bridge-sim.log" &
     pids+=($!)
     # Two frames per simulated second for 30 s, then the picture.
-    "$bin/tools/wake-tap/wake-tap" "$stream" --json --rate 2 --frames 60 --encoding int16 \
+    "$bin/tools/wake-tap/wake-tap" "$stream" --json --rate 2 --frames 60 --encoding int16-delta \
         --png "$out/harbour.png" > "$out/tap.jsonl"
     kill -TERM "${pids[@]}" 2>/dev/null
     wait 2>/dev/null

@@ -31,6 +31,9 @@ enum class Error : std::uint8_t {
     // NMEA 0183 v4.10 tag blocks (IEC 61162-450 transport).
     bad_tag_block,           ///< `\` without a closing `\`, `*hh` or `code:value` syntax
     bad_tag_block_checksum,  ///< the tag block's own checksum does not match
+    /// A tag block over max_tag_block_length, or a name (tag-block source, ShipState key or
+    /// name) over max_name_bytes: it would become a vessel key or label, so it is bounded.
+    string_too_long,
     // AIS (ITU-R M.1371 in !--VDM / !--VDO sentences, IEC 61162-1:2011 §8.3.90/91).
     bad_fragment,           ///< fragment count or number or sequence id out of its range
     bad_fill_bits,          ///< fill bits not 0..5, or non-zero before the last fragment
@@ -82,6 +85,8 @@ enum class Error : std::uint8_t {
             return "bad_tag_block";
         case Error::bad_tag_block_checksum:
             return "bad_tag_block_checksum";
+        case Error::string_too_long:
+            return "string_too_long";
         case Error::bad_fragment:
             return "bad_fragment";
         case Error::bad_fill_bits:
@@ -105,6 +110,12 @@ enum class Error : std::uint8_t {
     }
     return "?";
 }
+
+/// Longest name taken from outside: a tag block's `s:` source (IEC 61162-450's own are six
+/// characters, "GP0001"), a ShipState key or name (proto/wake/v1/ship_state.proto). Each
+/// becomes part of a vessel key or a label sent to every client every tick: 512 ShipState
+/// records with 32 KB keys once made each FleetState 32.8 MB.
+inline constexpr std::size_t max_name_bytes = 64;
 
 /// Number of reasons, for per-reason counter arrays indexed by `static_cast<size_t>(Error)`.
 inline constexpr std::size_t error_count = static_cast<std::size_t>(Error::bad_record) + 1;

@@ -25,8 +25,13 @@ Result<Tagged> split_tag_block(std::string_view line) noexcept {
         t.sentence = line;
         return t;
     }
-    const std::size_t close = line.find('\\', 1);
-    if (close == std::string_view::npos) return Error::bad_tag_block;
+    // A tag block is bounded like a sentence (real senders' are a few dozen characters), so
+    // a line is never scanned without end looking for its closing backslash.
+    const std::size_t close = line.substr(0, nmea::max_sentence_length + 1).find('\\', 1);
+    if (close == std::string_view::npos) {
+        return line.size() > nmea::max_sentence_length ? Error::string_too_long
+                                                       : Error::bad_tag_block;
+    }
     const std::string_view block = line.substr(1, close - 1);
     const std::size_t star = block.rfind('*');
     if (star == std::string_view::npos || block.size() - star != 3) return Error::bad_tag_block;
@@ -47,6 +52,7 @@ Result<Tagged> split_tag_block(std::string_view line) noexcept {
         const std::string_view value = param.substr(2);
         switch (param[0]) {
             case 's':
+                if (value.size() > max_name_bytes) return Error::string_too_long;
                 t.tags.source = value;
                 break;
             case 'd':

@@ -12,7 +12,11 @@ namespace {
 constexpr char magic[4] = {'W', 'K', 'S', '1'};  // as stream/wire.hpp's ship_state_magic
 constexpr std::size_t max_varint_bytes = 5;
 
-codec::Observation to_observation(const v1::ShipState& s) {
+codec::Result<codec::Observation> to_observation(const v1::ShipState& s) {
+    // Key and name end up in every FleetState: bounded, the record refused whole past that.
+    if (s.key().size() > codec::max_name_bytes || s.name().size() > codec::max_name_bytes) {
+        return codec::Error::string_too_long;
+    }
     codec::Observation o;
     o.sentence = "ShipState";
     if (s.has_key() && !s.key().empty()) o.vessel_key = s.key();

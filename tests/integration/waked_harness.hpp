@@ -48,7 +48,7 @@ struct WakedProcess {
     std::filesystem::path dir;  ///< its configuration and stderr.log
 };
 
-/// Starts `waked_bin` with the origin at 51.95 N 4.05 E plus `extra_config`, one UDP source,
+/// Starts `waked_bin` with `extra_config` and the origin at 51.95 N 4.05 E, one UDP source,
 /// stream and metrics on ephemeral loopback ports, and waits for its readiness line.
 inline WakedProcess start_waked(const std::string& waked_bin,
                                 const std::string& extra_config = {}) {
@@ -58,8 +58,9 @@ inline WakedProcess start_waked(const std::string& waked_bin,
             ("waked-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
     std::filesystem::create_directories(w.dir);
     const auto cfg = w.dir / "waked.toml";
-    std::ofstream{cfg} << "log_interval_s = 0.5\n[origin]\nlat = 51.95\nlon = 4.05\n"
-                       << extra_config;
+    // The extra configuration first, so that it may set top-level keys as well as tables.
+    std::ofstream{cfg} << "log_interval_s = 0.5\n"
+                       << extra_config << "\n[origin]\nlat = 51.95\nlon = 4.05\n";
     w.proc = std::make_unique<Process>(
         std::vector<std::string>{waked_bin, "--config", cfg.string(), "--source",
                                  "udp://127.0.0.1:0", "--stream", "tcp://127.0.0.1:0", "--metrics",

@@ -526,3 +526,30 @@ TEST(Waked, TheOwnShipTakesItsSizeFromTheTableByKey) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Waked, DatagramsTheKernelDropsAreCounted) {
+    // A blind flood once lost 47,519 of 158,493 valid updates in the kernel's receive queue
+    // and nothing showed it. Stopped (SIGSTOP), waked cannot read: with a small queue the
+    // kernel must drop, and SO_RXQ_OVFL tells waked how many once it reads again.
+    Waked w = start_waked(
+        "sources = [\"udp://127.0.0.1:0\"]\n"
+        "[source.\"udp://127.0.0.1:0\"]\nreceive_buffer_bytes = 4096\n");
+    ASSERT_NE(w.stream_port, 0);
+    w.proc->signal(SIGSTOP);
+    constexpr int sent = 2000;
+    for (int i = 0; i < sent; ++i) udp_send(w.source_port, own_ship(45.0, 8.0));
+    w.proc->signal(SIGCONT);
+    udp_send(w.source_port, own_ship(45.0, 8.0));  // read after the drops: carries their count
+    const std::string body = metrics_when(
+        w.metrics_port,
+        [](const std::string& b) { return metric(b, "wake_source_kernel_drops_total") > 0.0; }, 5s);
+    const double drops = metric(body, "wake_source_kernel_drops_total");
+    const double received = metric(body, "wake_datagrams_total");
+    EXPECT_GT(drops, 0.0) << body;
+    EXPECT_LE(drops + received, sent + 1.0) << body;
+    EXPECT_TRUE(w.proc->running());
+}
+
+}  // namespace

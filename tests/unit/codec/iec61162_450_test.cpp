@@ -94,6 +94,10 @@ TEST(Iec61162450TagBlock, RejectsMalformedBlocks) {
         {"empty parameter", tag_block("s:GP0001,,c:1") + hdt, Error::bad_tag_block},
         {"time not a number", tag_block("c:12x4") + hdt, Error::bad_tag_block},
         {"line count empty", tag_block("n:") + hdt, Error::bad_tag_block},
+        {"a source of 65 characters: it would become a vessel key",
+         tag_block("s:" + std::string(65, 'G')) + hdt, Error::string_too_long},
+        {"a tag block longer than any sentence, never closed", "\\s:" + std::string(200, 'G') + hdt,
+         Error::string_too_long},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);

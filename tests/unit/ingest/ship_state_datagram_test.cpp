@@ -85,5 +85,39 @@ TEST(ShipStateDatagram, RejectsMalformedRecords) {
     EXPECT_FALSE(is_ship_state_datagram("WKS"));
 }
 
+TEST(ShipStateDatagram, KeysAndNamesAreBounded) {
+    // 512 records with 32 KB keys and names once made every FleetState 32.8 MB.
+    const std::string at_limit(codec::max_name_bytes, 'k');
+    v1::ShipState ok;
+    ok.set_key(at_limit);
+    ok.set_name(at_limit);
+    v1::ShipState long_key;
+    long_key.set_key(std::string(32 * 1024, 'k'));
+    v1::ShipState long_name;
+    long_name.set_key("x");
+    long_name.set_name(at_limit + "n");
+    const auto got = decode("WKS1" + record(long_key) + record(ok) + record(long_name));
+    ASSERT_EQ(got.size(), 3U) << "a refused record does not end the datagram";
+    ASSERT_FALSE(got[0].has_value());
+    EXPECT_EQ(got[0].error(), codec::Error::string_too_long);
+    ASSERT_TRUE(got[1].has_value());
+    EXPECT_EQ(*got[1]->vessel_key, at_limit);
+    ASSERT_FALSE(got[2].has_value());
+    EXPECT_EQ(got[2].error(), codec::Error::string_too_long);
+}
+
+TEST(ShipStateDatagram, AStringThatIsNotUtf8IsABadRecord) {
+    // proto3 strings must be UTF-8; libprotobuf refuses the record (and logs, which the
+    // daemon's log handler bounds).
+    v1::ShipState s;
+    s.set_key("ok");
+    std::string body = record(s);
+    body.back() = '\xff';  // "o\xff": not UTF-8
+    const auto got = decode("WKS1" + body);
+    ASSERT_EQ(got.size(), 1U);
+    ASSERT_FALSE(got[0].has_value());
+    EXPECT_EQ(got[0].error(), codec::Error::bad_record);
+}
+
 }  // namespace
 }  // namespace wake::ingest
