@@ -305,7 +305,8 @@ int main(int argc, char** argv) {
     std::mt19937_64 rng{2026};
 
     std::vector<std::pair<const char*, wake::v1::Encoding>> encodings;
-    if (encoding_name != "float32") encodings.emplace_back("int16", wake::v1::ENCODING_INT16);
+    // "int16": the compact INT16_DELTA, as the figures in docs/performance.md were taken.
+    if (encoding_name != "float32") encodings.emplace_back("int16", wake::v1::ENCODING_INT16_DELTA);
     if (encoding_name != "int16") encodings.emplace_back("float32", wake::v1::ENCODING_FLOAT32);
 
     int failures = 0;

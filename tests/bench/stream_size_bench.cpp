@@ -8,7 +8,7 @@
 // state. The bytes are split into positions, runs and the rest (keys, origins, tick, framing),
 // so it shows where the bytes go.
 //
-// One what-if figure is computed from the same snapshot for INT16, without changing the
+// One what-if figure is computed from the same snapshot for INT16_DELTA, without changing the
 // encoder: runs as packed varints (count, and age in ticks instead of a float). It only sizes
 // the data; no such encoding exists on the wire.
 //
@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -50,16 +51,6 @@ std::size_t varint_size(std::uint64_t v) {
     return n;
 }
 
-std::uint64_t zigzag(std::int64_t v) {
-    return (static_cast<std::uint64_t>(v) << 1U) ^ static_cast<std::uint64_t>(v >> 63);
-}
-
-std::int64_t le16(const std::string& s, std::size_t i) {
-    const auto lo = static_cast<unsigned>(static_cast<unsigned char>(s[2 * i]));
-    const auto hi = static_cast<unsigned>(static_cast<unsigned char>(s[2 * i + 1]));
-    return static_cast<std::int16_t>(static_cast<std::uint16_t>(lo | (hi << 8U)));
-}
-
 /// Bytes of one encoded frame, split by what they carry.
 struct Sizes {
     double total = 0.0;      ///< delimited ServerMessage{particles}: what goes on the socket
@@ -68,8 +59,7 @@ struct Sizes {
     double fleet = 0.0;      ///< the FleetState of the same tick, delimited
     double particles = 0.0;
     double run_count = 0.0;
-    double packed_runs = 0.0;      ///< what-if: count and age in ticks as packed varints
-    double delta_positions = 0.0;  ///< what-if: zigzag varint deltas within each run
+    double packed_runs = 0.0;  ///< what-if: count and age in ticks as packed varints
 };
 
 void add_frame(const stream::Snapshot& snap, stream::ParticleEncoding enc, double dt_s,
@@ -95,21 +85,6 @@ void add_frame(const stream::Snapshot& snap, stream::ParticleEncoding enc, doubl
             particles += r.count();
         }
         sum.particles += static_cast<double>(particles);
-        if (enc.encoding != stream::Encoding::int16) continue;
-        // Deltas from the previous particle of the run; a run's first particle from the
-        // int16 origin, as now.
-        const std::string& p = v.positions();
-        std::size_t at = 0;
-        for (const auto& r : v.runs()) {
-            std::int64_t prev[3] = {0, 0, 0};
-            for (std::uint32_t k = 0; k < r.count(); ++k, ++at) {
-                for (std::size_t a = 0; a < 3; ++a) {
-                    const std::int64_t q = le16(p, at * 3 + a);
-                    sum.delta_positions += static_cast<double>(varint_size(zigzag(q - prev[a])));
-                    prev[a] = q;
-                }
-            }
-        }
     }
 }
 
@@ -142,37 +117,39 @@ void run_scenario(const char* title, const std::vector<Ship>& ships) {
     const stream::ParticleEncoding encodings[] = {
         {stream::Encoding::float32, stream::default_resolution_m},
         {stream::Encoding::int16, stream::default_resolution_m},
+        {stream::Encoding::int16_delta, stream::default_resolution_m},
     };
-    Sizes sizes[2];
+    constexpr std::size_t kinds = std::size(encodings);
+    Sizes sizes[kinds];
     constexpr int frames = 60;
     stream::Snapshot snap;
     for (int i = 0; i < frames; ++i) {
         keep_alive();
         fleet.tick();
         stream::fill_snapshot(fleet, &frame, snap);
-        for (std::size_t e = 0; e < 2; ++e) add_frame(snap, encodings[e], dt_s, sizes[e]);
+        for (std::size_t e = 0; e < kinds; ++e) add_frame(snap, encodings[e], dt_s, sizes[e]);
     }
 
     std::printf("\n%s: %zu vessel(s), %.0f particles per frame (mean of %d frames after 10 s)\n",
                 title, ships.size(), sizes[0].particles / frames, frames);
-    std::printf("  %-8s %12s %12s %10s %10s %10s %12s\n", "encoding", "bytes/frame", "B/particle",
+    std::printf("  %-11s %12s %12s %10s %10s %10s %12s\n", "encoding", "bytes/frame", "B/particle",
                 "positions", "runs", "other", "+FleetState");
-    const char* names[] = {"float32", "int16"};
-    for (std::size_t e = 0; e < 2; ++e) {
+    const char* names[] = {"float32", "int16", "int16-delta"};
+    for (std::size_t e = 0; e < kinds; ++e) {
         const Sizes& s = sizes[e];
         const double other = s.total - s.positions - s.runs;
-        std::printf("  %-8s %12.0f %12.3f %10.3f %10.3f %10.4f %12.3f\n", names[e],
+        std::printf("  %-11s %12.0f %12.3f %10.3f %10.3f %10.4f %12.3f\n", names[e],
                     s.total / frames, s.total / s.particles, s.positions / s.particles,
                     s.runs / s.particles, other / s.particles, (s.total + s.fleet) / s.particles);
     }
-    const Sizes& i16 = sizes[1];
+    const Sizes& i16 = sizes[2];
     std::printf("  runs per frame %.0f, %.1f bytes each; FleetState %.0f bytes per tick\n",
                 i16.run_count / frames, i16.runs / i16.run_count, i16.fleet / frames);
     const double other = i16.total - i16.positions - i16.runs;
     std::printf(
-        "  what-if, int16 with packed runs (varint count + age in ticks): %.3f B/particle\n",
+        "  what-if, int16-delta with packed runs (varint count + age in ticks): %.3f B/particle\n",
         (i16.positions + i16.packed_runs + other) / i16.particles);
-    std::printf("  int16 per particle per frame: %.3f bytes (target <= 6): %s\n",
+    std::printf("  int16-delta per particle per frame: %.3f bytes (target <= 6): %s\n",
                 i16.total / i16.particles, i16.total / i16.particles <= 6.0 ? "met" : "not met");
 }
 
