@@ -426,6 +426,13 @@ TEST(TrackerPresence, NoWakeFromAnUnknownHeadingAndCourseStandsInForIt) {
 TEST(TrackerEviction, AFloodNeverEvictsTheOwnShipOrAConfiguredVessel) {
     // A 20,000-MMSI AIS flood once evicted the own ship.
     Rig r;
+    // Tracking is the subject, not particles: small stores keep 20,000 newcomers quick under
+    // the sanitizers too.
+    for (model::VesselClass& c : r.classes) {
+        c.ship_wave.capacity = 16;
+        c.bow.capacity = 16;
+        c.stern.capacity = 16;
+    }
     TrackerConfig cfg;
     cfg.max_vessels = 64;
     cfg.known.push_back({"", 244123000, "", 200.0, 32.0, "container"});
