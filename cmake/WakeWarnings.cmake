@@ -1,4 +1,5 @@
-# wake_target_defaults(<target>): C++20, the house warning set, optional -Werror and sanitizers.
+# wake_target_defaults(<target>): C++20, the house warning set, optional -Werror and sanitizers
+# (WAKE_SANITIZE; WAKE_BUILD_FUZZ adds libFuzzer's coverage instrumentation).
 # Applied per target (no global flags), so third-party code is never built with them.
 function(wake_target_defaults target)
     target_compile_features(${target} PUBLIC cxx_std_20)
@@ -12,8 +13,18 @@ function(wake_target_defaults target)
     if(WAKE_WERROR)
         target_compile_options(${target} PRIVATE -Werror)
     endif()
-    if(WAKE_SANITIZE)
-        target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
-        target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # -fno-sanitize-recover: a UBSan finding aborts the test that reached it instead of
+    # printing a line that a passing suite hides.
+    if(WAKE_SANITIZE OR WAKE_BUILD_FUZZ)
+        target_compile_options(${target} PRIVATE -fsanitize=address,undefined
+                               -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+        target_link_options(${target} PRIVATE -fsanitize=address,undefined
+                            -fno-sanitize-recover=undefined)
+    endif()
+    # The fuzz preset: every library a fuzz target links gets libFuzzer's coverage
+    # instrumentation too, so the fuzzer is guided by the code under test, not only by the
+    # target's own few lines. The targets themselves add -fsanitize=fuzzer (tests/fuzz).
+    if(WAKE_BUILD_FUZZ)
+        target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
     endif()
 endfunction()

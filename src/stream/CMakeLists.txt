@@ -35,6 +35,7 @@ add_library(wake_stream
     snapshot.cpp
     stream_client.cpp
     stream_server.cpp
+    subscription.cpp
     stream_uri.cpp
     wire.cpp)
 add_library(wake::stream ALIAS wake_stream)

@@ -23,7 +23,11 @@ constexpr std::size_t float32_bytes_per_particle = 12;
 // An int16 delta spans at most ±65,534 units: zigzagged, at most 17 bits, 3 varint bytes.
 constexpr std::size_t max_delta_bytes = 3;
 
+// Both take n == 0 with null pointers (an empty std::string's or std::vector's data() may be
+// null); memcpy's pointers must be valid even for 0 bytes (C17 7.24.1p2), so that case returns
+// before it. Found by fuzzing: a FLOAT32 vessel with no particles.
 void put_floats_le(char* out, const float* in, std::size_t n) noexcept {
+    if (n == 0) return;
     if constexpr (std::endian::native == std::endian::little) {
         std::memcpy(out, in, n * sizeof(float));
     } else {
@@ -35,6 +39,7 @@ void put_floats_le(char* out, const float* in, std::size_t n) noexcept {
 }
 
 void get_floats_le(float* out, const char* in, std::size_t n) noexcept {
+    if (n == 0) return;
     if constexpr (std::endian::native == std::endian::little) {
         std::memcpy(out, in, n * sizeof(float));
     } else {
@@ -207,10 +212,20 @@ PositionsError decode_positions(const v1::ParticleFrame_VesselParticles& in,
                                 std::vector<float>& xyz) {
     xyz.clear();
     std::uint64_t count = 0;
-    for (const v1::ParticleFrame_Run& r : in.runs()) count += r.count();
     const std::string& bytes = in.positions();
+    // Every particle takes at least 3 bytes in either encoding, so a count above the byte
+    // count is inconsistent; stopping the sum there also keeps count * 12 below (and the sum
+    // itself within) 64 bits, whatever run counts a peer announces.
+    bool too_many = false;
+    for (const v1::ParticleFrame_Run& r : in.runs()) {
+        count += r.count();
+        if (count > bytes.size()) {
+            too_many = true;
+            break;
+        }
+    }
     if (in.encoding() == v1::ENCODING_FLOAT32) {
-        if (bytes.size() != count * float32_bytes_per_particle) {
+        if (too_many || bytes.size() != count * float32_bytes_per_particle) {
             return PositionsError::size_mismatch;
         }
         xyz.resize(count * 3);
@@ -221,7 +236,7 @@ PositionsError decode_positions(const v1::ParticleFrame_VesselParticles& in,
     const auto res = static_cast<double>(in.resolution_m());
     if (!(res > 0.0) || !std::isfinite(res)) return PositionsError::bad_resolution;
     // At least one byte per value, at most max_delta_bytes: checked before anything is read.
-    if (bytes.size() < count * 3 || bytes.size() > count * 3 * max_delta_bytes) {
+    if (too_many || bytes.size() < count * 3 || bytes.size() > count * 3 * max_delta_bytes) {
         return PositionsError::size_mismatch;
     }
     const double origin[3] = {in.origin_east_m(), in.origin_north_m(), in.origin_up_m()};

@@ -3,12 +3,12 @@
 #include "stream/stream_server.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <deque>
 #include <limits>
 
 #include <asio/write.hpp>
 
+#include "stream/subscription.hpp"
 #include "stream/wire.hpp"
 #include "wake/v1/stream.pb.h"
 
@@ -22,6 +22,16 @@ constexpr double rate_slack_s = 1e-6;
 // A slow client's drops are logged at most once per this much simulation time.
 constexpr double drop_log_interval_s = 10.0;
 constexpr auto accept_retry_delay = std::chrono::milliseconds{200};
+// Peer-caused log lines (connects, disconnects, refusals): a real fleet of render clients
+// writes far fewer; a flood of connections writes this many and a count.
+constexpr std::size_t peer_log_lines = 50;
+constexpr auto peer_log_interval = std::chrono::seconds{10};
+// Deadlines are checked by one sweep over the connections, not a timer each: a quarter of
+// the shortest deadline keeps them within 25 % late, within these bounds.
+constexpr auto min_sweep_interval = std::chrono::milliseconds{10};
+constexpr auto max_sweep_interval = std::chrono::milliseconds{1000};
+
+using Clock = std::chrono::steady_clock;
 
 std::string endpoint_text(const asio::ip::tcp::endpoint& ep) {
     const asio::ip::address a = ep.address();
@@ -50,17 +60,6 @@ bool is_garbage(DisconnectReason r) {
     }
 }
 
-std::string describe(const v1::Subscribe& s, const VesselFilter& filter, float resolution_m) {
-    std::string out =
-        filter.all() ? "all vessels" : std::to_string(filter.keys().size()) + " vessel(s)";
-    out += s.encoding() == v1::ENCODING_INT16 ? ", int16 at " + std::to_string(resolution_m) + " m"
-                                              : std::string{", float32"};
-    out += s.max_rate_hz() > 0.0 ? ", at most " + std::to_string(s.max_rate_hz()) + " Hz"
-                                 : std::string{", every tick"};
-    out += s.include_particles() ? ", particles" : ", no particles";
-    return out;
-}
-
 }  // namespace
 
 const char* disconnect_reason_name(DisconnectReason r) noexcept {
@@ -83,6 +82,14 @@ const char* disconnect_reason_name(DisconnectReason r) noexcept {
             return "too_many_clients";
         case DisconnectReason::server_stopped:
             return "server_stopped";
+        case DisconnectReason::subscribe_timeout:
+            return "subscribe_timeout";
+        case DisconnectReason::write_stalled:
+            return "write_stalled";
+        case DisconnectReason::too_many_from_address:
+            return "too_many_from_address";
+        case DisconnectReason::evicted_unsubscribed:
+            return "evicted_unsubscribed";
     }
     return "?";
 }
@@ -92,11 +99,34 @@ const char* disconnect_reason_name(DisconnectReason r) noexcept {
 class StreamServer::Connection : public std::enable_shared_from_this<Connection> {
 public:
     Connection(StreamServer& server, asio::ip::tcp::socket socket, std::uint64_t id,
-               std::string peer)
-        : server_(&server), socket_(std::move(socket)) {
+               std::string peer, asio::ip::address address)
+        : server_(&server),
+          socket_(std::move(socket)),
+          address_(std::move(address)),
+          connected_at_(Clock::now()) {
         stats_.id = id;
         stats_.peer = std::move(peer);
     }
+
+    [[nodiscard]] bool subscribed() const noexcept { return stats_.subscribed; }
+    [[nodiscard]] const asio::ip::address& address() const noexcept { return address_; }
+
+    /// Closes the connection for `reason` if one of its deadlines has passed at `now`.
+    void check_deadlines(Clock::time_point now) {
+        if (closed_) return;
+        const StreamServerOptions& o = server_->options_;
+        if (!stats_.subscribed && now - connected_at_ >= o.subscribe_timeout) {
+            fail(DisconnectReason::subscribe_timeout,
+                 "no Subscribe within " + std::to_string(o.subscribe_timeout.count()) + " ms");
+        } else if (writing_ && now - write_started_ >= o.write_stall_timeout) {
+            fail(DisconnectReason::write_stalled,
+                 "a frame not taken within " + std::to_string(o.write_stall_timeout.count()) +
+                     " ms");
+        }
+    }
+
+    /// Closed by the server to make room (or for another reason of its own).
+    void evict(DisconnectReason reason, const std::string& detail) { fail(reason, detail); }
 
     void start() { read_next(); }
 
@@ -194,31 +224,21 @@ private:
     }
 
     bool subscribe(const v1::Subscribe& s) {
-        const int encoding = s.encoding();
-        if (encoding != v1::ENCODING_FLOAT32 && encoding != v1::ENCODING_INT16) {
-            fail(DisconnectReason::bad_subscribe, "unknown encoding " + std::to_string(encoding));
+        SubscriptionResult checked = check_subscribe(s);
+        if (!checked.subscription) {
+            fail(DisconnectReason::bad_subscribe, checked.error);
             return false;
         }
-        if (!std::isfinite(s.max_rate_hz()) || s.max_rate_hz() < 0.0) {
-            fail(DisconnectReason::bad_subscribe,
-                 "max_rate_hz " + std::to_string(s.max_rate_hz()) + " is not finite and >= 0");
-            return false;
-        }
-        if (s.has_resolution_m() && (!std::isfinite(s.resolution_m()) || s.resolution_m() < 0.0F)) {
-            fail(DisconnectReason::bad_subscribe,
-                 "resolution_m " + std::to_string(s.resolution_m()) + " is not finite and >= 0");
-            return false;
-        }
-        filter_ = VesselFilter{{s.vessel_keys().begin(), s.vessel_keys().end()}};
-        encoding_.encoding = encoding == v1::ENCODING_INT16 ? Encoding::int16 : Encoding::float32;
-        encoding_.resolution_m = clamp_resolution_m(s.has_resolution_m() ? s.resolution_m() : 0.0F);
-        particles_ = s.include_particles();
-        max_rate_hz_ = s.max_rate_hz();
+        Subscription& sub = *checked.subscription;
+        const std::string description = describe(sub);
+        filter_ = std::move(sub.filter);
+        encoding_ = sub.encoding;
+        particles_ = sub.particles;
+        max_rate_hz_ = sub.max_rate_hz;
         have_due_ = false;  // a new subscription starts with the next tick
         stats_.subscribed = true;
-        server_->log(LogLevel::info,
-                     "client " + std::to_string(stats_.id) + " (" + stats_.peer +
-                         ") subscribed: " + describe(s, filter_, encoding_.resolution_m));
+        server_->log_peer(LogLevel::info, "client " + std::to_string(stats_.id) + " (" +
+                                              stats_.peer + ") subscribed: " + description);
         return true;
     }
 
@@ -265,15 +285,16 @@ private:
 
     void log_drops(double time_s) {
         if (drops_unlogged_ == 0 || time_s - last_drop_log_s_ < drop_log_interval_s) return;
-        server_->log(LogLevel::info, "client " + std::to_string(stats_.id) + " (" + stats_.peer +
-                                         ") reads too slowly: dropped " +
-                                         std::to_string(drops_unlogged_) + " tick(s)");
+        server_->log_peer(LogLevel::info, "client " + std::to_string(stats_.id) + " (" +
+                                              stats_.peer + ") reads too slowly: dropped " +
+                                              std::to_string(drops_unlogged_) + " tick(s)");
         drops_unlogged_ = 0;
         last_drop_log_s_ = time_s;
     }
 
     void write_next() {
         writing_ = true;
+        write_started_ = Clock::now();
         const std::array<asio::const_buffer, 2> buffers{
             asio::buffer(*in_flight_.fleet),
             in_flight_.particles ? asio::buffer(*in_flight_.particles) : asio::const_buffer{}};
@@ -316,6 +337,9 @@ private:
 
     StreamServer* server_;
     asio::ip::tcp::socket socket_;
+    asio::ip::address address_;
+    Clock::time_point connected_at_;
+    Clock::time_point write_started_{};
     FrameReader reader_{max_client_message_bytes};
     ClientStats stats_;
     bool closed_ = false;
@@ -342,7 +366,9 @@ StreamServer::StreamServer(asio::any_io_executor executor, asio::ip::tcp::endpoi
       options_(options),
       log_(std::move(log)),
       acceptor_(executor_),
-      accept_retry_(executor_) {}
+      accept_retry_(executor_),
+      sweep_timer_(executor_),
+      peer_log_(peer_log_lines, peer_log_interval) {}
 
 StreamServer::~StreamServer() {
     stop();
@@ -363,6 +389,7 @@ std::error_code StreamServer::start() {
     }
     log(LogLevel::info, "stream listening on tcp://" + endpoint_text(local_endpoint()));
     accept_next();
+    schedule_sweep();
     return {};
 }
 
@@ -370,6 +397,7 @@ void StreamServer::stop() noexcept {
     std::error_code ignored;
     acceptor_.close(ignored);
     accept_retry_.cancel();
+    sweep_timer_.cancel();
     for (const auto& s : connections_) {
         s->detach();
         ++stats_.disconnects[static_cast<std::size_t>(DisconnectReason::server_stopped)];
@@ -390,21 +418,36 @@ void StreamServer::accept_next() {
             return;
         }
         if (ec) {
+            // EMFILE leaves the connection in the backlog, so an immediate retry fails again:
+            // pause instead of spinning. One line when accepts start failing, one when they
+            // recover.
             ++stats_.accept_errors;
-            log(LogLevel::warn, "stream accept failed: " + ec.message());
+            if (!accept_failing_) {
+                accept_failing_ = true;
+                failing_since_ = stats_.accept_errors - 1;
+                log(LogLevel::warn, "stream accept failed: " + ec.message() + "; retrying every " +
+                                        std::to_string(accept_retry_delay.count()) + " ms");
+            }
             accept_retry_.expires_after(accept_retry_delay);
             accept_retry_.async_wait([this, alive](std::error_code wait_ec) {
                 if (!alive.expired() && !wait_ec && acceptor_.is_open()) accept_next();
             });
             return;
         }
+        if (accept_failing_) {
+            accept_failing_ = false;
+            log(LogLevel::info, "stream accepting again after " +
+                                    std::to_string(stats_.accept_errors - failing_since_) +
+                                    " failed accept(s)");
+        }
         std::error_code peer_ec;
         const asio::ip::tcp::endpoint peer_ep = socket.remote_endpoint(peer_ec);
         const std::string peer = peer_ec ? std::string{"?"} : endpoint_text(peer_ep);
-        if (connections_.size() >= options_.max_clients) {
-            ++stats_.disconnects[static_cast<std::size_t>(DisconnectReason::too_many_clients)];
-            log(LogLevel::warn, "stream refused " + peer + ": already " +
-                                    std::to_string(connections_.size()) + " clients");
+        if (const std::optional<DisconnectReason> refused = make_room(peer_ep.address())) {
+            ++stats_.disconnects[static_cast<std::size_t>(*refused)];
+            log_peer(LogLevel::warn, "stream refused " + peer + ": " +
+                                         disconnect_reason_name(*refused) + ", " +
+                                         std::to_string(connections_.size()) + " clients");
             std::error_code ignored;
             socket.close(ignored);
             accept_next();
@@ -417,29 +460,98 @@ void StreamServer::accept_next() {
             socket.set_option(asio::socket_base::send_buffer_size(options_.send_buffer_bytes),
                               ignored);
         }
-        auto connection = std::make_shared<Connection>(*this, std::move(socket), next_id_++, peer);
+        auto connection = std::make_shared<Connection>(*this, std::move(socket), next_id_++, peer,
+                                                       peer_ep.address());
         ++stats_.clients_accepted;
         connections_.push_back(connection);
-        log(LogLevel::info, "client " + std::to_string(next_id_ - 1) + " connected from " + peer);
+        log_peer(LogLevel::info,
+                 "client " + std::to_string(next_id_ - 1) + " connected from " + peer);
         connection->start();
         accept_next();
     });
+}
+
+std::optional<DisconnectReason> StreamServer::make_room(const asio::ip::address& address) {
+    // connections_ is in order of connection, so the first match is the oldest.
+    const auto oldest_unsubscribed = [&](bool same_address) -> std::shared_ptr<Connection> {
+        for (const auto& c : connections_) {
+            if (!c->subscribed() && (!same_address || c->address() == address)) return c;
+        }
+        return nullptr;
+    };
+    const auto evict = [&](const std::shared_ptr<Connection>& victim, const char* limit) {
+        victim->evict(DisconnectReason::evicted_unsubscribed,
+                      std::string{"making room for a new connection: "} + limit);
+    };
+    const std::size_t from_address = static_cast<std::size_t>(std::count_if(
+        connections_.begin(), connections_.end(),
+        [&](const std::shared_ptr<Connection>& c) { return c->address() == address; }));
+    if (from_address >= options_.max_clients_per_address) {
+        const auto victim = oldest_unsubscribed(true);
+        if (!victim) return DisconnectReason::too_many_from_address;
+        evict(victim, "max_clients_per_address");
+    }
+    const std::size_t unsubscribed = static_cast<std::size_t>(
+        std::count_if(connections_.begin(), connections_.end(),
+                      [](const std::shared_ptr<Connection>& c) { return !c->subscribed(); }));
+    if (unsubscribed >= options_.max_unsubscribed_clients) {
+        if (const auto victim = oldest_unsubscribed(false)) {
+            evict(victim, "max_unsubscribed_clients");
+        } else if (options_.max_unsubscribed_clients == 0) {
+            return DisconnectReason::too_many_clients;
+        }
+    }
+    if (connections_.size() >= options_.max_clients) {
+        const auto victim = oldest_unsubscribed(false);
+        if (!victim) return DisconnectReason::too_many_clients;
+        evict(victim, "max_clients");
+    }
+    return std::nullopt;
+}
+
+void StreamServer::schedule_sweep() {
+    const auto shortest = std::min(options_.subscribe_timeout, options_.write_stall_timeout);
+    const auto interval =
+        std::clamp<std::chrono::milliseconds>(shortest / 4, min_sweep_interval, max_sweep_interval);
+    sweep_timer_.expires_after(interval);
+    sweep_timer_.async_wait([this, alive = std::weak_ptr<char>(alive_)](std::error_code ec) {
+        if (alive.expired() || ec || !acceptor_.is_open()) return;
+        sweep();
+        schedule_sweep();
+    });
+}
+
+void StreamServer::sweep() {
+    const Clock::time_point now = Clock::now();
+    // A copy: a connection whose deadline passed removes itself from the list.
+    const std::vector<std::shared_ptr<Connection>> all = connections_;
+    for (const auto& c : all) c->check_deadlines(now);
 }
 
 void StreamServer::log(LogLevel level, std::string_view line) const {
     if (log_) log_(level, line);
 }
 
+void StreamServer::log_peer(LogLevel level, const std::string& line) {
+    if (!peer_log_.admit()) {
+        ++stats_.log_lines_suppressed;
+        return;
+    }
+    log(level, line + peer_log_.suppressed_note());
+}
+
 void StreamServer::remove(const Connection& connection, DisconnectReason reason,
                           std::string_view detail) {
     ++stats_.disconnects[static_cast<std::size_t>(reason)];
     const ClientStats s = connection.stats();
-    log(is_garbage(reason) || reason == DisconnectReason::socket_error ? LogLevel::warn
-                                                                       : LogLevel::info,
-        "client " + std::to_string(s.id) + " (" + s.peer +
-            ") disconnected: " + disconnect_reason_name(reason) + ": " + std::string{detail} +
-            "; sent " + std::to_string(s.frames_sent) + " frame(s), dropped " +
-            std::to_string(s.frames_dropped));
+    log_peer(is_garbage(reason) || reason == DisconnectReason::socket_error ||
+                     reason == DisconnectReason::write_stalled
+                 ? LogLevel::warn
+                 : LogLevel::info,
+             "client " + std::to_string(s.id) + " (" + s.peer +
+                 ") disconnected: " + disconnect_reason_name(reason) + ": " + std::string{detail} +
+                 "; sent " + std::to_string(s.frames_sent) + " frame(s), dropped " +
+                 std::to_string(s.frames_dropped));
     std::erase_if(connections_,
                   [&](const std::shared_ptr<Connection>& p) { return p.get() == &connection; });
 }

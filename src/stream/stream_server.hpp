@@ -9,15 +9,28 @@
 // that connection with one logged line and a count per reason. Nothing is sent before a
 // client's first Subscribe.
 //
+// Connections cost a descriptor and a slot each before they have asked for anything, so the
+// server limits what a peer that never subscribes (or subscribes and never reads) can hold:
+// a Subscribe must arrive within subscribe_timeout, a frame must be written within
+// write_stall_timeout, one address holds at most max_clients_per_address connections, and
+// connections not yet subscribed hold at most max_unsubscribed_clients slots: when a new
+// connection finds any of these full, the oldest unsubscribed connection (of that address,
+// for the per-address cap) makes room; only when none is left to evict is the new one
+// refused. Subscribed clients are never evicted to make room. docs/daemon.md, "Stream and
+// metrics limits", has the user's view. Log lines caused by peers are rate-limited
+// (LogLimiter); the counts are exact.
+//
 // Threads: none of its own. Everything, publish() included, runs on the executor given to the
 // constructor; a single-threaded io_context is the intended use.
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -28,6 +41,7 @@
 #include <asio/steady_timer.hpp>
 
 #include "stream/encoder.hpp"
+#include "stream/log_limiter.hpp"
 #include "stream/snapshot.hpp"
 
 namespace wake::stream {
@@ -38,17 +52,21 @@ using LogSink = std::function<void(LogLevel, std::string_view)>;
 
 /// Why a client connection ended.
 enum class DisconnectReason : std::uint8_t {
-    peer_closed,       ///< end of stream or reset from the client
-    socket_error,      ///< any other read or write error
-    bad_varint,        ///< garbage: size varint over 5 bytes
-    oversize,          ///< garbage: message over max_client_message_bytes
-    unparseable,       ///< garbage: not a ClientMessage
-    unknown_message,   ///< garbage: ClientMessage with no known member set
-    bad_subscribe,     ///< garbage: Subscribe with an out-of-range value
-    too_many_clients,  ///< refused at accept: StreamServerOptions::max_clients reached
-    server_stopped,    ///< stop() or destruction
+    peer_closed,            ///< end of stream or reset from the client
+    socket_error,           ///< any other read or write error
+    bad_varint,             ///< garbage: size varint over 5 bytes
+    oversize,               ///< garbage: message over max_client_message_bytes
+    unparseable,            ///< garbage: not a ClientMessage
+    unknown_message,        ///< garbage: ClientMessage with no known member set
+    bad_subscribe,          ///< garbage: Subscribe with an out-of-range value
+    too_many_clients,       ///< refused at accept: max_clients subscribed clients connected
+    server_stopped,         ///< stop() or destruction
+    subscribe_timeout,      ///< no Subscribe within StreamServerOptions::subscribe_timeout
+    write_stalled,          ///< a frame not written whole within write_stall_timeout
+    too_many_from_address,  ///< refused at accept: max_clients_per_address subscribed there
+    evicted_unsubscribed,   ///< an unsubscribed connection closed to make room for a new one
 };
-inline constexpr std::size_t disconnect_reason_count = 9;
+inline constexpr std::size_t disconnect_reason_count = 13;
 [[nodiscard]] const char* disconnect_reason_name(DisconnectReason r) noexcept;
 
 struct StreamServerOptions {
@@ -59,8 +77,25 @@ struct StreamServerOptions {
     std::size_t max_queued_bytes = 32U * 1024U * 1024U;
     /// SO_SNDBUF of accepted sockets in bytes; 0 leaves the kernel's autotuning alone.
     int send_buffer_bytes = 0;
-    /// Connections beyond this are closed at once and counted.
+    /// Connections at once, subscribed or not. When full, a new connection evicts the oldest
+    /// unsubscribed one; with every slot subscribed it is closed at once (too_many_clients).
     std::size_t max_clients = 64;
+    /// Connections not yet subscribed at once; a new one beyond evicts the oldest of them. A
+    /// real client subscribes within a round trip of connecting, so a small share of the
+    /// slots is enough for them and keeps the rest for subscribed clients.
+    std::size_t max_unsubscribed_clients = 16;
+    /// Connections from one IP address at once (loopback is one address). Beyond, the oldest
+    /// unsubscribed one of that address is evicted, or the new one refused
+    /// (too_many_from_address) if all of them are subscribed.
+    std::size_t max_clients_per_address = 16;
+    /// A connection that has not subscribed this long after connecting is closed
+    /// (subscribe_timeout). wake-tap subscribes at once; 5 s covers a slow network.
+    std::chrono::milliseconds subscribe_timeout{5000};
+    /// A subscribed client whose frame under way has not been written whole for this long
+    /// (it stopped reading: the kernel's buffers are full and its queue keeps dropping) is
+    /// closed (write_stalled). 10 s of nothing taken is a dead or stuck reader, not a slow
+    /// one: a slow one still finishes a frame and gets the newest next.
+    std::chrono::milliseconds write_stall_timeout{10000};
 };
 
 struct ClientStats {
@@ -87,6 +122,7 @@ struct StreamServerStats {
     std::uint64_t frames_skipped = 0;
     std::uint64_t bytes_sent = 0;
     std::uint64_t accept_errors = 0;
+    std::uint64_t log_lines_suppressed = 0;  ///< peer-caused log lines left out (LogLimiter)
     std::array<std::uint64_t, disconnect_reason_count> disconnects{};
 
     [[nodiscard]] std::uint64_t disconnects_for(DisconnectReason r) const noexcept {
@@ -123,7 +159,14 @@ private:
     friend class Connection;
 
     void accept_next();
+    /// Makes room for a connection from `address`, evicting unsubscribed connections where a
+    /// limit is reached; the reason to refuse it when no eviction can.
+    [[nodiscard]] std::optional<DisconnectReason> make_room(const asio::ip::address& address);
+    void schedule_sweep();
+    void sweep();
     void log(LogLevel level, std::string_view line) const;
+    /// A line about one peer's connection: rate-limited, since peers choose how many there are.
+    void log_peer(LogLevel level, const std::string& line);
     void remove(const Connection& connection, DisconnectReason reason, std::string_view detail);
 
     asio::any_io_executor executor_;
@@ -132,6 +175,10 @@ private:
     LogSink log_;
     asio::ip::tcp::acceptor acceptor_;
     asio::steady_timer accept_retry_;  // after an accept error (EMFILE): retry, don't spin
+    asio::steady_timer sweep_timer_;   // subscribe and write deadlines
+    bool accept_failing_ = false;      // logged once when accepts start failing
+    std::uint64_t failing_since_ = 0;  // accept_errors then
+    LogLimiter peer_log_;
     std::vector<std::shared_ptr<Connection>> connections_;
     FrameEncoder encoder_;
     StreamServerStats stats_;

@@ -84,8 +84,13 @@ std::span<std::uint8_t> FrameReader::prepare(std::size_t min_bytes) {
         end_ -= begin_;
         begin_ = 0;
     }
-    const std::size_t want = std::max(min_bytes, missing());
-    if (buf_.size() - end_ < want) buf_.resize(end_ + want);
+    // The announced size is the peer's word, not bytes in hand: a client library reserving
+    // a 256 MiB announcement up front lets any server (or anything on the path) cost it that
+    // much memory for 5 bytes. The space offered grows with what has arrived instead (at most
+    // doubling the buffer per read), so memory follows the bytes actually received, and a
+    // message of n bytes costs about log2(n / min_bytes) reallocations.
+    const std::size_t space = std::clamp(missing(), min_bytes, std::max(min_bytes, end_));
+    if (buf_.size() - end_ < space) buf_.resize(end_ + space);
     return {buf_.data() + end_, buf_.size() - end_};
 }
 

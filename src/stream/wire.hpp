@@ -56,7 +56,9 @@ public:
     explicit FrameReader(std::size_t max_body_bytes) noexcept : max_body_(max_body_bytes) {}
 
     /// Writable space of at least `min_bytes` for the next socket read; then commit() the bytes
-    /// read. Grows to hold the current message whole, never beyond the limit.
+    /// read. Grows towards the current message's size as its bytes arrive (never more than
+    /// about twice what is buffered, nor beyond what the message still needs), never to the
+    /// announced size at once.
     [[nodiscard]] std::span<std::uint8_t> prepare(std::size_t min_bytes = 4096);
     void commit(std::size_t n) noexcept;
 
@@ -72,6 +74,8 @@ public:
     /// Bytes still needed to finish the message under way (at least 1 when unknown).
     [[nodiscard]] std::size_t missing() const noexcept;
     [[nodiscard]] std::size_t buffered() const noexcept { return end_ - begin_; }
+    /// Bytes of memory the buffer holds (for tests of the growth rule).
+    [[nodiscard]] std::size_t capacity() const noexcept { return buf_.capacity(); }
 
 private:
     std::size_t max_body_;

@@ -2,8 +2,10 @@
 // filter, the per-tick frame cache, and what a particle costs on the wire.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <iterator>
 #include <limits>
 
 #include "stream/encoder.hpp"
@@ -42,6 +44,73 @@ TEST(StreamEncoder, Float32RoundTripIsExact) {
     std::vector<float> xyz;
     ASSERT_EQ(decode_positions(out, xyz), PositionsError::none);
     EXPECT_EQ(xyz, v.xyz);
+}
+
+// Fuzzing found memcpy called with null pointers here (UBSan: "null pointer passed as
+// argument 2, which is declared to never be null"): an empty positions string or xyz vector
+// may have a null data(). Only the dev preset's UBSan sees it; the results are checked in
+// every build.
+TEST(StreamEncoder, Float32OfNoParticlesEncodesAndDecodesToNothing) {
+    Snapshot snap;
+    SyntheticWake w;
+    w.ship_wave = 0;
+    w.bow = 0;
+    w.stern = 0;
+    const SnapshotVessel& v = testing::add_vessel(snap, "empty", w);
+    ASSERT_EQ(v.particle_count(), 0U);
+    v1::ParticleFrame_VesselParticles out;
+    encode_particles(v, {Encoding::float32, 0.05F}, out);
+    EXPECT_TRUE(out.positions().empty());
+    std::vector<float> xyz{1.0F};
+    EXPECT_EQ(decode_positions(out, xyz), PositionsError::none);
+    EXPECT_TRUE(xyz.empty());
+}
+
+// What a server sent wake-tap: size prefix 04, then a ServerMessage whose ParticleFrame holds
+// one vessel with every field at its default (FLOAT32, no runs, no positions).
+// tests/fuzz/regressions/server_message/float32-vessel-without-particles replays it too.
+TEST(StreamEncoder, TheFuzzersEmptyFloat32VesselDecodes) {
+    const std::uint8_t bytes[] = {0x04, 0x12, 0x02, 0x1a, 0x00};
+    FrameReader r{max_server_message_bytes};
+    const auto space = r.prepare(sizeof bytes);
+    std::copy(std::begin(bytes), std::end(bytes), space.begin());
+    r.commit(sizeof bytes);
+    const FrameReader::Next n = r.next();
+    ASSERT_EQ(n.status, FrameReader::Status::message);
+    v1::ServerMessage msg;
+    ASSERT_TRUE(msg.ParseFromArray(n.body.data(), static_cast<int>(n.body.size())));
+    ASSERT_TRUE(msg.has_particles());
+    ASSERT_EQ(msg.particles().vessels_size(), 1);
+    std::vector<float> xyz;
+    EXPECT_EQ(decode_positions(msg.particles().vessels(0), xyz), PositionsError::none);
+    EXPECT_TRUE(xyz.empty());
+}
+
+TEST(StreamEncoder, RunCountsBeyondThePositionBytesAreRejectedBeforeAnyAllocation) {
+    struct Case {
+        const char* legend;
+        v1::Encoding encoding;
+        int runs;
+        std::uint32_t count;
+        std::size_t positions_bytes;
+    };
+    const Case cases[] = {
+        {"FLOAT32, 4e9 particles in 12 bytes", v1::ENCODING_FLOAT32, 1, 4000000000U, 12},
+        {"FLOAT32, 1000 runs of 4e9", v1::ENCODING_FLOAT32, 1000, 4000000000U, 12},
+        {"INT16, 4e9 particles in 9 bytes", v1::ENCODING_INT16, 1, 4000000000U, 9},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        v1::ParticleFrame_VesselParticles in;
+        in.set_encoding(c.encoding);
+        in.set_resolution_m(0.05F);
+        in.mutable_positions()->resize(c.positions_bytes);
+        for (int i = 0; i < c.runs; ++i) in.add_runs()->set_count(c.count);
+        std::vector<float> xyz;
+        EXPECT_EQ(decode_positions(in, xyz), PositionsError::size_mismatch);
+        EXPECT_TRUE(xyz.empty());
+        EXPECT_EQ(xyz.capacity(), 0U);
+    }
 }
 
 struct Int16Case {

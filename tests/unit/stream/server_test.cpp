@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "stream/stream_client.hpp"
 #include "stream/stream_server.hpp"
@@ -255,6 +256,10 @@ TEST(StreamServer, DisconnectsAClientSendingGarbageAndCountsTheReason) {
     const v1::Subscribe negative_rate = subscription(v1::ENCODING_FLOAT32, true, -1.0);
     v1::Subscribe nan_resolution = subscription(v1::ENCODING_INT16);
     nan_resolution.set_resolution_m(std::numeric_limits<float>::quiet_NaN());
+    // proto3 strings must be UTF-8: libprotobuf's parse fails on it (and logs a line, which
+    // waked's handler rate-limits: tests/unit/daemon/protobuf_log_test.cpp).
+    v1::Subscribe not_utf8 = subscription();
+    not_utf8.add_vessel_keys("\xFF\xFEkey");
     const GarbageCase cases[] = {
         {"size varint of six bytes", raw({0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x01}),
          DisconnectReason::bad_varint},
@@ -270,6 +275,8 @@ TEST(StreamServer, DisconnectsAClientSendingGarbageAndCountsTheReason) {
         {"Subscribe with a NaN resolution", delimited_subscribe(nan_resolution),
          DisconnectReason::bad_subscribe},
         {"a good Subscribe, then garbage", delimited_subscribe(subscription()) + raw({0x01, 0xFF}),
+         DisconnectReason::unparseable},
+        {"Subscribe with a vessel key that is not UTF-8", delimited_subscribe(not_utf8),
          DisconnectReason::unparseable},
     };
     Fixture f;
@@ -425,6 +432,181 @@ TEST(StreamServer, ConnectionsBeyondMaxClientsAreRefusedAndCounted) {
     EXPECT_TRUE(ec == asio::error::eof || ec == asio::error::connection_reset) << ec.message();
     EXPECT_EQ(f.server.stats().disconnects_for(DisconnectReason::too_many_clients), 1U);
     EXPECT_EQ(f.server.client_count(), 1U);
+}
+
+// A raw TCP connection that never sends anything: what the 300 idle connections were.
+struct IdleConnection {
+    explicit IdleConnection(asio::io_context& io, const asio::ip::tcp::endpoint& to) : socket(io) {
+        socket.connect(to);
+    }
+    /// True once the server has closed it (EOF or reset); runs `io` meanwhile.
+    bool closed_by_server(asio::io_context& io) {
+        bool done = false;
+        bool closed = false;
+        char byte = 0;
+        socket.async_read_some(asio::buffer(&byte, 1), [&](std::error_code ec, std::size_t) {
+            done = true;
+            closed = ec == asio::error::eof || ec == asio::error::connection_reset;
+        });
+        testing::run_until(io, [&] { return done; });
+        if (!done) {
+            socket.cancel();
+            testing::run_until(io, [&] { return done; });
+        }
+        return closed;
+    }
+    asio::ip::tcp::socket socket;
+};
+
+TEST(StreamServer, AConnectionThatNeverSubscribesIsClosedAtTheDeadline) {
+    StreamServerOptions options;
+    options.subscribe_timeout = 100ms;
+    Fixture f{options};
+    IdleConnection idle{f.io, f.server.local_endpoint()};
+    auto real = f.subscribed(subscription());
+    EXPECT_TRUE(idle.closed_by_server(f.io));
+    ASSERT_TRUE(testing::run_until(f.io, [&] {
+        return f.server.stats().disconnects_for(DisconnectReason::subscribe_timeout) == 1;
+    }));
+    EXPECT_EQ(f.server.client_count(), 1U) << "the subscribed client stays";
+    Snapshot snap = small_snapshot();
+    set_tick(snap, 1);
+    f.server.publish(snap);
+    EXPECT_EQ(read_through(*real, 1), 1);
+    EXPECT_TRUE(f.logged("disconnected: subscribe_timeout"));
+}
+
+TEST(StreamServer, ASubscriberThatStopsReadingIsCutAfterTheWriteStallTimeout) {
+    StreamServerOptions options;
+    options.send_buffer_bytes = 65536;
+    options.write_stall_timeout = 200ms;
+    Fixture f{options};
+    StreamClientOptions small;
+    small.receive_buffer_bytes = 4096;
+    auto stalled = f.subscribed(subscription(), small);
+    auto fast = f.subscribed(subscription());
+    Snapshot snap;
+    SyntheticWake w;
+    w.ship_wave = 6000;  // about 100 kB a frame: the stalled client's buffers fill at once
+    testing::add_vessel(snap, "a", w);
+    std::uint64_t tick = 0;
+    // The fast client reads every tick meanwhile: it is never cut.
+    ASSERT_TRUE(testing::run_until(
+        f.io,
+        [&] {
+            set_tick(snap, ++tick);
+            f.server.publish(snap);
+            if (read_through(*fast, tick) != 1) return true;
+            return f.server.stats().disconnects_for(DisconnectReason::write_stalled) == 1;
+        },
+        10s));
+    EXPECT_EQ(f.server.stats().disconnects_for(DisconnectReason::write_stalled), 1U);
+    ASSERT_EQ(f.server.client_count(), 1U);
+    EXPECT_EQ(f.server.client_stats().at(0).id, 2U) << "the fast client is the one left";
+    EXPECT_TRUE(f.logged("disconnected: write_stalled"));
+}
+
+// The example: with 300 idle connections held (the 65th on used to be refused), a
+// real client still connects, subscribes and gets frames.
+TEST(StreamServer, IdleConnectionsCannotLockARealClientOut) {
+    Fixture f;  // the defaults
+    std::vector<std::unique_ptr<IdleConnection>> idle;
+    for (int i = 0; i < 300; ++i) {
+        idle.push_back(std::make_unique<IdleConnection>(f.io, f.server.local_endpoint()));
+    }
+    ASSERT_TRUE(testing::run_until(f.io, [&] { return f.server.stats().clients_accepted == 300; }));
+    const StreamServerOptions defaults;
+    EXPECT_LE(f.server.client_count(), defaults.max_unsubscribed_clients);
+    EXPECT_EQ(f.server.stats().disconnects_for(DisconnectReason::evicted_unsubscribed),
+              300U - f.server.client_count());
+    auto real = f.subscribed(subscription());
+    Snapshot snap = small_snapshot();
+    set_tick(snap, 1);
+    f.server.publish(snap);
+    EXPECT_EQ(read_through(*real, 1), 1);
+    EXPECT_EQ(f.server.stats().disconnects_for(DisconnectReason::too_many_clients), 0U);
+    // One line per event would be 600 or more; the rest are counted.
+    EXPECT_LE(f.log.size(), 60U);
+    EXPECT_GT(f.server.stats().log_lines_suppressed, 0U);
+}
+
+struct AdmissionCase {
+    const char* legend;
+    std::size_t max_clients;
+    std::size_t max_unsubscribed;
+    std::size_t max_per_address;
+    std::size_t subscribed;                   // connected first
+    std::size_t idle;                         // connected next, never subscribing
+    std::optional<DisconnectReason> counted;  // what the next connection causes
+    bool admitted;                            // whether that connection is kept
+};
+
+TEST(StreamServer, UnsubscribedConnectionsMakeRoomAndSubscribedOnesKeepTheirSlots) {
+    const AdmissionCase cases[] = {
+        {"room for everyone", 8, 8, 8, 1, 1, std::nullopt, true},
+        {"per-address cap, all subscribed: refused", 8, 8, 2, 2, 0,
+         DisconnectReason::too_many_from_address, false},
+        {"per-address cap with an idle one: it is evicted", 8, 8, 2, 1, 1,
+         DisconnectReason::evicted_unsubscribed, true},
+        {"unsubscribed share full: the oldest idle one is evicted", 8, 2, 8, 1, 2,
+         DisconnectReason::evicted_unsubscribed, true},
+        {"every slot subscribed: refused", 3, 3, 8, 3, 0, DisconnectReason::too_many_clients,
+         false},
+        {"every slot taken, one idle: it makes room", 3, 3, 8, 2, 1,
+         DisconnectReason::evicted_unsubscribed, true},
+    };
+    for (const AdmissionCase& c : cases) {
+        SCOPED_TRACE(c.legend);
+        StreamServerOptions options;
+        options.max_clients = c.max_clients;
+        options.max_unsubscribed_clients = c.max_unsubscribed;
+        options.max_clients_per_address = c.max_per_address;
+        Fixture f{options};
+        std::vector<std::unique_ptr<StreamClient>> subscribers;
+        for (std::size_t i = 0; i < c.subscribed; ++i) {
+            subscribers.push_back(f.subscribed(subscription()));
+        }
+        std::vector<std::unique_ptr<IdleConnection>> idle;
+        for (std::size_t i = 0; i < c.idle; ++i) {
+            idle.push_back(std::make_unique<IdleConnection>(f.io, f.server.local_endpoint()));
+        }
+        ASSERT_TRUE(testing::run_until(
+            f.io, [&] { return f.server.client_count() == c.subscribed + c.idle; }));
+        const std::uint64_t oldest_idle_id = c.subscribed + 1;
+
+        StreamClient next{f.io};
+        ASSERT_FALSE(next.connect(f.server.local_endpoint(), timeout));
+        ASSERT_TRUE(testing::run_until(f.io, [&] {
+            const StreamServerStats st = f.server.stats();
+            return st.clients_accepted + st.disconnects_for(DisconnectReason::too_many_clients) +
+                       st.disconnects_for(DisconnectReason::too_many_from_address) ==
+                   c.subscribed + c.idle + 1;
+        }));
+        const StreamServerStats st = f.server.stats();
+        std::uint64_t total = 0;
+        for (const std::uint64_t n : st.disconnects) total += n;
+        if (c.counted) {
+            EXPECT_EQ(st.disconnects_for(*c.counted), 1U);
+            EXPECT_EQ(total, 1U);
+        } else {
+            EXPECT_EQ(total, 0U);
+        }
+        if (c.counted == DisconnectReason::evicted_unsubscribed) {
+            EXPECT_TRUE(idle.front()->closed_by_server(f.io)) << "the oldest idle one goes";
+            for (const ClientStats& cs : f.server.client_stats()) EXPECT_NE(cs.id, oldest_idle_id);
+        }
+        EXPECT_EQ(f.subscribed_count(), c.subscribed) << "no subscriber ever makes room";
+        if (c.admitted) {
+            ASSERT_FALSE(next.subscribe(subscription(), timeout));
+            EXPECT_TRUE(
+                testing::run_until(f.io, [&] { return f.subscribed_count() == c.subscribed + 1; }));
+        } else {
+            v1::ServerMessage msg;
+            const std::error_code ec = next.read(msg, timeout);
+            EXPECT_TRUE(ec == asio::error::eof || ec == asio::error::connection_reset)
+                << ec.message();
+        }
+    }
 }
 
 TEST(StreamServer, StopClosesEveryClientAndCountsIt) {

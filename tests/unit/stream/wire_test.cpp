@@ -2,6 +2,7 @@
 // tcp://HOST:PORT parsing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -124,6 +125,51 @@ TEST(WireFraming, AMessageAtTheLimitIsAccepted) {
     const auto got = read_all(r, delimited(std::string(max_client_message_bytes, 'a')), 1000, last);
     ASSERT_EQ(got.size(), 1U);
     EXPECT_EQ(got[0].size(), max_client_message_bytes);
+}
+
+// wake-tap used to reserve the whole announced size (up to max_server_message_bytes, 256 MiB)
+// as soon as the size varint arrived; memory must follow the bytes that came instead.
+TEST(WireFraming, TheBufferGrowsWithTheBytesThatArriveNotWithTheAnnouncedSize) {
+    struct Case {
+        const char* legend;
+        std::size_t announced_bytes;
+        std::size_t sent_bytes;  // of the body, after the size varint
+        std::size_t chunk_bytes;
+    };
+    const Case cases[] = {
+        {"256 MiB announced, 3 bytes sent", max_server_message_bytes, 3, 3},
+        {"256 MiB announced, 100 KB sent in 4 KiB reads", max_server_message_bytes, 100000, 4096},
+        {"1 MiB announced and sent whole in 4 KiB reads", 1U << 20U, 1U << 20U, 4096},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        FrameReader r{max_server_message_bytes};
+        std::string header;
+        append_varint(header, c.announced_bytes);
+        auto space = r.prepare();
+        std::copy(header.begin(), header.end(), space.begin());
+        r.commit(header.size());
+        ASSERT_EQ(r.next().status, FrameReader::Status::need_more);
+        std::size_t sent = 0;
+        while (sent < c.sent_bytes) {
+            const std::size_t n = std::min(c.chunk_bytes, c.sent_bytes - sent);
+            space = r.prepare(n);
+            ASSERT_GE(space.size(), n);
+            std::fill_n(space.begin(), n, std::uint8_t{'x'});
+            r.commit(n);
+            sent += n;
+            // Within a small factor of what has arrived, whatever was announced.
+            ASSERT_LE(r.capacity(), 4 * (header.size() + sent + 4096)) << "after " << sent;
+        }
+        const FrameReader::Next n = r.next();
+        if (c.sent_bytes == c.announced_bytes) {
+            ASSERT_EQ(n.status, FrameReader::Status::message);
+            EXPECT_EQ(n.body.size(), c.announced_bytes);
+        } else {
+            EXPECT_EQ(n.status, FrameReader::Status::need_more);
+            EXPECT_EQ(r.missing(), c.announced_bytes - c.sent_bytes);
+        }
+    }
 }
 
 TEST(WireFraming, ErrorCodesNameTheirReason) {
