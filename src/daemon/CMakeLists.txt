@@ -2,13 +2,13 @@
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(wake_daemon tracker.cpp)
+add_library(wake_daemon tracker.cpp http_request.cpp)
 add_library(wake::daemon ALIAS wake_daemon)
 target_include_directories(wake_daemon PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wake_daemon PUBLIC wake::model wake::codec)
 wake_target_defaults(wake_daemon)
 
-add_library(wake_daemon_core daemon.cpp daemon_config.cpp metrics_server.cpp)
+add_library(wake_daemon_core daemon.cpp daemon_config.cpp metrics_server.cpp protobuf_log.cpp)
 target_link_libraries(wake_daemon_core PUBLIC wake::daemon wake::ingest wake::stream wake::config
                       spdlog::spdlog)
 wake_target_defaults(wake_daemon_core)

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "config/config_error.hpp"
+#include "daemon/protobuf_log.hpp"
 #include "stream/stream_uri.hpp"
 
 namespace wake::daemon {
@@ -57,6 +58,7 @@ bool Daemon::start(std::string& error) {
     const auto stream_ep = tcp_endpoint(config_.stream, error);
     if (!stream_ep) return false;
     stream_ = std::make_unique<stream::StreamServer>(
+        // The limits' defaults are documented in stream_server.hpp and docs/daemon.md.
         io_.get_executor(), *stream_ep, stream::StreamServerOptions{},
         [](stream::LogLevel level, std::string_view line) {
             if (level == stream::LogLevel::warn) {
@@ -68,22 +70,23 @@ bool Daemon::start(std::string& error) {
             }
         });
     if (const std::error_code ec = stream_->start()) {
-        error = config_.stream + ": " + ec.message();
+        error = "stream " + config_.stream + ": cannot listen: " + ec.message();
         return false;
     }
     if (!config_.metrics.empty()) {
         const auto metrics_ep = tcp_endpoint(config_.metrics, error);
         if (!metrics_ep) return false;
-        metrics_ = std::make_unique<MetricsServer>(io_.get_executor(), *metrics_ep,
-                                                   [this] { return metrics_text(); });
+        metrics_ = std::make_unique<MetricsServer>(
+            io_.get_executor(), *metrics_ep, [this] { return metrics_text(); },
+            MetricsServerOptions{});
         if (const std::error_code ec = metrics_->start()) {
-            error = config_.metrics + ": " + ec.message();
+            error = "metrics " + config_.metrics + ": cannot listen: " + ec.message();
             return false;
         }
     }
     for (const auto& s : sources_) {
         if (const std::error_code ec = s->start()) {
-            error = s->name() + ": " + ec.message();
+            error = "source " + s->name() + ": cannot listen: " + ec.message();
             return false;
         }
     }
@@ -337,6 +340,40 @@ std::string Daemon::metrics_text() const {
                          "\"");
         }
     }
+    if (stream_) {
+        const stream::StreamServerStats st = stream_->stats();
+        m.family("wake_stream_accept_errors_total", "counter",
+                 "Failed accepts on the stream port (EMFILE: descriptors exhausted)");
+        m.sample("wake_stream_accept_errors_total", static_cast<double>(st.accept_errors));
+        m.family("wake_stream_log_lines_suppressed_total", "counter",
+                 "Stream log lines about peers left out by the rate limit");
+        m.sample("wake_stream_log_lines_suppressed_total",
+                 static_cast<double>(st.log_lines_suppressed));
+    }
+    if (metrics_) {
+        const MetricsServerStats ms = metrics_->stats();
+        m.family("wake_metrics_scrapes_total", "counter", "Requests for /metrics answered");
+        m.sample("wake_metrics_scrapes_total", static_cast<double>(ms.scrapes));
+        m.family("wake_metrics_connections", "gauge", "Metrics connections open");
+        m.sample("wake_metrics_connections", static_cast<double>(ms.connections_open));
+        m.family("wake_metrics_accept_errors_total", "counter",
+                 "Failed accepts on the metrics port (EMFILE: descriptors exhausted)");
+        m.sample("wake_metrics_accept_errors_total", static_cast<double>(ms.accept_errors));
+        m.family("wake_metrics_rejects_total", "counter",
+                 "Metrics connections ended without a scrape, per reason");
+        for (std::size_t r = 0; r < metrics_reject_count; ++r) {
+            m.sample("wake_metrics_rejects_total", static_cast<double>(ms.rejects[r]),
+                     std::string{"reason=\""} + metrics_reject_name(static_cast<MetricsReject>(r)) +
+                         "\"");
+        }
+    }
+    const ProtobufLogStats pl = protobuf_log_stats();
+    m.family("wake_protobuf_log_messages_total", "counter",
+             "Lines libprotobuf logged (invalid UTF-8 strings in input), written or not");
+    m.sample("wake_protobuf_log_messages_total", static_cast<double>(pl.messages));
+    m.family("wake_protobuf_log_suppressed_total", "counter",
+             "Lines of libprotobuf left out of the log by the rate limit");
+    m.sample("wake_protobuf_log_suppressed_total", static_cast<double>(pl.suppressed));
     m.family("wake_config_reloads_total", "counter", "SIGHUP reloads");
     m.sample("wake_config_reloads_total", static_cast<double>(reloads_));
     return m.str();

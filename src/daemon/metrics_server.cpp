@@ -1,33 +1,182 @@
 // Metrics endpoint; see metrics_server.hpp.
 #include "daemon/metrics_server.hpp"
 
-#include <array>
+#include <algorithm>
 #include <cstdio>
-#include <memory>
 
-#include <asio/read_until.hpp>
-#include <asio/streambuf.hpp>
+#include <spdlog/spdlog.h>
 #include <asio/write.hpp>
 
 namespace wake::daemon {
 
+const char* metrics_reject_name(MetricsReject r) noexcept {
+    switch (r) {
+        case MetricsReject::timeout:
+            return "timeout";
+        case MetricsReject::too_many:
+            return "too_many";
+        case MetricsReject::bad_request:
+            return "bad_request";
+        case MetricsReject::too_long:
+            return "too_long";
+        case MetricsReject::not_found:
+            return "not_found";
+        case MetricsReject::bad_method:
+            return "bad_method";
+        case MetricsReject::closed_early:
+            return "closed_early";
+    }
+    return "?";
+}
+
+// One connection: read the head (bounded in bytes and in time), answer, close. Owned by the
+// server's list while open; its pending handlers keep it alive after that and find it done.
+class MetricsServer::Exchange : public std::enable_shared_from_this<Exchange> {
+public:
+    Exchange(MetricsServer& server, asio::ip::tcp::socket socket)
+        : server_(&server), socket_(std::move(socket)), deadline_(socket_.get_executor()) {}
+
+    void start() {
+        deadline_.expires_after(server_->options_.request_timeout);
+        deadline_.async_wait([self = shared_from_this()](const std::error_code& ec) {
+            if (ec || self->done_) return;
+            self->end(MetricsReject::timeout);
+        });
+        read();
+    }
+
+    /// The server is going away: close without reporting back.
+    void detach() noexcept {
+        done_ = true;
+        server_ = nullptr;
+        deadline_.cancel();
+        std::error_code ignored;
+        socket_.close(ignored);
+    }
+
+private:
+    static constexpr std::size_t read_chunk_bytes = 1024;
+
+    void read() {
+        // One byte past the limit, so that a head of exactly the limit without its end shows
+        // as too long rather than waiting for more.
+        const std::size_t limit = server_->options_.max_head_bytes + 1;
+        const std::size_t have = request_.size();
+        const std::size_t room = std::min(read_chunk_bytes, limit - have);
+        request_.resize(have + room);
+        socket_.async_read_some(
+            asio::buffer(request_.data() + have, room),
+            [self = shared_from_this(), have](const std::error_code& ec, std::size_t n) {
+                self->on_read(ec, have, n);
+            });
+    }
+
+    void on_read(const std::error_code& ec, std::size_t had, std::size_t n) {
+        if (done_) return;
+        request_.resize(had + n);
+        if (ec) {
+            end(MetricsReject::closed_early);
+            return;
+        }
+        const HttpRequestHead head =
+            parse_http_request_head(request_, server_->options_.max_head_bytes);
+        switch (head.status) {
+            case HttpHeadStatus::incomplete:
+                read();
+                return;
+            case HttpHeadStatus::too_long:
+                reject(MetricsReject::too_long, "431 Request Header Fields Too Large");
+                return;
+            case HttpHeadStatus::bad_request_line:
+            case HttpHeadStatus::bad_version:
+            case HttpHeadStatus::bad_header:
+                reject(MetricsReject::bad_request, "400 Bad Request");
+                return;
+            case HttpHeadStatus::complete:
+                break;
+        }
+        if (head.method != "GET") {
+            reject(MetricsReject::bad_method, "405 Method Not Allowed");
+        } else if (head.path != "/metrics") {
+            reject(MetricsReject::not_found, "404 Not Found", "see /metrics\n");
+        } else {
+            ++server_->stats_.scrapes;
+            respond("200 OK", server_->render_());
+        }
+    }
+
+    void reject(MetricsReject why, const char* status, std::string body = {}) {
+        server_->count(why);
+        respond(status, std::move(body));
+    }
+
+    void respond(const char* status, std::string body) {
+        response_ = std::string{"HTTP/1.0 "} + status +
+                    "\r\nContent-Type: text/plain; version=0.0.4\r\nContent-Length: " +
+                    std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;
+        asio::async_write(socket_, asio::buffer(response_),
+                          [self = shared_from_this()](const std::error_code&, std::size_t) {
+                              if (self->done_) return;
+                              std::error_code ignored;
+                              self->socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
+                              self->close();
+                          });
+    }
+
+    void end(MetricsReject why) {
+        if (server_ != nullptr) server_->count(why);
+        close();
+    }
+
+    void close() {
+        if (done_) return;
+        done_ = true;
+        deadline_.cancel();
+        std::error_code ignored;
+        socket_.close(ignored);
+        MetricsServer* server = server_;
+        server_ = nullptr;
+        if (server != nullptr) server->finish(*this);  // may drop the list's reference to this
+    }
+
+    MetricsServer* server_;
+    asio::ip::tcp::socket socket_;
+    asio::steady_timer deadline_;
+    std::string request_;
+    std::string response_;
+    bool done_ = false;
+};
+
 MetricsServer::MetricsServer(asio::any_io_executor executor, asio::ip::tcp::endpoint listen,
-                             std::function<std::string()> render)
-    : acceptor_(executor), render_(std::move(render)) {
-    std::error_code ec;
-    acceptor_.open(listen.protocol(), ec);
-    if (!ec) acceptor_.set_option(asio::ip::tcp::acceptor::reuse_address(true), ec);
-    if (!ec) acceptor_.bind(listen, ec);
+                             std::function<std::string()> render, MetricsServerOptions options)
+    : executor_(std::move(executor)),
+      listen_(std::move(listen)),
+      render_(std::move(render)),
+      options_(options),
+      acceptor_(executor_),
+      accept_retry_(executor_) {}
+
+MetricsServer::~MetricsServer() {
+    stop();
 }
 
 std::error_code MetricsServer::start() {
-    if (!acceptor_.is_open()) return std::make_error_code(std::errc::bad_file_descriptor);
+    // Everything happens here, so that a failure can only be reported, never half-done: a
+    // socket that failed to bind must not reach listen(), which would bind it to the wildcard
+    // address on a port of the kernel's choosing.
     std::error_code ec;
-    acceptor_.listen(asio::socket_base::max_listen_connections, ec);
+    acceptor_.open(listen_.protocol(), ec);
     if (ec) return ec;
-    // A bind failure in the constructor shows as an unbound acceptor here.
-    const auto ep = acceptor_.local_endpoint(ec);
-    if (ec || ep.port() == 0) return ec ? ec : std::make_error_code(std::errc::address_in_use);
+    // A restarted daemon must not wait out TIME_WAIT of its previous run's scrapes. On Linux
+    // this never lets two listeners share a port.
+    acceptor_.set_option(asio::ip::tcp::acceptor::reuse_address(true), ec);
+    if (!ec) acceptor_.bind(listen_, ec);
+    if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
+    if (ec) {
+        std::error_code ignored;
+        acceptor_.close(ignored);
+        return ec;
+    }
     accept();
     return {};
 }
@@ -35,6 +184,9 @@ std::error_code MetricsServer::start() {
 void MetricsServer::stop() noexcept {
     std::error_code ignored;
     acceptor_.close(ignored);
+    accept_retry_.cancel();
+    for (const auto& e : exchanges_) e->detach();
+    exchanges_.clear();
 }
 
 asio::ip::tcp::endpoint MetricsServer::local_endpoint() const {
@@ -42,53 +194,53 @@ asio::ip::tcp::endpoint MetricsServer::local_endpoint() const {
     return acceptor_.local_endpoint(ec);
 }
 
-namespace {
+MetricsServerStats MetricsServer::stats() const {
+    MetricsServerStats s = stats_;
+    s.connections_open = exchanges_.size();
+    return s;
+}
 
-struct Exchange : std::enable_shared_from_this<Exchange> {
-    explicit Exchange(asio::ip::tcp::socket s) : socket(std::move(s)) {}
-    asio::ip::tcp::socket socket;
-    asio::streambuf request{8192};  // a request line and headers; more is not a scrape
-    std::string response;
-};
-
-}  // namespace
+void MetricsServer::finish(Exchange& exchange) {
+    std::erase_if(exchanges_,
+                  [&](const std::shared_ptr<Exchange>& p) { return p.get() == &exchange; });
+}
 
 void MetricsServer::accept() {
-    acceptor_.async_accept([this](const std::error_code& ec, asio::ip::tcp::socket socket) {
-        if (ec == asio::error::operation_aborted || !acceptor_.is_open()) return;
-        if (!ec) {
-            auto ex = std::make_shared<Exchange>(std::move(socket));
-            asio::async_read_until(
-                ex->socket, ex->request, "\r\n\r\n",
-                [this, ex](const std::error_code& read_ec, std::size_t) {
-                    if (read_ec) return;  // closed, or a request over 8 KiB: drop it
-                    std::istream in{&ex->request};
-                    std::string method;
-                    std::string path;
-                    in >> method >> path;
-                    std::string body;
-                    std::string status = "200 OK";
-                    if (method != "GET") {
-                        status = "405 Method Not Allowed";
-                    } else if (path == "/metrics" || path.rfind("/metrics?", 0) == 0) {
-                        body = render_();
-                        ++scrapes_;
-                    } else {
-                        status = "404 Not Found";
-                        body = "see /metrics\n";
-                    }
-                    ex->response = "HTTP/1.0 " + status +
-                                   "\r\nContent-Type: text/plain; version=0.0.4\r\n"
-                                   "Content-Length: " +
-                                   std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" +
-                                   body;
-                    asio::async_write(ex->socket, asio::buffer(ex->response),
-                                      [ex](const std::error_code&, std::size_t) {
-                                          std::error_code ignored;
-                                          ex->socket.shutdown(asio::ip::tcp::socket::shutdown_both,
-                                                              ignored);
-                                      });
-                });
+    acceptor_.async_accept([this, alive = std::weak_ptr<char>(alive_)](
+                               const std::error_code& ec, asio::ip::tcp::socket socket) {
+        if (alive.expired() || ec == asio::error::operation_aborted || !acceptor_.is_open()) {
+            return;
+        }
+        if (ec) {
+            // EMFILE leaves the pending connection in the backlog, so the next accept fails
+            // at once: without the pause this loop took a whole core. One line when accepts
+            // start failing, one when they recover.
+            ++stats_.accept_errors;
+            if (!accept_failing_) {
+                accept_failing_ = true;
+                failing_since_ = stats_.accept_errors - 1;
+                spdlog::warn("metrics: accept failed: {}; retrying every {} ms", ec.message(),
+                             options_.accept_retry_delay.count());
+            }
+            accept_retry_.expires_after(options_.accept_retry_delay);
+            accept_retry_.async_wait([this, alive](const std::error_code& wait_ec) {
+                if (!alive.expired() && !wait_ec && acceptor_.is_open()) accept();
+            });
+            return;
+        }
+        if (accept_failing_) {
+            accept_failing_ = false;
+            spdlog::info("metrics: accepting again after {} failed accept(s)",
+                         stats_.accept_errors - failing_since_);
+        }
+        if (exchanges_.size() >= options_.max_connections) {
+            count(MetricsReject::too_many);
+            std::error_code ignored;
+            socket.close(ignored);
+        } else {
+            auto exchange = std::make_shared<Exchange>(*this, std::move(socket));
+            exchanges_.push_back(exchange);
+            exchange->start();
         }
         accept();
     });

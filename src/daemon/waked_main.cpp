@@ -12,6 +12,7 @@
 
 #include "config/config_error.hpp"
 #include "daemon/daemon.hpp"
+#include "daemon/protobuf_log.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"waked: live ship state in, ship wakes out"};
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
     auto logger = spdlog::stderr_color_mt("waked");
     spdlog::set_default_logger(logger);
     spdlog::set_level(spdlog::level::from_str(log_level));
+    // Before anything parses: libprotobuf would otherwise write a line per bad string.
+    wake::daemon::install_protobuf_log_handler();
 
     wake::daemon::DaemonConfig config;
     try {
@@ -53,9 +56,11 @@ int main(int argc, char** argv) {
     asio::io_context io{1};
     wake::daemon::Daemon daemon{io, std::move(config)};
     std::string error;
+    // A listener that cannot be had (port in use, address not local) is a start-up error
+    // like a configuration error: status 2, naming the URI and why, and nothing left open.
     if (!daemon.start(error)) {
         spdlog::error("cannot start: {}", error);
-        return 1;
+        return 2;
     }
     std::cout << daemon.ready_line() << std::endl;
     io.run();

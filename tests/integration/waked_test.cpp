@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include <asio/connect.hpp>
+#include <asio/ip/udp.hpp>
 #include <asio/read.hpp>
 #include <asio/write.hpp>
 
@@ -412,6 +413,95 @@ TEST(Waked, AcceptsIec61162450AndShipStateDatagrams) {
         const std::string body = http_get(w.metrics_port, "/metrics");
         EXPECT_TRUE(std::isnan(metric(body, "wake_rejects_total{"))) << body;
     }
+}
+
+// A port already taken is a start-up error for every listener: status 2, a line naming the URI
+// and why, no readiness line. It used to be, for metrics, a fallback to 0.0.0.0 on a random
+// port (`waked ready ... metrics=http://0.0.0.0:45297`).
+TEST(Waked, APortInUseExitsTwoNamingIt) {
+    struct Case {
+        const char* legend;
+        const char* option;  // the waked option given the taken port
+        const char* scheme;
+        bool udp;
+    };
+    const Case cases[] = {
+        {"stream port taken", "--stream", "tcp", false},
+        {"metrics port taken", "--metrics", "http", false},
+        {"source port taken", "--source", "udp", true},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        asio::io_context io;
+        // Held by this test for the whole case: a listening TCP socket or a bound UDP one.
+        asio::ip::tcp::acceptor tcp{io};
+        asio::ip::udp::socket udp{io};
+        std::uint16_t port = 0;
+        if (c.udp) {
+            udp.open(asio::ip::udp::v4());
+            udp.bind({asio::ip::address_v4::loopback(), 0});
+            port = udp.local_endpoint().port();
+        } else {
+            tcp.open(asio::ip::tcp::v4());
+            tcp.bind({asio::ip::address_v4::loopback(), 0});
+            tcp.listen();
+            port = tcp.local_endpoint().port();
+        }
+        const std::string uri = std::string{c.scheme} + "://127.0.0.1:" + std::to_string(port);
+        std::vector<std::string> argv = {
+            waked_bin,   "--config",           "/dev/null", "--stream",         "tcp://127.0.0.1:0",
+            "--metrics", "http://127.0.0.1:0", "--source",  "udp://127.0.0.1:0"};
+        for (std::size_t i = 0; i + 1 < argv.size(); ++i) {
+            if (argv[i] == c.option) argv[i + 1] = uri;
+        }
+        const fs::path dir =
+            fs::temp_directory_path() / ("waked-port-" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+        Process p{argv, (dir / "err.log").string()};
+        const auto line = p.read_line(10s);
+        EXPECT_FALSE(line.has_value()) << "printed: " << *line;
+        const auto status = p.wait_exit(10s);
+        ASSERT_TRUE(status.has_value());
+        ASSERT_TRUE(WIFEXITED(*status));
+        EXPECT_EQ(WEXITSTATUS(*status), 2);
+        std::ifstream err{dir / "err.log"};
+        const std::string text{std::istreambuf_iterator<char>{err}, {}};
+        EXPECT_NE(text.find("cannot start"), std::string::npos) << text;
+        EXPECT_NE(text.find(uri + ": cannot listen: Address already in use"), std::string::npos)
+            << text;
+    }
+}
+
+// libprotobuf writes an ERROR line for every string that is not UTF-8, and the stream server a
+// line per client: 300 clients sending such a Subscribe must leave a few lines, counted.
+TEST(Waked, InvalidUtf8SubscribesAreGarbageAndTheLogStaysBounded) {
+    Waked w = start_waked();
+    ASSERT_NE(w.stream_port, 0);
+    // ClientMessage{subscribe: Subscribe{vessel_keys: "\xFF\xFEkey"}}, delimited.
+    const std::string bad = std::string{"\x09\x0A\x07\x0A\x05\xFF\xFEkey", 10};
+    constexpr int clients = 300;
+    for (int i = 0; i < clients; ++i) {
+        asio::io_context io;
+        asio::ip::tcp::socket s{io};
+        s.connect({asio::ip::address_v4::loopback(), w.stream_port});
+        asio::write(s, asio::buffer(bad));
+        char byte = 0;
+        std::error_code ec;
+        s.read_some(asio::buffer(&byte, 1), ec);  // the server closes it
+        EXPECT_TRUE(ec == asio::error::eof || ec == asio::error::connection_reset) << ec.message();
+    }
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"unparseable\"}"), clients)
+        << body;
+    EXPECT_GE(metric(body, "wake_protobuf_log_messages_total"), clients);
+    EXPECT_GT(metric(body, "wake_protobuf_log_suppressed_total"), 0.0);
+    w.proc->signal(SIGTERM);
+    ASSERT_TRUE(w.proc->wait_exit(10s).has_value());
+    std::ifstream err{w.dir / "stderr.log"};
+    std::size_t lines = 0;
+    for (std::string line; std::getline(err, line);) ++lines;
+    // One a client would be 600 stream lines and 300 of libprotobuf.
+    EXPECT_LT(lines, 100U);
 }
 
 TEST(Waked, ConfigErrorsExitTwoBeforeAnySocketOpens) {

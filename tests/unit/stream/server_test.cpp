@@ -593,7 +593,9 @@ TEST(StreamServer, UnsubscribedConnectionsMakeRoomAndSubscribedOnesKeepTheirSlot
         }
         if (c.counted == DisconnectReason::evicted_unsubscribed) {
             EXPECT_TRUE(idle.front()->closed_by_server(f.io)) << "the oldest idle one goes";
-            for (const ClientStats& cs : f.server.client_stats()) EXPECT_NE(cs.id, oldest_idle_id);
+            for (const ClientStats& cs : f.server.client_stats()) {
+                EXPECT_NE(cs.id, oldest_idle_id);
+            }
         }
         EXPECT_EQ(f.subscribed_count(), c.subscribed) << "no subscriber ever makes room";
         if (c.admitted) {
