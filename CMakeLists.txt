@@ -9,6 +9,12 @@ option(WAKE_WERROR "Treat compiler warnings as errors" OFF)
 option(WAKE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(WAKE_BUILD_TESTS "Build the test suite" ON)
 option(WAKE_BUILD_BENCH "Build the benchmarks (not run by the test suite)" ON)
+# The `fuzz` preset: libFuzzer targets (tests/fuzz) with clang, every library they link built
+# with ASan, UBSan and coverage instrumentation. Their corpus replays are built without it too.
+option(WAKE_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(WAKE_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WAKE_BUILD_FUZZ needs clang (cmake --preset fuzz)")
+endif()
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
@@ -44,6 +50,10 @@ add_subdirectory(tools/wake-decode)
 if(WAKE_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+if(WAKE_BUILD_TESTS OR WAKE_BUILD_FUZZ)
+    enable_testing()
+    add_subdirectory(tests/fuzz)
 endif()
 if(WAKE_BUILD_BENCH)
     add_subdirectory(tests/bench)

@@ -4,7 +4,12 @@
 #   tools/wake.sh demo    install what is missing, build, start waked, feed it the harbour
 #                         scenario from wake-bridge-sim, and write wake-tap's top view after
 #                         30 simulated seconds (and wake-snapshot's, from the model alone)
-#   tools/wake.sh test    install what is missing, build, run the whole CTest suite
+#   tools/wake.sh test    install what is missing, build, run the whole CTest suite (which
+#                         replays every fuzz target's corpus and regressions: label `fuzz`)
+#   tools/wake.sh fuzz [SECONDS]
+#                         install clang if missing, build the `fuzz` preset into build/fuzz and
+#                         run each libFuzzer target for SECONDS (default 60); new corpus
+#                         entries and crashes go to out/fuzz/ (docs/reliability.md)
 #   tools/wake.sh bench   build and run the benchmarks (docs/performance.md)
 #   tools/wake.sh build   install what is missing and build only
 #
@@ -26,11 +31,18 @@ packages=(
     iproute2 util-linux  # ip and unshare: the multicast test's own network namespace
 )
 
+# What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.
+fuzz_packages=(clang-14 libclang-rt-14-dev)
+fuzz_targets=(codec_decoder ship_state_datagram client_message server_message http_request
+              daemon_config scenario)
+
 log() { printf 'wake.sh: %s\n' "$*" >&2; }
 
+# ensure_packages [PACKAGE...]: installs those missing (default: the build's own list).
 ensure_packages() {
     local missing=() p
-    for p in "${packages[@]}"; do
+    [ $# -gt 0 ] || set -- "${packages[@]}"
+    for p in "$@"; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
     done
     [ ${#missing[@]} -eq 0 ] && return 0
@@ -102,6 +114,37 @@ run_tests() {
     ctest --preset release -j "$(nproc)" --timeout 600
 }
 
+fuzz() {
+    local seconds=${1:-60}
+    ensure_packages "${packages[@]}" "${fuzz_packages[@]}"
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz
+    local out="$root/out/fuzz" t d
+    for t in "${fuzz_targets[@]}"; do
+        mkdir -p "$out/corpus/$t" "$out/crashes/$t"
+        # The first directory is where libFuzzer writes what it finds; the rest it only reads.
+        local dirs=("$out/corpus/$t") opts=()
+        for d in "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t"; do
+            [ -d "$d" ] && dirs+=("$d")
+        done
+        if [ "$t" = codec_decoder ]; then
+            # Real captures, read where they lie (never copied into the tree).
+            for d in ../shared/corpora/gpsd ../shared/corpora/gpsd-daemon; do
+                [ -d "$d" ] && dirs+=("$d")
+            done
+            opts+=(-dict=tests/fuzz/nmea.dict -max_len=4096)
+        fi
+        log "fuzzing $t for ${seconds} s"
+        build/fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$seconds" -print_final_stats=1 \
+            -artifact_prefix="$out/crashes/$t/" "${opts[@]}" "${dirs[@]}" \
+            > "$out/$t.log" 2>&1 || log "$t: a finding, see $out/$t.log and $out/crashes/$t/"
+        grep -E '^#[0-9]+ +DONE|^stat::number_of_executed_units|^stat::average_exec_per_sec' \
+            "$out/$t.log" | sed "s/^/  $t: /" >&2 || true
+    done
+    log "each crash found is a file in $out/crashes/<target>/: keep it in" \
+        "tests/fuzz/regressions/<target>/ with the fix"
+}
+
 bench() {
     build
     build/release/tests/bench/wake-bench-model "$@"
@@ -110,7 +153,8 @@ bench() {
 case "${1:-}" in
     demo) demo ;;
     test) run_tests ;;
+    fuzz) shift; fuzz "$@" ;;
     bench) shift; bench "$@" ;;
     build) build ;;
-    *) echo "usage: tools/wake.sh demo|test|bench|build" >&2; exit 2 ;;
+    *) echo "usage: tools/wake.sh demo|test|bench|build|fuzz [SECONDS]" >&2; exit 2 ;;
 esac

@@ -102,8 +102,12 @@ void apply_vessel_classes(const toml::table& doc, const std::string& file,
                 throw ConfigError(file, node.source().begin.line, path + "." + std::string{name},
                                   "expected a table");
             }
-            auto it = std::find_if(classes.begin(), classes.end(),
-                                   [&](const model::VesselClass& c) { return c.name == name; });
+            // Captured through a reference of its own: clang 14 (the fuzz preset's compiler)
+            // cannot capture a structured binding, which only C++20 allows.
+            const auto& class_name = name;
+            auto it =
+                std::find_if(classes.begin(), classes.end(),
+                             [&](const model::VesselClass& c) { return c.name == class_name; });
             if (it == classes.end()) {
                 model::VesselClass fresh = classes.front();
                 fresh.name = std::string{name};
