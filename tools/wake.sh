@@ -138,7 +138,7 @@ fuzz() {
         build/fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$seconds" -print_final_stats=1 \
             -artifact_prefix="$out/crashes/$t/" "${opts[@]}" "${dirs[@]}" \
             > "$out/$t.log" 2>&1 || log "$t: a finding, see $out/$t.log and $out/crashes/$t/"
-        grep -E '^#[0-9]+ +DONE|^stat::number_of_executed_units|^stat::average_exec_per_sec' \
+        grep -E '^#[0-9]+[[:space:]]+DONE|^stat::number_of_executed_units|^stat::average_exec_per_sec' \
             "$out/$t.log" | sed "s/^/  $t: /" >&2 || true
     done
     log "each crash found is a file in $out/crashes/<target>/: keep it in" \
