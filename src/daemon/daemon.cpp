@@ -78,7 +78,14 @@ bool Daemon::start(std::string& error) {
         if (!metrics_ep) return false;
         metrics_ = std::make_unique<MetricsServer>(
             io_.get_executor(), *metrics_ep, [this] { return metrics_text(); },
-            MetricsServerOptions{});
+            MetricsServerOptions{},
+            [](stream::LogLevel level, std::string_view line) {
+                if (level == stream::LogLevel::warn) {
+                    spdlog::warn("{}", line);
+                } else {
+                    spdlog::info("{}", line);
+                }
+            });
         if (const std::error_code ec = metrics_->start()) {
             error = "metrics " + config_.metrics + ": cannot listen: " + ec.message();
             return false;

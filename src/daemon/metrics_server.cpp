@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include <spdlog/spdlog.h>
 #include <asio/write.hpp>
 
 namespace wake::daemon {
@@ -148,11 +147,13 @@ private:
 };
 
 MetricsServer::MetricsServer(asio::any_io_executor executor, asio::ip::tcp::endpoint listen,
-                             std::function<std::string()> render, MetricsServerOptions options)
+                             std::function<std::string()> render, MetricsServerOptions options,
+                             stream::LogSink log)
     : executor_(std::move(executor)),
       listen_(std::move(listen)),
       render_(std::move(render)),
       options_(options),
+      log_(std::move(log)),
       acceptor_(executor_),
       accept_retry_(executor_) {}
 
@@ -219,8 +220,11 @@ void MetricsServer::accept() {
             if (!accept_failing_) {
                 accept_failing_ = true;
                 failing_since_ = stats_.accept_errors - 1;
-                spdlog::warn("metrics: accept failed: {}; retrying every {} ms", ec.message(),
-                             options_.accept_retry_delay.count());
+                if (log_) {
+                    log_(stream::LogLevel::warn,
+                         "metrics accept failed: " + ec.message() + "; retrying every " +
+                             std::to_string(options_.accept_retry_delay.count()) + " ms");
+                }
             }
             accept_retry_.expires_after(options_.accept_retry_delay);
             accept_retry_.async_wait([this, alive](const std::error_code& wait_ec) {
@@ -230,8 +234,12 @@ void MetricsServer::accept() {
         }
         if (accept_failing_) {
             accept_failing_ = false;
-            spdlog::info("metrics: accepting again after {} failed accept(s)",
-                         stats_.accept_errors - failing_since_);
+            if (log_) {
+                log_(stream::LogLevel::info,
+                     "metrics accepting again after " +
+                         std::to_string(stats_.accept_errors - failing_since_) +
+                         " failed accept(s)");
+            }
         }
         if (exchanges_.size() >= options_.max_connections) {
             count(MetricsReject::too_many);

@@ -24,6 +24,7 @@
 #include <asio/steady_timer.hpp>
 
 #include "daemon/http_request.hpp"
+#include "stream/stream_server.hpp"
 
 namespace wake::daemon {
 
@@ -70,7 +71,8 @@ class MetricsServer {
 public:
     /// `render` produces the body of /metrics when a scrape arrives.
     MetricsServer(asio::any_io_executor executor, asio::ip::tcp::endpoint listen,
-                  std::function<std::string()> render, MetricsServerOptions options = {});
+                  std::function<std::string()> render, MetricsServerOptions options = {},
+                  stream::LogSink log = {});
     ~MetricsServer();
     MetricsServer(const MetricsServer&) = delete;
     MetricsServer& operator=(const MetricsServer&) = delete;
@@ -96,6 +98,7 @@ private:
     asio::ip::tcp::endpoint listen_;
     std::function<std::string()> render_;
     MetricsServerOptions options_;
+    stream::LogSink log_;  // the daemon's logger; may be empty
     asio::ip::tcp::acceptor acceptor_;
     asio::steady_timer accept_retry_;
     std::vector<std::shared_ptr<Exchange>> exchanges_;

@@ -38,13 +38,15 @@ struct Fixture {
     explicit Fixture(MetricsServerOptions options = {})
         : server(
               io.get_executor(), {asio::ip::address_v4::loopback(), 0},
-              [] { return std::string{"wake_up 1\n"}; }, options) {
+              [] { return std::string{"wake_up 1\n"}; }, options,
+              [this](stream::LogLevel, std::string_view line) { log.emplace_back(line); }) {
         const std::error_code ec = server.start();
         EXPECT_FALSE(ec) << ec.message();
     }
     asio::ip::tcp::endpoint endpoint() const { return server.local_endpoint(); }
 
     asio::io_context io;
+    std::vector<std::string> log;
     MetricsServer server;
 };
 
@@ -186,6 +188,14 @@ TEST(MetricsServer, AcceptErrorsBackOffInsteadOfSpinning) {
     MetricsServerOptions options;
     options.accept_retry_delay = 50ms;
     Fixture f{options};
+    // One scrape first, with descriptors to spare: UBSan (dev preset) checks each virtual
+    // call's dynamic type once, and that first check opens a pipe, which would fail below and
+    // be reported as an invalid vptr. Its cache then serves the same calls without a pipe.
+    {
+        Peer scraper{f};
+        scraper.send("GET /metrics HTTP/1.0\r\n\r\n");
+        ASSERT_TRUE(scraper.response().has_value());
+    }
     asio::ip::tcp::socket waiting{f.io};
     waiting.connect(f.endpoint());
     rlimit saved{};
@@ -224,6 +234,10 @@ TEST(MetricsServer, AcceptErrorsBackOffInsteadOfSpinning) {
     read();
     ASSERT_TRUE(run_until(f.io, [&] { return closed; }));
     EXPECT_EQ(out.substr(0, 15), "HTTP/1.0 200 OK");
+    // One line when accepts started failing, one when they recovered: never one per error.
+    ASSERT_EQ(f.log.size(), 2U);
+    EXPECT_NE(f.log[0].find("metrics accept failed: "), std::string::npos) << f.log[0];
+    EXPECT_NE(f.log[1].find("metrics accepting again after "), std::string::npos) << f.log[1];
 }
 
 }  // namespace
