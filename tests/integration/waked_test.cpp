@@ -504,6 +504,40 @@ TEST(Waked, InvalidUtf8SubscribesAreGarbageAndTheLogStaysBounded) {
     EXPECT_LT(lines, 100U);
 }
 
+#ifdef WAKE_TAP_BIN
+// The example: with 300 idle connections held, the 65th connection on was refused and
+// a real wake-tap got "Connection reset by peer". Now idle connections only evict each other.
+TEST(Waked, AWakeTapIsServedWhileThreeHundredIdleConnectionsAreHeld) {
+    Waked w = start_waked();
+    ASSERT_NE(w.stream_port, 0);
+    asio::io_context io;
+    std::vector<std::unique_ptr<asio::ip::tcp::socket>> idle;
+    for (int i = 0; i < 300; ++i) {
+        idle.push_back(std::make_unique<asio::ip::tcp::socket>(io));
+        idle.back()->connect({asio::ip::address_v4::loopback(), w.stream_port});
+    }
+    // Until waked has taken them all: all but the last few evicted, none refused.
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    double evicted = 0;
+    while (std::chrono::steady_clock::now() < deadline && evicted < 300 - 16) {
+        evicted = metric(http_get(w.metrics_port, "/metrics"),
+                         "wake_stream_disconnects_total{reason=\"evicted_unsubscribed\"}");
+    }
+    ASSERT_GE(evicted, 300 - 16);
+    Process tap{{WAKE_TAP_BIN, "tcp://127.0.0.1:" + std::to_string(w.stream_port), "--frames", "3",
+                 "--timeout", "10"},
+                (w.dir / "tap.log").string()};
+    const auto status = tap.wait_exit(20s);
+    ASSERT_TRUE(status.has_value());
+    std::ifstream log{w.dir / "tap.log"};
+    const std::string text{std::istreambuf_iterator<char>{log}, {}};
+    EXPECT_EQ(WEXITSTATUS(*status), 0) << text;
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"too_many_clients\"}"), 0.0);
+    EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"too_many_from_address\"}"), 0.0);
+}
+#endif
+
 TEST(Waked, ConfigErrorsExitTwoBeforeAnySocketOpens) {
     const fs::path dir = fs::temp_directory_path() / ("waked-bad-" + std::to_string(::getpid()));
     fs::create_directories(dir);
