@@ -83,9 +83,14 @@ std::error_code UdpSource::start() {
         if (ec) return ec;
     }
     if (options_.receive_buffer_bytes > 0) {
-        socket_.set_option(asio::socket_base::receive_buffer_size(options_.receive_buffer_bytes),
-                           ec);
-        if (ec) return ec;
+        // SO_RCVBUFFORCE passes net.core.rmem_max where the process may (CAP_NET_ADMIN, as a
+        // daemon started by root); elsewhere SO_RCVBUF, which the kernel caps there.
+        const int bytes = options_.receive_buffer_bytes;
+        if (::setsockopt(socket_.native_handle(), SOL_SOCKET, SO_RCVBUFFORCE, &bytes,
+                         sizeof bytes) != 0) {
+            socket_.set_option(asio::socket_base::receive_buffer_size(bytes), ec);
+            if (ec) return ec;
+        }
     }
     // Linux: every datagram then carries the count of those the kernel dropped on this
     // socket for want of buffer space (socket(7), SO_RXQ_OVFL). Not fatal where missing.

@@ -19,8 +19,9 @@ struct UdpSourceOptions {
     std::string uri;                ///< udp://HOST:PORT
     bool require_checksum = false;  ///< reject sentences without `*hh`
     /// SO_RCVBUF in bytes; 0 leaves the kernel's default (net.core.rmem_default, often
-    /// 208 KiB: about 2,500 datagrams of Bridge Command's size). The kernel doubles it for its
-    /// bookkeeping and caps it at net.core.rmem_max unless the process may override that.
+    /// 208 KiB; a loopback datagram takes about 4.6 KiB of it whatever its size, so about 46
+    /// fit). The kernel doubles it for its bookkeeping and caps it at net.core.rmem_max unless
+    /// the process may override that (CAP_NET_ADMIN: SO_RCVBUFFORCE is tried first).
     int receive_buffer_bytes = 0;
     /// Passed on to the codec (accepted sentence length and so on).
     codec::DecoderOptions decoder{};

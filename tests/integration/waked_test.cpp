@@ -297,7 +297,12 @@ TEST(Waked, SighupReloadsAndKeepsClients) {
 }
 
 TEST(Waked, TracksTheBridgeSimulatorsFleetWithinAMetreAndDrawsWakesBehindIt) {
-    Waked w = start_waked();  // origin: the harbour scenario's
+    // The simulator sends its 100 datagrams at once (--speedup 0): more than the kernel's
+    // default receive queue holds on loopback (about 46) if waked is slow to read, as a debug
+    // build on a loaded machine is. A daemon fed in bursts gets a larger queue.
+    Waked w = start_waked(  // origin: the harbour scenario's
+        "sources = [\"udp://127.0.0.1:0\"]\n"
+        "[source.\"udp://127.0.0.1:0\"]\nreceive_buffer_bytes = 4194304\n");
     ASSERT_NE(w.stream_port, 0);
     Client client{w.stream_port, /*particles=*/true};
     // 5 s of the harbour scenario at 10 Hz, sent as fast as it can go: steps t = 0 … 4.9 s.
