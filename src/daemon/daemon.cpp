@@ -64,7 +64,7 @@ bool Daemon::start(std::string& error) {
     if (!stream_ep) return false;
     stream_ = std::make_unique<stream::StreamServer>(
         // The limits' defaults are documented in stream_server.hpp and docs/daemon.md.
-        io_.get_executor(), *stream_ep, stream::StreamServerOptions{},
+        io_.get_executor(), *stream_ep, config_.stream_options,
         [](stream::LogLevel level, std::string_view line) {
             if (level == stream::LogLevel::warn) {
                 spdlog::warn("stream: {}", line);
@@ -83,7 +83,7 @@ bool Daemon::start(std::string& error) {
         if (!metrics_ep) return false;
         metrics_ = std::make_unique<MetricsServer>(
             io_.get_executor(), *metrics_ep, [this] { return metrics_text(); },
-            MetricsServerOptions{},
+            config_.metrics_options,
             [](stream::LogLevel level, std::string_view line) {
                 if (level == stream::LogLevel::warn) {
                     spdlog::warn("{}", line);

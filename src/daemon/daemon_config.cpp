@@ -1,6 +1,8 @@
 // waked's configuration; see daemon_config.hpp and config/waked.toml.
 #include "daemon/daemon_config.hpp"
 
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
 
 #include "config/loaders.hpp"
@@ -19,6 +21,15 @@ DaemonConfig load_daemon_config(const std::string& file) {
     double max_vessels = static_cast<double>(c.tracker.max_vessels);
     double seed = 1.0;
     double world_radius_km = c.tracker.world_radius_m / 1000.0;
+    stream::StreamServerOptions& so = c.stream_options;
+    auto stream_max_clients = static_cast<double>(so.max_clients);
+    auto stream_max_unsubscribed = static_cast<double>(so.max_unsubscribed_clients);
+    auto stream_max_per_address = static_cast<double>(so.max_clients_per_address);
+    double stream_subscribe_timeout_s = static_cast<double>(so.subscribe_timeout.count()) / 1e3;
+    double stream_write_stall_timeout_s = static_cast<double>(so.write_stall_timeout.count()) / 1e3;
+    auto metrics_max_connections = static_cast<double>(c.metrics_options.max_connections);
+    double metrics_request_timeout_s =
+        static_cast<double>(c.metrics_options.request_timeout.count()) / 1e3;
     bool sources_given = false;
     top.number("tick_hz", c.tick_hz, 1.0, 1000.0)
         .number("seed", seed, 0.0, 4294967295.0)
@@ -28,6 +39,13 @@ DaemonConfig load_daemon_config(const std::string& file) {
         .number("max_vessels", max_vessels, 1.0, 100000.0)
         .number("field_hold_s", c.tracker.field_hold_s, 0.0, 3600.0)
         .number("world_radius_km", world_radius_km, 1.0, 20000.0)
+        .number("stream_max_clients", stream_max_clients, 1.0, 10000.0)
+        .number("stream_max_unsubscribed", stream_max_unsubscribed, 1.0, 10000.0)
+        .number("stream_max_clients_per_address", stream_max_per_address, 1.0, 10000.0)
+        .number("stream_subscribe_timeout_s", stream_subscribe_timeout_s, 0.1, 3600.0)
+        .number("stream_write_stall_timeout_s", stream_write_stall_timeout_s, 0.1, 3600.0)
+        .number("metrics_max_connections", metrics_max_connections, 1.0, 10000.0)
+        .number("metrics_request_timeout_s", metrics_request_timeout_s, 0.1, 3600.0)
         .text("classes", classes_file)
         .table("origin",
                [&](const toml::table& t, const std::string& path) {
@@ -47,6 +65,16 @@ DaemonConfig load_daemon_config(const std::string& file) {
     c.seed = static_cast<std::uint64_t>(seed);
     c.tracker.max_vessels = static_cast<std::size_t>(max_vessels);
     c.tracker.world_radius_m = world_radius_km * 1000.0;
+    const auto ms = [](double seconds) {
+        return std::chrono::milliseconds{static_cast<std::int64_t>(seconds * 1e3)};
+    };
+    so.max_clients = static_cast<std::size_t>(stream_max_clients);
+    so.max_unsubscribed_clients = static_cast<std::size_t>(stream_max_unsubscribed);
+    so.max_clients_per_address = static_cast<std::size_t>(stream_max_per_address);
+    so.subscribe_timeout = ms(stream_subscribe_timeout_s);
+    so.write_stall_timeout = ms(stream_write_stall_timeout_s);
+    c.metrics_options.max_connections = static_cast<std::size_t>(metrics_max_connections);
+    c.metrics_options.request_timeout = ms(metrics_request_timeout_s);
     if (c.stream.rfind("tcp://", 0) != 0) top.fail("stream", "expected tcp://HOST:PORT");
     if (!c.metrics.empty() && c.metrics.rfind("http://", 0) != 0) {
         top.fail("metrics", "expected http://HOST:PORT or \"\"");

@@ -6,9 +6,11 @@
 #include <vector>
 
 #include "codec/framing.hpp"
+#include "daemon/metrics_server.hpp"
 #include "daemon/tracker.hpp"
 #include "model/geo_frame.hpp"
 #include "model/vessel_class.hpp"
+#include "stream/stream_server.hpp"
 
 namespace wake::daemon {
 
@@ -29,6 +31,9 @@ struct DaemonConfig {
     std::uint64_t seed = 1;
     std::string stream = "tcp://127.0.0.1:7878";
     std::string metrics = "http://127.0.0.1:9187";  ///< empty: no metrics endpoint
+    /// Connection limits of the two servers (stream_* and metrics_* keys).
+    stream::StreamServerOptions stream_options{};
+    MetricsServerOptions metrics_options{};
     double log_interval_s = 5.0;
     std::optional<model::Geodetic> origin;  ///< absent: the first position heard
     std::vector<SourceConfig> sources = {{"udp://127.0.0.1:10110"}};

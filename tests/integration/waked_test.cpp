@@ -691,3 +691,29 @@ TEST(Waked, DatagramsTheKernelDropsAreCounted) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Waked, TheStreamLimitsComeFromTheConfiguration) {
+    // stream_subscribe_timeout_s: a connection that never subscribes is closed after it.
+    Waked w = start_waked("stream_subscribe_timeout_s = 0.3\n");
+    ASSERT_NE(w.stream_port, 0);
+    asio::io_context io;
+    wake::stream::StreamClient silent{io};
+    ASSERT_FALSE(silent.connect(
+        asio::ip::tcp::endpoint{asio::ip::address_v4::loopback(), w.stream_port}, 5s));
+    // Within 3 s: the configured 0.3 s, not the default 5 s, closed it.
+    wake::v1::ServerMessage m;
+    const std::error_code ec = silent.read(m, 3s);
+    EXPECT_EQ(ec, asio::error::eof) << ec.message();
+    const std::string body = metrics_when(
+        w.metrics_port,
+        [](const std::string& b) {
+            return metric(b, "wake_stream_disconnects_total{reason=\"subscribe_timeout\"") >= 1.0;
+        },
+        5s);
+    EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"subscribe_timeout\""), 1.0)
+        << body;
+}
+
+}  // namespace
