@@ -204,15 +204,30 @@ void Tracker::apply_static(TrackedVessel& t, const codec::Observation& obs, int 
         const double beam = *obs.to_port_m + *obs.to_starboard_m;
         // AIS sends 0 for "not available" dimensions: only a whole hull counts.
         if (length > 0.0 && beam > 0.0) {
-            t.length_m = length;
-            t.beam_m = beam;
-            t.antenna_forward_m = 0.5 * (*obs.to_stern_m - *obs.to_bow_m);
-            t.antenna_starboard_m = 0.5 * (*obs.to_port_m - *obs.to_starboard_m);
-            mark(t.size, priority, now_s);
+            const double forward_m = 0.5 * (*obs.to_stern_m - *obs.to_bow_m);
+            const double starboard_m = 0.5 * (*obs.to_port_m - *obs.to_starboard_m);
             model::VesselObservation size;
             size.time_s = now_s;
             size.length_m = length;
             size.beam_m = beam;
+            model::WakeVessel* wv = fleet_.find(t.key);
+            if (t.has_position && wv != nullptr) {
+                // Static data after the last fix (AIS sends type 5 every 6 minutes, positions
+                // far more often, but in any order): the hull centre moves by the change of
+                // the antenna's offsets now, not at the next fix.
+                const model::Pose& pose = wv->vessel().pose();
+                const double df = forward_m - t.antenna_forward_m;
+                const double ds = starboard_m - t.antenna_starboard_m;
+                const double fe = std::sin(pose.heading_rad);
+                const double fn = std::cos(pose.heading_rad);
+                size.east_m = pose.east_m - df * fe - ds * fn;
+                size.north_m = pose.north_m - df * fn + ds * fe;
+            }
+            t.length_m = length;
+            t.beam_m = beam;
+            t.antenna_forward_m = forward_m;
+            t.antenna_starboard_m = starboard_m;
+            mark(t.size, priority, now_s);
             fleet_.observe(t.key, size);
         }
     }

@@ -48,19 +48,17 @@ struct WakedProcess {
     std::filesystem::path dir;  ///< its configuration and stderr.log
 };
 
-/// Starts `waked_bin` with `extra_config` and the origin at 51.95 N 4.05 E, one UDP source,
+/// Starts `waked_bin` with the configuration `config` (written as given), one UDP source,
 /// stream and metrics on ephemeral loopback ports, and waits for its readiness line.
-inline WakedProcess start_waked(const std::string& waked_bin,
-                                const std::string& extra_config = {}) {
+inline WakedProcess start_waked_with_config(const std::string& waked_bin,
+                                            const std::string& config) {
     using namespace std::chrono_literals;
     WakedProcess w;
     w.dir = std::filesystem::temp_directory_path() /
             ("waked-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
     std::filesystem::create_directories(w.dir);
     const auto cfg = w.dir / "waked.toml";
-    // The extra configuration first, so that it may set top-level keys as well as tables.
-    std::ofstream{cfg} << "log_interval_s = 0.5\n"
-                       << extra_config << "\n[origin]\nlat = 51.95\nlon = 4.05\n";
+    std::ofstream{cfg} << config;
     w.proc = std::make_unique<Process>(
         std::vector<std::string>{waked_bin, "--config", cfg.string(), "--source",
                                  "udp://127.0.0.1:0", "--stream", "tcp://127.0.0.1:0", "--metrics",
@@ -78,6 +76,14 @@ inline WakedProcess start_waked(const std::string& waked_bin,
         w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
     }
     return w;
+}
+
+/// start_waked_with_config with `extra_config` and the origin at 51.95 N 4.05 E.
+inline WakedProcess start_waked(const std::string& waked_bin,
+                                const std::string& extra_config = {}) {
+    // The extra configuration first, so that it may set top-level keys as well as tables.
+    return start_waked_with_config(waked_bin, "log_interval_s = 0.5\n" + extra_config +
+                                                  "\n[origin]\nlat = 51.95\nlon = 4.05\n");
 }
 
 }  // namespace wake::testing

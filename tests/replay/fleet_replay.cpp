@@ -38,7 +38,6 @@ using Clock = std::chrono::steady_clock;
 // Linux's default 208 KiB buffer, even at the kernel's per-datagram overhead.
 constexpr std::size_t batch_lines = 20;
 constexpr auto batch_deadline = 10s;
-constexpr auto ready_deadline = 10s;
 constexpr auto fleet_deadline = 5s;
 
 // Every class waked has built in: stale at once so that nothing is dead-reckoned after an
@@ -73,35 +72,13 @@ std::string config_text(const ReplayReference& ref) {
     return c.str();
 }
 
-/// waked with `config`, its source, stream and metrics on ephemeral loopback ports. The
-/// integration tests' start_waked() writes its own origin (51.95 N 4.05 E) into the
-/// configuration, which a replay cannot use: vessels farther than world_radius_km (100) from the
-/// origin are tracked but not modelled, and the local frame stops being a good picture of the
-/// sea long before that, so each reference fixes an origin near its log's area.
+/// waked with `config`, its source, stream and metrics on ephemeral loopback ports. Not the
+/// integration tests' start_waked(), which writes its own origin (51.95 N 4.05 E): vessels
+/// farther than world_radius_km (100) from the origin are tracked but not modelled, and the
+/// local frame stops being a good picture of the sea long before that, so each reference fixes
+/// an origin near its log's area.
 testing::WakedProcess start(const std::string& waked_bin, const std::string& config) {
-    testing::WakedProcess w;
-    w.dir = fs::temp_directory_path() /
-            ("waked-replay-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
-    fs::create_directories(w.dir);
-    const fs::path cfg = w.dir / "waked.toml";
-    std::ofstream{cfg} << config;
-    w.proc = std::make_unique<testing::Process>(
-        std::vector<std::string>{waked_bin, "--config", cfg.string(), "--source",
-                                 "udp://127.0.0.1:0", "--stream", "tcp://127.0.0.1:0", "--metrics",
-                                 "http://127.0.0.1:0"},
-        (w.dir / "stderr.log").string());
-    const auto line = w.proc->read_line(ready_deadline);
-    if (!line) return w;
-    const std::regex ready{
-        R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=udp://127\.0\.0\.1:(\d+) )"
-        R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
-    std::smatch m;
-    if (std::regex_match(*line, m, ready)) {
-        w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
-        w.source_port = static_cast<std::uint16_t>(std::stoi(m[2]));
-        w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
-    }
-    return w;
+    return testing::start_waked_with_config(waked_bin, config);
 }
 
 /// GET /metrics over HTTP/1.0 on loopback; the body, or nothing if the server did not answer

@@ -194,6 +194,32 @@ TEST(Tracker, AisDimensionsGiveSizeAndPutTheHullCentreOffTheAntenna) {
     EXPECT_EQ(r.tracker.find("244000001")->name, "LONG SHIP");
 }
 
+TEST(Tracker, StaticDataAfterTheFixMovesTheHullCentreAtOnce) {
+    // The other order: a position first, its type 5 later (and no position after it). The
+    // centre must not wait at the antenna for the next fix.
+    Rig r;
+    Observation pos = ais(244000001);
+    pos.lat_deg = 51.95;
+    pos.lon_deg = 4.05;  // the origin
+    pos.heading_true_deg = 0.0;
+    r.tracker.ingest(pos, r.gps, 0.0);
+    Observation st = ais(244000001);
+    st.to_bow_m = 150.0;
+    st.to_stern_m = 50.0;
+    st.to_port_m = 10.0;
+    st.to_starboard_m = 22.0;
+    r.tracker.ingest(st, r.gps, 0.5);
+    const model::Vessel& v = r.fleet.find("244000001")->vessel();
+    EXPECT_NEAR(v.pose().north_m, 50.0, 1e-6);
+    EXPECT_NEAR(v.pose().east_m, 6.0, 1e-6);
+    // A second report of the same dimensions changes nothing.
+    r.tracker.ingest(st, r.gps, 1.0);
+    EXPECT_NEAR(v.pose().north_m, 50.0, 1e-6);
+    EXPECT_NEAR(v.pose().east_m, 6.0, 1e-6);
+    const GeoPose g = r.tracker.geodetic(*r.tracker.find("244000001"), v.pose());
+    EXPECT_GT(g.lat_deg, 51.95) << "the hull centre's lat/lon, 50 m north of the antenna";
+}
+
 TEST(Tracker, KnownVesselTableGivesSizeAndClass) {
     Rig r;
     TrackerConfig cfg;
