@@ -401,9 +401,6 @@ std::string Daemon::metrics_text() const {
                          stream::disconnect_reason_name(static_cast<stream::DisconnectReason>(r)) +
                          "\"");
         }
-    }
-    if (stream_) {
-        const stream::StreamServerStats st = stream_->stats();
         m.family("wake_stream_accept_errors_total", "counter",
                  "Failed accepts on the stream port (EMFILE: descriptors exhausted)");
         m.sample("wake_stream_accept_errors_total", static_cast<double>(st.accept_errors));
