@@ -266,6 +266,29 @@ void Daemon::log_summaries() {
                      rejected - rejects_logged_[i], reasons);
         rejects_logged_[i] = rejected;
     }
+    // A full store cuts live particles short: the wake looks shorter than it should. Said once
+    // per vessel (and per emitter), not every interval, and at most a few lines per interval
+    // whatever the fleet: the rest wait for the next.
+    constexpr int max_recycling_lines = 8;
+    int lines = 0;
+    std::erase_if(recycling_logged_,
+                  [this](const std::string& key) { return fleet_.find(key.substr(2)) == nullptr; });
+    for (const auto& wv : fleet_.vessels()) {
+        for (int e = 0; e < model::emitter_count; ++e) {
+            const auto emitter = static_cast<model::Emitter>(e);
+            const model::ParticleStore& store = wv->store(emitter);
+            if (store.recycled() == 0 || lines == max_recycling_lines) continue;
+            // "<emitter digit>:<vessel key>"
+            std::string key = std::to_string(e) + ":" + wv->vessel().key();
+            if (!recycling_logged_.insert(std::move(key)).second) continue;
+            ++lines;
+            spdlog::warn(
+                "vessel {}: its {} store (capacity {}) is full; {} live particles cut "
+                "short so far, its wake is shorter than it should be",
+                wv->vessel().key(), model::emitter_name(emitter), store.capacity(),
+                store.recycled());
+        }
+    }
     log_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(config_.log_interval_s)));
     log_timer_.async_wait([this](const std::error_code& ec) {
@@ -346,20 +369,25 @@ std::string Daemon::metrics_text() const {
     m.sample("wake_vessel_evictions_total", static_cast<double>(tracker_.evictions()));
     m.family("wake_live_particles", "gauge", "Live particles, per emitter");
     std::uint64_t live[model::emitter_count] = {};
-    std::uint64_t recycled = 0;
     for (const auto& wv : fleet_.vessels()) {
         for (int e = 0; e < model::emitter_count; ++e) {
             live[e] += wv->store(static_cast<model::Emitter>(e)).live();
-            recycled += wv->store(static_cast<model::Emitter>(e)).recycled();
         }
     }
+    const auto emitter_label = [](int e) {
+        return std::string{"emitter=\""} + model::emitter_name(static_cast<model::Emitter>(e)) +
+               "\"";
+    };
     for (int e = 0; e < model::emitter_count; ++e) {
-        m.sample(
-            "wake_live_particles", static_cast<double>(live[e]),
-            std::string{"emitter=\""} + model::emitter_name(static_cast<model::Emitter>(e)) + "\"");
+        m.sample("wake_live_particles", static_cast<double>(live[e]), emitter_label(e));
     }
-    m.family("wake_particles_recycled_total", "counter", "Particles recycled from full stores");
-    m.sample("wake_particles_recycled_total", static_cast<double>(recycled));
+    m.family("wake_particles_recycled_total", "counter",
+             "Live particles cut short to make room in a full store, per emitter");
+    for (int e = 0; e < model::emitter_count; ++e) {
+        m.sample("wake_particles_recycled_total",
+                 static_cast<double>(fleet_.recycled(static_cast<model::Emitter>(e))),
+                 emitter_label(e));
+    }
     m.family("wake_tick_duration_seconds", "histogram", "Time spent in one simulation tick");
     std::uint64_t cumulative = 0;
     for (std::size_t b = 0; b < tick_buckets_s.size(); ++b) {

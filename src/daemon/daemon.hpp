@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <asio/io_context.hpp>
@@ -62,6 +63,8 @@ private:
     std::vector<std::unique_ptr<ingest::UdpSource>> sources_;
     std::vector<SourceInfo> source_info_;
     std::vector<std::uint64_t> rejects_logged_;  // per source, at the last summary
+    // "<emitter>:<vessel key>" of the stores whose recycling has been logged (once each).
+    std::unordered_set<std::string> recycling_logged_;
     std::unique_ptr<stream::StreamServer> stream_;
     std::unique_ptr<MetricsServer> metrics_;
     stream::Snapshot snapshot_;

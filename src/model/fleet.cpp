@@ -102,11 +102,24 @@ bool Fleet::remove(std::string_view key) {
     const auto it = index_.find(key);
     if (it == index_.end()) return false;
     const WakeVessel* gone = it->second;
+    forget(*gone);
     index_.erase(it);
     std::erase_if(vessels_,
                   [gone](const std::unique_ptr<WakeVessel>& v) { return v.get() == gone; });
     ++removed_;
     return true;
+}
+
+void Fleet::forget(const WakeVessel& v) noexcept {
+    for (int e = 0; e < emitter_count; ++e) {
+        recycled_by_removed_[e] += v.store(static_cast<Emitter>(e)).recycled();
+    }
+}
+
+std::uint64_t Fleet::recycled(Emitter e) const noexcept {
+    std::uint64_t n = recycled_by_removed_[static_cast<int>(e)];
+    for (const auto& v : vessels_) n += v->store(e).recycled();
+    return n;
 }
 
 void Fleet::observe(std::string_view key, const VesselObservation& obs) {
@@ -120,6 +133,7 @@ void Fleet::tick() {
     const auto before = vessels_.size();
     std::erase_if(vessels_, [&](const std::unique_ptr<WakeVessel>& v) {
         if (v->vessel().phase(now) != VesselPhase::removable) return false;
+        forget(*v);
         index_.erase(index_.find(v->vessel().key()));
         return true;
     });

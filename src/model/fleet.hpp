@@ -7,6 +7,7 @@
 // a curved trail). Time is the tick count times dt; wall time never enters (determinism).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -105,6 +106,9 @@ public:
     }
     [[nodiscard]] const VesselClass& find_class(std::string_view name) const noexcept;
     [[nodiscard]] std::uint64_t removed_vessels() const noexcept { return removed_; }
+    /// Particles recycled from full stores of `e` since the start, by every vessel the fleet
+    /// has had (those removed included, so the count never goes down).
+    [[nodiscard]] std::uint64_t recycled(Emitter e) const noexcept;
 
 private:
     std::span<const VesselClass> classes_;
@@ -112,7 +116,9 @@ private:
     SimClock clock_;
     std::uint32_t tick_ = 0;
     std::uint64_t removed_ = 0;
-    std::vector<std::unique_ptr<WakeVessel>> vessels_;  // in order of arrival: deterministic
+    std::uint64_t recycled_by_removed_[emitter_count]{};  // what removed vessels had recycled
+    void forget(const WakeVessel& v) noexcept;            // keeps its recycled counts
+    std::vector<std::unique_ptr<WakeVessel>> vessels_;    // in order of arrival: deterministic
     // Key → vessel, for constant-time look-ups with hundreds of vessels.
     std::unordered_map<std::string, WakeVessel*, KeyHash, std::equal_to<>> index_;
 };

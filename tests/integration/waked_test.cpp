@@ -717,3 +717,47 @@ TEST(Waked, TheStreamLimitsComeFromTheConfiguration) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Waked, ParticlesCutShortAreCountedPerEmitterAndLoggedOncePerVessel) {
+    // 64 ship-wave slots cannot hold a 10 kn wake: the store recycles live particles.
+    Waked w = start_waked("[class.default.ship_wave]\ncapacity = 64\n");
+    ASSERT_NE(w.stream_port, 0);
+    const std::string recycled = "wake_particles_recycled_total{emitter=\"ship_wave\"}";
+    std::string body = metrics_when(
+        w.metrics_port,
+        [&](const std::string& b) {
+            if (metric(b, recycled) > 0.0) return true;
+            udp_send(w.source_port, own_ship(45.0, 10.0));
+            return false;
+        },
+        10s);
+    ASSERT_GT(metric(body, recycled), 0.0) << body;
+    EXPECT_EQ(metric(body, "wake_particles_recycled_total{emitter=\"bow\"}"), 0.0) << body;
+    // Two summaries after it began (each bad datagram makes the next summary say so): the
+    // vessel's recycling is said once, not in each.
+    const auto read_log = [&] {
+        std::ifstream log{w.dir / "stderr.log"};
+        return std::string{std::istreambuf_iterator<char>{log}, {}};
+    };
+    const auto wait_for = [&](const std::string& text) {
+        const auto deadline = std::chrono::steady_clock::now() + 10s;
+        while (std::chrono::steady_clock::now() < deadline) {
+            if (read_log().find(text) != std::string::npos) return true;
+            (void)http_get(w.metrics_port, "/metrics");  // a bounded wait on the daemon
+        }
+        return false;
+    };
+    udp_send(w.source_port, "$HEHDT,300.0,T*00\r\n");
+    ASSERT_TRUE(wait_for("1 rejected since start"));
+    udp_send(w.source_port, "$HEHDT,300.0,T*00\r\n");
+    ASSERT_TRUE(wait_for("2 rejected since start"));
+    const std::string log = read_log();
+    const std::string line = "vessel own: its ship_wave store (capacity 64) is full";
+    const auto first = log.find(line);
+    ASSERT_NE(first, std::string::npos) << log;
+    EXPECT_EQ(log.find(line, first + 1), std::string::npos) << "said more than once:\n" << log;
+}
+
+}  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "model/fleet.hpp"
 #include "test_support.hpp"
 
 namespace wake::model {
@@ -141,6 +142,32 @@ TEST(Vessel, PoseTransformsRoundTrip) {
     const Pose north{0.0, 0.0, 0.0};
     EXPECT_NEAR(north.to_world({1.0, 0.0, 0.0}).y, 1.0, 1e-12);
     EXPECT_NEAR(north.to_world({0.0, 1.0, 0.0}).x, -1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace wake::model
+
+namespace wake::model {
+namespace {
+
+TEST(FleetRecycling, TheCountOfCutParticlesNeverGoesDown) {
+    // A vessel removed takes its stores with it; the fleet's count keeps what they recycled,
+    // so wake_particles_recycled_total stays a counter.
+    std::vector<VesselClass> classes = builtin_vessel_classes();
+    classes.front().ship_wave.capacity = 64;
+    Fleet fleet{classes, 1};
+    VesselObservation obs;
+    obs.east_m = 0.0;
+    obs.north_m = 0.0;
+    obs.heading_rad = 0.0;
+    obs.speed_mps = 8.0;
+    fleet.observe("small", obs);
+    for (int i = 0; i < 30; ++i) fleet.tick();
+    const std::uint64_t before = fleet.recycled(Emitter::ship_wave);
+    EXPECT_GT(before, 0U) << "64 slots cannot hold half a second of ship-wave spray";
+    EXPECT_EQ(before, fleet.find("small")->store(Emitter::ship_wave).recycled());
+    ASSERT_TRUE(fleet.remove("small"));
+    EXPECT_EQ(fleet.recycled(Emitter::ship_wave), before);
 }
 
 }  // namespace
