@@ -6,21 +6,11 @@
 #include <algorithm>
 #include <span>
 
-#include <google/protobuf/stubs/logging.h>
-
 #include "fuzz_support.hpp"
+#include "protobuf_quiet.hpp"
 #include "stream/subscription.hpp"
 #include "stream/wire.hpp"
 #include "wake/v1/stream.pb.h"
-
-namespace {
-// libprotobuf logs a line per invalid UTF-8 string it parses; at fuzzing rates that is most of
-// the run's time. waked rate-limits these lines (daemon/protobuf_log.hpp); here they go.
-const bool protobuf_log_silenced = [] {
-    google::protobuf::SetLogHandler(nullptr);
-    return true;
-}();
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::size_t piece_bytes = 1U + size % 61U;

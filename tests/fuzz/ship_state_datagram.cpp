@@ -3,19 +3,9 @@
 // datagram after the magic: a mutated magic would only exercise the one comparison.
 #include <string>
 
-#include <google/protobuf/stubs/logging.h>
-
 #include "fuzz_support.hpp"
 #include "ingest/ship_state_datagram.hpp"
-
-namespace {
-// libprotobuf logs a line per invalid UTF-8 string it parses; at fuzzing rates that is most of
-// the run's time. waked rate-limits these lines (daemon/protobuf_log.hpp); here they go.
-const bool protobuf_log_silenced = [] {
-    google::protobuf::SetLogHandler(nullptr);
-    return true;
-}();
-}  // namespace
+#include "protobuf_quiet.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::string datagram = "WKS1";
