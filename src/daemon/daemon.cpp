@@ -258,18 +258,32 @@ void Daemon::tick() {
     const auto t0 = std::chrono::steady_clock::now();
     take_observations();
     const auto work_t0 = std::chrono::steady_clock::now();
-    fleet_.tick(&workers_);
+    auto mark = work_t0;
+    const auto phase_done = [&](TickPhase p) {
+        const auto now = std::chrono::steady_clock::now();
+        phase_seconds_[static_cast<std::size_t>(p)] +=
+            std::chrono::duration<double>(now - mark).count();
+        mark = now;
+    };
+    phase_seconds_[static_cast<std::size_t>(TickPhase::ingest)] +=
+        std::chrono::duration<double>(work_t0 - t0).count();
+    // The first half: poses move on and the tick's FleetStates go out at once, so that a new
+    // heading reaches clients in about the time to take it, not after the tick's particles.
+    fleet_.advance();
     sim_time_s_.store(fleet_.time_s(), std::memory_order_relaxed);
-    tracker_.prune();
-    // Gathering every particle is the tick's largest cost after the model itself: only done
-    // when someone is connected to receive it, and only what the subscriptions ask for
-    // (positions for full frames, launch states for births, live sets for a births client
-    // that starts or lost ticks).
+    if (fleet_.removed_vessels() != removed_seen_) {
+        tracker_.prune();
+        removed_seen_ = fleet_.removed_vessels();
+    }
+    // Gathering particles is the tick's largest cost after the model itself: only done for
+    // what the clients that take this tick ask for (positions for full frames, launch states
+    // for births, live sets for a births client that starts or lost ticks).
     const model::GeoFrame* frame = tracker_.frame();
-    if (frame != nullptr && stream_->client_count() > 0) {
+    const bool fill = frame != nullptr && stream_->client_count() > 0;
+    if (fill) {
         // No frame given: the plane's lat/lon are only near the origin exact; the tracker's
         // are exact everywhere.
-        stream::fill_snapshot(fleet_, nullptr, snapshot_, stream_->content_needed());
+        stream::fill_fleet(fleet_, nullptr, snapshot_);
         snapshot_.origin_lat_deg = frame->origin().lat_deg;
         snapshot_.origin_lon_deg = frame->origin().lon_deg;
         for (stream::SnapshotVessel& v : snapshot_.vessels()) {
@@ -292,15 +306,25 @@ void Daemon::tick() {
     } else {
         // No origin yet (or nobody connected): a tick of no vessels, which births clients get
         // as such, with nothing to build on from before.
-        const stream::SnapshotContent content = stream_->content_needed();
         snapshot_.clear();
         snapshot_.time_s = fleet_.time_s();
         snapshot_.tick = fleet_.tick_count();
         snapshot_.step_s = fleet_.clock().dt_s();
+    }
+    const stream::SnapshotContent content = stream_->publish_fleet(snapshot_);
+    phase_done(TickPhase::fleet_state);
+    // The second half: births and deaths, then the particles of the same tick.
+    fleet_.emit(&workers_);
+    phase_done(TickPhase::emit);
+    if (fill) {
+        stream::fill_wakes(fleet_, snapshot_, content, &workers_);
+    } else {
         snapshot_.has_births = content.births;
         snapshot_.has_live_sets = content.births && content.live_sets;
     }
-    stream_->publish(snapshot_);
+    phase_done(TickPhase::gather);
+    stream_->publish_particles(snapshot_);
+    phase_done(TickPhase::encode);
     const auto t1 = std::chrono::steady_clock::now();
     last_tick_work_ = t1 - work_t0;
     const double seconds = std::chrono::duration<double>(t1 - t0).count();
@@ -468,6 +492,12 @@ std::string Daemon::metrics_text() const {
     for (int e = 0; e < model::emitter_count; ++e) {
         m.sample("wake_live_particles", static_cast<double>(live[e]), emitter_label(e));
     }
+    m.family("wake_births_total", "counter", "Particles born, per emitter");
+    for (int e = 0; e < model::emitter_count; ++e) {
+        m.sample("wake_births_total",
+                 static_cast<double>(fleet_.spawned(static_cast<model::Emitter>(e))),
+                 emitter_label(e));
+    }
     m.family("wake_births_refused_total", "counter",
              "Particle births refused because a store or the particle budget had no room");
     for (int e = 0; e < model::emitter_count; ++e) {
@@ -520,6 +550,14 @@ std::string Daemon::metrics_text() const {
     m.sample("wake_tick_duration_seconds_bucket", static_cast<double>(cumulative), "le=\"+Inf\"");
     m.sample("wake_tick_duration_seconds_sum", tick_seconds_sum_);
     m.sample("wake_tick_duration_seconds_count", static_cast<double>(cumulative));
+    m.family("wake_tick_phase_seconds_total", "counter",
+             "Time the ticks spent in each of their phases: ingest (observations to the tracker), "
+             "fleet_state (poses moved on, FleetStates sent), emit (births and deaths), gather "
+             "(particles and births for the stream), encode (encoding and queueing them)");
+    for (std::size_t p = 0; p < tick_phase_count; ++p) {
+        m.sample("wake_tick_phase_seconds_total", phase_seconds_[p],
+                 std::string{"phase=\""} + tick_phase_name(static_cast<TickPhase>(p)) + "\"");
+    }
     m.family("wake_tick_observations_taken_total", "counter",
              "Queued observations the ticks handed the tracker, all sources");
     m.sample("wake_tick_observations_taken_total", static_cast<double>(observations_taken_));

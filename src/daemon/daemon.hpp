@@ -41,8 +41,17 @@
 namespace wake::daemon {
 
 /// Tick durations, for the metrics histogram (upper bounds in seconds).
-inline constexpr std::array<double, 9> tick_buckets_s = {0.0001, 0.00025, 0.0005, 0.001, 0.002,
-                                                         0.004,  0.008,   0.016,  0.033};
+inline constexpr std::array<double, 12> tick_buckets_s = {
+    0.0001, 0.00025, 0.0005, 0.001, 0.002, 0.003, 0.004, 0.006, 0.008, 0.012, 0.016, 0.033};
+
+/// The parts of a tick, in order, timed for /metrics (wake_tick_phase_seconds_total).
+enum class TickPhase : std::uint8_t { ingest, fleet_state, emit, gather, encode };
+inline constexpr std::size_t tick_phase_count = 5;
+[[nodiscard]] constexpr const char* tick_phase_name(TickPhase p) noexcept {
+    constexpr const char* names[tick_phase_count] = {"ingest", "fleet_state", "emit", "gather",
+                                                     "encode"};
+    return names[static_cast<std::size_t>(p)];
+}
 
 class Daemon {
 public:
@@ -103,8 +112,10 @@ private:
     std::chrono::steady_clock::duration period_;
     std::uint64_t overruns_ = 0;
     std::uint64_t skipped_ticks_ = 0;
+    std::uint64_t removed_seen_ = 0;  // fleet_.removed_vessels() at the last prune
     std::array<std::uint64_t, tick_buckets_s.size() + 1> tick_histogram_{};
     double tick_seconds_sum_ = 0.0;
+    std::array<double, tick_phase_count> phase_seconds_{};
     std::uint64_t reloads_ = 0;
     bool stopping_ = false;
 };

@@ -153,11 +153,19 @@ void WakeVessel::emit(Emitter e, const Sampler& sampler, double rate_per_s, std:
 }
 
 void WakeVessel::tick(std::uint32_t tick, double dt_s, double time_s) noexcept {
+    advance(dt_s, time_s);
+    retire_and_emit(tick, dt_s, time_s);
+}
+
+void WakeVessel::advance(double dt_s, double time_s) noexcept {
+    // A stale vessel holds its last pose: dead reckoning it further would only invent a track.
+    if (vessel_.phase(time_s) == VesselPhase::live) vessel_.advance(dt_s);
+}
+
+void WakeVessel::retire_and_emit(std::uint32_t tick, double dt_s, double time_s) noexcept {
     for (ParticleStore& s : stores_) s.retire(tick);
     if (vessel_.hull_revision() != fitted_revision_) refit(tick);
     const VesselClass& cls = vessel_.vessel_class();
-    // A stale vessel holds its last pose: dead reckoning it further would only invent a track.
-    if (vessel_.phase(time_s) == VesselPhase::live) vessel_.advance(dt_s);
     if (!cls.paper() && vessel_.has_position() && vessel_.has_heading()) {
         // The Kelvin source is the stem, and a pattern is laid out about the direction its
         // source moves: in a turn the stem moves at the heading plus the drift of a point L/2
@@ -280,6 +288,7 @@ bool Fleet::remove(std::string_view key) {
 void Fleet::forget(const WakeVessel& v) noexcept {
     for (int e = 0; e < emitter_count; ++e) {
         refused_by_removed_[e] += v.store(static_cast<Emitter>(e)).refused();
+        spawned_by_removed_[e] += v.store(static_cast<Emitter>(e)).spawned();
     }
     thinned_by_removed_ += v.thinned();
 }
@@ -287,6 +296,12 @@ void Fleet::forget(const WakeVessel& v) noexcept {
 std::uint64_t Fleet::refused(Emitter e) const noexcept {
     std::uint64_t n = refused_by_removed_[static_cast<int>(e)];
     for (const auto& v : vessels_) n += v->store(e).refused();
+    return n;
+}
+
+std::uint64_t Fleet::spawned(Emitter e) const noexcept {
+    std::uint64_t n = spawned_by_removed_[static_cast<int>(e)];
+    for (const auto& v : vessels_) n += v->store(e).spawned();
     return n;
 }
 
@@ -376,17 +391,14 @@ void Fleet::plan_budget() noexcept {
 }
 
 void Fleet::tick(Parallel* parallel) {
+    advance();
+    emit(parallel);
+}
+
+void Fleet::advance() {
     ++tick_;
     const double now = time_s();
-    plan_budget();
-    // Vessels are independent but for the pool's chunks: one per worker is the same as one
-    // after another, bit for bit, as long as the pool has room (the plan keeps 10 % spare).
-    if (parallel != nullptr && vessels_.size() > 1) {
-        parallel->for_each(vessels_.size(),
-                           [&](std::size_t i) { vessels_[i]->tick(tick_, clock_.dt_s(), now); });
-    } else {
-        for (auto& v : vessels_) v->tick(tick_, clock_.dt_s(), now);
-    }
+    for (auto& v : vessels_) v->advance(clock_.dt_s(), now);
     const auto before = vessels_.size();
     std::erase_if(vessels_, [&](const std::unique_ptr<WakeVessel>& v) {
         if (v->vessel().phase(now) != VesselPhase::removable) return false;
@@ -395,6 +407,20 @@ void Fleet::tick(Parallel* parallel) {
         return true;
     });
     removed_ += before - vessels_.size();
+}
+
+void Fleet::emit(Parallel* parallel) {
+    const double now = time_s();
+    plan_budget();
+    // Vessels are independent but for the pool's chunks: one per worker is the same as one
+    // after another, bit for bit, as long as the pool has room (the plan keeps 10 % spare).
+    if (parallel != nullptr && vessels_.size() > 1) {
+        parallel->for_each(vessels_.size(), [&](std::size_t i) {
+            vessels_[i]->retire_and_emit(tick_, clock_.dt_s(), now);
+        });
+    } else {
+        for (auto& v : vessels_) v->retire_and_emit(tick_, clock_.dt_s(), now);
+    }
 }
 
 }  // namespace wake::model

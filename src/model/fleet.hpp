@@ -1,12 +1,15 @@
 // The model's whole state: every vessel with its three emitters and particle stores, advanced
 // by a fixed-step clock.
 //
-// One tick: each vessel is dead-reckoned over dt and its stem's track recorded, its particles
-// are re-evaluated at the new time, and, if it is live, new particles are drawn and placed in the
-// world. Bow spray and stern wash are placed with the pose of that instant; ship-wave spray at
-// distance d behind the stem with the pose the ship had when its stem was there (the track
-// history), so the V follows the ship's track in a turn. Particles never move with the vessel
-// afterwards. Time is the tick count times dt; wall time never enters (determinism).
+// One tick, in two halves: advance() dead-reckons every vessel over dt (so what a FleetState
+// describes is known before any particle is born); emit() retires the particles whose death
+// tick has come, records each stem's track and, if the vessel is live, draws new particles and
+// places them in the world. Particles are never re-evaluated: each keeps its launch state and
+// is evaluated where someone needs its position (Particle::at). Bow spray and stern wash are placed
+// with the pose of that instant; ship-wave spray at distance d behind the stem with the pose the
+// ship had when its stem was there (the track history), so the V follows the ship's track in a
+// turn. Particles never move with the vessel afterwards. Time is the tick count times dt; wall time
+// never enters (determinism).
 #pragma once
 
 #include <array>
@@ -144,9 +147,14 @@ public:
     void set_priority(bool priority) noexcept { priority_ = priority; }
     [[nodiscard]] bool priority() const noexcept { return priority_; }
 
-    /// One step: retire the dead, dead reckoning, emission. Allocates nothing, except once
-    /// after the vessel's size or class changed (its store rings and track are resized).
+    /// One step: dead reckoning (advance), then retire the dead and emit (retire_and_emit).
+    /// Allocates nothing, except once after the vessel's size or class changed (its store rings and
+    /// track are resized).
     void tick(std::uint32_t tick, double dt_s, double time_s) noexcept;
+    /// The step's first half: dead reckoning to `time_s`, if the vessel is live.
+    void advance(double dt_s, double time_s) noexcept;
+    /// The step's second half, at the pose advance() left: retire, refit, track, emission.
+    void retire_and_emit(std::uint32_t tick, double dt_s, double time_s) noexcept;
 
 private:
     template <class Sampler>
@@ -206,9 +214,15 @@ public:
     /// Drops a vessel and its particles now (a tracker evicting it); false if unknown.
     bool remove(std::string_view key);
 
-    /// Advances one fixed step; drops vessels past remove_after_s. With `parallel`, vessels
-    /// tick on its threads; the result is the same.
+    /// Advances one fixed step: advance() then emit(parallel).
     void tick(Parallel* parallel = nullptr);
+    /// The step's first half, O(vessels): the clock and every pose move on, and vessels past
+    /// remove_after_s are dropped, so the fleet's vessels and poses are those of the new tick
+    /// (what a FleetState describes) before any particle is born.
+    void advance();
+    /// The step's second half: level of detail, then each vessel retires and emits, on
+    /// `parallel`'s threads if given (the result is the same, bit for bit).
+    void emit(Parallel* parallel = nullptr);
     [[nodiscard]] double births_budget_per_s() const noexcept { return births_budget_per_s_; }
 
     [[nodiscard]] std::uint32_t tick_count() const noexcept { return tick_; }
@@ -222,6 +236,8 @@ public:
     /// Births of `e` refused since the start because a store or the pool had no room, by every
     /// vessel the fleet has had (those removed included, so the count never goes down).
     [[nodiscard]] std::uint64_t refused(Emitter e) const noexcept;
+    /// Particles born since the start, per emitter, removed vessels' included.
+    [[nodiscard]] std::uint64_t spawned(Emitter e) const noexcept;
     /// Births left out by level of detail since the start, every vessel included.
     [[nodiscard]] std::uint64_t thinned() const noexcept;
     [[nodiscard]] const ParticlePool& pool() const noexcept { return *pool_; }
@@ -242,6 +258,7 @@ private:
     std::uint32_t tick_ = 0;
     std::uint64_t removed_ = 0;
     std::uint64_t refused_by_removed_[emitter_count]{};
+    std::uint64_t spawned_by_removed_[emitter_count]{};
     std::uint64_t thinned_by_removed_ = 0;
     std::vector<std::unique_ptr<WakeVessel>> vessels_;  // in order of arrival: deterministic
     // Key → vessel, for constant-time look-ups with hundreds of vessels.

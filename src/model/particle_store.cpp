@@ -66,7 +66,10 @@ ParticleStore::ParticleStore(ParticleStore&& o) noexcept
       max_life_ticks_(o.max_life_ticks_),
       live_(o.live_),
       spawned_(o.spawned_),
-      refused_(o.refused_) {
+      refused_(o.refused_),
+      births_tick_(o.births_tick_),
+      births_ring_(o.births_ring_),
+      births_offset_(o.births_offset_) {
     o.count_ = 0;
     o.live_ = 0;
 }
@@ -87,6 +90,9 @@ ParticleStore& ParticleStore::operator=(ParticleStore&& o) noexcept {
         live_ = o.live_;
         spawned_ = o.spawned_;
         refused_ = o.refused_;
+        births_tick_ = o.births_tick_;
+        births_ring_ = o.births_ring_;
+        births_offset_ = o.births_offset_;
         o.count_ = 0;
         o.live_ = 0;
     }
@@ -123,6 +129,11 @@ bool ParticleStore::spawn(const Particle& p) noexcept {
     const std::uint32_t ring = (head_ + count_ - 1U) % max_chunks_;
     const std::uint32_t i = ids_[ring] * ParticlePool::chunk_particles + fill_;
     pool_->slots_[i] = p;
+    if (p.birth_tick != births_tick_ || live_ == 0U) {
+        births_tick_ = p.birth_tick;
+        births_ring_ = ring;
+        births_offset_ = fill_;
+    }
     if (static_cast<std::int32_t>(p.death_tick - last_death_[ring]) > 0) {
         last_death_[ring] = p.death_tick;
     }

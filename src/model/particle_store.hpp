@@ -136,8 +136,23 @@ public:
     /// Calls fn(const Particle&) for every particle born at `tick`.
     template <class Fn>
     void for_each_birth(std::uint32_t tick, Fn&& fn) const {
-        // Births are in order, so this tick's are the newest: start from the newest chunk that
-        // began before it rather than walk the whole store.
+        if (count_ == 0U) return;
+        if (births_tick_ == tick) {
+            // The newest births: from where spawn() saw the tick's first, without a look at
+            // the older slots (a chunk holds many ticks of a thinned wake's births).
+            const std::uint32_t first = (births_ring_ + max_chunks_ - head_) % max_chunks_;
+            std::uint32_t offset = births_offset_;
+            for (std::uint32_t c = first; c < count_; ++c) {
+                const std::uint32_t base = chunk_base(c);
+                const std::uint32_t n = c + 1U == count_ ? fill_ : ParticlePool::chunk_particles;
+                for (std::uint32_t k = offset; k < n; ++k) fn(particle(base + k));
+                offset = 0;
+            }
+            return;
+        }
+        if (static_cast<std::int32_t>(tick - births_tick_) > 0) return;  // none since
+        // An older tick: births are in order, so start from the newest chunk that began before
+        // it rather than walk the whole store.
         std::uint32_t first = count_;
         while (first > 0U && static_cast<std::int32_t>(
                                  pool_->slots_[chunk_base(first - 1U)].birth_tick - tick) >= 0) {
@@ -194,6 +209,10 @@ private:
     std::uint32_t live_ = 0;
     std::uint64_t spawned_ = 0;
     std::uint64_t refused_ = 0;
+    // Where the latest birth tick's first particle went: its ring entry and slot offset.
+    std::uint32_t births_tick_ = 0;
+    std::uint32_t births_ring_ = 0;
+    std::uint32_t births_offset_ = 0;
 };
 
 }  // namespace wake::model

@@ -1,6 +1,8 @@
 // Gathering the model's particle rings into a snapshot; see snapshot.hpp.
 #include "stream/snapshot.hpp"
 
+#include <algorithm>
+
 #include "model/fleet.hpp"
 #include "model/geo_frame.hpp"
 
@@ -19,7 +21,6 @@ std::size_t Snapshot::particle_count() const noexcept {
 
 void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
                     SnapshotVessel& out) {
-    out.xyz.clear();
     out.runs.clear();
     // Live counts move from tick to tick (spray falls back into the sea early), so reserving
     // the live count would reallocate whenever it rose by one: half as much again is kept, so a
@@ -28,7 +29,13 @@ void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
     for (int e = 0; e < model::emitter_count; ++e) {
         live += v.store(static_cast<model::Emitter>(e)).live();
     }
-    if (out.xyz.capacity() < 3 * live) out.xyz.reserve(3 * (live + live / 2));
+    if (out.xyz.capacity() < 3 * live) {
+        out.xyz.clear();
+        out.xyz.reserve(3 * (live + live / 2));
+    }
+    out.xyz.resize(3 * live);
+    float* xyz = out.xyz.data();
+    std::size_t n = 0;
     const auto dt = static_cast<float>(dt_s);
     for (int e = 0; e < model::emitter_count; ++e) {
         const auto emitter = static_cast<model::Emitter>(e);
@@ -37,10 +44,12 @@ void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
         std::uint32_t run_birth = 0;
         // Positions are evaluated here, for the frame: the model keeps launch states only.
         s.for_each_live(tick, [&](const model::Particle& p) {
+            if (n == live) return;  // the stores' live counts are exact: never taken
             const model::Particle::Position at = p.at(tick, dt);
-            out.xyz.push_back(at.x);
-            out.xyz.push_back(at.y);
-            out.xyz.push_back(at.z);
+            xyz[3 * n] = at.x;
+            xyz[3 * n + 1] = at.y;
+            xyz[3 * n + 2] = at.z;
+            ++n;
             if (open && p.birth_tick == run_birth) {
                 ++out.runs.back().count;
                 return;
@@ -52,6 +61,7 @@ void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
             out.runs.push_back({emitter, 1U, static_cast<float>(age_s)});
         });
     }
+    out.xyz.resize(3 * n);
 }
 
 void fill_kinematics(const model::WakeVessel& v, const model::GeoFrame* frame, double time_s,
@@ -126,8 +136,7 @@ bool continues(const Snapshot::Continuity* was, const model::WakeVessel& v, std:
 
 }  // namespace
 
-void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
-                   SnapshotContent content) {
+void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out) {
     out.time_s = fleet.time_s();
     out.tick = fleet.tick_count();
     out.step_s = fleet.clock().dt_s();
@@ -135,35 +144,60 @@ void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snap
         out.origin_lat_deg = frame->origin().lat_deg;
         out.origin_lon_deg = frame->origin().lon_deg;
     }
-    out.has_births = content.births;
-    out.has_live_sets = content.births && content.live_sets;
+    out.has_births = false;
+    out.has_live_sets = false;
     out.clear();
-    const std::uint32_t tick = fleet.tick_count();
-    auto& continuity = out.continuity();
     for (const auto& wv : fleet.vessels()) {
         SnapshotVessel& sv = out.add_vessel();
         fill_kinematics(*wv, frame, out.time_s, sv);
         sv.mmsi = 0;
         sv.name.clear();
         sv.sources.clear();
-        if (content.positions) {
-            fill_particles(*wv, tick, fleet.clock().dt_s(), sv);
-        } else {
-            sv.xyz.clear();
-            sv.runs.clear();
-        }
+        sv.xyz.clear();
+        sv.runs.clear();
         sv.births.clear();
+        sv.live.clear();
         sv.has_live = false;
         sv.births_continue = false;
-        if (!content.births) continue;
-        fill_births(*wv, tick, sv.births);
-        const auto it = continuity.find(sv.key);
-        sv.births_continue = continues(it != continuity.end() ? &it->second : nullptr, *wv, tick,
-                                       sv.births.particles.size());
+    }
+}
+
+void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent content,
+                model::Parallel* parallel) {
+    out.has_births = content.births;
+    out.has_live_sets = content.births && content.live_sets;
+    const std::uint32_t tick = fleet.tick_count();
+    const double dt_s = fleet.clock().dt_s();
+    const auto& vessels = fleet.vessels();
+    const std::span<SnapshotVessel> slots = out.vessels();
+    const std::size_t n = std::min(vessels.size(), slots.size());
+    auto& continuity = out.continuity();
+    // What each vessel's births build on, looked up before the threads start (the map is not
+    // theirs to read while another writes it).
+    std::vector<const Snapshot::Continuity*>& was = out.continuity_scratch();
+    was.assign(n, nullptr);
+    if (content.births) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto it = continuity.find(slots[i].key);
+            if (it != continuity.end()) was[i] = &it->second;
+        }
+    }
+    const auto one = [&](std::size_t i) {
+        const model::WakeVessel& wv = *vessels[i];
+        SnapshotVessel& sv = slots[i];
+        if (content.positions) fill_particles(wv, tick, dt_s, sv);
+        if (!content.births) return;
+        fill_births(wv, tick, sv.births);
+        sv.births_continue = continues(was[i], wv, tick, sv.births.particles.size());
         if (content.live_sets || !sv.births_continue) {
-            fill_live(*wv, tick, sv.live);
+            fill_live(wv, tick, sv.live);
             sv.has_live = true;
         }
+    };
+    if (parallel != nullptr && n > 1) {
+        parallel->for_each(n, one);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) one(i);
     }
     if (!content.births) {
         continuity.clear();
@@ -172,9 +206,15 @@ void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snap
     // Only vessels of this tick: a key gone for a tick and back starts again.
     std::erase_if(continuity,
                   [&](const auto& entry) { return fleet.find(entry.first) == nullptr; });
-    for (const auto& wv : fleet.vessels()) {
+    for (const auto& wv : vessels) {
         continuity[wv->vessel().key()] = {tick, wv->vessel().hull_revision(), spawned(*wv)};
     }
+}
+
+void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
+                   SnapshotContent content) {
+    fill_fleet(fleet, frame, out);
+    fill_wakes(fleet, out, content);
 }
 
 }  // namespace wake::stream

@@ -26,6 +26,7 @@
 
 namespace wake::model {
 class Fleet;
+class Parallel;
 class GeoFrame;
 class WakeVessel;
 }  // namespace wake::model
@@ -136,11 +137,16 @@ public:
     [[nodiscard]] std::unordered_map<std::string, Continuity>& continuity() noexcept {
         return continuity_;
     }
+    /// fill_wakes's per-vessel look-ups, kept for their capacity.
+    [[nodiscard]] std::vector<const Continuity*>& continuity_scratch() noexcept {
+        return continuity_scratch_;
+    }
 
 private:
     std::vector<SnapshotVessel> slots_;
     std::size_t size_ = 0;
     std::unordered_map<std::string, Continuity> continuity_;
+    std::vector<const Continuity*> continuity_scratch_;
 };
 
 /// Replaces `out`'s particles and runs with the live particles of `v` at `tick`: the three
@@ -165,10 +171,20 @@ void fill_kinematics(const model::WakeVessel& v, const model::GeoFrame* frame, d
 void fill_births(const model::WakeVessel& v, std::uint32_t tick, LaunchSet& out);
 void fill_live(const model::WakeVessel& v, std::uint32_t tick, LaunchSet& out);
 
-/// The whole fleet at its current tick: every vessel's kinematics and what `content` asks for,
-/// in the fleet's order. mmsi, name and sources are emptied; callers that know them set them
-/// after. With births, each vessel's continuity is judged against the previous fill with
-/// births, which must have been of the tick before for any vessel to continue.
+/// The first half of a tick's fill, once the fleet has advanced (model::Fleet::advance):
+/// time, tick, origin and every vessel's kinematics, in the fleet's order, with no particles.
+/// mmsi, name and sources are emptied; callers that know them set them after. What a FleetState
+/// needs, before the tick's particles are born.
+void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out);
+
+/// The second half, once the fleet has emitted (model::Fleet::emit) and with the same vessels:
+/// what `content` asks for, per vessel, on `parallel`'s threads if given (the same result). With
+/// births, each vessel's continuity is judged against the previous fill with births, which must
+/// have been of the tick before for any vessel to continue.
+void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent content,
+                model::Parallel* parallel = nullptr);
+
+/// The whole fleet at its current tick: fill_fleet, then fill_wakes.
 void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
                    SnapshotContent content = {});
 

@@ -147,10 +147,13 @@ public:
         return !closed_ && stats_.subscribed && !births_ && particles_;
     }
 
-    void offer(const Snapshot& snap, FrameEncoder& encoder) {
+    /// The tick's first half: whether this client takes the tick; if so its FleetState is
+    /// queued (written at once on an idle socket) and `need` gets what its second half needs.
+    void offer_fleet(const Snapshot& snap, FrameEncoder& encoder, SnapshotContent& need) {
+        pending_ = Pending::none;
         if (closed_ || !stats_.subscribed) return;
         if (births_) {
-            offer_births(snap, encoder);
+            offer_births_fleet(encoder, need);
             log_drops(snap.time_s);
             return;
         }
@@ -161,9 +164,27 @@ public:
         }
         Frame f;
         f.fleet = encoder.fleet_state(filter_);
-        if (particles_) f.particles = encoder.particle_frame(filter_, encoding_);
-        f.bytes = f.fleet->size() + (f.particles ? f.particles->size() : 0U);
-        enqueue(std::move(f));
+        f.awaiting = particles_;
+        f.bytes = f.fleet->size();
+        if (enqueue(std::move(f)) && particles_) {
+            pending_ = Pending::particles;
+            need.positions = true;
+        }
+        log_drops(snap.time_s);
+    }
+
+    /// The tick's second half: the particles or births that follow the FleetState queued by
+    /// offer_fleet.
+    void offer_wakes(const Snapshot& snap, FrameEncoder& encoder) {
+        const Pending pending = pending_;
+        pending_ = Pending::none;
+        if (closed_ || pending == Pending::none) return;
+        if (pending == Pending::particles) {
+            attach(encoder.particle_frame(filter_, encoding_));
+            trim_frames();
+            return;
+        }
+        offer_births(snap, encoder);
         log_drops(snap.time_s);
     }
 
@@ -180,7 +201,9 @@ private:
         SharedBytes fleet;
         SharedBytes particles;  // null without particles
         std::size_t bytes = 0;
+        bool awaiting = false;  // particles to come from this tick's second half
     };
+    enum class Pending : std::uint8_t { none, particles, births };
 
     void read_next() {
         const std::span<std::uint8_t> space = reader_.prepare();
@@ -276,26 +299,46 @@ private:
 
     /// Births mode: every tick, and every frame builds on the one before it, so a client that
     /// would queue beyond its budget loses its whole queue and starts again from a live set.
-    void offer_births(const Snapshot& snap, FrameEncoder& encoder) {
-        if (!snap.has_births) {
-            // Nothing to build on this tick (a snapshot filled without births): whatever comes
-            // next must be a live set.
-            synced_ = false;
-            return;
-        }
-        if (!synced_ && (writing_ || !snap.has_live_sets)) {
+    /// First half: the FleetState, unless a live set is due and must wait.
+    void offer_births_fleet(FrameEncoder& encoder, SnapshotContent& need) {
+        need.births = true;  // every births client's continuity is kept, tick after tick
+        if (!synced_ && writing_) {
             // A live set goes out once the socket has taken what is in flight (a stalled reader
             // gets no snapshot queued behind a write that does not move, and costs no encoding
-            // while it stalls), and needs a tick filled with live sets (the daemon fills them
-            // when content_needed() asks). Until then ticks are lost for it.
+            // while it stalls). Until then ticks are lost for it.
             count_drop();
             return;
         }
-        Frame f = births_frame(encoder, !synced_);
+        live_set_due_ = !synced_;
+        need.live_sets = need.live_sets || live_set_due_;
+        Frame f;
+        f.fleet = encoder.fleet_state(filter_);
+        f.awaiting = true;
+        f.bytes = f.fleet->size();
+        pending_ = Pending::births;
+        if (!writing_) {
+            in_flight_ = std::move(f);
+            write_next();
+            return;
+        }
+        queued_bytes_ += f.bytes;  // offer_births decides whether it stays
+        queue_.push_back(std::move(f));
+    }
+
+    /// Second half: the BirthsFrame, or the whole queue dropped if it would not fit. The
+    /// tick's FleetState is in flight exactly when nothing is queued (it is the newest).
+    void offer_births(const Snapshot& snap, FrameEncoder& encoder) {
+        if (!snap.has_births || (live_set_due_ && !snap.has_live_sets)) {
+            // Nothing to build on (a snapshot filled without what offer_births_fleet asked):
+            // the tick is lost, and whatever comes next must be a live set.
+            unqueue_pending();
+            synced_ = false;
+            return;
+        }
+        SharedBytes births = encoder.births_frame(filter_, encoding_, live_set_due_);
         const StreamServerOptions& o = server_->options_;
-        const bool fits = !writing_ || queue_.empty() ||
-                          (queue_.size() < o.max_queued_births_frames &&
-                           queued_bytes_ + f.bytes <= o.max_queued_bytes);
+        const bool fits = queue_.empty() || (queue_.size() <= o.max_queued_births_frames &&
+                                             queued_bytes_ + births->size() <= o.max_queued_bytes);
         if (!fits) {
             // Each queued frame needs the one before it: losing the oldest loses them all. The
             // frame being written is never cut; what follows it is a live set.
@@ -305,38 +348,73 @@ private:
                 count_drop();
             }
             synced_ = false;
-            count_drop();  // this tick: a live set waits for the write in flight
             return;
         }
-        if (!synced_) {
+        if (live_set_due_) {
             ++stats_.live_sets_sent;
             ++server_->stats_.live_sets_sent;
         }
         synced_ = true;
-        enqueue(std::move(f));
+        attach(std::move(births));
     }
 
-    Frame births_frame(FrameEncoder& encoder, bool live_set) {
-        Frame f;
-        f.fleet = encoder.fleet_state(filter_);
-        f.particles = encoder.births_frame(filter_, encoding_, live_set);
-        f.bytes = f.fleet->size() + f.particles->size();
-        return f;
+    /// Drops the tick offer_fleet queued, if it is still queued; one in flight goes out as a
+    /// FleetState alone.
+    void unqueue_pending() {
+        if (!queue_.empty() && queue_.back().awaiting) {
+            queued_bytes_ -= queue_.back().bytes;
+            queue_.pop_back();
+            count_drop();
+        } else if (writing_ && in_flight_.awaiting) {
+            in_flight_.awaiting = false;
+            if (idle_) {
+                idle_ = false;
+                on_write({}, 0);
+            }
+        }
     }
 
-    void enqueue(Frame f) {
+    /// The particles (or births) of the frame offer_fleet queued: the newest in the queue, or
+    /// the one in flight when nothing is queued.
+    void attach(SharedBytes particles) {
+        const std::size_t size = particles->size();
+        if (!queue_.empty()) {
+            Frame& f = queue_.back();
+            f.particles = std::move(particles);
+            f.awaiting = false;
+            f.bytes += size;
+            queued_bytes_ += size;
+            return;
+        }
+        in_flight_.particles = std::move(particles);
+        in_flight_.awaiting = false;
+        in_flight_.bytes += size;
+        if (idle_) {  // its FleetState is written: the particles follow now
+            idle_ = false;
+            write_particles();
+        }
+    }
+
+    /// Frames mode, once the particles are attached: the oldest whole ticks go while the
+    /// queue is over its byte budget (the newest always stays).
+    void trim_frames() {
+        const StreamServerOptions& o = server_->options_;
+        while (queue_.size() > 1 && queued_bytes_ > o.max_queued_bytes) {
+            queued_bytes_ -= queue_.front().bytes;
+            queue_.pop_front();
+            count_drop();
+        }
+    }
+
+    /// Frames mode: false if the frame was dropped at once (max_queued_frames 0).
+    bool enqueue(Frame f) {
         if (!writing_) {
             in_flight_ = std::move(f);
             write_next();
-            return;
+            return true;
         }
         // Oldest first: a slow client is better served by the newest tick than by a backlog.
         const StreamServerOptions& o = server_->options_;
-        if (births_) {  // offer_births made room
-            queued_bytes_ += f.bytes;
-            queue_.push_back(std::move(f));
-            return;
-        }
         while (!queue_.empty() && (queue_.size() >= o.max_queued_frames ||
                                    queued_bytes_ + f.bytes > o.max_queued_bytes)) {
             queued_bytes_ -= queue_.front().bytes;
@@ -345,10 +423,11 @@ private:
         }
         if (queue_.size() >= o.max_queued_frames) {  // max_queued_frames == 0
             count_drop();
-            return;
+            return false;
         }
         queued_bytes_ += f.bytes;
         queue_.push_back(std::move(f));
+        return true;
     }
 
     void count_drop() {
@@ -366,13 +445,25 @@ private:
         last_drop_log_s_ = time_s;
     }
 
+    /// Starts writing in_flight_: its FleetState, and its particles if they are there (a
+    /// frame whose particles are still being made gets them written when they come).
     void write_next() {
         writing_ = true;
         write_started_ = Clock::now();
-        const std::array<asio::const_buffer, 2> buffers{
-            asio::buffer(*in_flight_.fleet),
-            in_flight_.particles ? asio::buffer(*in_flight_.particles) : asio::const_buffer{}};
+        particles_started_ = !in_flight_.awaiting;
+        const std::array<asio::const_buffer, 2> buffers{asio::buffer(*in_flight_.fleet),
+                                                        particles_started_ && in_flight_.particles
+                                                            ? asio::buffer(*in_flight_.particles)
+                                                            : asio::const_buffer{}};
         asio::async_write(socket_, buffers,
+                          [self = shared_from_this()](std::error_code ec, std::size_t n) {
+                              self->on_write(ec, n);
+                          });
+    }
+
+    void write_particles() {
+        particles_started_ = true;
+        asio::async_write(socket_, asio::buffer(*in_flight_.particles),
                           [self = shared_from_this()](std::error_code ec, std::size_t n) {
                               self->on_write(ec, n);
                           });
@@ -385,6 +476,17 @@ private:
         if (ec) {
             fail(classify(ec), ec.message());
             return;
+        }
+        if (!particles_started_) {
+            // The FleetState is out; its particles follow when the tick has made them.
+            if (in_flight_.awaiting) {
+                idle_ = true;
+                return;
+            }
+            if (in_flight_.particles) {
+                write_particles();
+                return;
+            }
         }
         ++stats_.frames_sent;
         ++server_->stats_.frames_sent;
@@ -428,7 +530,11 @@ private:
     double next_due_s_ = 0.0;
 
     Frame in_flight_;
-    bool writing_ = false;
+    bool writing_ = false;             // a frame is in flight (its FleetState at least)
+    bool particles_started_ = false;   // in flight: its particles are being written too
+    bool idle_ = false;                // in flight: FleetState written, particles awaited
+    Pending pending_ = Pending::none;  // what this tick's second half owes this client
+    bool live_set_due_ = false;        // births: this tick's frame is a live set
     std::deque<Frame> queue_;
     std::size_t queued_bytes_ = 0;
     std::uint64_t drops_unlogged_ = 0;
@@ -644,9 +750,21 @@ SnapshotContent StreamServer::content_needed() const noexcept {
 }
 
 void StreamServer::publish(const Snapshot& snap) {
+    (void)publish_fleet(snap);
+    publish_particles(snap);
+}
+
+SnapshotContent StreamServer::publish_fleet(const Snapshot& snap) {
     ++stats_.ticks_published;
     encoder_.begin_tick(snap);
-    for (const auto& s : connections_) s->offer(snap, encoder_);
+    SnapshotContent need;
+    need.positions = false;
+    for (const auto& s : connections_) s->offer_fleet(snap, encoder_, need);
+    return need;
+}
+
+void StreamServer::publish_particles(const Snapshot& snap) {
+    for (const auto& s : connections_) s->offer_wakes(snap, encoder_);
 }
 
 StreamServerStats StreamServer::stats() const {

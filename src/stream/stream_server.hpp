@@ -3,12 +3,13 @@
 //
 // publish() runs inside the simulation tick, so it never waits on a socket: it encodes each
 // distinct subscription once (FrameEncoder) and appends the shared bytes to every client's
-// bounded queue. A client that reads too slowly loses whole ticks, oldest queued first, and
-// they are counted; the tick being written is never cut. A births client needs every tick, so
-// it loses its whole queue at once and continues from a live-set snapshot: it never gets
-// births without the ticks they build on. A client's garbage (a bad size varint,
-// an oversize or unparseable message, an unknown envelope, an out-of-range Subscribe) closes
-// that connection with one logged line and a count per reason. Nothing is sent before a
+// bounded queue. It comes in two halves (publish_fleet, publish_particles) so that a tick's
+// FleetState goes out before its particles are born. A client that reads too slowly loses whole
+// ticks, oldest queued first, and they are counted; the tick being written is never cut. A births
+// client needs every tick, so it loses its whole queue at once and continues from a live-set
+// snapshot: it never gets births without the ticks they build on. A client's garbage (a bad size
+// varint, an oversize or unparseable message, an unknown envelope, an out-of-range Subscribe)
+// closes that connection with one logged line and a count per reason. Nothing is sent before a
 // client's first Subscribe.
 //
 // Connections cost a descriptor and a slot each before they have asked for anything, so the
@@ -165,8 +166,21 @@ public:
     /// Hands `snap` to every subscribed client whose rate lets this tick through. Never waits.
     /// `snap` is only read during the call: the bytes queued are its own. A births client
     /// gets a BirthsFrame each tick the snapshot has births; one that needs a live set waits
-    /// for a snapshot with live sets.
+    /// for a snapshot with live sets. The same as publish_fleet then publish_particles, for a
+    /// snapshot filled whole with content_needed().
     void publish(const Snapshot& snap);
+
+    /// A tick in two halves, so that what a FleetState says (a new heading, a new vessel)
+    /// reaches clients before the tick's particles are born and gathered:
+    ///  - publish_fleet(snap), with the snapshot's kinematics filled (fill_fleet): decides
+    ///    which clients take this tick, queues their FleetStates, writing them at once where a
+    ///    socket is idle, and returns what the second half must fill;
+    ///  - publish_particles(snap), the same snapshot with that filled (fill_wakes): the
+    ///    ParticleFrames and BirthsFrames of the same tick follow their FleetStates.
+    /// Every publish_fleet must be followed by one publish_particles before the next, on the
+    /// same thread with nothing run between (no handler may see a tick half sent).
+    [[nodiscard]] SnapshotContent publish_fleet(const Snapshot& snap);
+    void publish_particles(const Snapshot& snap);
 
     [[nodiscard]] StreamServerStats stats() const;
     [[nodiscard]] std::vector<ClientStats> client_stats() const;

@@ -43,3 +43,13 @@ if(TARGET wake::stream)
     target_link_libraries(wake-bench-stream-size PRIVATE wake::stream)
     wake_target_defaults(wake-bench-stream-size)
 endif()
+
+# waked end to end with a thousand moving AIS vessels and its clients.
+if(TARGET waked AND TARGET wake_bridge_sim_lib)
+    add_executable(wake-bench-fleet fleet_bench.cpp)
+    target_link_libraries(wake-bench-fleet PRIVATE wake::stream wake_bridge_sim_lib CLI11::CLI11)
+    target_include_directories(wake-bench-fleet PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+    target_compile_definitions(wake-bench-fleet PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
+    add_dependencies(wake-bench-fleet waked)
+    wake_target_defaults(wake-bench-fleet)
+endif()

@@ -78,6 +78,32 @@ TEST(ParticleStore, AStoreRingHoldsAtMostItsChunks) {
     EXPECT_EQ(store.live(), made) << "nothing accepted is lost";
 }
 
+TEST(ParticleStore, BirthsOfATickAcrossChunksTheNewestAndOlderOnes) {
+    // 100 births a tick: a tick's births straddle chunks of 256 every few ticks.
+    ParticlePool pool{1 << 16};
+    ParticleStore store{pool, 64, 600};
+    for (std::uint32_t t = 0; t < 10; ++t) {
+        store.retire(t);
+        for (std::uint32_t i = 0; i < 100; ++i) {
+            ASSERT_TRUE(store.spawn(floating(t, t + 50, float(t * 1000 + i))));
+        }
+    }
+    const auto births_at = [&](std::uint32_t tick) {
+        std::vector<float> xs;
+        store.for_each_birth(tick, [&](const Particle& p) { xs.push_back(p.x0); });
+        return xs;
+    };
+    for (const std::uint32_t tick : {9U, 7U, 2U, 0U}) {  // the newest, then older ticks
+        std::vector<float> expected;
+        for (std::uint32_t i = 0; i < 100; ++i) expected.push_back(float(tick * 1000 + i));
+        EXPECT_EQ(births_at(tick), expected) << "tick " << tick;
+    }
+    EXPECT_TRUE(births_at(10).empty()) << "no births at a tick not yet spawned";
+    // A tick with no births after some: the newest births are not this tick's.
+    store.retire(10);
+    EXPECT_TRUE(births_at(10).empty());
+}
+
 TEST(ParticleStore, BirthsOfATickAndMovingIntoAnotherStore) {
     ParticlePool pool{1 << 16};
     ParticleStore store{pool, 8, 600};

@@ -114,6 +114,52 @@ int read_through(StreamClient& c, std::uint64_t tick, bool particles = true) {
     }
 }
 
+TEST(StreamServer, AFleetStateGoesOutBeforeItsTicksParticlesAreMade) {
+    Fixture f;
+    auto c = f.subscribed(subscription(v1::ENCODING_INT16));
+    auto fleet_only = f.subscribed(subscription(v1::ENCODING_INT16, false));
+    Snapshot snap = small_snapshot({"a", "b"});
+    set_tick(snap, 0);
+    const SnapshotContent need = f.server.publish_fleet(snap);
+    EXPECT_TRUE(need.positions) << "a frames client with particles takes this tick";
+    EXPECT_FALSE(need.births);
+    v1::ServerMessage msg;
+    ASSERT_FALSE(c->read(msg, timeout));
+    ASSERT_TRUE(msg.has_fleet()) << "the FleetState, before the tick's second half";
+    EXPECT_EQ(msg.fleet().vessels_size(), 2);
+    ASSERT_FALSE(fleet_only->read(msg, timeout));
+    ASSERT_TRUE(msg.has_fleet());
+    EXPECT_EQ(c->read(msg, 50ms), asio::error::timed_out) << "no particles until they are made";
+    f.server.publish_particles(snap);
+    ASSERT_FALSE(c->read(msg, timeout));
+    ASSERT_TRUE(msg.has_particles());
+    EXPECT_EQ(msg.particles().tick(), 0U);
+    EXPECT_EQ(msg.particles().vessels_size(), 2);
+
+    // Ticks published while the socket's write is still in flight queue whole, each with its
+    // particles attached to the FleetState queued in its first half.
+    for (std::uint64_t tick = 1; tick <= 3; ++tick) {
+        set_tick(snap, tick);
+        (void)f.server.publish_fleet(snap);
+        f.server.publish_particles(snap);
+    }
+    for (std::uint64_t tick = 1; tick <= 3; ++tick) {
+        ASSERT_FALSE(c->read(msg, timeout));
+        ASSERT_TRUE(msg.has_fleet()) << "tick " << tick;
+        EXPECT_EQ(msg.fleet().tick(), tick);
+        ASSERT_FALSE(c->read(msg, timeout));
+        ASSERT_TRUE(msg.has_particles()) << "tick " << tick;
+        EXPECT_EQ(msg.particles().tick(), tick);
+        std::uint32_t n = 0;
+        for (const auto& v : msg.particles().vessels()) {
+            for (const auto& r : v.runs()) n += r.count();
+        }
+        EXPECT_EQ(n, 2U * 150U);
+    }
+    const StreamServerStats stats = f.server.stats();
+    EXPECT_EQ(stats.frames_dropped, 0U);
+}
+
 TEST(StreamServer, SubscribersOfEveryEncodingAllReceiveEveryTick) {
     Fixture f;
     auto float32 = f.subscribed(subscription(v1::ENCODING_FLOAT32));

@@ -1,0 +1,562 @@
+// waked end to end with a busy port's AIS feed (issue 8's benchmark, docs/performance.md,
+// "A thousand moving vessels, end to end").
+//
+// The real waked runs on ephemeral loopback ports, started as tests/integration/ starts it
+// (readiness line, teardown by PID), with max_vessels just above the fleet and every other key
+// its default (particle_budget, births_budget_per_s, threads "auto"). One thread plays a fleet
+// of `--vessels` moving Class A vessels of mixed sizes, as an AIS receiver on the bridge network
+// would pass them on: message 5 (name, type, dimensions) once each at the start, then message 1
+// position reports, each vessel once a second, spread evenly over the second. They move as
+// reported (speed along the heading, some of them turning), on a 500 m grid around the origin.
+//
+// Clients, each reading on a thread of its own as fast as the stream comes:
+//   - a births client (MODE_BIRTHS, quantized, every vessel), counting births frames, live sets
+//     (the first, and one per resync after lost ticks) and ticks missing between frames;
+//   - a full-frame client (INT16, every vessel, max_rate_hz 2), counting frames;
+//   - a probe client subscribed to one vessel, FleetState only, every tick. The probe vessel
+//     (the first of the fleet, a 150 m cargo ship) reports `--probe-hz` times a second on
+//     average, at random intervals (so at every phase of the tick), its heading alternating
+//     between 90° and 110°; each report is timed from its sendto() to the
+//     first FleetState showing its heading (within 1°, the meridian convergence apart): the
+//     datagram → stream latency.
+//
+// After `--warm` seconds (the wakes grow to their length, the budget fills), the program
+// measures for `--duration` seconds: skipped ticks and overruns, the tick's duration
+// (wake_tick_duration_seconds: its p99 read off the histogram, the bucket it falls in), RSS
+// (VmRSS sampled every 200 ms, and VmHWM), the latency samples, and what the clients got.
+// Each target of issue 8 is printed with its figure and "met" or "NOT met".
+//
+// Run: build/release/tests/bench/wake-bench-fleet [--vessels 1000] [--duration 60] [--warm 30]
+//      [--probe-hz 5] [--threads auto|N] [--budget N] [--no-clients] [--waked PATH]
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "ais_flood.hpp"
+#include "ais_writer.hpp"
+#include "stream/stream_client.hpp"
+#include "wake/v1/stream.pb.h"
+#include "waked_harness.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+namespace bs = wake::bridge_sim;
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+constexpr double origin_lat = 51.95;
+constexpr double origin_lon = 4.05;
+constexpr double metres_per_deg_lat = 111'320.0;
+
+/// One vessel of the fleet as the sender moves it.
+struct Ship {
+    std::uint32_t mmsi = 0;
+    int ship_type = 70;
+    int length_m = 100;
+    int beam_m = 16;
+    double lat = 0.0;
+    double lon = 0.0;
+    double heading = 0.0;
+    double speed_kn = 10.0;
+    double turn_deg_s = 0.0;
+};
+
+/// A port's mix: many small craft, tugs and workboats, cargo ships, a few large ones. Sizes,
+/// speeds and turns are drawn from a fixed seed, so every run plays the same fleet.
+std::vector<Ship> make_fleet(std::size_t n) {
+    std::mt19937 rng{20081};
+    std::uniform_real_distribution<double> u{0.0, 1.0};
+    std::vector<Ship> fleet(n);
+    const auto side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+    for (std::size_t i = 0; i < n; ++i) {
+        Ship& s = fleet[i];
+        s.mmsi = wake::testing::flood_first_mmsi + 7'000'000 + static_cast<std::uint32_t>(i);
+        const double kind = u(rng);
+        if (i == 0 || (kind >= 0.40 && kind < 0.80)) {  // cargo, 80-200 m
+            s.ship_type = 70;
+            s.length_m = i == 0 ? 150 : 80 + static_cast<int>(120 * u(rng));
+            s.beam_m = s.length_m / 7;
+            s.speed_kn = i == 0 ? 12.0 : 10.0 + 6.0 * u(rng);
+        } else if (kind < 0.25) {  // pleasure craft and fishing, 8-25 m
+            s.ship_type = kind < 0.15 ? 37 : 30;
+            s.length_m = 8 + static_cast<int>(17 * u(rng));
+            s.beam_m = std::max(3, s.length_m / 3);
+            s.speed_kn = 6.0 + 14.0 * u(rng);
+        } else if (kind < 0.40) {  // tugs, 25-35 m
+            s.ship_type = 52;
+            s.length_m = 25 + static_cast<int>(10 * u(rng));
+            s.beam_m = 10;
+            s.speed_kn = 8.0 + 4.0 * u(rng);
+        } else {  // tankers and ferries, 200-300 m
+            s.ship_type = kind < 0.9 ? 80 : 60;
+            s.length_m = 200 + static_cast<int>(100 * u(rng));
+            s.beam_m = s.length_m / 6;
+            s.speed_kn = 12.0 + 6.0 * u(rng);
+        }
+        const auto row = static_cast<double>(i / side);
+        const auto column = static_cast<double>(i % side);
+        const double half = static_cast<double>(side) / 2.0;
+        s.lat = origin_lat + (row - half) * 500.0 / metres_per_deg_lat;
+        s.lon = origin_lon + (column - half) * 500.0 /
+                                 (metres_per_deg_lat * std::cos(origin_lat * M_PI / 180.0));
+        s.heading = i == 0 ? 90.0 : std::floor(360.0 * u(rng));
+        // A fifth of them turning, up to 1°/s either way.
+        s.turn_deg_s = i != 0 && u(rng) < 0.2 ? (u(rng) - 0.5) * 2.0 : 0.0;
+    }
+    return fleet;
+}
+
+void advance(Ship& s, double dt) {
+    const double v = s.speed_kn * 1852.0 / 3600.0;
+    const double h = s.heading * M_PI / 180.0;
+    s.lat += v * std::cos(h) * dt / metres_per_deg_lat;
+    s.lon += v * std::sin(h) * dt / (metres_per_deg_lat * std::cos(s.lat * M_PI / 180.0));
+    s.heading = std::fmod(s.heading + s.turn_deg_s * dt + 360.0, 360.0);
+}
+
+std::string position_report(const Ship& s) {
+    bs::AisPosition p;
+    p.mmsi = s.mmsi;
+    p.lat_deg = s.lat;
+    p.lon_deg = s.lon;
+    p.sog_kn = s.speed_kn;
+    p.heading_deg = std::round(s.heading);
+    if (p.heading_deg >= 360.0) p.heading_deg -= 360.0;
+    p.cog_deg = p.heading_deg;
+    p.rate_deg_min = s.turn_deg_s * 60.0;
+    return bs::write_ais_type1(p, 'A');
+}
+
+std::string static_report(const Ship& s, int sequence) {
+    bs::AisStatic st;
+    st.mmsi = s.mmsi;
+    st.name = "FLEET " + std::to_string(s.mmsi % 10'000);
+    st.callsign = "F" + std::to_string(s.mmsi % 100'000);
+    st.ship_type = s.ship_type;
+    st.to_bow_m = s.length_m / 2;
+    st.to_stern_m = s.length_m - s.length_m / 2;
+    st.to_port_m = s.beam_m / 2;
+    st.to_starboard_m = s.beam_m - s.beam_m / 2;
+    std::string datagram;
+    for (const std::string& line : bs::write_ais_type5(st, sequence % 10, 'A')) datagram += line;
+    return datagram;
+}
+
+struct ProcStatus {
+    double rss_mib = 0.0;
+    double hwm_mib = 0.0;
+};
+
+ProcStatus proc_status(pid_t pid) {
+    ProcStatus s;
+    std::ifstream in{"/proc/" + std::to_string(pid) + "/status"};
+    std::string key;
+    while (in >> key) {
+        double kib = 0.0;
+        if (key == "VmRSS:" && in >> kib) s.rss_mib = kib / 1024.0;
+        if (key == "VmHWM:" && in >> kib) s.hwm_mib = kib / 1024.0;
+    }
+    return s;
+}
+
+/// The tick-duration histogram's cumulative counts (le="…" samples, +Inf last).
+std::vector<std::pair<double, double>> tick_histogram(const std::string& body) {
+    std::vector<std::pair<double, double>> out;
+    const std::string prefix = "wake_tick_duration_seconds_bucket{le=\"";
+    std::size_t at = 0;
+    while ((at = body.find(prefix, at)) != std::string::npos) {
+        at += prefix.size();
+        const std::size_t quote = body.find('"', at);
+        const std::string le = body.substr(at, quote - at);
+        const std::size_t space = body.find(' ', quote);
+        const double bound = le == "+Inf" ? INFINITY : std::stod(le);
+        out.emplace_back(bound, std::stod(body.substr(space + 1, body.find('\n', space) - space)));
+    }
+    return out;
+}
+
+double percentile(std::vector<double> v, double q) {
+    if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
+    const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+    return v[std::min(i, v.size() - 1)];
+}
+
+/// A client reading on its own thread until told to stop.
+struct ClientCounts {
+    std::atomic<std::uint64_t> messages{0};
+    std::atomic<std::uint64_t> frames{0};     ///< ParticleFrames or BirthsFrames
+    std::atomic<std::uint64_t> live_sets{0};  ///< births: frames carrying the live set
+    std::atomic<std::uint64_t> tick_gaps{0};  ///< births: ticks missing between frames
+    std::atomic<std::uint64_t> particles{0};  ///< particles or births received
+    std::atomic<std::uint64_t> bytes{0};
+    std::atomic<bool> failed{false};
+};
+
+void read_stream(std::uint16_t port, const wake::v1::Subscribe& sub, ClientCounts& counts,
+                 const std::atomic<bool>& stop) {
+    asio::io_context io;
+    wake::stream::StreamClientOptions options;
+    options.receive_buffer_bytes = 8 << 20;
+    wake::stream::StreamClient c{io, options};
+    if (c.connect(asio::ip::tcp::endpoint{asio::ip::address_v4::loopback(), port}, 30s) ||
+        c.subscribe(sub, 30s)) {
+        counts.failed = true;
+        return;
+    }
+    wake::v1::ServerMessage m;
+    std::uint64_t last_tick = 0;
+    bool any = false;
+    while (!stop.load(std::memory_order_relaxed)) {
+        const std::error_code ec = c.read(m, 200ms);
+        if (ec == asio::error::timed_out) continue;
+        if (ec) {
+            counts.failed = true;
+            return;
+        }
+        ++counts.messages;
+        counts.bytes = c.bytes_received();
+        if (m.has_particles()) {
+            ++counts.frames;
+            std::uint64_t n = 0;
+            for (const auto& v : m.particles().vessels()) {
+                for (const auto& r : v.runs()) n += r.count();
+            }
+            counts.particles += n;
+        } else if (m.has_births()) {
+            ++counts.frames;
+            const auto& b = m.births();
+            if (b.live_set()) {
+                ++counts.live_sets;
+            } else if (any && b.tick() != last_tick + 1) {
+                counts.tick_gaps += b.tick() - last_tick - 1;
+            }
+            any = true;
+            last_tick = b.tick();
+            std::uint64_t n = 0;
+            for (const auto& v : b.vessels()) {
+                for (const std::uint32_t r : v.run_counts()) n += r;
+            }
+            counts.particles += n;
+        }
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"waked end to end with a thousand moving AIS vessels"};
+    std::size_t vessels = 1000;
+    double duration_s = 60.0;
+    double warm_s = 30.0;
+    double probe_hz = 5.0;
+    std::string threads = "auto";
+    std::size_t budget = 0;
+    bool no_clients = false;
+    std::string waked = WAKED_BIN;
+    app.add_option("--vessels", vessels, "moving vessels in the feed")
+        ->check(CLI::Range(1, 20'000));
+    app.add_option("--duration", duration_s, "seconds measured")->check(CLI::Range(1.0, 3600.0));
+    app.add_option("--warm", warm_s, "seconds before the measurement")
+        ->check(CLI::Range(0.0, 3600.0));
+    app.add_option("--probe-hz", probe_hz, "reports a second of the probe vessel")
+        ->check(CLI::Range(1.0, 50.0));
+    app.add_option("--threads", threads, "waked's threads key (auto or a number)");
+    app.add_option("--budget", budget, "waked's particle_budget (0: its default)");
+    app.add_flag("--no-clients", no_clients, "no births or full-frame client (the probe stays)");
+    app.add_option("--waked", waked, "the waked to run (another build's, to compare)");
+    CLI11_PARSE(app, argc, argv);
+
+    std::string config = "max_vessels = " + std::to_string(vessels + 16) + "\n";
+    config += threads == "auto" ? "threads = \"auto\"\n" : "threads = " + threads + "\n";
+    if (budget > 0) config += "particle_budget = " + std::to_string(budget) + "\n";
+    wake::testing::WakedProcess w = wake::testing::start_waked(waked, config);
+    if (w.stream_port == 0) {
+        std::fprintf(stderr, "wake-bench-fleet: waked gave no readiness line (%s)\n",
+                     (w.dir / "stderr.log").c_str());
+        return 1;
+    }
+    const pid_t pid = w.proc->pid();
+    std::vector<Ship> fleet = make_fleet(vessels);
+    const std::string probe_key = std::to_string(fleet[0].mmsi);
+
+    // The probe: the heading last sent and when, and the latencies measured.
+    std::mutex probe_mutex;
+    double probe_heading = -1.0;
+    Clock::time_point probe_sent{};
+    bool probe_pending = false;
+    std::vector<double> latencies_ms;
+    std::atomic<bool> measuring{false};
+    std::uint64_t probe_missed = 0;  // a heading superseded before it was seen
+
+    std::atomic<bool> stop{false};
+    std::thread probe_thread{[&] {
+        asio::io_context io;
+        wake::stream::StreamClient c{io};
+        wake::v1::Subscribe sub;
+        sub.add_vessel_keys(probe_key);
+        sub.set_max_rate_hz(0.0);
+        if (c.connect(asio::ip::tcp::endpoint{asio::ip::address_v4::loopback(), w.stream_port},
+                      30s) ||
+            c.subscribe(sub, 30s)) {
+            std::fprintf(stderr, "wake-bench-fleet: the probe cannot subscribe\n");
+            return;
+        }
+        wake::v1::ServerMessage m;
+        while (!stop.load(std::memory_order_relaxed)) {
+            if (c.read(m, 200ms) || !m.has_fleet()) continue;
+            const auto now = Clock::now();
+            for (const auto& v : m.fleet().vessels()) {
+                if (v.key() != probe_key || !v.has_heading_deg()) continue;
+                const std::lock_guard lock{probe_mutex};
+                if (probe_pending && std::abs(v.heading_deg() - probe_heading) < 1.0) {
+                    probe_pending = false;
+                    if (measuring.load()) {
+                        latencies_ms.push_back(
+                            std::chrono::duration<double, std::milli>(now - probe_sent).count());
+                    }
+                }
+            }
+        }
+    }};
+
+    ClientCounts births_counts;
+    ClientCounts frames_counts;
+    std::thread births_thread;
+    std::thread frames_thread;
+    if (!no_clients) {
+        wake::v1::Subscribe births;
+        births.set_mode(wake::v1::MODE_BIRTHS);
+        births.set_encoding(wake::v1::ENCODING_INT16);
+        births_thread =
+            std::thread{[&, births] { read_stream(w.stream_port, births, births_counts, stop); }};
+        wake::v1::Subscribe frames;
+        frames.set_include_particles(true);
+        frames.set_encoding(wake::v1::ENCODING_INT16);
+        frames.set_max_rate_hz(2.0);
+        frames_thread =
+            std::thread{[&, frames] { read_stream(w.stream_port, frames, frames_counts, stop); }};
+    }
+
+    // The feed: statics over the first second, then every vessel once a second, spread evenly;
+    // the probe `probe_hz` times a second between them.
+    const wake::testing::UdpSender udp{w.source_port};
+    std::atomic<std::uint64_t> sent{0};
+    std::thread sender{[&] {
+        const auto t0 = Clock::now();
+        const auto slot = std::chrono::duration<double>(1.0 / static_cast<double>(vessels));
+        for (std::size_t i = 0; i < fleet.size(); ++i) {
+            std::this_thread::sleep_until(t0 +
+                                          std::chrono::duration_cast<Clock::duration>(slot * i));
+            udp.send(static_report(fleet[i], static_cast<int>(i)));
+        }
+        const auto probe_period = std::chrono::duration<double>(1.0 / probe_hz);
+        std::mt19937 jitter_rng{7};
+        std::uniform_real_distribution<double> jitter{0.0, 1.0};
+        auto next_probe = Clock::now();
+        std::uint64_t second = 0;
+        while (!stop.load(std::memory_order_relaxed)) {
+            const auto start = t0 + std::chrono::seconds(second + 1);
+            for (std::size_t i = 1; i < fleet.size() && !stop.load(); ++i) {
+                const auto at = start + std::chrono::duration_cast<Clock::duration>(slot * i);
+                while (next_probe <= at) {
+                    std::this_thread::sleep_until(next_probe);
+                    Ship& p = fleet[0];
+                    advance(p, probe_period.count());
+                    p.heading = p.heading == 90.0 ? 110.0 : 90.0;
+                    const std::string d = position_report(p);
+                    const std::lock_guard lock{probe_mutex};
+                    if (probe_pending && measuring.load()) ++probe_missed;
+                    probe_heading = p.heading;
+                    probe_sent = Clock::now();
+                    probe_pending = true;
+                    udp.send(d);
+                    sent.fetch_add(1, std::memory_order_relaxed);
+                    // A random interval about the mean: a fixed one that divides the tick's
+                    // period would meet every tick at the same phase.
+                    next_probe += std::chrono::duration_cast<Clock::duration>(
+                        probe_period * (0.5 + jitter(jitter_rng)));
+                }
+                std::this_thread::sleep_until(at);
+                advance(fleet[i], 1.0);
+                if (udp.send(position_report(fleet[i]))) {
+                    sent.fetch_add(1, std::memory_order_relaxed);
+                }
+            }
+            ++second;
+        }
+    }};
+
+    std::printf(
+        "waked %s: %zu moving AIS vessels at 1 Hz (the probe at %.0f Hz), threads %s, "
+        "particle_budget %s; warm %.0f s, measured %.0f s; clients: %s\n",
+        waked.c_str(), vessels, probe_hz, threads.c_str(),
+        budget > 0 ? std::to_string(budget).c_str() : "default", warm_s, duration_s,
+        no_clients ? "the probe only" : "births, full frames at 2 Hz, the probe");
+    std::fflush(stdout);
+    std::this_thread::sleep_for(std::chrono::duration<double>(warm_s));  // the wakes grow
+
+    const std::string before = wake::testing::http_get(w.metrics_port, "/metrics");
+    const auto births_before = births_counts.frames.load();
+    const auto frames_before = frames_counts.frames.load();
+    const auto births_bytes_before = births_counts.bytes.load();
+    const auto frames_bytes_before = frames_counts.bytes.load();
+    const auto gaps_before = births_counts.tick_gaps.load();
+    const auto resyncs_before = births_counts.live_sets.load();
+    const auto sent_before = sent.load();
+    measuring = true;
+    const auto m0 = Clock::now();
+    double rss_max = 0.0;
+    double rss_sum = 0.0;
+    int rss_samples = 0;
+    while (seconds_since(m0) < duration_s) {
+        const ProcStatus s = proc_status(pid);
+        rss_max = std::max(rss_max, s.rss_mib);
+        rss_sum += s.rss_mib;
+        ++rss_samples;
+        std::this_thread::sleep_for(200ms);  // a benchmark's sampling period, not a wait
+    }
+    measuring = false;
+    const double measured_s = seconds_since(m0);
+    const std::string after = wake::testing::http_get(w.metrics_port, "/metrics");
+    const ProcStatus end_status = proc_status(pid);
+    stop = true;
+    sender.join();
+    probe_thread.join();
+    if (births_thread.joinable()) births_thread.join();
+    if (frames_thread.joinable()) frames_thread.join();
+
+    const auto delta = [&](const char* name) {
+        return wake::testing::metric(after, name) - wake::testing::metric(before, name);
+    };
+    const auto now_value = [&](const char* name) { return wake::testing::metric(after, name); };
+    const double ticks = delta("wake_tick_duration_seconds_count");
+    const double skipped = delta("wake_ticks_skipped_total");
+    const double overruns = delta("wake_tick_overruns_total");
+    // p99 from the histogram: the upper bound of the bucket the 99th percentile falls in.
+    const auto h0 = tick_histogram(before);
+    const auto h1 = tick_histogram(after);
+    double p99_bound = INFINITY;
+    double p50_bound = INFINITY;
+    double within_8ms = 0.0;
+    for (std::size_t b = 0; b < h1.size() && b < h0.size(); ++b) {
+        const double n = h1[b].second - h0[b].second;
+        if (h1[b].first <= 0.008 + 1e-12) within_8ms = n;
+        if (n >= 0.99 * ticks && std::isinf(p99_bound)) p99_bound = h1[b].first;
+        if (n >= 0.50 * ticks && std::isinf(p50_bound)) p50_bound = h1[b].first;
+    }
+    const double live = now_value("wake_live_particles{emitter=\"ship_wave\"}") +
+                        now_value("wake_live_particles{emitter=\"bow\"}") +
+                        now_value("wake_live_particles{emitter=\"stern\"}");
+    const double budget_particles = now_value("wake_particle_budget ");
+    // The pool's memory (36-byte records) is what the budget bounds.
+    const double budget_mib = budget_particles * 36.0 / (1024.0 * 1024.0);
+    const double period_ms = 1e3 / 60.0;
+    const double latency_p50 = percentile(latencies_ms, 0.50);
+    const double latency_p99 = percentile(latencies_ms, 0.99);
+
+    std::printf(
+        "\nfleet: %.0f vessels tracked, %.0f live particles (budget %.0f, slots in use "
+        "%.0f), births %.2f M/s, thinned %.2f M/s, refused %.0f\n",
+        now_value("wake_vessels "), live, budget_particles,
+        now_value("wake_particle_slots_in_use "),
+        (delta("wake_births_total{emitter=\"ship_wave\"}") +
+         delta("wake_births_total{emitter=\"bow\"}") +
+         delta("wake_births_total{emitter=\"stern\"}")) /
+            measured_s / 1e6,
+        delta("wake_births_thinned_total") / measured_s / 1e6,
+        delta("wake_births_refused_total{emitter=\"ship_wave\"}") +
+            delta("wake_births_refused_total{emitter=\"bow\"}") +
+            delta("wake_births_refused_total{emitter=\"stern\"}"));
+    std::printf(
+        "feed: %.0f datagrams/s sent, waked received %.0f/s, kernel drops %.0f, "
+        "queue drops %.0f\n",
+        static_cast<double>(sent.load() - sent_before) / measured_s,
+        delta("wake_datagrams_total") / measured_s, delta("wake_source_kernel_drops_total"),
+        delta("wake_source_queue_drops_total"));
+    std::printf(
+        "ticks: %.0f in %.1f s (%.1f/s), mean %.2f ms, p50 ≤ %.1f ms, p99 ≤ %.1f ms "
+        "(histogram bucket), %.2f %% within 8 ms; overruns %.0f, skipped %.0f\n",
+        ticks, measured_s, ticks / measured_s,
+        ticks > 0 ? 1e3 * delta("wake_tick_duration_seconds_sum") / ticks : 0.0, 1e3 * p50_bound,
+        1e3 * p99_bound, ticks > 0 ? 100.0 * within_8ms / ticks : 0.0, overruns, skipped);
+    std::printf("tick phases, mean ms:");
+    for (const char* phase : {"ingest", "fleet_state", "emit", "gather", "encode"}) {
+        const std::string name =
+            std::string{"wake_tick_phase_seconds_total{phase=\""} + phase + "\"";
+        std::printf(" %s %.2f", phase, ticks > 0 ? 1e3 * delta(name.c_str()) / ticks : 0.0);
+    }
+    std::printf("\n");
+    std::printf(
+        "memory: RSS mean %.0f MiB, max %.0f MiB, VmHWM %.0f MiB; pool at the budget "
+        "%.0f MiB\n",
+        rss_samples > 0 ? rss_sum / rss_samples : 0.0, rss_max, end_status.hwm_mib, budget_mib);
+    std::printf(
+        "probe: %zu heading changes timed, p50 %.2f ms, p99 %.2f ms, max %.2f ms; "
+        "%llu superseded unseen\n",
+        latencies_ms.size(), latency_p50, latency_p99,
+        latencies_ms.empty() ? std::nan("")
+                             : *std::max_element(latencies_ms.begin(), latencies_ms.end()),
+        static_cast<unsigned long long>(probe_missed));
+    if (!no_clients) {
+        std::printf(
+            "births client: %llu frames (%.1f/s), %.2f MB/s, %llu live sets after the "
+            "first, %llu ticks lost%s\n",
+            static_cast<unsigned long long>(births_counts.frames - births_before),
+            static_cast<double>(births_counts.frames - births_before) / measured_s,
+            static_cast<double>(births_counts.bytes - births_bytes_before) / measured_s / 1e6,
+            static_cast<unsigned long long>(births_counts.live_sets - resyncs_before),
+            static_cast<unsigned long long>(births_counts.tick_gaps - gaps_before),
+            births_counts.failed ? " (FAILED)" : "");
+        std::printf(
+            "full-frame client: %llu frames (%.2f/s), %.2f MB/s%s\n",
+            static_cast<unsigned long long>(frames_counts.frames - frames_before),
+            static_cast<double>(frames_counts.frames - frames_before) / measured_s,
+            static_cast<double>(frames_counts.bytes - frames_bytes_before) / measured_s / 1e6,
+            frames_counts.failed ? " (FAILED)" : "");
+        std::printf("stream (server): frames dropped %.0f since the start\n",
+                    now_value("wake_stream_frames_dropped_total"));
+    }
+
+    // The targets.
+    const auto verdict = [](bool met) { return met ? "met" : "NOT met"; };
+    const double rss_limit = budget_mib + 256.0;
+    std::printf("\ntargets:\n");
+    std::printf("  zero skipped ticks                    %6.0f          %s\n", skipped,
+                verdict(skipped == 0.0));
+    std::printf("  tick p99 <= 8 ms                      %6.1f ms       %s\n", 1e3 * p99_bound,
+                verdict(p99_bound <= 0.008 + 1e-12));
+    std::printf("  RSS <= budget + 256 MiB (%4.0f MiB)   %6.0f MiB      %s\n", rss_limit,
+                end_status.hwm_mib, verdict(end_status.hwm_mib <= rss_limit));
+    std::printf("  datagram -> stream p99 <= %.1f ms     %6.2f ms       %s\n", period_ms + 2.0,
+                latency_p99, verdict(latency_p99 <= period_ms + 2.0));
+    if (!no_clients) {
+        const bool served = !births_counts.failed && !frames_counts.failed &&
+                            births_counts.tick_gaps == gaps_before &&
+                            births_counts.live_sets == resyncs_before &&
+                            frames_counts.frames - frames_before >=
+                                static_cast<std::uint64_t>(2.0 * measured_s * 0.95);
+        std::printf("  both clients served, none lost a tick                   %s\n",
+                    verdict(served));
+    }
+
+    w.proc->signal(SIGTERM);
+    if (w.proc->wait_exit(10s)) fs::remove_all(w.dir);
+    return 0;
+}
