@@ -86,6 +86,7 @@ bool Daemon::start(std::string& error) {
                 spdlog::debug("stream: {}", line);
             }
         });
+    stream_->set_deferred_frames(true);
     if (const std::error_code ec = stream_->start()) {
         error = "stream " + config_.stream + ": cannot listen: " + ec.message();
         return false;
@@ -283,26 +284,27 @@ void Daemon::tick() {
     if (fill) {
         // No frame given: the plane's lat/lon are only near the origin exact; the tracker's
         // are exact everywhere.
-        stream::fill_fleet(fleet_, nullptr, snapshot_);
+        // With what the tracker knows, per vessel on the workers (the tracker is only read).
+        stream::fill_fleet(
+            fleet_, nullptr, snapshot_, &workers_, [&](std::size_t i, stream::SnapshotVessel& v) {
+                const TrackedVessel* t = tracker_.find(v.key);
+                if (t == nullptr) return;
+                v.mmsi = t->mmsi;
+                v.name = t->name;
+                v.sources = t->sources;
+                const model::Vessel& vessel = fleet_.vessels()[i]->vessel();
+                if (v.has_position && t->has_position) {
+                    const GeoPose g = tracker_.geodetic(*t, vessel.pose());
+                    v.lat_deg = g.lat_deg;
+                    v.lon_deg = g.lon_deg;
+                    v.heading_deg = g.heading_true_deg;
+                } else {
+                    v.has_position = false;
+                    v.heading_deg = Tracker::true_heading_deg(*t, vessel.pose().heading_rad);
+                }
+            });
         snapshot_.origin_lat_deg = frame->origin().lat_deg;
         snapshot_.origin_lon_deg = frame->origin().lon_deg;
-        for (stream::SnapshotVessel& v : snapshot_.vessels()) {
-            const TrackedVessel* t = tracker_.find(v.key);
-            if (t == nullptr) continue;
-            v.mmsi = t->mmsi;
-            v.name = t->name;
-            v.sources = t->sources;
-            const model::WakeVessel* wv = fleet_.find(v.key);
-            if (v.has_position && t->has_position) {
-                const GeoPose g = tracker_.geodetic(*t, wv->vessel().pose());
-                v.lat_deg = g.lat_deg;
-                v.lon_deg = g.lon_deg;
-                v.heading_deg = g.heading_true_deg;
-            } else {
-                v.has_position = false;
-                v.heading_deg = Tracker::true_heading_deg(*t, wv->vessel().pose().heading_rad);
-            }
-        }
     } else {
         // No origin yet (or nobody connected): a tick of no vessels, which births clients get
         // as such, with nothing to build on from before.
@@ -321,6 +323,20 @@ void Daemon::tick() {
     } else {
         snapshot_.has_births = content.births;
         snapshot_.has_live_sets = content.births && content.live_sets;
+    }
+    // Full frames: started at the tick they are of, then a share of them each tick until whole
+    // (a small one is whole at once), so that no tick is made long by them.
+    if (!frame_build_.active()) {
+        std::vector<stream::FrameRequest> requests = stream_->take_frame_requests();
+        if (!requests.empty()) frame_build_.start(fleet_, std::move(requests), fill);
+    }
+    if (frame_build_.active() &&
+        frame_build_.step(&workers_,
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(frame_build_budget_s)))) {
+        stream_->deliver_frames(frame_build_.requests(), frame_build_.results());
+        ++frames_built_;
+        frame_build_steps_ += frame_build_.steps_taken();
     }
     phase_done(TickPhase::gather);
     stream_->publish_particles(snapshot_);
@@ -550,6 +566,12 @@ std::string Daemon::metrics_text() const {
     m.sample("wake_tick_duration_seconds_bucket", static_cast<double>(cumulative), "le=\"+Inf\"");
     m.sample("wake_tick_duration_seconds_sum", tick_seconds_sum_);
     m.sample("wake_tick_duration_seconds_count", static_cast<double>(cumulative));
+    m.family("wake_frames_built_total", "counter",
+             "Full frames built for frames clients, each over one tick or more");
+    m.sample("wake_frames_built_total", static_cast<double>(frames_built_));
+    m.family("wake_frame_build_ticks_total", "counter",
+             "Ticks the full frames took to build, summed (one each for a small frame)");
+    m.sample("wake_frame_build_ticks_total", static_cast<double>(frame_build_steps_));
     m.family("wake_tick_phase_seconds_total", "counter",
              "Time the ticks spent in each of their phases: ingest (observations to the tracker), "
              "fleet_state (poses moved on, FleetStates sent), emit (births and deaths), gather "

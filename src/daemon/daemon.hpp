@@ -35,6 +35,7 @@
 #include "ingest/receive_thread.hpp"
 #include "ingest/udp_source.hpp"
 #include "model/fleet.hpp"
+#include "stream/frame_build.hpp"
 #include "stream/snapshot.hpp"
 #include "stream/stream_server.hpp"
 
@@ -52,6 +53,10 @@ inline constexpr std::size_t tick_phase_count = 5;
                                                      "encode"};
     return names[static_cast<std::size_t>(p)];
 }
+
+/// Wall time a tick gives a full frame under way (stream::FrameBuild) beyond its own work:
+/// a frame of a million particles is whole in a few dozen ticks, and no tick is longer by more.
+inline constexpr double frame_build_budget_s = 0.0015;
 
 class Daemon {
 public:
@@ -112,6 +117,9 @@ private:
     std::chrono::steady_clock::duration period_;
     std::uint64_t overruns_ = 0;
     std::uint64_t skipped_ticks_ = 0;
+    stream::FrameBuild frame_build_;  // a full frame under way, over ticks
+    std::uint64_t frames_built_ = 0;
+    std::uint64_t frame_build_steps_ = 0;
     std::uint64_t removed_seen_ = 0;  // fleet_.removed_vessels() at the last prune
     std::array<std::uint64_t, tick_buckets_s.size() + 1> tick_histogram_{};
     double tick_seconds_sum_ = 0.0;

@@ -241,6 +241,7 @@ public:
     /// Births left out by level of detail since the start, every vessel included.
     [[nodiscard]] std::uint64_t thinned() const noexcept;
     [[nodiscard]] const ParticlePool& pool() const noexcept { return *pool_; }
+    [[nodiscard]] ParticlePool& pool() noexcept { return *pool_; }
     /// Particle slots in use (whole chunks, dead particles in them included).
     [[nodiscard]] std::uint64_t slots_in_use() const noexcept {
         return std::uint64_t{pool_->chunks_in_use()} * ParticlePool::chunk_particles;

@@ -14,7 +14,8 @@ ParticlePool::ParticlePool(std::uint64_t budget_particles)
           std::clamp<std::uint64_t>((budget_particles + chunk_particles - 1) / chunk_particles, 1,
                                     (std::uint64_t{1} << 32U) / chunk_particles - 1))),
       free_count_(chunks_),
-      free_(new std::uint32_t[chunks_]) {
+      free_(new std::uint32_t[chunks_]),
+      deferred_(new std::uint32_t[chunks_]) {
     // The slots are reserved whole and left uninitialised: every slot is written by a spawn
     // before anything reads it, and pages never touched cost no memory.
     slots_ = std::make_unique_for_overwrite<Particle[]>(std::size_t{chunks_} * chunk_particles);
@@ -33,9 +34,39 @@ std::uint32_t ParticlePool::acquire() noexcept {
 void ParticlePool::release(std::uint32_t chunk) noexcept {
     while (lock_.test_and_set(std::memory_order_acquire)) {
     }
-    assert(free_count_ < chunks_);
-    free_[free_count_++] = chunk;
+    assert(free_count_ + deferred_count_ < chunks_);
+    if (holds_ > 0U) {
+        deferred_[deferred_count_++] = chunk;
+    } else {
+        free_[free_count_++] = chunk;
+    }
     lock_.clear(std::memory_order_release);
+}
+
+void ParticlePool::hold() noexcept {
+    while (lock_.test_and_set(std::memory_order_acquire)) {
+    }
+    ++holds_;
+    lock_.clear(std::memory_order_release);
+}
+
+void ParticlePool::unhold() noexcept {
+    while (lock_.test_and_set(std::memory_order_acquire)) {
+    }
+    assert(holds_ > 0U);
+    if (--holds_ == 0U) {
+        // In the order given back, so the most recently freed is again on top.
+        for (std::uint32_t i = 0; i < deferred_count_; ++i) free_[free_count_++] = deferred_[i];
+        deferred_count_ = 0;
+    }
+    lock_.clear(std::memory_order_release);
+}
+
+void ParticleStore::view(View& out) const {
+    out.bases.clear();
+    for (std::uint32_t c = 0; c < count_; ++c) out.bases.push_back(chunk_base(c));
+    out.last_fill = fill_;
+    out.live = live_;
 }
 
 ParticleStore::ParticleStore(ParticlePool& pool, std::uint32_t max_chunks,

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace wake::model {
 
@@ -88,6 +89,16 @@ public:
     /// Bytes of state per particle slot.
     static constexpr std::size_t bytes_per_particle = sizeof(Particle);
 
+    /// While held, chunks given back are kept aside rather than reused, so that every slot
+    /// keeps what it held: a reader that noted chunks at one tick (ParticleStore::view) may read
+    /// them ticks later. unhold() returns them when the last holder is done. Counted holds.
+    void hold() noexcept;
+    void unhold() noexcept;
+    /// Chunks kept aside by a hold.
+    [[nodiscard]] std::uint32_t chunks_held_back() const noexcept { return deferred_count_; }
+    /// One slot's particle (pool index: chunk × chunk_particles + offset).
+    [[nodiscard]] const Particle& slot(std::uint32_t i) const noexcept { return slots_[i]; }
+
 private:
     friend class ParticleStore;
     std::uint32_t acquire() noexcept;
@@ -98,7 +109,10 @@ private:
     // Stores of different vessels may tick on different threads (Fleet::tick with a
     // Parallel): taking and giving back chunks is the one thing they share.
     std::atomic_flag lock_ = ATOMIC_FLAG_INIT;
-    std::unique_ptr<std::uint32_t[]> free_;  // a stack: the most recently freed is reused first
+    std::unique_ptr<std::uint32_t[]> free_;      // a stack: the most recently freed is reused first
+    std::unique_ptr<std::uint32_t[]> deferred_;  // given back while held
+    std::uint32_t deferred_count_ = 0;
+    std::uint32_t holds_ = 0;
     // One particle's fields together: a birth writes one place, wherever its chunk is.
     std::unique_ptr<Particle[]> slots_;
 };
@@ -124,6 +138,30 @@ public:
     /// Moves every particle alive at `tick` (birth order kept) into `to`, a store of another
     /// size; what does not fit is refused there.
     void move_into(ParticleStore& to, std::uint32_t tick) noexcept;
+
+    /// Where a store's particles were at one tick: its chunks' first slots, oldest first, and
+    /// how full the newest was. With the pool held, the particles alive then can be read from
+    /// it later, whatever the store did since (for_each_live below).
+    struct View {
+        std::vector<std::uint32_t> bases;
+        std::uint32_t last_fill = 0;
+        std::uint32_t live = 0;  ///< particles alive at the tick noted
+    };
+    void view(View& out) const;
+    /// fn(const Particle&) for every particle of `v` alive at `tick` (the view's), oldest
+    /// first.
+    template <class Fn>
+    static void for_each_live(const ParticlePool& pool, const View& v, std::uint32_t tick,
+                              Fn&& fn) {
+        const std::size_t n = v.bases.size();
+        for (std::size_t c = 0; c < n; ++c) {
+            const std::uint32_t end = c + 1 == n ? v.last_fill : ParticlePool::chunk_particles;
+            for (std::uint32_t k = 0; k < end; ++k) {
+                const Particle& p = pool.slot(v.bases[c] + k);
+                if (p.alive(tick)) fn(p);
+            }
+        }
+    }
 
     /// Calls fn(const Particle&) for every particle alive at `tick`, oldest first.
     template <class Fn>

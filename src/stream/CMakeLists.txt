@@ -59,6 +59,7 @@ wake_target_defaults(wake_stream_client)
 add_library(wake_stream
     births_encoder.cpp
     encoder.cpp
+    frame_build.cpp
     snapshot.cpp
     stream_server.cpp
     subscription.cpp)

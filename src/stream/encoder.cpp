@@ -230,8 +230,7 @@ SharedBytes FrameEncoder::particle_frame(const VesselFilter& filter, ParticleEnc
     return find_or_encode(Kind::particles, filter, enc);
 }
 
-SharedBytes FrameEncoder::births_frame(const VesselFilter& filter, ParticleEncoding enc,
-                                       bool live_set) {
+ParticleEncoding births_encoding(ParticleEncoding enc) noexcept {
     if (enc.encoding != Encoding::float32) {
         // INT16 and INT16_DELTA ask for the same births: one quantized layout.
         enc.encoding = Encoding::int16;
@@ -239,7 +238,12 @@ SharedBytes FrameEncoder::births_frame(const VesselFilter& filter, ParticleEncod
     } else {
         enc.resolution_m = 0.0F;
     }
-    return find_or_encode(live_set ? Kind::live_set : Kind::births, filter, enc);
+    return enc;
+}
+
+SharedBytes FrameEncoder::births_frame(const VesselFilter& filter, ParticleEncoding enc,
+                                       bool live_set) {
+    return find_or_encode(live_set ? Kind::live_set : Kind::births, filter, births_encoding(enc));
 }
 
 namespace {
@@ -281,7 +285,42 @@ SharedBytes FrameEncoder::find_or_encode(Kind kind, const VesselFilter& filter,
             encode_particle_frame(snap, filter, enc, *particles_scratch_);
             bytes = envelope(v1::ServerMessage::kParticlesFieldNumber, *particles_scratch_);
             break;
-        case Kind::births:
+        case Kind::births: {
+            // Each vessel's part already encoded by the fill, on the worker threads (where the
+            // snapshot has them for this layout): the header and the admitted vessels' parts.
+            const auto& encs = snap.births_part_encodings;
+            const auto it = std::find(encs.begin(), encs.end(), enc);
+            if (it != encs.end()) {
+                const auto k = static_cast<std::size_t>(it - encs.begin());
+                births_scratch_->Clear();
+                births_scratch_->set_tick(snap.tick);
+                births_scratch_->set_time_s(snap.time_s);
+                births_scratch_->set_step_s(snap.step_s);
+                const std::string head = births_scratch_->SerializeAsString();
+                std::size_t body = head.size();
+                for (const SnapshotVessel& v : snap.vessels()) {
+                    if (filter.admits(v.key)) body += v.births_parts[k].size();
+                }
+                std::string tag;
+                append_varint(
+                    tag,
+                    (static_cast<std::uint64_t>(v1::ServerMessage::kBirthsFieldNumber) << 3U) | 2U);
+                append_varint(tag, body);
+                auto out = std::make_shared<std::string>();
+                append_varint(*out, tag.size() + body);
+                out->reserve(out->size() + tag.size() + body);
+                out->append(tag);
+                out->append(head);
+                for (const SnapshotVessel& v : snap.vessels()) {
+                    if (filter.admits(v.key)) out->append(v.births_parts[k]);
+                }
+                bytes = std::move(out);
+                break;
+            }
+            encode_births_frame(snap, filter, enc, false, *births_scratch_);
+            bytes = envelope(v1::ServerMessage::kBirthsFieldNumber, *births_scratch_);
+            break;
+        }
         case Kind::live_set:
             encode_births_frame(snap, filter, enc, kind == Kind::live_set, *births_scratch_);
             bytes = envelope(v1::ServerMessage::kBirthsFieldNumber, *births_scratch_);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "stream/client/positions.hpp"
+#include "stream/encoding.hpp"
 #include "stream/snapshot.hpp"
 
 namespace wake::v1 {
@@ -30,14 +31,6 @@ class ParticleFrame_VesselParticles;
 
 namespace wake::stream {
 
-/// The wire's Encoding values (proto/wake/v1/stream.proto): FLOAT32, INT16 (fixed 6-byte
-/// triplets), INT16_DELTA (zigzag varint deltas of the same quanta).
-enum class Encoding : std::uint8_t { float32, int16, int16_delta };
-
-/// INT16 quantum limits (proto/wake/v1/stream.proto, Subscribe.resolution_m).
-inline constexpr float default_resolution_m = 0.05F;
-inline constexpr float min_resolution_m = 0.001F;
-inline constexpr float max_resolution_m = 1.0F;
 using client::int16_limit;
 
 /// The requested resolution as the server uses it: 0 → the default, then clamped and rounded
@@ -46,11 +39,9 @@ using client::int16_limit;
 /// each ask for a slightly different one costs at most ten encodings, not one each.
 [[nodiscard]] float clamp_resolution_m(float requested_m) noexcept;
 
-struct ParticleEncoding {
-    Encoding encoding = Encoding::float32;
-    float resolution_m = default_resolution_m;  ///< INT16 and INT16_DELTA; already clamped
-    friend bool operator==(const ParticleEncoding&, const ParticleEncoding&) = default;
-};
+/// The births layout `enc` asks for: FLOAT32 as such, INT16 and INT16_DELTA one quantized
+/// layout (Encoding::int16) at the clamped resolution.
+[[nodiscard]] ParticleEncoding births_encoding(ParticleEncoding enc) noexcept;
 
 /// Which vessels a client wants: a sorted set of keys, empty for all.
 class VesselFilter {

@@ -5,6 +5,8 @@
 
 #include "model/fleet.hpp"
 #include "model/geo_frame.hpp"
+#include "stream/births_encoder.hpp"
+#include "wake/v1/stream.pb.h"
 
 namespace wake::stream {
 
@@ -19,16 +21,17 @@ std::size_t Snapshot::particle_count() const noexcept {
     return n;
 }
 
-void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
-                    SnapshotVessel& out) {
+namespace {
+
+// The live particles that `for_each(e, fn)` gives per emitter e, `live` of them in all,
+// evaluated at `tick` into `out`'s positions and runs.
+template <class ForEach>
+void gather(const ForEach& for_each, std::size_t live, std::uint32_t tick, double dt_s,
+            SnapshotVessel& out) {
     out.runs.clear();
     // Live counts move from tick to tick (spray falls back into the sea early), so reserving
     // the live count would reallocate whenever it rose by one: half as much again is kept, so a
     // steady wake costs no allocation, and a vessel slot holds no more than its wake needs.
-    std::size_t live = 0;
-    for (int e = 0; e < model::emitter_count; ++e) {
-        live += v.store(static_cast<model::Emitter>(e)).live();
-    }
     if (out.xyz.capacity() < 3 * live) {
         out.xyz.clear();
         out.xyz.reserve(3 * (live + live / 2));
@@ -39,11 +42,10 @@ void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
     const auto dt = static_cast<float>(dt_s);
     for (int e = 0; e < model::emitter_count; ++e) {
         const auto emitter = static_cast<model::Emitter>(e);
-        const model::ParticleStore& s = v.store(emitter);
         bool open = false;  // is runs.back() this store's, still growing?
         std::uint32_t run_birth = 0;
         // Positions are evaluated here, for the frame: the model keeps launch states only.
-        s.for_each_live(tick, [&](const model::Particle& p) {
+        for_each(e, [&](const model::Particle& p) {
             if (n == live) return;  // the stores' live counts are exact: never taken
             const model::Particle::Position at = p.at(tick, dt);
             xyz[3 * n] = at.x;
@@ -62,6 +64,31 @@ void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
         });
     }
     out.xyz.resize(3 * n);
+}
+
+}  // namespace
+
+void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
+                    SnapshotVessel& out) {
+    std::size_t live = 0;
+    for (int e = 0; e < model::emitter_count; ++e) {
+        live += v.store(static_cast<model::Emitter>(e)).live();
+    }
+    gather([&](int e,
+               const auto& fn) { v.store(static_cast<model::Emitter>(e)).for_each_live(tick, fn); },
+           live, tick, dt_s, out);
+}
+
+void fill_particles(const model::ParticlePool& pool,
+                    const std::array<model::ParticleStore::View, model::emitter_count>& views,
+                    std::uint32_t tick, double dt_s, SnapshotVessel& out) {
+    std::size_t live = 0;
+    for (const auto& view : views) live += view.live;
+    gather(
+        [&](int e, const auto& fn) {
+            model::ParticleStore::for_each_live(pool, views[static_cast<std::size_t>(e)], tick, fn);
+        },
+        live, tick, dt_s, out);
 }
 
 void fill_kinematics(const model::WakeVessel& v, const model::GeoFrame* frame, double time_s,
@@ -136,7 +163,8 @@ bool continues(const Snapshot::Continuity* was, const model::WakeVessel& v, std:
 
 }  // namespace
 
-void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out) {
+void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
+                model::Parallel* parallel, const VesselAnnotator& annotate) {
     out.time_s = fleet.time_s();
     out.tick = fleet.tick_count();
     out.step_s = fleet.clock().dt_s();
@@ -147,9 +175,12 @@ void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapsho
     out.has_births = false;
     out.has_live_sets = false;
     out.clear();
-    for (const auto& wv : fleet.vessels()) {
-        SnapshotVessel& sv = out.add_vessel();
-        fill_kinematics(*wv, frame, out.time_s, sv);
+    const auto& vessels = fleet.vessels();
+    for (std::size_t i = 0; i < vessels.size(); ++i) (void)out.add_vessel();
+    const std::span<SnapshotVessel> slots = out.vessels();
+    const auto one = [&](std::size_t i) {
+        SnapshotVessel& sv = slots[i];
+        fill_kinematics(*vessels[i], frame, out.time_s, sv);
         sv.mmsi = 0;
         sv.name.clear();
         sv.sources.clear();
@@ -159,7 +190,15 @@ void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapsho
         sv.live.clear();
         sv.has_live = false;
         sv.births_continue = false;
+        sv.births_parts.clear();
+        if (annotate) annotate(i, sv);
+    };
+    if (parallel != nullptr && slots.size() > 1) {
+        parallel->for_each(slots.size(), one);
+    } else {
+        for (std::size_t i = 0; i < slots.size(); ++i) one(i);
     }
+    out.births_part_encodings.clear();
 }
 
 void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent content,
@@ -193,7 +232,25 @@ void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent conten
             fill_live(wv, tick, sv.live);
             sv.has_live = true;
         }
+        // This vessel's entry of the tick's BirthsFrame in each layout asked for, encoded
+        // here while its births are at hand (FrameEncoder puts the frame together).
+        thread_local v1::BirthsFrame scratch;
+        static const LaunchSet none;
+        sv.births_parts.resize(content.births_encodings.size());
+        for (std::size_t k = 0; k < content.births_encodings.size(); ++k) {
+            std::string& part = sv.births_parts[k];
+            part.clear();
+            const bool whole = !sv.births_continue;
+            if (!whole && sv.births.particles.empty()) continue;
+            scratch.clear_vessels();
+            encode_vessel_births(sv.key, whole ? (sv.has_live ? sv.live : none) : sv.births, tick,
+                                 out.step_s, whole, content.births_encodings[k],
+                                 *scratch.add_vessels());
+            scratch.AppendToString(&part);  // only field 5 is set: the vessel's entry
+        }
     };
+    out.births_part_encodings =
+        content.births ? content.births_encodings : std::vector<ParticleEncoding>{};
     if (parallel != nullptr && n > 1) {
         parallel->for_each(n, one);
     } else {

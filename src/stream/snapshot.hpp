@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -23,6 +24,7 @@
 
 #include "model/emitters.hpp"
 #include "model/particle_store.hpp"
+#include "stream/encoding.hpp"
 
 namespace wake::model {
 class Fleet;
@@ -93,6 +95,9 @@ struct SnapshotVessel {
     /// no longer fit were dropped) and one removed and created again under its key; its live
     /// set is then filled and sent whole.
     bool births_continue = false;
+    /// Per Snapshot::births_part_encodings: this vessel's entry of the tick's BirthsFrame
+    /// (not a live-set snapshot) in that layout, serialized; empty when it has nothing to send.
+    std::vector<std::string> births_parts;
 };
 
 /// What a fill gathers: positions for full frames, launch states for births.
@@ -100,6 +105,9 @@ struct SnapshotContent {
     bool positions = true;   ///< SnapshotVessel::xyz and runs
     bool births = false;     ///< births and births_continue (and live where not continuing)
     bool live_sets = false;  ///< every vessel's live set
+    /// Births layouts (births_encoding()) whose per-vessel parts the fill encodes with the
+    /// births, on the fill's threads, so that the BirthsFrame is only put together after.
+    std::vector<ParticleEncoding> births_encodings;
 };
 
 /// One tick of the whole fleet. Vessel slots are kept between ticks so that their buffers are
@@ -115,6 +123,8 @@ public:
     /// are filled; with has_live_sets, every vessel's live set.
     bool has_births = false;
     bool has_live_sets = false;
+    /// The layouts SnapshotVessel::births_parts hold, as the fill was asked.
+    std::vector<ParticleEncoding> births_part_encodings;
 
     /// Forgets the vessels (keeps their buffers).
     void clear() noexcept { size_ = 0; }
@@ -153,6 +163,11 @@ private:
 /// stores in emitter order, each oldest first, a new run wherever the birth tick changes.
 void fill_particles(const model::WakeVessel& v, std::uint32_t tick, double dt_s,
                     SnapshotVessel& out);
+/// The same from views noted at `tick` (ParticleStore::view) in a held `pool`, at any later
+/// tick: the particles alive at `tick`, evaluated at it.
+void fill_particles(const model::ParticlePool& pool,
+                    const std::array<model::ParticleStore::View, model::emitter_count>& views,
+                    std::uint32_t tick, double dt_s, SnapshotVessel& out);
 
 /// Sets key, position (ENU and, with a `frame`, WGS84), heading, speed and their presence,
 /// size, age, staleness and emission of `out` from the model at `time_s`. Leaves mmsi, name
@@ -174,8 +189,12 @@ void fill_live(const model::WakeVessel& v, std::uint32_t tick, LaunchSet& out);
 /// The first half of a tick's fill, once the fleet has advanced (model::Fleet::advance):
 /// time, tick, origin and every vessel's kinematics, in the fleet's order, with no particles.
 /// mmsi, name and sources are emptied; callers that know them set them after. What a FleetState
-/// needs, before the tick's particles are born.
-void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out);
+/// needs, before the tick's particles are born. On `parallel`'s threads if given.
+/// What a caller adds to vessel i's slot (mmsi, name, sources, its own positions) once the
+/// fill has set it, on the fill's thread for that vessel.
+using VesselAnnotator = std::function<void(std::size_t, SnapshotVessel&)>;
+void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
+                model::Parallel* parallel = nullptr, const VesselAnnotator& annotate = {});
 
 /// The second half, once the fleet has emitted (model::Fleet::emit) and with the same vessels:
 /// what `content` asks for, per vessel, on `parallel`'s threads if given (the same result). With

@@ -157,7 +157,9 @@ public:
             log_drops(snap.time_s);
             return;
         }
-        if (!rate_due(snap.time_s)) {
+        const bool deferred = particles_ && server_->deferred_frames_;
+        if ((deferred && (server_->frames_building_ || awaiting_build_)) ||
+            !rate_due(snap.time_s)) {
             ++stats_.frames_skipped;
             ++server_->stats_.frames_skipped;
             return;
@@ -167,10 +169,46 @@ public:
         f.awaiting = particles_;
         f.bytes = f.fleet->size();
         if (enqueue(std::move(f)) && particles_) {
-            pending_ = Pending::particles;
-            need.positions = true;
+            if (deferred) {
+                awaiting_build_ = true;
+                server_->request_frame({filter_, encoding_});
+            } else {
+                pending_ = Pending::particles;
+                need.positions = true;
+            }
         }
         log_drops(snap.time_s);
+    }
+
+    /// Deferred frames: the ParticleFrame this client's last FleetState waits for.
+    void deliver(const std::vector<FrameRequest>& requests,
+                 const std::vector<SharedBytes>& frames) {
+        if (!awaiting_build_ || closed_) return;
+        awaiting_build_ = false;
+        for (std::size_t i = 0; i < requests.size() && i < frames.size(); ++i) {
+            if (requests[i].filter == filter_ && requests[i].encoding == encoding_) {
+                attach(frames[i]);
+                trim_frames();
+                return;
+            }
+        }
+        settle_awaiting();  // not built for this subscription: the FleetState goes alone
+    }
+
+    /// The frame awaiting particles that will not come (a new subscription): it goes out
+    /// as a FleetState alone.
+    void settle_awaiting() {
+        awaiting_build_ = false;
+        pending_ = Pending::none;
+        if (!queue_.empty() && queue_.back().awaiting) {
+            queue_.back().awaiting = false;
+        } else if (writing_ && in_flight_.awaiting) {
+            in_flight_.awaiting = false;
+            if (idle_) {
+                idle_ = false;
+                on_write({}, 0);
+            }
+        }
     }
 
     /// The tick's second half: the particles or births that follow the FleetState queued by
@@ -273,6 +311,7 @@ private:
         particles_ = sub.particles;
         max_rate_hz_ = sub.max_rate_hz;
         have_due_ = false;  // a new subscription starts with the next tick
+        settle_awaiting();  // particles being made for the old one are not sent
         // A births subscription starts from a live set, also when it replaces another: what is
         // queued was encoded for the old one, and the client starts over at the new.
         births_ = sub.births;
@@ -311,6 +350,13 @@ private:
         }
         live_set_due_ = !synced_;
         need.live_sets = need.live_sets || live_set_due_;
+        if (!live_set_due_) {
+            const ParticleEncoding layout = births_encoding(encoding_);
+            auto& layouts = need.births_encodings;
+            if (std::find(layouts.begin(), layouts.end(), layout) == layouts.end()) {
+                layouts.push_back(layout);
+            }
+        }
         Frame f;
         f.fleet = encoder.fleet_state(filter_);
         f.awaiting = true;
@@ -534,6 +580,7 @@ private:
     bool particles_started_ = false;   // in flight: its particles are being written too
     bool idle_ = false;                // in flight: FleetState written, particles awaited
     Pending pending_ = Pending::none;  // what this tick's second half owes this client
+    bool awaiting_build_ = false;      // deferred frames: a frame being built is this client's
     bool live_set_due_ = false;        // births: this tick's frame is a live set
     std::deque<Frame> queue_;
     std::size_t queued_bytes_ = 0;
@@ -765,6 +812,27 @@ SnapshotContent StreamServer::publish_fleet(const Snapshot& snap) {
 
 void StreamServer::publish_particles(const Snapshot& snap) {
     for (const auto& s : connections_) s->offer_wakes(snap, encoder_);
+}
+
+void StreamServer::request_frame(FrameRequest request) {
+    if (std::find(frame_requests_.begin(), frame_requests_.end(), request) ==
+        frame_requests_.end()) {
+        frame_requests_.push_back(std::move(request));
+    }
+}
+
+std::vector<FrameRequest> StreamServer::take_frame_requests() {
+    std::vector<FrameRequest> out = std::move(frame_requests_);
+    frame_requests_.clear();
+    if (!out.empty()) frames_building_ = true;
+    return out;
+}
+
+void StreamServer::deliver_frames(const std::vector<FrameRequest>& requests,
+                                  const std::vector<SharedBytes>& frames) {
+    frames_building_ = false;
+    stats_.messages_encoded_deferred += frames.size();
+    for (const auto& s : connections_) s->deliver(requests, frames);
 }
 
 StreamServerStats StreamServer::stats() const {

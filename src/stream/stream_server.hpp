@@ -44,6 +44,7 @@
 #include <asio/steady_timer.hpp>
 
 #include "stream/encoder.hpp"
+#include "stream/frame_build.hpp"
 #include "stream/log_limiter.hpp"
 #include "stream/snapshot.hpp"
 
@@ -127,6 +128,7 @@ struct StreamServerStats {
     std::size_t clients_connected = 0;
     std::uint64_t ticks_published = 0;
     std::uint64_t messages_encoded = 0;
+    std::uint64_t messages_encoded_deferred = 0;  ///< full frames built over ticks (FrameBuild)
     // Sums over every client since start, those gone included.
     std::uint64_t frames_sent = 0;
     std::uint64_t frames_dropped = 0;
@@ -182,6 +184,21 @@ public:
     [[nodiscard]] SnapshotContent publish_fleet(const Snapshot& snap);
     void publish_particles(const Snapshot& snap);
 
+    /// Full frames built outside the tick that they are of (FrameBuild, over as many ticks as
+    /// they take). With it on, publish_fleet asks for no positions: a frames client that takes
+    /// a tick gets its FleetState at once and waits for that tick's ParticleFrame, which
+    /// deliver_frames() brings; while frames are being built, frames clients take no other
+    /// tick (counted as skipped: their rate is at most what the builds allow).
+    void set_deferred_frames(bool deferred) noexcept { deferred_frames_ = deferred; }
+    /// Deferred frames: the distinct frames the last publish_fleet's clients wait for, handed
+    /// out once (empty if none are new). From then until deliver_frames, frames are being built.
+    [[nodiscard]] std::vector<FrameRequest> take_frame_requests();
+    /// The frames of the tick whose requests were taken, `frames[i]` for `requests[i]`, each a
+    /// delimited ServerMessage{particles}; each waiting client gets its own.
+    void deliver_frames(const std::vector<FrameRequest>& requests,
+                        const std::vector<SharedBytes>& frames);
+    [[nodiscard]] bool frames_building() const noexcept { return frames_building_; }
+
     [[nodiscard]] StreamServerStats stats() const;
     [[nodiscard]] std::vector<ClientStats> client_stats() const;
     [[nodiscard]] std::size_t client_count() const noexcept { return connections_.size(); }
@@ -200,6 +217,7 @@ private:
     /// A line about one peer's connection: rate-limited, since peers choose how many there are.
     void log_peer(LogLevel level, const std::string& line);
     void remove(const Connection& connection, DisconnectReason reason, std::string_view detail);
+    void request_frame(FrameRequest request);
 
     asio::any_io_executor executor_;
     asio::ip::tcp::endpoint listen_;
@@ -213,6 +231,9 @@ private:
     LogLimiter peer_log_;
     std::vector<std::shared_ptr<Connection>> connections_;
     FrameEncoder encoder_;
+    bool deferred_frames_ = false;
+    bool frames_building_ = false;              // requests taken, frames not yet delivered
+    std::vector<FrameRequest> frame_requests_;  // of the last publish_fleet, until taken
     StreamServerStats stats_;
     std::uint64_t next_id_ = 1;
     // Handlers still queued after the server is gone see this expired and return.

@@ -9,7 +9,9 @@
 // position reports, each vessel once a second, spread evenly over the second. They move as
 // reported (speed along the heading, some of them turning), on a 500 m grid around the origin.
 //
-// Clients, each reading on a thread of its own as fast as the stream comes:
+// Clients, each reading on a thread of its own as fast as the stream comes (the births and
+// full-frame clients at nice 19: render clients have machines of their own, and here they
+// take only what waked leaves of its two cores):
 //   - a births client (MODE_BIRTHS, quantized, every vessel), counting births frames, live sets
 //     (the first, and one per resync after lost ticks) and ticks missing between frames;
 //   - a full-frame client (INT16, every vessel, max_rate_hz 2), counting frames;
@@ -29,6 +31,9 @@
 // Run: build/release/tests/bench/wake-bench-fleet [--vessels 1000] [--duration 60] [--warm 30]
 //      [--probe-hz 5] [--threads auto|N] [--budget N] [--no-clients] [--waked PATH]
 #include <CLI/CLI.hpp>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -211,6 +216,10 @@ struct ClientCounts {
 
 void read_stream(std::uint16_t port, const wake::v1::Subscribe& sub, ClientCounts& counts,
                  const std::atomic<bool>& stop) {
+    // Render clients run on machines of their own; here they share waked's two cores, so they
+    // take what waked leaves (nice 19): a client that cannot keep up still loses ticks, and
+    // those are counted.
+    (void)::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19);
     asio::io_context io;
     wake::stream::StreamClientOptions options;
     options.receive_buffer_bytes = 8 << 20;
@@ -496,6 +505,11 @@ int main(int argc, char** argv) {
         ticks, measured_s, ticks / measured_s,
         ticks > 0 ? 1e3 * delta("wake_tick_duration_seconds_sum") / ticks : 0.0, 1e3 * p50_bound,
         1e3 * p99_bound, ticks > 0 ? 100.0 * within_8ms / ticks : 0.0, overruns, skipped);
+    std::printf("full frames: %.0f built, %.1f ticks each on average\n",
+                delta("wake_frames_built_total"),
+                delta("wake_frames_built_total") > 0
+                    ? delta("wake_frame_build_ticks_total") / delta("wake_frames_built_total")
+                    : 0.0);
     std::printf("tick phases, mean ms:");
     for (const char* phase : {"ingest", "fleet_state", "emit", "gather", "encode"}) {
         const std::string name =

@@ -2,7 +2,7 @@
 # over loopback on ephemeral ports, and wake-tap.
 wake_unit_test(stream_test
     SOURCES wire_test.cpp encoder_test.cpp snapshot_test.cpp server_test.cpp purity_test.cpp
-            births_test.cpp
+            births_test.cpp frame_build_test.cpp
             log_limiter_test.cpp
     LIBS wake::stream)
 

@@ -1,0 +1,137 @@
+// A full frame over several ticks; see frame_build.hpp.
+#include "stream/frame_build.hpp"
+
+#include <algorithm>
+
+#include "model/fleet.hpp"
+#include "stream/snapshot.hpp"
+#include "stream/wire.hpp"
+#include "wake/v1/stream.pb.h"
+
+namespace wake::stream {
+
+FrameBuild::~FrameBuild() {
+    cancel();
+}
+
+void FrameBuild::cancel() noexcept {
+    if (held_ != nullptr) held_->unhold();
+    held_ = nullptr;
+    pool_ = nullptr;
+    vessels_.clear();
+    next_ = 0;
+}
+
+void FrameBuild::start(model::Fleet& fleet, std::vector<FrameRequest> requests, bool vessels) {
+    cancel();
+    held_ = &fleet.pool();
+    held_->hold();
+    pool_ = held_;
+    tick_ = fleet.tick_count();
+    time_s_ = fleet.time_s();
+    dt_s_ = fleet.clock().dt_s();
+    requests_ = std::move(requests);
+    encodings_.clear();
+    encoding_of_.clear();
+    for (const FrameRequest& r : requests_) {
+        const auto it = std::find(encodings_.begin(), encodings_.end(), r.encoding);
+        encoding_of_.push_back(static_cast<std::size_t>(it - encodings_.begin()));
+        if (it == encodings_.end()) encodings_.push_back(r.encoding);
+    }
+    // Vessel slots are kept from build to build for their buffers' capacity.
+    const auto& fleet_vessels = fleet.vessels();
+    const std::size_t n = vessels ? fleet_vessels.size() : 0U;
+    if (vessels_.capacity() < n) vessels_.reserve(n);
+    vessels_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Vessel& v = vessels_[i];
+        v.key = fleet_vessels[i]->vessel().key();
+        for (int e = 0; e < model::emitter_count; ++e) {
+            fleet_vessels[i]
+                ->store(static_cast<model::Emitter>(e))
+                .view(v.views[static_cast<std::size_t>(e)]);
+        }
+        v.parts.resize(encodings_.size());
+    }
+    next_ = 0;
+    steps_ = 0;
+    particles_ = 0;
+    results_.clear();
+}
+
+void FrameBuild::gather(Vessel& v) const {
+    // Per thread: the positions of one vessel at a time, and protobuf scratch.
+    thread_local SnapshotVessel scratch;
+    thread_local v1::ParticleFrame frame;
+    scratch.key = v.key;
+    fill_particles(*pool_, v.views, static_cast<std::uint32_t>(tick_), dt_s_, scratch);
+    for (std::size_t e = 0; e < encodings_.size(); ++e) {
+        frame.clear_vessels();
+        encode_particles(scratch, encodings_[e], *frame.add_vessels());
+        v.parts[e].clear();
+        frame.AppendToString(&v.parts[e]);  // only field 3 is set: the vessel's entry
+    }
+}
+
+bool FrameBuild::step(model::Parallel* parallel, std::chrono::steady_clock::duration budget,
+                      std::size_t batch_particles) {
+    if (!active()) return false;
+    ++steps_;
+    const auto start = std::chrono::steady_clock::now();
+    while (next_ < vessels_.size()) {
+        // A batch of whole vessels, about batch_particles in all.
+        std::size_t end = next_;
+        std::size_t particles = 0;
+        while (end < vessels_.size() && (end == next_ || particles < batch_particles)) {
+            for (const auto& view : vessels_[end].views) particles += view.live;
+            ++end;
+        }
+        const std::size_t first = next_;
+        if (parallel != nullptr && end - first > 1) {
+            parallel->for_each(end - first, [&](std::size_t i) { gather(vessels_[first + i]); });
+        } else {
+            for (std::size_t i = first; i < end; ++i) gather(vessels_[i]);
+        }
+        particles_ += particles;
+        next_ = end;
+        if (std::chrono::steady_clock::now() - start >= budget) break;
+    }
+    if (next_ < vessels_.size()) return false;
+    finish();
+    return true;
+}
+
+void FrameBuild::finish() {
+    // The slots have been read: the pool may reuse them.
+    held_->unhold();
+    held_ = nullptr;
+    pool_ = nullptr;
+    v1::ParticleFrame header;
+    header.set_tick(tick_);
+    header.set_time_s(time_s_);
+    const std::string head = header.SerializeAsString();
+    results_.clear();
+    for (std::size_t r = 0; r < requests_.size(); ++r) {
+        const std::size_t e = encoding_of_[r];
+        std::size_t body = head.size();
+        for (const Vessel& v : vessels_) {
+            if (requests_[r].filter.admits(v.key)) body += v.parts[e].size();
+        }
+        std::string tag;
+        // ServerMessage.particles: field number, wire type 2 (length-delimited).
+        append_varint(
+            tag, (static_cast<std::uint64_t>(v1::ServerMessage::kParticlesFieldNumber) << 3U) | 2U);
+        append_varint(tag, body);
+        auto out = std::make_shared<std::string>();
+        append_varint(*out, tag.size() + body);
+        out->reserve(out->size() + tag.size() + body);
+        out->append(tag);
+        out->append(head);
+        for (const Vessel& v : vessels_) {
+            if (requests_[r].filter.admits(v.key)) out->append(v.parts[e]);
+        }
+        results_.push_back(std::move(out));
+    }
+}
+
+}  // namespace wake::stream

@@ -1,0 +1,162 @@
+// FrameBuild: a full frame of one tick gathered over later ticks is byte for byte the frame the
+// encoder makes at that tick, while the fleet goes on (particles die, chunks go back, vessels
+// leave), because the pool keeps every chunk given back until the build is whole.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "model/fleet.hpp"
+#include "model/vessel_class.hpp"
+#include "stream/encoder.hpp"
+#include "stream/frame_build.hpp"
+#include "stream/snapshot.hpp"
+
+namespace wake::stream {
+namespace {
+
+model::VesselObservation pose(double t, double e, double n, double heading_deg, double kn) {
+    model::VesselObservation o;
+    o.time_s = t;
+    o.east_m = e;
+    o.north_m = n;
+    o.heading_rad = heading_deg * model::deg_to_rad;
+    o.speed_mps = kn * model::knot_mps;
+    return o;
+}
+
+class Serial final : public model::Parallel {
+public:
+    void for_each(std::size_t n, const std::function<void(std::size_t)>& fn) override {
+        ++calls;
+        for (std::size_t i = 0; i < n; ++i) fn(i);
+    }
+    int calls = 0;
+};
+
+TEST(FrameBuild, AFrameBuiltOverLaterTicksIsTheFrameOfItsTickByteForByte) {
+    const std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
+    model::Fleet fleet{classes, 7};
+    fleet.vessel("a", "default").vessel().observe(pose(0.0, 0.0, 0.0, 90.0, 12.0));
+    fleet.vessel("b", "tug").vessel().observe(pose(0.0, 300.0, 200.0, 0.0, 9.0));
+    fleet.vessel("c", "default").vessel().observe(pose(0.0, -300.0, 100.0, 45.0, 15.0));
+    for (int k = 0; k < 240; ++k) fleet.tick();  // 4 s: full wakes, spray dying every tick
+
+    Snapshot snap;
+    fill_snapshot(fleet, nullptr, snap);
+    FrameEncoder encoder;
+    encoder.begin_tick(snap);
+    const ParticleEncoding int16{Encoding::int16, 0.05F};
+    const ParticleEncoding float32{Encoding::float32, 0.05F};
+    const std::string all_int16 = *encoder.particle_frame(VesselFilter{}, int16);
+    const std::string b_float32 = *encoder.particle_frame(VesselFilter{{"b"}}, float32);
+    const std::string all_delta =
+        *encoder.particle_frame(VesselFilter{}, {Encoding::int16_delta, 0.05F});
+    ASSERT_GT(snap.particle_count(), 10'000U);
+
+    FrameBuild build;
+    build.start(fleet, {{VesselFilter{}, int16},
+                        {VesselFilter{{"b"}}, float32},
+                        {VesselFilter{}, {Encoding::int16_delta, 0.05F}}});
+    EXPECT_EQ(build.tick(), fleet.tick_count());
+    // One small batch per tick while the fleet goes on: a vessel leaves, the others keep
+    // emitting, and most particles of the frame's tick die and their chunks go back.
+    Serial serial;
+    bool whole = false;
+    int ticks = 0;
+    while (!whole) {
+        if (ticks == 1) {
+            ASSERT_TRUE(fleet.remove("b"));
+        }
+        for (int k = 0; k < 40; ++k) fleet.tick();
+        ++ticks;
+        if (ticks > 1) {
+            EXPECT_GT(fleet.pool().chunks_held_back(), 0U)
+                << "chunks given back wait for the build";
+        }
+        whole = build.step(&serial, std::chrono::steady_clock::duration::zero(), 1);
+        ASSERT_LT(ticks, 10);
+    }
+    EXPECT_EQ(ticks, 3) << "one vessel a step";
+    EXPECT_EQ(build.steps_taken(), 3U);
+    EXPECT_EQ(fleet.pool().chunks_held_back(), 0U) << "given back once the build is whole";
+    ASSERT_EQ(build.results().size(), 3U);
+    EXPECT_TRUE(*build.results()[0] == all_int16);
+    EXPECT_TRUE(*build.results()[1] == b_float32);
+    EXPECT_TRUE(*build.results()[2] == all_delta);
+    EXPECT_EQ(build.particles(), snap.particle_count());
+    EXPECT_FALSE(build.active());
+}
+
+TEST(FrameBuild, AWholeFrameInOneStepAndACancelledBuildGivesThePoolBack) {
+    const std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
+    model::Fleet fleet{classes, 3};
+    fleet.vessel("a", "default").vessel().observe(pose(0.0, 0.0, 0.0, 90.0, 12.0));
+    for (int k = 0; k < 120; ++k) fleet.tick();
+    Snapshot snap;
+    fill_snapshot(fleet, nullptr, snap);
+    FrameEncoder encoder;
+    encoder.begin_tick(snap);
+    const ParticleEncoding float32{Encoding::float32, 0.05F};
+    FrameBuild build;
+    build.start(fleet, {{VesselFilter{}, float32}});
+    EXPECT_TRUE(build.step(nullptr, std::chrono::seconds(10)));
+    EXPECT_EQ(build.steps_taken(), 1U);
+    EXPECT_TRUE(*build.results()[0] == *encoder.particle_frame(VesselFilter{}, float32));
+
+    build.start(fleet, {{VesselFilter{}, float32}});
+    for (int k = 0; k < 120; ++k) fleet.tick();
+    EXPECT_GT(fleet.pool().chunks_held_back(), 0U);
+    build.cancel();
+    EXPECT_EQ(fleet.pool().chunks_held_back(), 0U);
+    EXPECT_FALSE(build.active());
+}
+
+}  // namespace
+}  // namespace wake::stream
+
+namespace wake::stream {
+namespace {
+
+TEST(BirthsParts, BirthsFramesPutTogetherFromTheFillsPartsAreTheSerialEncodersBytes) {
+    const std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
+    model::Fleet fleet{classes, 11};
+    fleet.vessel("a", "default").vessel().observe(pose(0.0, 0.0, 0.0, 90.0, 12.0));
+    fleet.vessel("b", "tug").vessel().observe(pose(0.0, 300.0, 200.0, 0.0, 9.0));
+    const ParticleEncoding float32 = births_encoding({Encoding::float32, 0.05F});
+    const ParticleEncoding quantized = births_encoding({Encoding::int16_delta, 0.05F});
+    SnapshotContent with_parts;
+    with_parts.positions = false;
+    with_parts.births = true;
+    with_parts.births_encodings = {float32, quantized};
+    SnapshotContent serial = with_parts;
+    serial.births_encodings.clear();
+    Snapshot parts_snap;
+    Snapshot serial_snap;
+    Serial threads;
+    int compared = 0;
+    for (int k = 0; k < 200; ++k) {
+        if (k == 100) fleet.vessel("c", "default").vessel().observe(pose(1.6, -200, 0, 45, 15));
+        fleet.tick();
+        fill_fleet(fleet, nullptr, parts_snap);
+        fill_wakes(fleet, parts_snap, with_parts, &threads);
+        fill_snapshot(fleet, nullptr, serial_snap, serial);
+        if (k % 20 != 0 && k != 101) continue;  // 101: c continues from its live set
+        FrameEncoder a;
+        FrameEncoder b;
+        a.begin_tick(parts_snap);
+        b.begin_tick(serial_snap);
+        for (const ParticleEncoding enc : {float32, quantized}) {
+            for (const VesselFilter& f : {VesselFilter{}, VesselFilter{{"b", "c"}}}) {
+                EXPECT_TRUE(*a.births_frame(f, enc, false) == *b.births_frame(f, enc, false))
+                    << "tick " << k;
+                ++compared;
+            }
+        }
+    }
+    EXPECT_EQ(compared, 4 * 11);  // ticks 0, 20, … 180 and 101
+}
+
+}  // namespace
+}  // namespace wake::stream
