@@ -284,10 +284,21 @@ void Daemon::tick() {
     if (fill) {
         // No frame given: the plane's lat/lon are only near the origin exact; the tracker's
         // are exact everywhere.
+        // The tracker's entry of each vessel, looked up again only when vessels came or went
+        // (an entry stays where it is in memory until erased, which only happens with its
+        // vessel's removal).
+        if (fleet_.roster_revision() != tracked_revision_ ||
+            tracked_.size() != fleet_.vessels().size()) {
+            tracked_.clear();
+            for (const auto& wv : fleet_.vessels()) {
+                tracked_.push_back(tracker_.find(wv->vessel().key()));
+            }
+            tracked_revision_ = fleet_.roster_revision();
+        }
         // With what the tracker knows, per vessel on the workers (the tracker is only read).
         stream::fill_fleet(
             fleet_, nullptr, snapshot_, &workers_, [&](std::size_t i, stream::SnapshotVessel& v) {
-                const TrackedVessel* t = tracker_.find(v.key);
+                const TrackedVessel* t = tracked_[i];
                 if (t == nullptr) return;
                 v.mmsi = t->mmsi;
                 v.name = t->name;

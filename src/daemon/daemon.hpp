@@ -56,7 +56,7 @@ inline constexpr std::size_t tick_phase_count = 5;
 
 /// Wall time a tick gives a full frame under way (stream::FrameBuild) beyond its own work:
 /// a frame of a million particles is whole in a few dozen ticks, and no tick is longer by more.
-inline constexpr double frame_build_budget_s = 0.0015;
+inline constexpr double frame_build_budget_s = 0.001;
 
 class Daemon {
 public:
@@ -120,7 +120,10 @@ private:
     stream::FrameBuild frame_build_;  // a full frame under way, over ticks
     std::uint64_t frames_built_ = 0;
     std::uint64_t frame_build_steps_ = 0;
-    std::uint64_t removed_seen_ = 0;  // fleet_.removed_vessels() at the last prune
+    std::uint64_t removed_seen_ = 0;
+    std::vector<const TrackedVessel*> tracked_;  // the tracker's entry per fleet vessel
+    std::uint64_t tracked_revision_ = ~std::uint64_t{
+        0};  // fleet_.roster_revision() then  // fleet_.removed_vessels() at the last prune
     std::array<std::uint64_t, tick_buckets_s.size() + 1> tick_histogram_{};
     double tick_seconds_sum_ = 0.0;
     std::array<double, tick_phase_count> phase_seconds_{};

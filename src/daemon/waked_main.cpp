@@ -2,6 +2,8 @@
 // endpoints, prints one readiness line and runs until SIGINT or SIGTERM.
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +17,13 @@
 #include "daemon/protobuf_log.hpp"
 
 int main(int argc, char** argv) {
+    // A tick's frames are buffers of hundreds of kilobytes to tens of megabytes, made and
+    // freed tick after tick. glibc maps blocks that large afresh and gives freed heap back to
+    // the kernel, so each new one would fault in its pages again (thousands of page faults for
+    // a full frame, tens of milliseconds of one tick in a virtual machine). Kept in the heap
+    // instead, freed memory is reused as it is; RSS stays at the peak the budgets bound.
+    (void)mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+    (void)mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
     CLI::App app{"waked: live ship state in, ship wakes out"};
     std::string config_file = "config/waked.toml";
     std::vector<std::string> sources;

@@ -266,6 +266,7 @@ const WakeVessel* Fleet::find(std::string_view key) const noexcept {
 
 WakeVessel& Fleet::vessel(std::string_view key, std::string_view class_name) {
     if (WakeVessel* v = find(key)) return *v;
+    ++added_;
     vessels_.push_back(std::make_unique<WakeVessel>(std::string{key}, find_class(class_name),
                                                     time_s(), seed_, *pool_, clock_));
     index_.emplace(std::string{key}, vessels_.back().get());

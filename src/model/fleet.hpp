@@ -187,9 +187,11 @@ private:
 
 /// The default particle budget: 16 M live particles, 576 MB of particle state at most.
 inline constexpr std::uint64_t default_particle_budget = 16ULL << 20U;
-/// The default births budget: 2 M particles a second, about 33,000 a tick at 60 Hz (a tick's
-/// cost is its births: 1.5 to 3 ms of one core for these).
-inline constexpr double default_births_budget_per_s = 2e6;
+/// The default births budget: 1 M particles a second, about 16,700 a tick at 60 Hz. A tick's
+/// cost is its births (spawning them, gathering and encoding them for births clients): with
+/// this budget about 3 ms of a 16.7 ms tick on two cores, and 15 MB/s to each births client
+/// (docs/performance.md).
+inline constexpr double default_births_budget_per_s = 1e6;
 
 class Fleet {
     struct KeyHash {
@@ -233,6 +235,9 @@ public:
     }
     [[nodiscard]] const VesselClass& find_class(std::string_view name) const noexcept;
     [[nodiscard]] std::uint64_t removed_vessels() const noexcept { return removed_; }
+    /// Changes whenever a vessel is added or removed: vessels() is the same list, in the same
+    /// order, while it does not.
+    [[nodiscard]] std::uint64_t roster_revision() const noexcept { return added_ + removed_; }
     /// Births of `e` refused since the start because a store or the pool had no room, by every
     /// vessel the fleet has had (those removed included, so the count never goes down).
     [[nodiscard]] std::uint64_t refused(Emitter e) const noexcept;
@@ -258,6 +263,7 @@ private:
     double births_budget_per_s_;
     std::uint32_t tick_ = 0;
     std::uint64_t removed_ = 0;
+    std::uint64_t added_ = 0;
     std::uint64_t refused_by_removed_[emitter_count]{};
     std::uint64_t spawned_by_removed_[emitter_count]{};
     std::uint64_t thinned_by_removed_ = 0;
