@@ -295,9 +295,11 @@ void Daemon::tick() {
             }
             tracked_revision_ = fleet_.roster_revision();
         }
-        // With what the tracker knows, per vessel on the workers (the tracker is only read).
+        // With what the tracker knows, per vessel on the workers (the tracker is only read),
+        // and each vessel's FleetState entry encoded there too.
         stream::fill_fleet(
-            fleet_, nullptr, snapshot_, &workers_, [&](std::size_t i, stream::SnapshotVessel& v) {
+            fleet_, nullptr, snapshot_, &workers_,
+            [&](std::size_t i, stream::SnapshotVessel& v) {
                 const TrackedVessel* t = tracked_[i];
                 if (t == nullptr) return;
                 v.mmsi = t->mmsi;
@@ -313,13 +315,15 @@ void Daemon::tick() {
                     v.has_position = false;
                     v.heading_deg = Tracker::true_heading_deg(*t, vessel.pose().heading_rad);
                 }
-            });
+            },
+            /*fleet_parts=*/true);
         snapshot_.origin_lat_deg = frame->origin().lat_deg;
         snapshot_.origin_lon_deg = frame->origin().lon_deg;
     } else {
         // No origin yet (or nobody connected): a tick of no vessels, which births clients get
         // as such, with nothing to build on from before.
         snapshot_.clear();
+        snapshot_.has_fleet_parts = false;
         snapshot_.time_s = fleet_.time_s();
         snapshot_.tick = fleet_.tick_count();
         snapshot_.step_s = fleet_.clock().dt_s();

@@ -143,6 +143,34 @@ bool VesselFilter::admits(std::string_view key) const noexcept {
     return it != keys_.end() && *it == key;
 }
 
+void encode_fleet_vessel(const SnapshotVessel& v, v1::FleetState_Vessel& w) {
+    w.set_key(v.key);
+    w.set_mmsi(v.mmsi);
+    w.set_name(v.name);
+    if (v.has_position) {
+        w.set_lat_deg(v.lat_deg);
+        w.set_lon_deg(v.lon_deg);
+        w.set_east_m(v.east_m);
+        w.set_north_m(v.north_m);
+    }
+    if (v.has_heading) w.set_heading_deg(v.heading_deg);
+    if (v.has_speed) w.set_speed_kn(v.speed_kn);
+    w.set_length_m(v.length_m);
+    w.set_beam_m(v.beam_m);
+    w.set_age_s(v.age_s);
+    w.set_stale(v.stale);
+    w.set_emitting(v.emitting);
+    for (const std::string& s : v.sources) w.add_sources(s);
+}
+
+void encode_fleet_part(const SnapshotVessel& v, std::string& out) {
+    thread_local v1::FleetState scratch;
+    scratch.clear_vessels();
+    encode_fleet_vessel(v, *scratch.add_vessels());
+    out.clear();
+    scratch.AppendToString(&out);  // only field 5 is set: the vessel's entry
+}
+
 void encode_fleet_state(const Snapshot& snap, const VesselFilter& filter, v1::FleetState& out) {
     out.Clear();
     out.set_time_s(snap.time_s);
@@ -150,25 +178,7 @@ void encode_fleet_state(const Snapshot& snap, const VesselFilter& filter, v1::Fl
     out.set_origin_lat_deg(snap.origin_lat_deg);
     out.set_origin_lon_deg(snap.origin_lon_deg);
     for (const SnapshotVessel& v : snap.vessels()) {
-        if (!filter.admits(v.key)) continue;
-        v1::FleetState_Vessel& w = *out.add_vessels();
-        w.set_key(v.key);
-        w.set_mmsi(v.mmsi);
-        w.set_name(v.name);
-        if (v.has_position) {
-            w.set_lat_deg(v.lat_deg);
-            w.set_lon_deg(v.lon_deg);
-            w.set_east_m(v.east_m);
-            w.set_north_m(v.north_m);
-        }
-        if (v.has_heading) w.set_heading_deg(v.heading_deg);
-        if (v.has_speed) w.set_speed_kn(v.speed_kn);
-        w.set_length_m(v.length_m);
-        w.set_beam_m(v.beam_m);
-        w.set_age_s(v.age_s);
-        w.set_stale(v.stale);
-        w.set_emitting(v.emitting);
-        for (const std::string& s : v.sources) w.add_sources(s);
+        if (filter.admits(v.key)) encode_fleet_vessel(v, *out.add_vessels());
     }
 }
 
@@ -266,7 +276,36 @@ SharedBytes envelope(int field, const google::protobuf::MessageLite& body) {
     return out;
 }
 
+// from_parts over the snapshot's vessels that `filter` admits, in its order.
+template <class Part>
+SharedBytes from_vessel_parts(int field, const std::string& head, const Snapshot& snap,
+                              const VesselFilter& filter, const Part& part) {
+    std::vector<const std::string*> parts;
+    parts.reserve(snap.vessels().size());
+    for (const SnapshotVessel& v : snap.vessels()) {
+        if (filter.admits(v.key)) parts.push_back(&part(v));
+    }
+    return from_parts(field, head, parts);
+}
+
 }  // namespace
+
+SharedBytes from_parts(int field, const std::string& head,
+                       const std::vector<const std::string*>& parts) {
+    std::size_t body = head.size();
+    for (const std::string* p : parts) body += p->size();
+    std::string tag;
+    // Tag: field number, wire type 2 (length-delimited).
+    append_varint(tag, (static_cast<std::uint64_t>(field) << 3U) | 2U);
+    append_varint(tag, body);
+    auto out = std::make_shared<std::string>();
+    append_varint(*out, tag.size() + body);
+    out->reserve(out->size() + tag.size() + body);
+    out->append(tag);
+    out->append(head);
+    for (const std::string* p : parts) out->append(*p);
+    return out;
+}
 
 SharedBytes FrameEncoder::find_or_encode(Kind kind, const VesselFilter& filter,
                                          ParticleEncoding enc) {
@@ -278,6 +317,18 @@ SharedBytes FrameEncoder::find_or_encode(Kind kind, const VesselFilter& filter,
     SharedBytes bytes;
     switch (kind) {
         case Kind::fleet:
+            if (snap.has_fleet_parts) {
+                fleet_scratch_->Clear();
+                fleet_scratch_->set_time_s(snap.time_s);
+                fleet_scratch_->set_tick(snap.tick);
+                fleet_scratch_->set_origin_lat_deg(snap.origin_lat_deg);
+                fleet_scratch_->set_origin_lon_deg(snap.origin_lon_deg);
+                bytes = from_vessel_parts(
+                    v1::ServerMessage::kFleetFieldNumber, fleet_scratch_->SerializeAsString(), snap,
+                    filter,
+                    [](const SnapshotVessel& v) -> const std::string& { return v.fleet_part; });
+                break;
+            }
             encode_fleet_state(snap, filter, *fleet_scratch_);
             bytes = envelope(v1::ServerMessage::kFleetFieldNumber, *fleet_scratch_);
             break;
@@ -296,25 +347,11 @@ SharedBytes FrameEncoder::find_or_encode(Kind kind, const VesselFilter& filter,
                 births_scratch_->set_tick(snap.tick);
                 births_scratch_->set_time_s(snap.time_s);
                 births_scratch_->set_step_s(snap.step_s);
-                const std::string head = births_scratch_->SerializeAsString();
-                std::size_t body = head.size();
-                for (const SnapshotVessel& v : snap.vessels()) {
-                    if (filter.admits(v.key)) body += v.births_parts[k].size();
-                }
-                std::string tag;
-                append_varint(
-                    tag,
-                    (static_cast<std::uint64_t>(v1::ServerMessage::kBirthsFieldNumber) << 3U) | 2U);
-                append_varint(tag, body);
-                auto out = std::make_shared<std::string>();
-                append_varint(*out, tag.size() + body);
-                out->reserve(out->size() + tag.size() + body);
-                out->append(tag);
-                out->append(head);
-                for (const SnapshotVessel& v : snap.vessels()) {
-                    if (filter.admits(v.key)) out->append(v.births_parts[k]);
-                }
-                bytes = std::move(out);
+                bytes = from_vessel_parts(v1::ServerMessage::kBirthsFieldNumber,
+                                          births_scratch_->SerializeAsString(), snap, filter,
+                                          [k](const SnapshotVessel& v) -> const std::string& {
+                                              return v.births_parts[k];
+                                          });
                 break;
             }
             encode_births_frame(snap, filter, enc, false, *births_scratch_);

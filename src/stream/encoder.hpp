@@ -25,6 +25,7 @@
 namespace wake::v1 {
 class BirthsFrame;
 class FleetState;
+class FleetState_Vessel;
 class ParticleFrame;
 class ParticleFrame_VesselParticles;
 }  // namespace wake::v1
@@ -58,6 +59,10 @@ private:
     std::vector<std::string> keys_;  // sorted, unique
 };
 
+/// One vessel as FleetState.Vessel; and as its entry of a FleetState, serialized (a part the
+/// encoder puts together with the others where Snapshot::has_fleet_parts).
+void encode_fleet_vessel(const SnapshotVessel& v, v1::FleetState_Vessel& out);
+void encode_fleet_part(const SnapshotVessel& v, std::string& out);
 /// The vessels of `snap` that `filter` admits, as a FleetState.
 void encode_fleet_state(const Snapshot& snap, const VesselFilter& filter, v1::FleetState& out);
 /// One vessel's particles in `enc`.
@@ -74,6 +79,13 @@ using client::positions_error_name;
 using client::PositionsError;
 
 using SharedBytes = std::shared_ptr<const std::string>;
+
+/// A delimited ServerMessage whose member `field` is a message serialized as `head` followed
+/// by `parts`: entries of its repeated fields, serialized one by one (protobuf's wire format
+/// concatenates them), so that they can be encoded apart, on other threads, and put together
+/// once.
+[[nodiscard]] SharedBytes from_parts(int field, const std::string& head,
+                                     const std::vector<const std::string*>& parts);
 
 class FrameEncoder {
 public:

@@ -20,6 +20,7 @@ void FrameBuild::cancel() noexcept {
     pool_ = nullptr;
     vessels_.clear();
     next_ = 0;
+    gathered_ = false;
 }
 
 void FrameBuild::start(model::Fleet& fleet, std::vector<FrameRequest> requests, bool vessels) {
@@ -54,6 +55,7 @@ void FrameBuild::start(model::Fleet& fleet, std::vector<FrameRequest> requests, 
         v.parts.resize(encodings_.size());
     }
     next_ = 0;
+    gathered_ = false;
     steps_ = 0;
     particles_ = 0;
     results_.clear();
@@ -97,6 +99,12 @@ bool FrameBuild::step(model::Parallel* parallel, std::chrono::steady_clock::dura
         if (std::chrono::steady_clock::now() - start >= budget) break;
     }
     if (next_ < vessels_.size()) return false;
+    // Putting the frames together copies them whole: a step of its own unless this one has
+    // time left for it.
+    if (!gathered_) {
+        gathered_ = true;
+        if (std::chrono::steady_clock::now() - start >= budget / 2) return false;
+    }
     finish();
     return true;
 }
@@ -111,26 +119,14 @@ void FrameBuild::finish() {
     header.set_time_s(time_s_);
     const std::string head = header.SerializeAsString();
     results_.clear();
+    std::vector<const std::string*> parts;
     for (std::size_t r = 0; r < requests_.size(); ++r) {
         const std::size_t e = encoding_of_[r];
-        std::size_t body = head.size();
+        parts.clear();
         for (const Vessel& v : vessels_) {
-            if (requests_[r].filter.admits(v.key)) body += v.parts[e].size();
+            if (requests_[r].filter.admits(v.key)) parts.push_back(&v.parts[e]);
         }
-        std::string tag;
-        // ServerMessage.particles: field number, wire type 2 (length-delimited).
-        append_varint(
-            tag, (static_cast<std::uint64_t>(v1::ServerMessage::kParticlesFieldNumber) << 3U) | 2U);
-        append_varint(tag, body);
-        auto out = std::make_shared<std::string>();
-        append_varint(*out, tag.size() + body);
-        out->reserve(out->size() + tag.size() + body);
-        out->append(tag);
-        out->append(head);
-        for (const Vessel& v : vessels_) {
-            if (requests_[r].filter.admits(v.key)) out->append(v.parts[e]);
-        }
-        results_.push_back(std::move(out));
+        results_.push_back(from_parts(v1::ServerMessage::kParticlesFieldNumber, head, parts));
     }
 }
 

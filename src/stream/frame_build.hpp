@@ -57,7 +57,7 @@ public:
     /// `parallel` if given, until `budget` has passed (one batch at least) or the frame is
     /// whole. True when whole: results() holds the frames and the pool is released.
     bool step(model::Parallel* parallel, std::chrono::steady_clock::duration budget,
-              std::size_t batch_particles = 65'536);
+              std::size_t batch_particles = 16'384);
     /// Gives the pool back and forgets the build.
     void cancel() noexcept;
 
@@ -89,7 +89,8 @@ private:
     std::vector<ParticleEncoding> encodings_;  // distinct, of the requests
     std::vector<std::size_t> encoding_of_;     // per request, its index in encodings_
     std::vector<Vessel> vessels_;
-    std::size_t next_ = 0;  // the first vessel not gathered yet
+    std::size_t next_ = 0;   // the first vessel not gathered yet
+    bool gathered_ = false;  // every vessel is: the frames are put together next
     std::vector<SharedBytes> results_;
     std::uint32_t steps_ = 0;
     std::uint64_t particles_ = 0;

@@ -6,6 +6,7 @@
 #include "model/fleet.hpp"
 #include "model/geo_frame.hpp"
 #include "stream/births_encoder.hpp"
+#include "stream/encoder.hpp"
 #include "wake/v1/stream.pb.h"
 
 namespace wake::stream {
@@ -164,7 +165,7 @@ bool continues(const Snapshot::Continuity* was, const model::WakeVessel& v, std:
 }  // namespace
 
 void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
-                model::Parallel* parallel, const VesselAnnotator& annotate) {
+                model::Parallel* parallel, const VesselAnnotator& annotate, bool fleet_parts) {
     out.time_s = fleet.time_s();
     out.tick = fleet.tick_count();
     out.step_s = fleet.clock().dt_s();
@@ -192,6 +193,11 @@ void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapsho
         sv.births_continue = false;
         sv.births_parts.clear();
         if (annotate) annotate(i, sv);
+        if (fleet_parts) {
+            encode_fleet_part(sv, sv.fleet_part);
+        } else {
+            sv.fleet_part.clear();
+        }
     };
     if (parallel != nullptr && slots.size() > 1) {
         parallel->for_each(slots.size(), one);
@@ -199,6 +205,7 @@ void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapsho
         for (std::size_t i = 0; i < slots.size(); ++i) one(i);
     }
     out.births_part_encodings.clear();
+    out.has_fleet_parts = fleet_parts;
 }
 
 void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent content,

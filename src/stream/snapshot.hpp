@@ -98,6 +98,9 @@ struct SnapshotVessel {
     /// Per Snapshot::births_part_encodings: this vessel's entry of the tick's BirthsFrame
     /// (not a live-set snapshot) in that layout, serialized; empty when it has nothing to send.
     std::vector<std::string> births_parts;
+    /// Where Snapshot::has_fleet_parts: this vessel's entry of the tick's FleetState,
+    /// serialized (encode_fleet_part).
+    std::string fleet_part;
 };
 
 /// What a fill gathers: positions for full frames, launch states for births.
@@ -123,6 +126,8 @@ public:
     /// are filled; with has_live_sets, every vessel's live set.
     bool has_births = false;
     bool has_live_sets = false;
+    /// Every vessel's fleet_part is encoded (fill_fleet with fleet_parts).
+    bool has_fleet_parts = false;
     /// The layouts SnapshotVessel::births_parts hold, as the fill was asked.
     std::vector<ParticleEncoding> births_part_encodings;
 
@@ -193,8 +198,11 @@ void fill_live(const model::WakeVessel& v, std::uint32_t tick, LaunchSet& out);
 /// What a caller adds to vessel i's slot (mmsi, name, sources, its own positions) once the
 /// fill has set it, on the fill's thread for that vessel.
 using VesselAnnotator = std::function<void(std::size_t, SnapshotVessel&)>;
+/// With `fleet_parts`, each vessel's FleetState entry is serialized too, on the same threads
+/// (after `annotate`), so that a FleetState of a thousand vessels is only put together after.
 void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
-                model::Parallel* parallel = nullptr, const VesselAnnotator& annotate = {});
+                model::Parallel* parallel = nullptr, const VesselAnnotator& annotate = {},
+                bool fleet_parts = false);
 
 /// The second half, once the fleet has emitted (model::Fleet::emit) and with the same vessels:
 /// what `content` asks for, per vessel, on `parallel`'s threads if given (the same result). With

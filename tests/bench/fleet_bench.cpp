@@ -29,7 +29,8 @@
 // Each target of issue 8 is printed with its figure and "met" or "NOT met".
 //
 // Run: build/release/tests/bench/wake-bench-fleet [--vessels 1000] [--duration 60] [--warm 30]
-//      [--probe-hz 5] [--threads auto|N] [--budget N] [--no-clients] [--waked PATH]
+//      [--probe-hz 5] [--threads auto|N] [--budget N] [--births-budget N] [--no-clients]
+//      [--waked PATH]
 #include <CLI/CLI.hpp>
 
 #include <sys/resource.h>
@@ -277,6 +278,7 @@ int main(int argc, char** argv) {
     double probe_hz = 5.0;
     std::string threads = "auto";
     std::size_t budget = 0;
+    double births_budget = 0.0;
     bool no_clients = false;
     std::string waked = WAKED_BIN;
     app.add_option("--vessels", vessels, "moving vessels in the feed")
@@ -288,6 +290,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1.0, 50.0));
     app.add_option("--threads", threads, "waked's threads key (auto or a number)");
     app.add_option("--budget", budget, "waked's particle_budget (0: its default)");
+    app.add_option("--births-budget", births_budget,
+                   "waked's births_budget_per_s (0: its default)");
     app.add_flag("--no-clients", no_clients, "no births or full-frame client (the probe stays)");
     app.add_option("--waked", waked, "the waked to run (another build's, to compare)");
     CLI11_PARSE(app, argc, argv);
@@ -295,6 +299,9 @@ int main(int argc, char** argv) {
     std::string config = "max_vessels = " + std::to_string(vessels + 16) + "\n";
     config += threads == "auto" ? "threads = \"auto\"\n" : "threads = " + threads + "\n";
     if (budget > 0) config += "particle_budget = " + std::to_string(budget) + "\n";
+    if (births_budget > 0.0) {
+        config += "births_budget_per_s = " + std::to_string(births_budget) + "\n";
+    }
     wake::testing::WakedProcess w = wake::testing::start_waked(waked, config);
     if (w.stream_port == 0) {
         std::fprintf(stderr, "wake-bench-fleet: waked gave no readiness line (%s)\n",
@@ -414,9 +421,10 @@ int main(int argc, char** argv) {
 
     std::printf(
         "waked %s: %zu moving AIS vessels at 1 Hz (the probe at %.0f Hz), threads %s, "
-        "particle_budget %s; warm %.0f s, measured %.0f s; clients: %s\n",
+        "particle_budget %s, births_budget_per_s %s; warm %.0f s, measured %.0f s; clients: %s\n",
         waked.c_str(), vessels, probe_hz, threads.c_str(),
-        budget > 0 ? std::to_string(budget).c_str() : "default", warm_s, duration_s,
+        budget > 0 ? std::to_string(budget).c_str() : "default",
+        births_budget > 0.0 ? std::to_string(births_budget).c_str() : "default", warm_s, duration_s,
         no_clients ? "the probe only" : "births, full frames at 2 Hz, the probe");
     std::fflush(stdout);
     std::this_thread::sleep_for(std::chrono::duration<double>(warm_s));  // the wakes grow

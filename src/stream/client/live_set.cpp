@@ -16,18 +16,14 @@ std::size_t LiveSet::Vessel::live() const noexcept {
 }
 
 const LiveSet::Vessel* LiveSet::find(std::string_view key) const noexcept {
-    for (const Vessel& v : vessels_) {
-        if (v.key == key) return &v;
-    }
-    return nullptr;
+    const auto it = index_.find(std::string{key});
+    return it == index_.end() ? nullptr : &vessels_[it->second];
 }
 
 LiveSet::Vessel& LiveSet::vessel(std::string_view key) {
-    for (Vessel& v : vessels_) {
-        if (v.key == key) return v;
-    }
-    vessels_.push_back({std::string{key}, {}});
-    return vessels_.back();
+    const auto [it, added] = index_.try_emplace(std::string{key}, vessels_.size());
+    if (added) vessels_.push_back({std::string{key}, {}});
+    return vessels_[it->second];
 }
 
 std::size_t LiveSet::live() const noexcept {
@@ -41,12 +37,15 @@ void LiveSet::take(const v1::FleetState& fleet) {
     std::vector<Vessel> next;
     next.reserve(static_cast<std::size_t>(fleet.vessels_size()));
     std::vector<bool> kept(vessels_.size(), false);
+    std::unordered_map<std::string, std::size_t> index;
+    index.reserve(static_cast<std::size_t>(fleet.vessels_size()));
     for (const auto& fv : fleet.vessels()) {
-        std::size_t i = 0;
-        while (i < vessels_.size() && (kept[i] || vessels_[i].key != fv.key())) ++i;
-        if (i < vessels_.size()) {
-            kept[i] = true;
-            next.push_back(std::move(vessels_[i]));
+        // A key listed twice (no server does so) is kept once.
+        if (!index.try_emplace(fv.key(), next.size()).second) continue;
+        const auto it = index_.find(fv.key());
+        if (it != index_.end() && !kept[it->second]) {
+            kept[it->second] = true;
+            next.push_back(std::move(vessels_[it->second]));
         } else {
             next.push_back({fv.key(), {}});
         }
@@ -54,6 +53,7 @@ void LiveSet::take(const v1::FleetState& fleet) {
     stats_.vessels_dropped +=
         static_cast<std::uint64_t>(std::count(kept.begin(), kept.end(), false));
     vessels_ = std::move(next);
+    index_ = std::move(index);
 }
 
 void LiveSet::retire(std::uint64_t tick) {

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "stream/client/births.hpp"
@@ -86,6 +87,9 @@ private:
     void retire(std::uint64_t tick);
 
     std::vector<Vessel> vessels_;
+    // Key → index in vessels_, so that a fleet of a thousand costs a look-up a vessel, not a
+    // walk of the list.
+    std::unordered_map<std::string, std::size_t> index_;
     std::uint64_t tick_ = 0;
     double time_s_ = 0.0;
     double step_s_ = 0.0;

@@ -78,8 +78,8 @@ TEST(FrameBuild, AFrameBuiltOverLaterTicksIsTheFrameOfItsTickByteForByte) {
         whole = build.step(&serial, std::chrono::steady_clock::duration::zero(), 1);
         ASSERT_LT(ticks, 10);
     }
-    EXPECT_EQ(ticks, 3) << "one vessel a step";
-    EXPECT_EQ(build.steps_taken(), 3U);
+    EXPECT_EQ(ticks, 4) << "one vessel a step, then the frames put together";
+    EXPECT_EQ(build.steps_taken(), 4U);
     EXPECT_EQ(fleet.pool().chunks_held_back(), 0U) << "given back once the build is whole";
     ASSERT_EQ(build.results().size(), 3U);
     EXPECT_TRUE(*build.results()[0] == all_int16);
@@ -156,6 +156,39 @@ TEST(BirthsParts, BirthsFramesPutTogetherFromTheFillsPartsAreTheSerialEncodersBy
         }
     }
     EXPECT_EQ(compared, 4 * 11);  // ticks 0, 20, … 180 and 101
+}
+
+TEST(FleetParts, FleetStatesPutTogetherFromTheFillsPartsAreTheSerialEncodersBytes) {
+    const std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
+    model::Fleet fleet{classes, 5};
+    fleet.vessel("a", "default").vessel().observe(pose(0.0, 0.0, 0.0, 90.0, 12.0));
+    fleet.vessel("b", "tug").vessel().observe(pose(0.0, 300.0, 200.0, 0.0, 9.0));
+    fleet.vessel("c", "default");  // no position or heading yet: their fields absent
+    for (int k = 0; k < 30; ++k) fleet.tick();
+    Serial threads;
+    const auto annotate = [](std::size_t i, SnapshotVessel& v) {
+        v.mmsi = 244'000'000U + static_cast<std::uint32_t>(i);
+        v.name = "VESSEL " + std::to_string(i);
+        v.sources = {"udp://127.0.0.1:10110", "can://vcan0"};
+    };
+    Snapshot parts;
+    Snapshot serial;
+    fill_fleet(fleet, nullptr, parts, &threads, annotate, true);
+    fill_fleet(fleet, nullptr, serial, nullptr, annotate, false);
+    EXPECT_TRUE(parts.has_fleet_parts);
+    EXPECT_FALSE(serial.has_fleet_parts);
+    for (Snapshot* s : {&parts, &serial}) {
+        s->origin_lat_deg = 51.95;
+        s->origin_lon_deg = 4.05;
+    }
+    FrameEncoder a;
+    FrameEncoder b;
+    a.begin_tick(parts);
+    b.begin_tick(serial);
+    for (const VesselFilter& f : {VesselFilter{}, VesselFilter{{"c", "a"}}, VesselFilter{{"z"}}}) {
+        EXPECT_TRUE(*a.fleet_state(f) == *b.fleet_state(f));
+    }
+    EXPECT_GT(a.fleet_state(VesselFilter{})->size(), 3U * 40U) << "three vessels, named";
 }
 
 }  // namespace
