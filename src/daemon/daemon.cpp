@@ -287,8 +287,7 @@ void Daemon::tick() {
         // The tracker's entry of each vessel, looked up again only when vessels came or went
         // (an entry stays where it is in memory until erased, which only happens with its
         // vessel's removal).
-        if (fleet_.roster_revision() != tracked_revision_ ||
-            tracked_.size() != fleet_.vessels().size()) {
+        if (fleet_.roster_revision() != tracked_revision_) {
             tracked_.clear();
             for (const auto& wv : fleet_.vessels()) {
                 tracked_.push_back(tracker_.find(wv->vessel().key()));
@@ -516,26 +515,20 @@ std::string Daemon::metrics_text() const {
             live[e] += wv->store(static_cast<model::Emitter>(e)).live();
         }
     }
-    const auto emitter_label = [](int e) {
-        return std::string{"emitter=\""} + model::emitter_name(static_cast<model::Emitter>(e)) +
-               "\"";
+    // A sample per emitter, labelled with its name.
+    const auto per_emitter = [&](const char* name, auto value) {
+        for (int e = 0; e < model::emitter_count; ++e) {
+            const auto emitter = static_cast<model::Emitter>(e);
+            m.sample(name, static_cast<double>(value(emitter)),
+                     std::string{"emitter=\""} + model::emitter_name(emitter) + "\"");
+        }
     };
-    for (int e = 0; e < model::emitter_count; ++e) {
-        m.sample("wake_live_particles", static_cast<double>(live[e]), emitter_label(e));
-    }
+    per_emitter("wake_live_particles", [&](model::Emitter e) { return live[static_cast<int>(e)]; });
     m.family("wake_births_total", "counter", "Particles born, per emitter");
-    for (int e = 0; e < model::emitter_count; ++e) {
-        m.sample("wake_births_total",
-                 static_cast<double>(fleet_.spawned(static_cast<model::Emitter>(e))),
-                 emitter_label(e));
-    }
+    per_emitter("wake_births_total", [&](model::Emitter e) { return fleet_.spawned(e); });
     m.family("wake_births_refused_total", "counter",
              "Particle births refused because a store or the particle budget had no room");
-    for (int e = 0; e < model::emitter_count; ++e) {
-        m.sample("wake_births_refused_total",
-                 static_cast<double>(fleet_.refused(static_cast<model::Emitter>(e))),
-                 emitter_label(e));
-    }
+    per_emitter("wake_births_refused_total", [&](model::Emitter e) { return fleet_.refused(e); });
     m.family("wake_births_thinned_total", "counter",
              "Particle births left out by level of detail to keep within the budget");
     m.sample("wake_births_thinned_total", static_cast<double>(fleet_.thinned()));

@@ -17,7 +17,6 @@ FrameBuild::~FrameBuild() {
 void FrameBuild::cancel() noexcept {
     if (held_ != nullptr) held_->unhold();
     held_ = nullptr;
-    pool_ = nullptr;
     vessels_.clear();
     next_ = 0;
     gathered_ = false;
@@ -27,7 +26,6 @@ void FrameBuild::start(model::Fleet& fleet, std::vector<FrameRequest> requests, 
     cancel();
     held_ = &fleet.pool();
     held_->hold();
-    pool_ = held_;
     tick_ = fleet.tick_count();
     time_s_ = fleet.time_s();
     dt_s_ = fleet.clock().dt_s();
@@ -66,7 +64,7 @@ void FrameBuild::gather(Vessel& v) const {
     thread_local SnapshotVessel scratch;
     thread_local v1::ParticleFrame frame;
     scratch.key = v.key;
-    fill_particles(*pool_, v.views, static_cast<std::uint32_t>(tick_), dt_s_, scratch);
+    fill_particles(*held_, v.views, static_cast<std::uint32_t>(tick_), dt_s_, scratch);
     for (std::size_t e = 0; e < encodings_.size(); ++e) {
         frame.clear_vessels();
         encode_particles(scratch, encodings_[e], *frame.add_vessels());
@@ -113,7 +111,6 @@ void FrameBuild::finish() {
     // The slots have been read: the pool may reuse them.
     held_->unhold();
     held_ = nullptr;
-    pool_ = nullptr;
     v1::ParticleFrame header;
     header.set_tick(tick_);
     header.set_time_s(time_s_);

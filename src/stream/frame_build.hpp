@@ -61,7 +61,7 @@ public:
     /// Gives the pool back and forgets the build.
     void cancel() noexcept;
 
-    [[nodiscard]] bool active() const noexcept { return pool_ != nullptr; }
+    [[nodiscard]] bool active() const noexcept { return held_ != nullptr; }
     /// The tick the build is of.
     [[nodiscard]] std::uint64_t tick() const noexcept { return tick_; }
     [[nodiscard]] const std::vector<FrameRequest>& requests() const noexcept { return requests_; }
@@ -80,8 +80,7 @@ private:
     void gather(Vessel& v) const;
     void finish();
 
-    const model::ParticlePool* pool_ = nullptr;
-    model::ParticlePool* held_ = nullptr;
+    model::ParticlePool* held_ = nullptr;  // the pool, held while the build is under way
     std::uint64_t tick_ = 0;
     double time_s_ = 0.0;
     double dt_s_ = 0.0;

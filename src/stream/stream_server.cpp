@@ -202,12 +202,8 @@ public:
         pending_ = Pending::none;
         if (!queue_.empty() && queue_.back().awaiting) {
             queue_.back().awaiting = false;
-        } else if (writing_ && in_flight_.awaiting) {
-            in_flight_.awaiting = false;
-            if (idle_) {
-                idle_ = false;
-                on_write({}, 0);
-            }
+        } else {
+            settle_in_flight();
         }
     }
 
@@ -411,12 +407,18 @@ private:
             queued_bytes_ -= queue_.back().bytes;
             queue_.pop_back();
             count_drop();
-        } else if (writing_ && in_flight_.awaiting) {
-            in_flight_.awaiting = false;
-            if (idle_) {
-                idle_ = false;
-                on_write({}, 0);
-            }
+        } else {
+            settle_in_flight();
+        }
+    }
+
+    /// The frame in flight awaits particles that will not come: it ends with its FleetState.
+    void settle_in_flight() {
+        if (!writing_ || !in_flight_.awaiting) return;
+        in_flight_.awaiting = false;
+        if (idle_) {
+            idle_ = false;
+            on_write({}, 0);
         }
     }
 
@@ -831,7 +833,6 @@ std::vector<FrameRequest> StreamServer::take_frame_requests() {
 void StreamServer::deliver_frames(const std::vector<FrameRequest>& requests,
                                   const std::vector<SharedBytes>& frames) {
     frames_building_ = false;
-    stats_.messages_encoded_deferred += frames.size();
     for (const auto& s : connections_) s->deliver(requests, frames);
 }
 

@@ -128,7 +128,6 @@ struct StreamServerStats {
     std::size_t clients_connected = 0;
     std::uint64_t ticks_published = 0;
     std::uint64_t messages_encoded = 0;
-    std::uint64_t messages_encoded_deferred = 0;  ///< full frames built over ticks (FrameBuild)
     // Sums over every client since start, those gone included.
     std::uint64_t frames_sent = 0;
     std::uint64_t frames_dropped = 0;
@@ -197,7 +196,6 @@ public:
     /// delimited ServerMessage{particles}; each waiting client gets its own.
     void deliver_frames(const std::vector<FrameRequest>& requests,
                         const std::vector<SharedBytes>& frames);
-    [[nodiscard]] bool frames_building() const noexcept { return frames_building_; }
 
     [[nodiscard]] StreamServerStats stats() const;
     [[nodiscard]] std::vector<ClientStats> client_stats() const;

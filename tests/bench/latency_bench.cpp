@@ -62,25 +62,7 @@ using wake::testing::Process;
 
 using wake::testing::own_ship_datagram;
 
-class UdpSender {
-public:
-    explicit UdpSender(std::uint16_t port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
-        to_.sin_family = AF_INET;
-        to_.sin_port = htons(port);
-        to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    }
-    ~UdpSender() { ::close(fd_); }
-    UdpSender(const UdpSender&) = delete;
-    UdpSender& operator=(const UdpSender&) = delete;
-    void send(const std::string& datagram) const {
-        ::sendto(fd_, datagram.data(), datagram.size(), 0, reinterpret_cast<const sockaddr*>(&to_),
-                 sizeof to_);
-    }
-
-private:
-    int fd_;
-    sockaddr_in to_{};
-};
+using wake::testing::UdpSender;
 
 const wake::v1::FleetState::Vessel* find_vessel(const wake::v1::FleetState& f) {
     for (const auto& v : f.vessels()) {

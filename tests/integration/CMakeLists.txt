@@ -15,6 +15,7 @@ if(TARGET waked AND TARGET wake-bridge-sim)
                           wake::config wake_bridge_sim_lib)
     target_compile_definitions(waked_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
         WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_include_directories(waked_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
     wake_target_defaults(waked_test)
     add_dependencies(waked_test waked wake-bridge-sim)
     if(TARGET wake-tap)

@@ -8,17 +8,13 @@
 // and emits: the tick is as heavy as a full fleet makes it.
 #pragma once
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "ais_writer.hpp"
+#include "waked_harness.hpp"  // UdpSender
 
 namespace wake::testing {
 
@@ -51,29 +47,5 @@ inline std::vector<std::string> flood_datagrams(std::size_t count,
     }
     return out;
 }
-
-/// Datagrams to one loopback port through one socket (a test's udp_send opens one a datagram,
-/// too slow for a flood).
-class UdpSender {
-public:
-    explicit UdpSender(std::uint16_t port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
-        to_.sin_family = AF_INET;
-        to_.sin_port = htons(port);
-        to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    }
-    ~UdpSender() { ::close(fd_); }
-    UdpSender(const UdpSender&) = delete;
-    UdpSender& operator=(const UdpSender&) = delete;
-    /// False if the kernel refused it (loopback drops a datagram silently when the receiver's
-    /// queue is full, so true does not mean received).
-    bool send(const std::string& datagram) const {
-        return ::sendto(fd_, datagram.data(), datagram.size(), 0,
-                        reinterpret_cast<const sockaddr*>(&to_), sizeof to_) >= 0;
-    }
-
-private:
-    int fd_;
-    sockaddr_in to_{};
-};
 
 }  // namespace wake::testing

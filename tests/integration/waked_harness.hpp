@@ -3,6 +3,9 @@
 // and reading its metrics.
 #pragma once
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -142,5 +145,28 @@ inline WakedProcess start_waked(const std::string& waked_bin,
     return start_waked_with_config(waked_bin, "log_interval_s = 0.5\n" + extra_config +
                                                   "\n[origin]\nlat = 51.95\nlon = 4.05\n");
 }
+
+/// Datagrams to one loopback port through one socket (a flood sends thousands a second).
+class UdpSender {
+public:
+    explicit UdpSender(std::uint16_t port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
+        to_.sin_family = AF_INET;
+        to_.sin_port = htons(port);
+        to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    }
+    ~UdpSender() { ::close(fd_); }
+    UdpSender(const UdpSender&) = delete;
+    UdpSender& operator=(const UdpSender&) = delete;
+    /// False if the kernel refused it (loopback drops a datagram silently when the receiver's
+    /// queue is full, so true does not mean received).
+    bool send(const std::string& datagram) const {
+        return ::sendto(fd_, datagram.data(), datagram.size(), 0,
+                        reinterpret_cast<const sockaddr*>(&to_), sizeof to_) >= 0;
+    }
+
+private:
+    int fd_;
+    sockaddr_in to_{};
+};
 
 }  // namespace wake::testing

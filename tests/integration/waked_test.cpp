@@ -23,6 +23,7 @@
 
 #include "ais_flood.hpp"
 #include "config/loaders.hpp"
+#include "frame_compare.hpp"
 #include "model/scenario.hpp"
 #include "process.hpp"
 #include "stream/client/frame_pairer.hpp"
@@ -48,13 +49,7 @@ const auto sentence = nmea_sentence;
 const auto own_ship = wake::testing::own_ship_datagram;
 
 void udp_send(std::uint16_t port, const std::string& datagram) {
-    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in to{};
-    to.sin_family = AF_INET;
-    to.sin_port = htons(port);
-    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ::sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
-    ::close(fd);
+    (void)wake::testing::UdpSender{port}.send(datagram);
 }
 
 using wake::testing::http_get;
@@ -917,45 +912,7 @@ wake::v1::Subscribe births_subscription() {
     return s;
 }
 
-/// Rebuilt frame `got` against full frame `want` of the same tick: the same vessels and runs,
-/// every position within `tol` metres on every axis.
-::testing::AssertionResult same_frame(const wake::v1::ParticleFrame& got,
-                                      const wake::v1::ParticleFrame& want, float tol) {
-    if (got.vessels_size() != want.vessels_size()) {
-        return ::testing::AssertionFailure() << got.vessels_size() << " vessels vs "
-                                             << want.vessels_size() << " at " << want.tick();
-    }
-    std::vector<float> g;
-    std::vector<float> w;
-    for (int i = 0; i < want.vessels_size(); ++i) {
-        const auto& gv = got.vessels(i);
-        const auto& wv = want.vessels(i);
-        if (gv.key() != wv.key() || gv.runs_size() != wv.runs_size()) {
-            return ::testing::AssertionFailure()
-                   << wv.key() << ": " << gv.runs_size() << " runs vs " << wv.runs_size()
-                   << " at tick " << want.tick();
-        }
-        for (int r = 0; r < wv.runs_size(); ++r) {
-            if (gv.runs(r).emitter() != wv.runs(r).emitter() ||
-                gv.runs(r).count() != wv.runs(r).count()) {
-                return ::testing::AssertionFailure() << wv.key() << ": run " << r << " differs";
-            }
-        }
-        if (wake::client::decode_positions(gv, g) != wake::client::PositionsError::none ||
-            wake::client::decode_positions(wv, w) != wake::client::PositionsError::none ||
-            g.size() != w.size()) {
-            return ::testing::AssertionFailure() << wv.key() << ": positions do not decode";
-        }
-        for (std::size_t j = 0; j < w.size(); ++j) {
-            if (!(std::fabs(g[j] - w[j]) <= tol)) {
-                return ::testing::AssertionFailure()
-                       << wv.key() << ": particle " << j / 3 << " at " << g[j] << ", frame " << w[j]
-                       << " at tick " << want.tick();
-            }
-        }
-    }
-    return ::testing::AssertionSuccess();
-}
+using wake::testing::same_particles;
 
 /// Compares every tick both clients hold and has not been compared; returns how many.
 int compare_common(PairingClient& births, PairingClient& frames, std::uint64_t& compared_to) {
@@ -965,7 +922,7 @@ int compare_common(PairingClient& births, PairingClient& frames, std::uint64_t& 
         const auto it = births.frames.find(tick);
         if (it == births.frames.end()) continue;
         // Within the births quantum (0.05 m) against exact FLOAT32 frames, and float32 rounding.
-        EXPECT_TRUE(same_frame(it->second, frame, 0.051F));
+        EXPECT_TRUE(same_particles(it->second, frame, 0.051F));
         compared_to = tick;
         ++n;
     }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "frame_compare.hpp"
 #include "model/fleet.hpp"
 #include "model/vessel_class.hpp"
 #include "stream/births_encoder.hpp"
@@ -39,17 +40,7 @@ std::vector<model::VesselClass> quick_classes() {
     return classes;
 }
 
-model::VesselObservation pose(double t, double e, double n, double heading_deg, double kn,
-                              double turn_deg_s = 0.0) {
-    model::VesselObservation o;
-    o.time_s = t;
-    o.east_m = e;
-    o.north_m = n;
-    o.heading_rad = heading_deg * model::deg_to_rad;
-    o.speed_mps = kn * model::knot_mps;
-    o.rate_of_turn_radps = turn_deg_s * model::deg_to_rad;
-    return o;
-}
+using testing::pose;
 
 model::VesselObservation motion(double t, double kn, double turn_deg_s) {
     model::VesselObservation o;
@@ -89,50 +80,14 @@ void script(model::Fleet& fleet, int k) {
     if (k > 90) fleet.observe("c", keep_alive(t));
 }
 
-/// Every particle of `got` within `tol` metres of `want`'s, on every axis, vessel by vessel
-/// with the same runs: the reconstruction is the frame, particle for particle.
+/// The same tick, and every particle of `got` within `tol` metres of `want`'s, on every axis,
+/// vessel by vessel with the same runs: the reconstruction is the frame, particle for particle.
 ::testing::AssertionResult same_frame(const v1::ParticleFrame& got, const v1::ParticleFrame& want,
                                       float tol) {
     if (got.tick() != want.tick()) {
         return ::testing::AssertionFailure() << "tick " << got.tick() << " vs " << want.tick();
     }
-    if (got.vessels_size() != want.vessels_size()) {
-        return ::testing::AssertionFailure() << got.vessels_size() << " vessels vs "
-                                             << want.vessels_size() << " at " << want.tick();
-    }
-    std::vector<float> g;
-    std::vector<float> w;
-    for (int i = 0; i < want.vessels_size(); ++i) {
-        const auto& gv = got.vessels(i);
-        const auto& wv = want.vessels(i);
-        if (gv.key() != wv.key())
-            return ::testing::AssertionFailure() << gv.key() << " vs " << wv.key();
-        if (gv.runs_size() != wv.runs_size()) {
-            return ::testing::AssertionFailure()
-                   << wv.key() << ": " << gv.runs_size() << " runs vs " << wv.runs_size()
-                   << " at tick " << want.tick();
-        }
-        for (int r = 0; r < wv.runs_size(); ++r) {
-            if (gv.runs(r).emitter() != wv.runs(r).emitter() ||
-                gv.runs(r).count() != wv.runs(r).count() ||
-                gv.runs(r).age_s() != wv.runs(r).age_s()) {
-                return ::testing::AssertionFailure() << wv.key() << ": run " << r << " differs";
-            }
-        }
-        if (decode_positions(gv, g) != PositionsError::none ||
-            decode_positions(wv, w) != PositionsError::none || g.size() != w.size()) {
-            return ::testing::AssertionFailure() << wv.key() << ": positions do not decode";
-        }
-        for (std::size_t j = 0; j < w.size(); ++j) {
-            if (!(std::fabs(g[j] - w[j]) <= tol)) {
-                return ::testing::AssertionFailure()
-                       << wv.key() << ": particle " << j / 3 << " axis " << j % 3 << " at " << g[j]
-                       << ", frame " << w[j] << " (tolerance " << tol << ") at tick "
-                       << want.tick();
-            }
-        }
-    }
-    return ::testing::AssertionSuccess();
+    return wake::testing::same_particles(got, want, tol);
 }
 
 /// The model's own frame of `fleet` at its tick, as the server's FLOAT32 ParticleFrame.

@@ -12,19 +12,12 @@
 #include "stream/encoder.hpp"
 #include "stream/frame_build.hpp"
 #include "stream/snapshot.hpp"
+#include "stream_test_support.hpp"
 
 namespace wake::stream {
 namespace {
 
-model::VesselObservation pose(double t, double e, double n, double heading_deg, double kn) {
-    model::VesselObservation o;
-    o.time_s = t;
-    o.east_m = e;
-    o.north_m = n;
-    o.heading_rad = heading_deg * model::deg_to_rad;
-    o.speed_mps = kn * model::knot_mps;
-    return o;
-}
+using testing::pose;
 
 class Serial final : public model::Parallel {
 public:

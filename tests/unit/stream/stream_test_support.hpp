@@ -8,6 +8,7 @@
 
 #include <asio/io_context.hpp>
 
+#include "model/vessel.hpp"
 #include "stream/snapshot.hpp"
 
 namespace wake::stream::testing {
@@ -88,6 +89,19 @@ bool run_until(asio::io_context& io, Done&& done,
         io.run_one_for(std::chrono::milliseconds{10});
     }
     return done();
+}
+
+/// A fix for model::Vessel::observe: position, heading, speed and rate of turn at `t`.
+inline model::VesselObservation pose(double t, double e, double n, double heading_deg, double kn,
+                                     double turn_deg_s = 0.0) {
+    model::VesselObservation o;
+    o.time_s = t;
+    o.east_m = e;
+    o.north_m = n;
+    o.heading_rad = heading_deg * model::deg_to_rad;
+    o.speed_mps = kn * model::knot_mps;
+    o.rate_of_turn_radps = turn_deg_s * model::deg_to_rad;
+    return o;
 }
 
 }  // namespace wake::stream::testing
