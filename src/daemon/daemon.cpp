@@ -270,7 +270,7 @@ void Daemon::tick() {
         std::chrono::duration<double>(work_t0 - t0).count();
     // The first half: poses move on and the tick's FleetStates go out at once, so that a new
     // heading reaches clients in about the time to take it, not after the tick's particles.
-    fleet_.advance();
+    fleet_.advance(&workers_);
     sim_time_s_.store(fleet_.time_s(), std::memory_order_relaxed);
     if (fleet_.removed_vessels() != removed_seen_) {
         tracker_.prune();
@@ -338,16 +338,15 @@ void Daemon::tick() {
         snapshot_.has_births = content.births;
         snapshot_.has_live_sets = content.births && content.live_sets;
     }
-    // Full frames: started at the tick they are of, then a share of them each tick until whole
-    // (a small one is whole at once), so that no tick is made long by them.
+    // Full frames: started at the tick they are of; a large one is gathered and put together
+    // on the build's own thread, below the tick's priority, and sent by the first tick that
+    // finds it whole, so that no tick is made long by it; a small one is made at once.
     if (!frame_build_.active()) {
         std::vector<stream::FrameRequest> requests = stream_->take_frame_requests();
         if (!requests.empty()) frame_build_.start(fleet_, std::move(requests), fill);
     }
     if (frame_build_.active() &&
-        frame_build_.step(&workers_,
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(frame_build_budget_s)))) {
+        frame_build_.step(&workers_, std::chrono::steady_clock::duration::max())) {
         stream_->deliver_frames(frame_build_.requests(), frame_build_.results());
         ++frames_built_;
         frame_build_steps_ += frame_build_.steps_taken();

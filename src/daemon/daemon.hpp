@@ -54,10 +54,6 @@ inline constexpr std::size_t tick_phase_count = 5;
     return names[static_cast<std::size_t>(p)];
 }
 
-/// Wall time a tick gives a full frame under way (stream::FrameBuild) beyond its own work:
-/// a frame of a million particles is whole in a few dozen ticks, and no tick is longer by more.
-inline constexpr double frame_build_budget_s = 0.001;
-
 class Daemon {
 public:
     Daemon(asio::io_context& io, DaemonConfig config);
@@ -117,7 +113,7 @@ private:
     std::chrono::steady_clock::duration period_;
     std::uint64_t overruns_ = 0;
     std::uint64_t skipped_ticks_ = 0;
-    stream::FrameBuild frame_build_;  // a full frame under way, over ticks
+    stream::FrameBuild frame_build_{stream::FrameBuild::on_a_thread};  // a full frame under way
     std::uint64_t frames_built_ = 0;
     std::uint64_t frame_build_steps_ = 0;
     std::uint64_t removed_seen_ = 0;

@@ -11,7 +11,8 @@ unsigned WorkerPool::automatic() noexcept {
 
 WorkerPool::WorkerPool(unsigned threads) {
     const unsigned total = threads == 0U ? automatic() : threads;
-    for (unsigned i = 1; i < total; ++i) workers_.emplace_back([this] { work(); });
+    shares_ = std::make_unique<Share[]>(total);
+    for (unsigned i = 1; i < total; ++i) workers_.emplace_back([this, i] { work(i); });
 }
 
 WorkerPool::~WorkerPool() {
@@ -23,11 +24,21 @@ WorkerPool::~WorkerPool() {
     for (std::thread& t : workers_) t.join();
 }
 
-void WorkerPool::drain() noexcept {
-    for (std::size_t i = next_.fetch_add(1); i < n_; i = next_.fetch_add(1)) (*job_)(i);
+void WorkerPool::run(unsigned self) noexcept {
+    const unsigned total = threads();
+    const std::size_t grain = grain_;
+    // Its own share first, then the others', each from where its owner has got to.
+    for (unsigned k = 0; k < total; ++k) {
+        Share& share = shares_[(self + k) % total];
+        for (std::size_t i = share.next.fetch_add(grain); i < share.end;
+             i = share.next.fetch_add(grain)) {
+            const std::size_t last = std::min(i + grain, share.end);
+            for (std::size_t j = i; j < last; ++j) (*job_)(j);
+        }
+    }
 }
 
-void WorkerPool::work() {
+void WorkerPool::work(unsigned self) {
     std::uint64_t seen = 0;
     for (;;) {
         {
@@ -36,13 +47,14 @@ void WorkerPool::work() {
             if (stopping_) return;
             seen = generation_;
         }
-        drain();
+        run(self);
+        // Every worker answers every round, so none is left over into the next.
+        bool last = false;
         {
-            // Every worker answers every round, so none is left over into the next.
             const std::lock_guard lock{mutex_};
-            --pending_;
+            last = --pending_ == 0;
         }
-        done_.notify_one();
+        if (last) done_.notify_one();
     }
 }
 
@@ -51,16 +63,22 @@ void WorkerPool::for_each(std::size_t n, const std::function<void(std::size_t)>&
         for (std::size_t i = 0; i < n; ++i) fn(i);
         return;
     }
+    const unsigned total = threads();
+    for (unsigned t = 0; t < total; ++t) {
+        shares_[t].next.store(n * t / total, std::memory_order_relaxed);
+        shares_[t].end = n * (t + 1) / total;
+    }
+    // Grains small enough to even out a slow thread, large enough that the shared counters
+    // are touched rarely.
+    grain_ = std::max<std::size_t>(1, n / (std::size_t{total} * 16));
+    job_ = &fn;
     {
         const std::lock_guard lock{mutex_};
-        job_ = &fn;
-        n_ = n;
-        next_.store(0);
         pending_ = static_cast<unsigned>(workers_.size());
         ++generation_;
     }
     start_.notify_all();
-    drain();
+    run(0);
     std::unique_lock lock{mutex_};
     done_.wait(lock, [&] { return pending_ == 0; });
 }

@@ -1,6 +1,12 @@
 // A small pool of worker threads for the tick's per-vessel work (model::Parallel): the tick
-// thread and `threads − 1` workers share each for_each, taking indices from one counter, and
-// for_each returns when all are done. With threads = 1 everything runs on the caller.
+// thread and `threads − 1` workers share each for_each, and for_each returns when all are done.
+// With threads = 1 everything runs on the caller.
+//
+// Each thread starts on a contiguous share of the indices of its own (the same share every
+// round, so a vessel's data stays in one core's cache from pass to pass), takes it a grain at a
+// time, and then helps with what is left of the others' shares. Workers sleep between rounds:
+// spinning for the next one (50 or 500 µs) made ticks longer, not shorter, on the two-core
+// virtual machine of docs/performance.md, where a spinning core is one taken from the others.
 #pragma once
 
 #include <atomic>
@@ -8,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -33,16 +40,23 @@ public:
     [[nodiscard]] static unsigned automatic() noexcept;
 
 private:
-    void work();
-    void drain() noexcept;
+    // One thread's share of a round: [next, end), taken `grain_` indices at a time.
+    struct alignas(64) Share {
+        std::atomic<std::size_t> next{0};
+        std::size_t end = 0;
+    };
+
+    void work(unsigned self);
+    void run(unsigned self) noexcept;
 
     std::vector<std::thread> workers_;
+    std::unique_ptr<Share[]> shares_;
     std::mutex mutex_;
     std::condition_variable start_;
     std::condition_variable done_;
     const std::function<void(std::size_t)>* job_ = nullptr;
-    std::size_t n_ = 0;
-    std::atomic<std::size_t> next_{0};
+    std::size_t grain_ = 1;
+    // Under mutex_:
     std::uint64_t generation_ = 0;
     unsigned pending_ = 0;  // workers yet to finish this round
     bool stopping_ = false;

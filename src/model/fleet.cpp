@@ -392,14 +392,19 @@ void Fleet::plan_budget() noexcept {
 }
 
 void Fleet::tick(Parallel* parallel) {
-    advance();
+    advance(parallel);
     emit(parallel);
 }
 
-void Fleet::advance() {
+void Fleet::advance(Parallel* parallel) {
     ++tick_;
     const double now = time_s();
-    for (auto& v : vessels_) v->advance(clock_.dt_s(), now);
+    if (parallel != nullptr && vessels_.size() > 1) {
+        parallel->for_each(vessels_.size(),
+                           [&](std::size_t i) { vessels_[i]->advance(clock_.dt_s(), now); });
+    } else {
+        for (auto& v : vessels_) v->advance(clock_.dt_s(), now);
+    }
     const auto before = vessels_.size();
     std::erase_if(vessels_, [&](const std::unique_ptr<WakeVessel>& v) {
         if (v->vessel().phase(now) != VesselPhase::removable) return false;

@@ -220,8 +220,9 @@ public:
     void tick(Parallel* parallel = nullptr);
     /// The step's first half, O(vessels): the clock and every pose move on, and vessels past
     /// remove_after_s are dropped, so the fleet's vessels and poses are those of the new tick
-    /// (what a FleetState describes) before any particle is born.
-    void advance();
+    /// (what a FleetState describes) before any particle is born; the poses on `parallel`'s
+    /// threads if given (the same result).
+    void advance(Parallel* parallel = nullptr);
     /// The step's second half: level of detail, then each vessel retires and emits, on
     /// `parallel`'s threads if given (the result is the same, bit for bit).
     void emit(Parallel* parallel = nullptr);

@@ -3,6 +3,12 @@
 
 #include <algorithm>
 
+#if defined(__linux__)
+#include <pthread.h>
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 #include "model/fleet.hpp"
 #include "stream/snapshot.hpp"
 #include "stream/wire.hpp"
@@ -10,13 +16,74 @@
 
 namespace wake::stream {
 
+FrameBuild::FrameBuild(OnAThread, std::uint64_t thread_particles)
+    : thread_particles_(thread_particles) {
+    // Started once every member it uses is.
+    thread_ = std::thread([this] { thread_main(); });
+}
+
 FrameBuild::~FrameBuild() {
     cancel();
+    if (thread_.joinable()) {
+        {
+            const std::lock_guard lock{mutex_};
+            quit_ = true;
+        }
+        wake_.notify_one();
+        thread_.join();
+    }
+}
+
+void FrameBuild::thread_main() {
+#if defined(__linux__)
+    // Below the tick's threads: a frame takes what they leave of the cores. (A thread's nice
+    // value is its own on Linux; failing to lower it only costs the ticks some time.)
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+    (void)pthread_setname_np(pthread_self(), "wake-frames");
+#endif
+    for (;;) {
+        std::unique_lock lock{mutex_};
+        wake_.wait(lock, [&] { return quit_ || work_; });
+        if (quit_) return;
+        work_ = false;
+        busy_ = true;
+        lock.unlock();
+        bool whole = true;
+        for (Vessel& v : vessels_) {
+            if (stop_.load(std::memory_order_relaxed)) {
+                whole = false;
+                break;
+            }
+            gather(v);
+            for (const auto& view : v.views) particles_ += view.live;
+        }
+        if (whole) put_together();
+        lock.lock();
+        busy_ = false;
+        if (whole) whole_.store(true, std::memory_order_release);
+        idle_.notify_all();
+    }
+}
+
+void FrameBuild::wait() {
+    if (!threaded_) return;
+    std::unique_lock lock{mutex_};
+    idle_.wait(lock, [&] { return !work_ && !busy_; });
 }
 
 void FrameBuild::cancel() noexcept {
+    if (thread_.joinable()) {
+        // The thread lets go of the views and the pool before the pool is given back.
+        stop_.store(true);
+        std::unique_lock lock{mutex_};
+        work_ = false;
+        idle_.wait(lock, [&] { return !busy_; });
+        stop_.store(false);
+        whole_.store(false);
+    }
     if (held_ != nullptr) held_->unhold();
     held_ = nullptr;
+    threaded_ = false;
     vessels_.clear();
     next_ = 0;
     gathered_ = false;
@@ -57,6 +124,19 @@ void FrameBuild::start(model::Fleet& fleet, std::vector<FrameRequest> requests, 
     steps_ = 0;
     particles_ = 0;
     results_.clear();
+    std::uint64_t live = 0;
+    for (const Vessel& v : vessels_) {
+        for (const auto& view : v.views) live += view.live;
+    }
+    threaded_ = thread_.joinable() && live > thread_particles_;
+    if (threaded_) {
+        whole_.store(false);
+        {
+            const std::lock_guard lock{mutex_};
+            work_ = true;
+        }
+        wake_.notify_one();
+    }
 }
 
 void FrameBuild::gather(Vessel& v) const {
@@ -77,6 +157,13 @@ bool FrameBuild::step(model::Parallel* parallel, std::chrono::steady_clock::dura
                       std::size_t batch_particles) {
     if (!active()) return false;
     ++steps_;
+    if (threaded_) {
+        if (!whole_.load(std::memory_order_acquire)) return false;
+        // The slots have been read: the pool may reuse them.
+        held_->unhold();
+        held_ = nullptr;
+        return true;
+    }
     const auto start = std::chrono::steady_clock::now();
     while (next_ < vessels_.size()) {
         // A batch of whole vessels, about batch_particles in all.
@@ -111,6 +198,10 @@ void FrameBuild::finish() {
     // The slots have been read: the pool may reuse them.
     held_->unhold();
     held_ = nullptr;
+    put_together();
+}
+
+void FrameBuild::put_together() {
     v1::ParticleFrame header;
     header.set_tick(tick_);
     header.set_time_s(time_s_);

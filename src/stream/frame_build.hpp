@@ -11,6 +11,15 @@
 // tick, on the tick's worker pool, until the frame is whole, and unholds. The frame is that of
 // tick T exactly, whatever the model did since: the same bytes as FrameEncoder's of tick T.
 //
+// On a thread of its own (FrameBuild::on_a_thread): a frame of more than
+// `thread_particles` (64 Ki by default, a millisecond or so of work) particles is gathered and
+// put together
+// by a thread of the build's at a lower priority than the tick's (nice 10), so that no tick
+// carries any of it; the tick that starts a build only notes the views, and step() only looks
+// whether the thread is done (and gives the pool back when it is). The thread reads nothing but
+// the views and the held pool's slots, which no tick writes while they are held: a view's
+// slots were all written before it was noted, and a held chunk is not handed out again.
+//
 // Encoding: each vessel's VesselParticles is serialized on its own, once per distinct encoding
 // asked for; a request's frame is the ParticleFrame header and the parts of the vessels its
 // filter admits, in fleet order (protobuf's wire format concatenates repeated fields), inside
@@ -18,9 +27,13 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "model/emitters.hpp"
@@ -44,6 +57,12 @@ struct FrameRequest {
 class FrameBuild {
 public:
     FrameBuild() = default;
+    /// A build that gathers on a thread of its own (see above) the frames of more than
+    /// `thread_particles` particles; smaller ones are gathered by step() as without.
+    struct OnAThread {};
+    static constexpr OnAThread on_a_thread{};
+    static constexpr std::uint64_t default_thread_particles = 65'536;
+    explicit FrameBuild(OnAThread, std::uint64_t thread_particles = default_thread_particles);
     ~FrameBuild();
     FrameBuild(const FrameBuild&) = delete;
     FrameBuild& operator=(const FrameBuild&) = delete;
@@ -55,11 +74,16 @@ public:
     void start(model::Fleet& fleet, std::vector<FrameRequest> requests, bool vessels = true);
     /// Gathers and encodes batches of vessels of about `batch_particles` particles each, on
     /// `parallel` if given, until `budget` has passed (one batch at least) or the frame is
-    /// whole. True when whole: results() holds the frames and the pool is released.
+    /// whole. True when whole: results() holds the frames and the pool is released. A frame
+    /// the build's thread gathers: true once the thread has made it whole (parallel, budget and
+    /// batch are not used; the thread gathers one vessel after another).
     bool step(model::Parallel* parallel, std::chrono::steady_clock::duration budget,
               std::size_t batch_particles = 16'384);
     /// Gives the pool back and forgets the build.
     void cancel() noexcept;
+    /// Until the build's thread is done with the build under way (at once if it is not the
+    /// thread's): the next step() is then its last.
+    void wait();
 
     [[nodiscard]] bool active() const noexcept { return held_ != nullptr; }
     /// The tick the build is of.
@@ -67,6 +91,8 @@ public:
     [[nodiscard]] const std::vector<FrameRequest>& requests() const noexcept { return requests_; }
     /// Once whole: requests()[i]'s delimited ServerMessage{particles}.
     [[nodiscard]] const std::vector<SharedBytes>& results() const noexcept { return results_; }
+    /// Whether the build under way is its thread's.
+    [[nodiscard]] bool on_its_thread() const noexcept { return threaded_; }
     /// Steps the last whole build took (1: all within its first tick), and its particles.
     [[nodiscard]] std::uint32_t steps_taken() const noexcept { return steps_; }
     [[nodiscard]] std::uint64_t particles() const noexcept { return particles_; }
@@ -78,7 +104,23 @@ private:
         std::vector<std::string> parts;  // per distinct encoding: a ParticleFrame's field 3
     };
     void gather(Vessel& v) const;
+    void put_together();
     void finish();
+    void thread_main();
+
+    // The build's own thread, if it has one: `work_` set by start(), `whole_` set by the thread
+    // when the frames are put together; `stop_` at cancel() or destruction.
+    std::thread thread_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::condition_variable idle_;
+    std::uint64_t thread_particles_ = 0;
+    bool threaded_ = false;  // the build under way is the thread's
+    bool work_ = false;
+    bool busy_ = false;
+    bool quit_ = false;
+    std::atomic<bool> stop_{false};
+    std::atomic<bool> whole_{false};
 
     model::ParticlePool* held_ = nullptr;  // the pool, held while the build is under way
     std::uint64_t tick_ = 0;

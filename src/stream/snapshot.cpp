@@ -156,7 +156,7 @@ std::uint64_t spawned(const model::WakeVessel& v) noexcept {
 // tick's births, unless the vessel is a new one under the same key (its count starts again);
 // a refit moves the live particles into new stores and may drop some, and only follows a hull
 // revision.
-bool continues(const Snapshot::Continuity* was, const model::WakeVessel& v, std::uint32_t tick,
+bool continues(const BirthsContinuity* was, const model::WakeVessel& v, std::uint32_t tick,
                std::size_t births) noexcept {
     return was != nullptr && was->tick + 1U == tick &&
            was->hull_revision == v.vessel().hull_revision() && was->spawned + births == spawned(v);
@@ -217,15 +217,25 @@ void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent conten
     const auto& vessels = fleet.vessels();
     const std::span<SnapshotVessel> slots = out.vessels();
     const std::size_t n = std::min(vessels.size(), slots.size());
-    auto& continuity = out.continuity();
-    // What each vessel's births build on, looked up before the threads start (the map is not
-    // theirs to read while another writes it).
-    std::vector<const Snapshot::Continuity*>& was = out.continuity_scratch();
-    was.assign(n, nullptr);
-    if (content.births) {
+    // What each vessel's births build on: while the fleet's vessels are the ones of the last
+    // fill with births, in the same order, each slot holds its own vessel's; otherwise they
+    // are looked up by key before the threads start (they overwrite the slots').
+    Snapshot::BirthsFill& last = out.births_fill();
+    const bool by_slot =
+        last.slots == n && last.roster_revision == fleet.roster_revision() && n > 0;
+    std::unordered_map<std::string, BirthsContinuity>& by_key = out.continuity_by_key();
+    std::vector<const BirthsContinuity*>& was = out.continuity_scratch();
+    by_key.clear();
+    was.clear();
+    if (content.births && !by_slot) {
+        const std::span<SnapshotVessel> all = out.all_slots();
+        for (std::size_t i = 0; i < std::min(last.slots, all.size()); ++i) {
+            by_key.emplace(all[i].births_key, all[i].births_seen);
+        }
+        was.assign(n, nullptr);
         for (std::size_t i = 0; i < n; ++i) {
-            const auto it = continuity.find(slots[i].key);
-            if (it != continuity.end()) was[i] = &it->second;
+            const auto it = by_key.find(slots[i].key);
+            if (it != by_key.end()) was[i] = &it->second;
         }
     }
     const auto one = [&](std::size_t i) {
@@ -234,7 +244,12 @@ void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent conten
         if (content.positions) fill_particles(wv, tick, dt_s, sv);
         if (!content.births) return;
         fill_births(wv, tick, sv.births);
-        sv.births_continue = continues(was[i], wv, tick, sv.births.particles.size());
+        const BirthsContinuity* before =
+            by_slot ? (sv.births_key == sv.key ? &sv.births_seen : nullptr) : was[i];
+        sv.births_continue = continues(before, wv, tick, sv.births.particles.size());
+        // Only vessels of this tick are remembered: a key gone for a tick and back starts again.
+        sv.births_key = sv.key;
+        sv.births_seen = {tick, wv.vessel().hull_revision(), spawned(wv)};
         if (content.live_sets || !sv.births_continue) {
             fill_live(wv, tick, sv.live);
             sv.has_live = true;
@@ -263,16 +278,8 @@ void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent conten
     } else {
         for (std::size_t i = 0; i < n; ++i) one(i);
     }
-    if (!content.births) {
-        continuity.clear();
-        return;
-    }
-    // Only vessels of this tick: a key gone for a tick and back starts again.
-    std::erase_if(continuity,
-                  [&](const auto& entry) { return fleet.find(entry.first) == nullptr; });
-    for (const auto& wv : vessels) {
-        continuity[wv->vessel().key()] = {tick, wv->vessel().hull_revision(), spawned(*wv)};
-    }
+    last =
+        content.births ? Snapshot::BirthsFill{fleet.roster_revision(), n} : Snapshot::BirthsFill{};
 }
 
 void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,

@@ -54,6 +54,13 @@ struct LaunchSet {
     }
 };
 
+/// Births continuity: what a vessel's stores looked like when last filled with births.
+struct BirthsContinuity {
+    std::uint32_t tick = 0;
+    std::uint32_t hull_revision = 0;
+    std::uint64_t spawned = 0;  ///< births its stores ever accepted
+};
+
 /// One vessel as FleetState.Vessel describes it, plus its particles.
 struct SnapshotVessel {
     std::string key;
@@ -101,6 +108,12 @@ struct SnapshotVessel {
     /// Where Snapshot::has_fleet_parts: this vessel's entry of the tick's FleetState,
     /// serialized (encode_fleet_part).
     std::string fleet_part;
+
+    /// fill_wakes's own: the vessel this slot held at the last fill with births, and its
+    /// stores then (fill_fleet leaves both as they are, so a fleet whose vessels did not change
+    /// finds each vessel's in its own slot).
+    std::string births_key;
+    BirthsContinuity births_seen;
 };
 
 /// What a fill gathers: positions for full frames, launch states for births.
@@ -140,28 +153,31 @@ public:
     [[nodiscard]] std::span<const SnapshotVessel> vessels() const noexcept {
         return {slots_.data(), size_};
     }
+    /// Every slot, those past vessels() included (what earlier ticks left in them).
+    [[nodiscard]] std::span<SnapshotVessel> all_slots() noexcept { return slots_; }
     [[nodiscard]] std::size_t particle_count() const noexcept;
 
-    /// Births continuity: what a vessel's stores looked like when last filled.
-    struct Continuity {
-        std::uint32_t tick = 0;
-        std::uint32_t hull_revision = 0;
-        std::uint64_t spawned = 0;  ///< births its stores ever accepted
+    /// The last fill with births (fill_wakes keeps it): its fleet's roster revision and how
+    /// many slots it filled (SnapshotVessel::births_key and births_seen); no slots: none.
+    struct BirthsFill {
+        std::uint64_t roster_revision = 0;
+        std::size_t slots = 0;
     };
-    /// Continuity by vessel key, as of the last fill with births (the fill keeps it).
-    [[nodiscard]] std::unordered_map<std::string, Continuity>& continuity() noexcept {
-        return continuity_;
+    [[nodiscard]] BirthsFill& births_fill() noexcept { return births_fill_; }
+    /// fill_wakes's look-ups by key when the vessels changed, kept for their capacity.
+    [[nodiscard]] std::unordered_map<std::string, BirthsContinuity>& continuity_by_key() noexcept {
+        return continuity_by_key_;
     }
-    /// fill_wakes's per-vessel look-ups, kept for their capacity.
-    [[nodiscard]] std::vector<const Continuity*>& continuity_scratch() noexcept {
+    [[nodiscard]] std::vector<const BirthsContinuity*>& continuity_scratch() noexcept {
         return continuity_scratch_;
     }
 
 private:
     std::vector<SnapshotVessel> slots_;
     std::size_t size_ = 0;
-    std::unordered_map<std::string, Continuity> continuity_;
-    std::vector<const Continuity*> continuity_scratch_;
+    BirthsFill births_fill_;
+    std::unordered_map<std::string, BirthsContinuity> continuity_by_key_;
+    std::vector<const BirthsContinuity*> continuity_scratch_;
 };
 
 /// Replaces `out`'s particles and runs with the live particles of `v` at `tick`: the three

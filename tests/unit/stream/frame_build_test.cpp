@@ -82,6 +82,87 @@ TEST(FrameBuild, AFrameBuiltOverLaterTicksIsTheFrameOfItsTickByteForByte) {
     EXPECT_FALSE(build.active());
 }
 
+TEST(FrameBuild, OnItsOwnThreadAFrameIsTheFrameOfItsTickWhileTheFleetGoesOn) {
+    const std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
+    model::Fleet fleet{classes, 11};
+    fleet.vessel("a", "default").vessel().observe(pose(0.0, 0.0, 0.0, 90.0, 12.0));
+    fleet.vessel("b", "tug").vessel().observe(pose(0.0, 300.0, 200.0, 0.0, 9.0));
+    fleet.vessel("c", "default").vessel().observe(pose(0.0, -300.0, 100.0, 45.0, 15.0));
+    for (int k = 0; k < 240; ++k) fleet.tick();
+    Snapshot snap;
+    fill_snapshot(fleet, nullptr, snap);
+    constexpr std::uint64_t thread_particles = 1'000;
+    ASSERT_GT(snap.particle_count(), thread_particles)
+        << "a frame the thread builds, not one made at once";
+    FrameEncoder encoder;
+    encoder.begin_tick(snap);
+    const ParticleEncoding int16{Encoding::int16, 0.05F};
+    const ParticleEncoding float32{Encoding::float32, 0.05F};
+    const std::string all_int16 = *encoder.particle_frame(VesselFilter{}, int16);
+    const std::string a_float32 = *encoder.particle_frame(VesselFilter{{"a"}}, float32);
+
+    FrameBuild build{FrameBuild::on_a_thread, thread_particles};
+    for (int round = 0; round < 2; ++round) {
+        SCOPED_TRACE(round);
+        if (round == 1) {
+            // A second build on the same thread, of a later tick.
+            for (int k = 0; k < 30; ++k) fleet.tick();
+            fill_snapshot(fleet, nullptr, snap);
+            encoder.begin_tick(snap);
+        }
+        const std::string want_all = round == 0 ? all_int16 : *encoder.particle_frame({}, int16);
+        const std::string want_a =
+            round == 0 ? a_float32 : *encoder.particle_frame(VesselFilter{{"a"}}, float32);
+        build.start(fleet, {{VesselFilter{}, int16}, {VesselFilter{{"a"}}, float32}});
+        EXPECT_TRUE(build.on_its_thread());
+        // The fleet goes on (and a vessel leaves) while the thread reads the frame's slots,
+        // for as long as the thread takes or a few ticks, then waits for it.
+        int ticks = 0;
+        std::uint32_t steps = 1;
+        for (; !build.step(nullptr, {}); ++steps) {
+            if (ticks == 5) {
+                build.wait();
+                continue;
+            }
+            fleet.tick();
+            if (++ticks == 1 && round == 0) {
+                ASSERT_TRUE(fleet.remove("b"));
+            }
+        }
+        EXPECT_FALSE(build.active());
+        EXPECT_EQ(fleet.pool().chunks_held_back(), 0U) << "given back once the build is whole";
+        ASSERT_EQ(build.results().size(), 2U);
+        EXPECT_TRUE(*build.results()[0] == want_all);
+        EXPECT_TRUE(*build.results()[1] == want_a);
+        EXPECT_EQ(build.steps_taken(), steps);
+    }
+    // Cancelled while the thread may be at it: the pool is given back all the same.
+    build.start(fleet, {{VesselFilter{}, int16}});
+    fleet.tick();
+    build.cancel();
+    EXPECT_FALSE(build.active());
+    EXPECT_EQ(fleet.pool().chunks_held_back(), 0U);
+}
+
+TEST(FrameBuild, OnAThreadASmallFrameIsMadeAtOnce) {
+    const std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
+    model::Fleet fleet{classes, 3};
+    fleet.vessel("a", "tug").vessel().observe(pose(0.0, 0.0, 0.0, 90.0, 6.0));
+    for (int k = 0; k < 60; ++k) fleet.tick();
+    Snapshot snap;
+    fill_snapshot(fleet, nullptr, snap);
+    ASSERT_GT(snap.particle_count(), 0U);
+    ASSERT_LE(snap.particle_count(), FrameBuild::default_thread_particles);
+    FrameEncoder encoder;
+    encoder.begin_tick(snap);
+    const ParticleEncoding float32{Encoding::float32, 0.05F};
+    FrameBuild build{FrameBuild::on_a_thread};
+    build.start(fleet, {{VesselFilter{}, float32}});
+    EXPECT_FALSE(build.on_its_thread());
+    EXPECT_TRUE(build.step(nullptr, std::chrono::seconds(10)));
+    EXPECT_TRUE(*build.results()[0] == *encoder.particle_frame(VesselFilter{}, float32));
+}
+
 TEST(FrameBuild, AWholeFrameInOneStepAndACancelledBuildGivesThePoolBack) {
     const std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
     model::Fleet fleet{classes, 3};
