@@ -216,6 +216,15 @@ void Daemon::schedule_tick() {
     tick_timer_.expires_at(next_tick_);
     tick_timer_.async_wait([this](const std::error_code& ec) {
         if (ec || stopping_) return;
+        // A tick that begins late (the thread busy with the stream's writes, or not scheduled)
+        // delays what it sends as much as a long tick does.
+        const double late_s = std::max(
+            0.0,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - next_tick_).count());
+        delay_seconds_sum_ += late_s;
+        std::size_t b = 0;
+        while (b < tick_buckets_s.size() && late_s > tick_buckets_s[b]) ++b;
+        ++delay_histogram_[b];
         tick();
         next_tick_ += period_;
         const auto now = std::chrono::steady_clock::now();
@@ -270,7 +279,7 @@ void Daemon::tick() {
         std::chrono::duration<double>(work_t0 - t0).count();
     // The first half: poses move on and the tick's FleetStates go out at once, so that a new
     // heading reaches clients in about the time to take it, not after the tick's particles.
-    fleet_.advance(&workers_);
+    fleet_.begin_step();
     sim_time_s_.store(fleet_.time_s(), std::memory_order_relaxed);
     if (fleet_.removed_vessels() != removed_seen_) {
         tracker_.prune();
@@ -294,31 +303,33 @@ void Daemon::tick() {
             }
             tracked_revision_ = fleet_.roster_revision();
         }
-        // With what the tracker knows, per vessel on the workers (the tracker is only read),
-        // and each vessel's FleetState entry encoded there too.
-        stream::fill_fleet(
-            fleet_, nullptr, snapshot_, &workers_,
-            [&](std::size_t i, stream::SnapshotVessel& v) {
-                const TrackedVessel* t = tracked_[i];
-                if (t == nullptr) return;
-                v.mmsi = t->mmsi;
-                v.name = t->name;
-                v.sources = t->sources;
-                const model::Vessel& vessel = fleet_.vessels()[i]->vessel();
-                if (v.has_position && t->has_position) {
-                    const GeoPose g = tracker_.geodetic(*t, vessel.pose());
-                    v.lat_deg = g.lat_deg;
-                    v.lon_deg = g.lon_deg;
-                    v.heading_deg = g.heading_true_deg;
-                } else {
-                    v.has_position = false;
-                    v.heading_deg = Tracker::true_heading_deg(*t, vessel.pose().heading_rad);
-                }
-            },
-            /*fleet_parts=*/true);
+        // With what the tracker knows, per vessel on the workers right after its pose moved
+        // on (the tracker is only read), and each vessel's FleetState entry encoded there too.
+        const stream::VesselAnnotator annotate = [&](std::size_t i, stream::SnapshotVessel& v) {
+            const TrackedVessel* t = tracked_[i];
+            if (t == nullptr) return;
+            v.mmsi = t->mmsi;
+            v.name = t->name;
+            v.sources = t->sources;
+            const model::Vessel& vessel = fleet_.vessels()[i]->vessel();
+            if (v.has_position && t->has_position) {
+                const GeoPose g = tracker_.geodetic(*t, vessel.pose());
+                v.lat_deg = g.lat_deg;
+                v.lon_deg = g.lon_deg;
+                v.heading_deg = g.heading_true_deg;
+            } else {
+                v.has_position = false;
+                v.heading_deg = Tracker::true_heading_deg(*t, vessel.pose().heading_rad);
+            }
+        };
+        stream::begin_fleet_fill(fleet_, nullptr, snapshot_, /*fleet_parts=*/true);
+        fleet_.move_poses(&workers_, [&](std::size_t i) {
+            stream::fill_fleet_vessel(fleet_, nullptr, snapshot_, i, annotate);
+        });
         snapshot_.origin_lat_deg = frame->origin().lat_deg;
         snapshot_.origin_lon_deg = frame->origin().lon_deg;
     } else {
+        fleet_.move_poses(&workers_);
         // No origin yet (or nobody connected): a tick of no vessels, which births clients get
         // as such, with nothing to build on from before.
         snapshot_.clear();
@@ -329,15 +340,18 @@ void Daemon::tick() {
     }
     const stream::SnapshotContent content = stream_->publish_fleet(snapshot_);
     phase_done(TickPhase::fleet_state);
-    // The second half: births and deaths, then the particles of the same tick.
-    fleet_.emit(&workers_);
-    phase_done(TickPhase::emit);
+    // The second half: births and deaths, and each vessel's births gathered for the stream
+    // right after it is born them, on the same worker; then the full frames.
     if (fill) {
-        stream::fill_wakes(fleet_, snapshot_, content, &workers_);
+        stream::WakesFill wakes{fleet_, snapshot_, content};
+        fleet_.emit(&workers_, [&](std::size_t i) { wakes.vessel(i); });
+        wakes.finish();
     } else {
+        fleet_.emit(&workers_);
         snapshot_.has_births = content.births;
         snapshot_.has_live_sets = content.births && content.live_sets;
     }
+    phase_done(TickPhase::emit);
     // Full frames: started at the tick they are of; a large one is gathered and put together
     // on the build's own thread, below the tick's priority, and sent by the first tick that
     // finds it whole, so that no tick is made long by it; a small one is made at once.
@@ -560,19 +574,28 @@ std::string Daemon::metrics_text() const {
                      "vessel=\"" + MetricsText::escape(thinned[i].second->vessel().key()) + "\"");
         }
     }
-    m.family("wake_tick_duration_seconds", "histogram", "Time spent in one simulation tick");
-    std::uint64_t cumulative = 0;
-    for (std::size_t b = 0; b < tick_buckets_s.size(); ++b) {
-        cumulative += tick_histogram_[b];
-        char le[32];
-        std::snprintf(le, sizeof le, "%g", tick_buckets_s[b]);
-        m.sample("wake_tick_duration_seconds_bucket", static_cast<double>(cumulative),
-                 std::string{"le=\""} + le + "\"");
-    }
-    cumulative += tick_histogram_.back();
-    m.sample("wake_tick_duration_seconds_bucket", static_cast<double>(cumulative), "le=\"+Inf\"");
-    m.sample("wake_tick_duration_seconds_sum", tick_seconds_sum_);
-    m.sample("wake_tick_duration_seconds_count", static_cast<double>(cumulative));
+    const auto histogram = [&](const std::string& name, const char* help,
+                               const std::array<std::uint64_t, tick_buckets_s.size() + 1>& counts,
+                               double sum) {
+        m.family(name, "histogram", help);
+        std::uint64_t cumulative = 0;
+        for (std::size_t b = 0; b < tick_buckets_s.size(); ++b) {
+            cumulative += counts[b];
+            char le[32];
+            std::snprintf(le, sizeof le, "%g", tick_buckets_s[b]);
+            m.sample(name + "_bucket", static_cast<double>(cumulative),
+                     std::string{"le=\""} + le + "\"");
+        }
+        cumulative += counts.back();
+        m.sample(name + "_bucket", static_cast<double>(cumulative), "le=\"+Inf\"");
+        m.sample(name + "_sum", sum);
+        m.sample(name + "_count", static_cast<double>(cumulative));
+    };
+    histogram("wake_tick_duration_seconds", "Time spent in one simulation tick", tick_histogram_,
+              tick_seconds_sum_);
+    histogram("wake_tick_start_delay_seconds",
+              "How late each simulation tick began after its scheduled time", delay_histogram_,
+              delay_seconds_sum_);
     m.family("wake_frames_built_total", "counter",
              "Full frames built for frames clients, each over one tick or more");
     m.sample("wake_frames_built_total", static_cast<double>(frames_built_));
@@ -581,8 +604,9 @@ std::string Daemon::metrics_text() const {
     m.sample("wake_frame_build_ticks_total", static_cast<double>(frame_build_steps_));
     m.family("wake_tick_phase_seconds_total", "counter",
              "Time the ticks spent in each of their phases: ingest (observations to the tracker), "
-             "fleet_state (poses moved on, FleetStates sent), emit (births and deaths), gather "
-             "(particles and births for the stream), encode (encoding and queueing them)");
+             "fleet_state (poses moved on, FleetStates sent), emit (births and deaths, and the "
+             "births gathered for the stream), gather (full frames), encode (putting the "
+             "frames together and queueing them)");
     for (std::size_t p = 0; p < tick_phase_count; ++p) {
         m.sample("wake_tick_phase_seconds_total", phase_seconds_[p],
                  std::string{"phase=\""} + tick_phase_name(static_cast<TickPhase>(p)) + "\"");

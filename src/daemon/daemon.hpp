@@ -121,6 +121,9 @@ private:
     std::uint64_t tracked_revision_ = ~std::uint64_t{
         0};  // fleet_.roster_revision() then  // fleet_.removed_vessels() at the last prune
     std::array<std::uint64_t, tick_buckets_s.size() + 1> tick_histogram_{};
+    // How late each tick began after its time (wake_tick_start_delay_seconds).
+    std::array<std::uint64_t, tick_buckets_s.size() + 1> delay_histogram_{};
+    double delay_seconds_sum_ = 0.0;
     double tick_seconds_sum_ = 0.0;
     std::array<double, tick_phase_count> phase_seconds_{};
     std::uint64_t reloads_ = 0;

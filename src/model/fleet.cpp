@@ -397,14 +397,15 @@ void Fleet::tick(Parallel* parallel) {
 }
 
 void Fleet::advance(Parallel* parallel) {
+    begin_step();
+    move_poses(parallel);
+}
+
+void Fleet::begin_step() {
     ++tick_;
+    // Only the time since its last observation makes a vessel removable, and moving its pose
+    // does not change that: the same vessels go before the poses move as after.
     const double now = time_s();
-    if (parallel != nullptr && vessels_.size() > 1) {
-        parallel->for_each(vessels_.size(),
-                           [&](std::size_t i) { vessels_[i]->advance(clock_.dt_s(), now); });
-    } else {
-        for (auto& v : vessels_) v->advance(clock_.dt_s(), now);
-    }
     const auto before = vessels_.size();
     std::erase_if(vessels_, [&](const std::unique_ptr<WakeVessel>& v) {
         if (v->vessel().phase(now) != VesselPhase::removable) return false;
@@ -415,17 +416,35 @@ void Fleet::advance(Parallel* parallel) {
     removed_ += before - vessels_.size();
 }
 
-void Fleet::emit(Parallel* parallel) {
+void Fleet::move_poses(Parallel* parallel, const std::function<void(std::size_t)>& then) {
+    const double now = time_s();
+    // Each thread takes vessels in order (Parallel): the ones two ahead are asked for.
+    const auto one = [&](std::size_t i) {
+        if (i + 2 < vessels_.size()) vessels_[i + 2]->prefetch(tick_, false);
+        vessels_[i]->advance(clock_.dt_s(), now);
+        if (then) then(i);
+    };
+    if (parallel != nullptr && vessels_.size() > 1) {
+        parallel->for_each(vessels_.size(), one);
+    } else {
+        for (std::size_t i = 0; i < vessels_.size(); ++i) one(i);
+    }
+}
+
+void Fleet::emit(Parallel* parallel, const std::function<void(std::size_t)>& then) {
     const double now = time_s();
     plan_budget();
     // Vessels are independent but for the pool's chunks: one per worker is the same as one
     // after another, bit for bit, as long as the pool has room (the plan keeps 10 % spare).
+    const auto one = [&](std::size_t i) {
+        if (i + 2 < vessels_.size()) vessels_[i + 2]->prefetch(tick_, true);
+        vessels_[i]->retire_and_emit(tick_, clock_.dt_s(), now);
+        if (then) then(i);
+    };
     if (parallel != nullptr && vessels_.size() > 1) {
-        parallel->for_each(vessels_.size(), [&](std::size_t i) {
-            vessels_[i]->retire_and_emit(tick_, clock_.dt_s(), now);
-        });
+        parallel->for_each(vessels_.size(), one);
     } else {
-        for (auto& v : vessels_) v->retire_and_emit(tick_, clock_.dt_s(), now);
+        for (std::size_t i = 0; i < vessels_.size(); ++i) one(i);
     }
 }
 

@@ -105,7 +105,9 @@ struct Demand {
 };
 
 /// Runs fn(i) for every i in [0, n), on as many threads as its owner has (the model starts
-/// none itself; waked's worker pool implements it). Returns when every call has.
+/// none itself; waked's worker pool implements it). Returns when every call has. Each thread
+/// is best given runs of consecutive indices, in order: the fleet's passes ask for the state of
+/// the vessel two ahead while they work on one (the results do not depend on it).
 class Parallel {
 public:
     virtual ~Parallel() = default;
@@ -153,6 +155,16 @@ public:
     void tick(std::uint32_t tick, double dt_s, double time_s) noexcept;
     /// The step's first half: dead reckoning to `time_s`, if the vessel is live.
     void advance(double dt_s, double time_s) noexcept;
+    /// Asks the memory system for the vessel itself, and with `stores` what its stores'
+    /// retire_and_emit(tick) touches first: a hint a pass over the fleet gives a vessel or two
+    /// ahead (a thousand vessels' state does not stay in cache from one pass to the next).
+    /// Changes nothing.
+    void prefetch(std::uint32_t tick, bool stores) const noexcept {
+        const auto* p = reinterpret_cast<const char*>(this);
+        for (std::size_t k = 0; k < sizeof(WakeVessel); k += 64) __builtin_prefetch(p + k);
+        if (!stores) return;
+        for (const ParticleStore& s : stores_) s.prefetch(tick);
+    }
     /// The step's second half, at the pose advance() left: retire, refit, track, emission.
     void retire_and_emit(std::uint32_t tick, double dt_s, double time_s) noexcept;
 
@@ -221,11 +233,19 @@ public:
     /// The step's first half, O(vessels): the clock and every pose move on, and vessels past
     /// remove_after_s are dropped, so the fleet's vessels and poses are those of the new tick
     /// (what a FleetState describes) before any particle is born; the poses on `parallel`'s
-    /// threads if given (the same result).
+    /// threads if given (the same result). begin_step() then move_poses().
     void advance(Parallel* parallel = nullptr);
+    /// The clock moves on and vessels past remove_after_s are dropped: vessels() is the new
+    /// tick's.
+    void begin_step();
+    /// Every pose moves on by the step, on `parallel`'s threads if given; `then(i)`, if given,
+    /// right after vessel i's, on the same thread (while the vessel's data is at hand).
+    void move_poses(Parallel* parallel = nullptr,
+                    const std::function<void(std::size_t)>& then = {});
     /// The step's second half: level of detail, then each vessel retires and emits, on
-    /// `parallel`'s threads if given (the result is the same, bit for bit).
-    void emit(Parallel* parallel = nullptr);
+    /// `parallel`'s threads if given (the result is the same, bit for bit); `then(i)`, if
+    /// given, right after vessel i has, on the same thread.
+    void emit(Parallel* parallel = nullptr, const std::function<void(std::size_t)>& then = {});
     [[nodiscard]] double births_budget_per_s() const noexcept { return births_budget_per_s_; }
 
     [[nodiscard]] std::uint32_t tick_count() const noexcept { return tick_; }

@@ -135,6 +135,14 @@ public:
     /// The start of `tick`: particles whose death tick it is are gone, and chunks whose every
     /// particle is gone go back to the pool. Call once per tick, every tick, in order.
     void retire(std::uint32_t tick) noexcept;
+    /// Asks the memory system for what retire(tick) and the spawns after it touch first (the
+    /// death wheel's entry, the ring's ends): a hint only, ahead of the call, for a fleet whose
+    /// stores do not all fit in cache. Reads nothing but the store itself; changes nothing.
+    void prefetch(std::uint32_t tick) const noexcept {
+        __builtin_prefetch(&wheel_[tick & wheel_mask_], 1);
+        __builtin_prefetch(&last_death_[head_]);
+        if (count_ > 0U) __builtin_prefetch(&ids_[(head_ + count_ - 1U) % max_chunks_]);
+    }
     /// Moves every particle alive at `tick` (birth order kept) into `to`, a store of another
     /// size; what does not fit is refused there.
     void move_into(ParticleStore& to, std::uint32_t tick) noexcept;

@@ -164,8 +164,8 @@ bool continues(const BirthsContinuity* was, const model::WakeVessel& v, std::uin
 
 }  // namespace
 
-void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
-                model::Parallel* parallel, const VesselAnnotator& annotate, bool fleet_parts) {
+void begin_fleet_fill(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
+                      bool fleet_parts) {
     out.time_s = fleet.time_s();
     out.tick = fleet.tick_count();
     out.step_s = fleet.clock().dt_s();
@@ -176,110 +176,144 @@ void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapsho
     out.has_births = false;
     out.has_live_sets = false;
     out.clear();
-    const auto& vessels = fleet.vessels();
-    for (std::size_t i = 0; i < vessels.size(); ++i) (void)out.add_vessel();
-    const std::span<SnapshotVessel> slots = out.vessels();
-    const auto one = [&](std::size_t i) {
-        SnapshotVessel& sv = slots[i];
-        fill_kinematics(*vessels[i], frame, out.time_s, sv);
-        sv.mmsi = 0;
-        sv.name.clear();
-        sv.sources.clear();
-        sv.xyz.clear();
-        sv.runs.clear();
-        sv.births.clear();
-        sv.live.clear();
-        sv.has_live = false;
-        sv.births_continue = false;
-        sv.births_parts.clear();
-        if (annotate) annotate(i, sv);
-        if (fleet_parts) {
-            encode_fleet_part(sv, sv.fleet_part);
-        } else {
-            sv.fleet_part.clear();
-        }
-    };
-    if (parallel != nullptr && slots.size() > 1) {
-        parallel->for_each(slots.size(), one);
-    } else {
-        for (std::size_t i = 0; i < slots.size(); ++i) one(i);
-    }
+    for (std::size_t i = 0; i < fleet.vessels().size(); ++i) (void)out.add_vessel();
     out.births_part_encodings.clear();
     out.has_fleet_parts = fleet_parts;
 }
 
-void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent content,
-                model::Parallel* parallel) {
-    out.has_births = content.births;
-    out.has_live_sets = content.births && content.live_sets;
-    const std::uint32_t tick = fleet.tick_count();
-    const double dt_s = fleet.clock().dt_s();
-    const auto& vessels = fleet.vessels();
-    const std::span<SnapshotVessel> slots = out.vessels();
-    const std::size_t n = std::min(vessels.size(), slots.size());
-    // What each vessel's births build on: while the fleet's vessels are the ones of the last
-    // fill with births, in the same order, each slot holds its own vessel's; otherwise they
-    // are looked up by key before the threads start (they overwrite the slots').
-    Snapshot::BirthsFill& last = out.births_fill();
-    const bool by_slot =
-        last.slots == n && last.roster_revision == fleet.roster_revision() && n > 0;
-    std::unordered_map<std::string, BirthsContinuity>& by_key = out.continuity_by_key();
-    std::vector<const BirthsContinuity*>& was = out.continuity_scratch();
-    by_key.clear();
-    was.clear();
-    if (content.births && !by_slot) {
-        const std::span<SnapshotVessel> all = out.all_slots();
-        for (std::size_t i = 0; i < std::min(last.slots, all.size()); ++i) {
-            by_key.emplace(all[i].births_key, all[i].births_seen);
-        }
-        was.assign(n, nullptr);
-        for (std::size_t i = 0; i < n; ++i) {
-            const auto it = by_key.find(slots[i].key);
-            if (it != by_key.end()) was[i] = &it->second;
-        }
+namespace {
+
+// The slot two ahead of the one being filled, asked for in time (see model::Parallel).
+void prefetch_slot(std::span<SnapshotVessel> slots, std::size_t i) noexcept {
+    if (i + 2 >= slots.size()) return;
+    const auto* p = reinterpret_cast<const char*>(&slots[i + 2]);
+    for (std::size_t k = 0; k < sizeof(SnapshotVessel); k += 64) __builtin_prefetch(p + k, 1);
+}
+
+}  // namespace
+
+void fill_fleet_vessel(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
+                       std::size_t i, const VesselAnnotator& annotate) {
+    prefetch_slot(out.vessels(), i);
+    SnapshotVessel& sv = out.vessels()[i];
+    fill_kinematics(*fleet.vessels()[i], frame, out.time_s, sv);
+    sv.mmsi = 0;
+    sv.name.clear();
+    sv.sources.clear();
+    sv.xyz.clear();
+    sv.runs.clear();
+    sv.births.clear();
+    sv.live.clear();
+    sv.has_live = false;
+    sv.births_continue = false;
+    sv.births_parts.clear();
+    if (annotate) annotate(i, sv);
+    if (out.has_fleet_parts) {
+        encode_fleet_part(sv, sv.fleet_part);
+    } else {
+        sv.fleet_part.clear();
     }
-    const auto one = [&](std::size_t i) {
-        const model::WakeVessel& wv = *vessels[i];
-        SnapshotVessel& sv = slots[i];
-        if (content.positions) fill_particles(wv, tick, dt_s, sv);
-        if (!content.births) return;
-        fill_births(wv, tick, sv.births);
-        const BirthsContinuity* before =
-            by_slot ? (sv.births_key == sv.key ? &sv.births_seen : nullptr) : was[i];
-        sv.births_continue = continues(before, wv, tick, sv.births.particles.size());
-        // Only vessels of this tick are remembered: a key gone for a tick and back starts again.
-        sv.births_key = sv.key;
-        sv.births_seen = {tick, wv.vessel().hull_revision(), spawned(wv)};
-        if (content.live_sets || !sv.births_continue) {
-            fill_live(wv, tick, sv.live);
-            sv.has_live = true;
-        }
-        // This vessel's entry of the tick's BirthsFrame in each layout asked for, encoded
-        // here while its births are at hand (FrameEncoder puts the frame together).
-        thread_local v1::BirthsFrame scratch;
-        static const LaunchSet none;
-        sv.births_parts.resize(content.births_encodings.size());
-        for (std::size_t k = 0; k < content.births_encodings.size(); ++k) {
-            std::string& part = sv.births_parts[k];
-            part.clear();
-            const bool whole = !sv.births_continue;
-            if (!whole && sv.births.particles.empty()) continue;
-            scratch.clear_vessels();
-            encode_vessel_births(sv.key, whole ? (sv.has_live ? sv.live : none) : sv.births, tick,
-                                 out.step_s, whole, content.births_encodings[k],
-                                 *scratch.add_vessels());
-            scratch.AppendToString(&part);  // only field 5 is set: the vessel's entry
-        }
-    };
-    out.births_part_encodings =
-        content.births ? content.births_encodings : std::vector<ParticleEncoding>{};
+}
+
+void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
+                model::Parallel* parallel, const VesselAnnotator& annotate, bool fleet_parts) {
+    begin_fleet_fill(fleet, frame, out, fleet_parts);
+    const std::size_t n = out.vessels().size();
+    const auto one = [&](std::size_t i) { fill_fleet_vessel(fleet, frame, out, i, annotate); };
     if (parallel != nullptr && n > 1) {
         parallel->for_each(n, one);
     } else {
         for (std::size_t i = 0; i < n; ++i) one(i);
     }
-    last =
-        content.births ? Snapshot::BirthsFill{fleet.roster_revision(), n} : Snapshot::BirthsFill{};
+}
+
+WakesFill::WakesFill(const model::Fleet& fleet, Snapshot& out, SnapshotContent content)
+    : fleet_(fleet),
+      out_(out),
+      content_(std::move(content)),
+      tick_(fleet.tick_count()),
+      dt_s_(fleet.clock().dt_s()),
+      n_(std::min(fleet.vessels().size(), out.vessels().size())) {
+    out.has_births = content_.births;
+    out.has_live_sets = content_.births && content_.live_sets;
+    // What each vessel's births build on: while the fleet's vessels are the ones of the last
+    // fill with births, in the same order, each slot holds its own vessel's; otherwise they
+    // are looked up by key before the threads start (they overwrite the slots').
+    const Snapshot::BirthsFill& last = out.births_fill();
+    by_slot_ = last.slots == n_ && last.roster_revision == fleet.roster_revision() && n_ > 0;
+    std::unordered_map<std::string, BirthsContinuity>& by_key = out.continuity_by_key();
+    std::vector<const BirthsContinuity*>& was = out.continuity_scratch();
+    by_key.clear();
+    was.clear();
+    const std::span<SnapshotVessel> slots = out.vessels();
+    if (content_.births && !by_slot_) {
+        const std::span<SnapshotVessel> all = out.all_slots();
+        for (std::size_t i = 0; i < std::min(last.slots, all.size()); ++i) {
+            by_key.emplace(all[i].births_key, all[i].births_seen);
+        }
+        was.assign(n_, nullptr);
+        for (std::size_t i = 0; i < n_; ++i) {
+            const auto it = by_key.find(slots[i].key);
+            if (it != by_key.end()) was[i] = &it->second;
+        }
+    }
+    out.births_part_encodings =
+        content_.births ? content_.births_encodings : std::vector<ParticleEncoding>{};
+}
+
+void WakesFill::vessel(std::size_t i) const {
+    if (i >= n_) return;
+    prefetch_slot(out_.vessels(), i);
+    const model::WakeVessel& wv = *fleet_.vessels()[i];
+    SnapshotVessel& sv = out_.vessels()[i];
+    if (content_.positions) fill_particles(wv, tick_, dt_s_, sv);
+    if (!content_.births) return;
+    fill_births(wv, tick_, sv.births);
+    const BirthsContinuity* before = by_slot_
+                                         ? (sv.births_key == sv.key ? &sv.births_seen : nullptr)
+                                         : out_.continuity_scratch()[i];
+    sv.births_continue = continues(before, wv, tick_, sv.births.particles.size());
+    // Only vessels of this tick are remembered: a key gone for a tick and back starts again.
+    sv.births_key = sv.key;
+    sv.births_seen = {tick_, wv.vessel().hull_revision(), spawned(wv)};
+    if (content_.live_sets || !sv.births_continue) {
+        fill_live(wv, tick_, sv.live);
+        sv.has_live = true;
+    }
+    // This vessel's entry of the tick's BirthsFrame in each layout asked for, encoded here
+    // while its births are at hand (FrameEncoder puts the frame together).
+    thread_local v1::BirthsFrame scratch;
+    static const LaunchSet none;
+    sv.births_parts.resize(content_.births_encodings.size());
+    for (std::size_t k = 0; k < content_.births_encodings.size(); ++k) {
+        std::string& part = sv.births_parts[k];
+        part.clear();
+        const bool whole = !sv.births_continue;
+        if (!whole && sv.births.particles.empty()) continue;
+        scratch.clear_vessels();
+        encode_vessel_births(sv.key, whole ? (sv.has_live ? sv.live : none) : sv.births, tick_,
+                             out_.step_s, whole, content_.births_encodings[k],
+                             *scratch.add_vessels());
+        scratch.AppendToString(&part);  // only field 5 is set: the vessel's entry
+    }
+}
+
+void WakesFill::finish() {
+    out_.births_fill() = content_.births ? Snapshot::BirthsFill{fleet_.roster_revision(), n_}
+                                         : Snapshot::BirthsFill{};
+}
+
+void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent content,
+                model::Parallel* parallel) {
+    WakesFill fill{fleet, out, std::move(content)};
+    const std::size_t n = fleet.vessels().size();
+    const auto one = [&](std::size_t i) { fill.vessel(i); };
+    if (parallel != nullptr && n > 1) {
+        parallel->for_each(n, one);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) one(i);
+    }
+    fill.finish();
 }
 
 void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,

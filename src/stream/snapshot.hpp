@@ -219,6 +219,13 @@ using VesselAnnotator = std::function<void(std::size_t, SnapshotVessel&)>;
 void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
                 model::Parallel* parallel = nullptr, const VesselAnnotator& annotate = {},
                 bool fleet_parts = false);
+/// fill_fleet in steps, for a caller that fills each vessel in a pass of its own over the
+/// fleet (the daemon: right after its pose moves on, model::Fleet::move_poses): the header and
+/// a slot per vessel, then vessel i's slot, on any thread, once each.
+void begin_fleet_fill(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
+                      bool fleet_parts);
+void fill_fleet_vessel(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
+                       std::size_t i, const VesselAnnotator& annotate = {});
 
 /// The second half, once the fleet has emitted (model::Fleet::emit) and with the same vessels:
 /// what `content` asks for, per vessel, on `parallel`'s threads if given (the same result). With
@@ -226,6 +233,26 @@ void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapsho
 /// have been of the tick before for any vessel to continue.
 void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent content,
                 model::Parallel* parallel = nullptr);
+
+/// fill_wakes in steps, for a caller that fills each vessel in a pass of its own (the daemon:
+/// right after the vessel emits, model::Fleet::emit): made before the pass (it looks up what
+/// each vessel's births build on), vessel(i) once for each vessel on any thread once vessel i
+/// has emitted, finish() after the pass. The fleet's vessels stay the same throughout.
+class WakesFill {
+public:
+    WakesFill(const model::Fleet& fleet, Snapshot& out, SnapshotContent content);
+    void vessel(std::size_t i) const;
+    void finish();
+
+private:
+    const model::Fleet& fleet_;
+    Snapshot& out_;
+    SnapshotContent content_;
+    std::uint32_t tick_;
+    double dt_s_;
+    std::size_t n_;
+    bool by_slot_ = false;
+};
 
 /// The whole fleet at its current tick: fill_fleet, then fill_wakes.
 void fill_snapshot(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,

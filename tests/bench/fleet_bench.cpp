@@ -181,10 +181,11 @@ ProcStatus proc_status(pid_t pid) {
     return s;
 }
 
-/// The tick-duration histogram's cumulative counts (le="…" samples, +Inf last).
-std::vector<std::pair<double, double>> tick_histogram(const std::string& body) {
+/// A histogram's cumulative counts (le="…" samples, +Inf last): the tick's duration by default.
+std::vector<std::pair<double, double>> tick_histogram(
+    const std::string& body, const std::string& name = "wake_tick_duration_seconds") {
     std::vector<std::pair<double, double>> out;
-    const std::string prefix = "wake_tick_duration_seconds_bucket{le=\"";
+    const std::string prefix = name + "_bucket{le=\"";
     std::size_t at = 0;
     while ((at = body.find(prefix, at)) != std::string::npos) {
         at += prefix.size();
@@ -478,6 +479,15 @@ int main(int argc, char** argv) {
         if (n >= 0.99 * ticks && std::isinf(p99_bound)) p99_bound = h1[b].first;
         if (n >= 0.50 * ticks && std::isinf(p50_bound)) p50_bound = h1[b].first;
     }
+    // The same for how late the ticks began.
+    const auto d0 = tick_histogram(before, "wake_tick_start_delay_seconds");
+    const auto d1 = tick_histogram(after, "wake_tick_start_delay_seconds");
+    double delay_p99_bound = INFINITY;
+    for (std::size_t b = 0; b < d1.size() && b < d0.size(); ++b) {
+        if (d1[b].second - d0[b].second >= 0.99 * ticks && std::isinf(delay_p99_bound)) {
+            delay_p99_bound = d1[b].first;
+        }
+    }
     const double live = now_value("wake_live_particles{emitter=\"ship_wave\"}") +
                         now_value("wake_live_particles{emitter=\"bow\"}") +
                         now_value("wake_live_particles{emitter=\"stern\"}");
@@ -509,10 +519,13 @@ int main(int argc, char** argv) {
         delta("wake_source_queue_drops_total"));
     std::printf(
         "ticks: %.0f in %.1f s (%.1f/s), mean %.2f ms, p50 ≤ %.1f ms, p99 ≤ %.1f ms "
-        "(histogram bucket), %.2f %% within 8 ms; overruns %.0f, skipped %.0f\n",
+        "(histogram bucket), %.2f %% within 8 ms; overruns %.0f, skipped %.0f; began late by "
+        "%.2f ms on average, p99 ≤ %.2f ms\n",
         ticks, measured_s, ticks / measured_s,
         ticks > 0 ? 1e3 * delta("wake_tick_duration_seconds_sum") / ticks : 0.0, 1e3 * p50_bound,
-        1e3 * p99_bound, ticks > 0 ? 100.0 * within_8ms / ticks : 0.0, overruns, skipped);
+        1e3 * p99_bound, ticks > 0 ? 100.0 * within_8ms / ticks : 0.0, overruns, skipped,
+        ticks > 0 ? 1e3 * delta("wake_tick_start_delay_seconds_sum") / ticks : 0.0,
+        1e3 * delay_p99_bound);
     std::printf("full frames: %.0f built, %.1f ticks each on average\n",
                 delta("wake_frames_built_total"),
                 delta("wake_frames_built_total") > 0

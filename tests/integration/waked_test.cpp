@@ -754,6 +754,14 @@ TEST(Waked, TheBudgetsAndThreadsAreConfiguredAndExported) {
         },
         10s);
     EXPECT_EQ(metric(body, "wake_tick_threads"), 2.0) << body;
+    // Every tick is timed twice: how late it began, and how long it took.
+    EXPECT_GE(metric(body, "wake_tick_start_delay_seconds_count"), 1.0) << body;
+    EXPECT_EQ(metric(body, "wake_tick_start_delay_seconds_count"),
+              metric(body, "wake_tick_duration_seconds_count"))
+        << body;
+    EXPECT_EQ(metric(body, "wake_tick_start_delay_seconds_bucket{le=\"+Inf\"}"),
+              metric(body, "wake_tick_start_delay_seconds_count"))
+        << body;
     // Rounded up to whole chunks of 256 particles.
     EXPECT_EQ(metric(body, "wake_particle_budget"), 782.0 * 256.0) << body;
     EXPECT_EQ(metric(body, "wake_births_budget_per_second"), 100000.0) << body;

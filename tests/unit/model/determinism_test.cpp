@@ -2,6 +2,7 @@
 // bit-identical particle buffers, another seed different ones.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <thread>
@@ -89,6 +90,23 @@ TEST(Determinism, AnotherSeedGivesOtherBuffers) {
     EXPECT_FALSE(same);
 }
 
+// Every live particle's launch state and death tick, flattened, vessel by vessel.
+std::vector<float> launch_states(const Fleet& fleet) {
+    std::vector<float> out;
+    for (const auto& wv : fleet.vessels()) {
+        for (int e = 0; e < emitter_count; ++e) {
+            wv->store(static_cast<Emitter>(e))
+                .for_each_live(fleet.tick_count(), [&](const Particle& p) {
+                    for (const float a : {p.x0, p.y0, p.z0, p.vx, p.vy, p.vz, p.az}) {
+                        out.push_back(a);
+                    }
+                    out.push_back(static_cast<float>(p.death_tick));
+                });
+        }
+    }
+    return out;
+}
+
 // Runs each call's indices on two threads, split odd and even.
 class TwoThreads final : public Parallel {
 public:
@@ -113,19 +131,7 @@ TEST(Determinism, TwoThreadsGiveTheSameBitsAsOne) {
             for (int i = 0; i < 12; ++i) testing::keep_alive(fleet, "v" + std::to_string(i));
             fleet.tick(parallel);
         }
-        std::vector<float> out;
-        for (const auto& wv : fleet.vessels()) {
-            for (int e = 0; e < emitter_count; ++e) {
-                wv->store(static_cast<Emitter>(e))
-                    .for_each_live(fleet.tick_count(), [&](const Particle& p) {
-                        for (const float a : {p.x0, p.y0, p.z0, p.vx, p.vy, p.vz, p.az}) {
-                            out.push_back(a);
-                        }
-                        out.push_back(static_cast<float>(p.death_tick));
-                    });
-            }
-        }
-        return out;
+        return launch_states(fleet);
     };
     const std::vector<float> one = run(nullptr);
     TwoThreads two;
@@ -133,6 +139,57 @@ TEST(Determinism, TwoThreadsGiveTheSameBitsAsOne) {
     ASSERT_GT(one.size(), 100000U);
     ASSERT_EQ(one.size(), both.size());
     EXPECT_EQ(std::memcmp(one.data(), both.data(), one.size() * sizeof(float)), 0);
+}
+
+TEST(Determinism, AStepInPartsWithFollowUpsPerVesselIsTheSameStep) {
+    // begin_step, move_poses and emit, with a follow-up right after each vessel's part on the
+    // thread that did it, give the bits tick() gives; each follow-up runs once per vessel, and
+    // sees that vessel's pose moved on and its births of the tick made.
+    const std::vector<VesselClass> classes = builtin_vessel_classes();
+    const auto run = [&](bool in_parts) {
+        Fleet fleet{classes, 43};
+        for (int i = 0; i < 8; ++i) {
+            testing::drive(fleet, "v" + std::to_string(i), 300.0 * i, 200.0 * i, 40.0 * i, 7.0 + i,
+                           i % 2 == 0 ? 3.0 : 0.0);
+        }
+        TwoThreads two;
+        for (int k = 0; k < 120; ++k) {
+            for (int i = 0; i < 8; ++i) testing::keep_alive(fleet, "v" + std::to_string(i));
+            if (!in_parts) {
+                fleet.tick(&two);
+                continue;
+            }
+            fleet.begin_step();
+            const std::size_t n = fleet.vessels().size();
+            std::vector<std::atomic<int>> moved(n);
+            std::vector<std::atomic<int>> emitted(n);
+            std::vector<double> east_before(n);
+            std::vector<std::uint64_t> spawned_before(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                east_before[i] = fleet.vessels()[i]->vessel().pose().east_m;
+                spawned_before[i] = fleet.vessels()[i]->store(Emitter::bow).spawned();
+            }
+            fleet.move_poses(&two, [&](std::size_t i) {
+                moved[i].fetch_add(1);
+                EXPECT_NE(fleet.vessels()[i]->vessel().pose().east_m, east_before[i]) << i;
+            });
+            fleet.emit(&two, [&](std::size_t i) {
+                emitted[i].fetch_add(1);
+                EXPECT_GT(fleet.vessels()[i]->store(Emitter::bow).spawned(), spawned_before[i])
+                    << i;
+            });
+            for (std::size_t i = 0; i < n; ++i) {
+                EXPECT_EQ(moved[i].load(), 1) << i;
+                EXPECT_EQ(emitted[i].load(), 1) << i;
+            }
+        }
+        return launch_states(fleet);
+    };
+    const std::vector<float> whole = run(false);
+    const std::vector<float> parts = run(true);
+    ASSERT_GT(whole.size(), 10000U);
+    ASSERT_EQ(whole.size(), parts.size());
+    EXPECT_EQ(std::memcmp(whole.data(), parts.data(), whole.size() * sizeof(float)), 0);
 }
 
 TEST(Determinism, VesselsHaveIndependentStreams) {
