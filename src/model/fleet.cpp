@@ -420,7 +420,7 @@ void Fleet::move_poses(Parallel* parallel, const std::function<void(std::size_t)
     const double now = time_s();
     // Each thread takes vessels in order (Parallel): the ones two ahead are asked for.
     const auto one = [&](std::size_t i) {
-        if (i + 2 < vessels_.size()) vessels_[i + 2]->prefetch(tick_, false);
+        if (i + 2 < vessels_.size()) vessels_[i + 2]->prefetch();
         vessels_[i]->advance(clock_.dt_s(), now);
         if (then) then(i);
     };
@@ -437,7 +437,9 @@ void Fleet::emit(Parallel* parallel, const std::function<void(std::size_t)>& the
     // Vessels are independent but for the pool's chunks: one per worker is the same as one
     // after another, bit for bit, as long as the pool has room (the plan keeps 10 % spare).
     const auto one = [&](std::size_t i) {
-        if (i + 2 < vessels_.size()) vessels_[i + 2]->prefetch(tick_, true);
+        // The vessel four ahead, then what its state points to two ahead.
+        if (i + 4 < vessels_.size()) vessels_[i + 4]->prefetch();
+        if (i + 2 < vessels_.size()) vessels_[i + 2]->prefetch_stores(tick_);
         vessels_[i]->retire_and_emit(tick_, clock_.dt_s(), now);
         if (then) then(i);
     };

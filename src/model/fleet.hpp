@@ -155,14 +155,16 @@ public:
     void tick(std::uint32_t tick, double dt_s, double time_s) noexcept;
     /// The step's first half: dead reckoning to `time_s`, if the vessel is live.
     void advance(double dt_s, double time_s) noexcept;
-    /// Asks the memory system for the vessel itself, and with `stores` what its stores'
-    /// retire_and_emit(tick) touches first: a hint a pass over the fleet gives a vessel or two
-    /// ahead (a thousand vessels' state does not stay in cache from one pass to the next).
-    /// Changes nothing.
-    void prefetch(std::uint32_t tick, bool stores) const noexcept {
+    /// Asks the memory system for the vessel itself: a hint a pass over the fleet gives a
+    /// vessel or two ahead (a thousand vessels' state does not stay in cache from one pass to
+    /// the next). Changes nothing.
+    void prefetch() const noexcept {
         const auto* p = reinterpret_cast<const char*>(this);
         for (std::size_t k = 0; k < sizeof(WakeVessel); k += 64) __builtin_prefetch(p + k);
-        if (!stores) return;
+    }
+    /// The same for what its stores' retire_and_emit(tick) touches first, found from the
+    /// vessel's own state (best asked for with prefetch() a vessel or two before).
+    void prefetch_stores(std::uint32_t tick) const noexcept {
         for (const ParticleStore& s : stores_) s.prefetch(tick);
     }
     /// The step's second half, at the pose advance() left: retire, refit, track, emission.

@@ -100,7 +100,8 @@ ParticleStore::ParticleStore(ParticleStore&& o) noexcept
       refused_(o.refused_),
       births_tick_(o.births_tick_),
       births_ring_(o.births_ring_),
-      births_offset_(o.births_offset_) {
+      births_offset_(o.births_offset_),
+      next_slot_(o.next_slot_) {
     o.count_ = 0;
     o.live_ = 0;
 }
@@ -124,6 +125,7 @@ ParticleStore& ParticleStore::operator=(ParticleStore&& o) noexcept {
         births_tick_ = o.births_tick_;
         births_ring_ = o.births_ring_;
         births_offset_ = o.births_offset_;
+        next_slot_ = o.next_slot_;
         o.count_ = 0;
         o.live_ = 0;
     }
@@ -132,9 +134,10 @@ ParticleStore& ParticleStore::operator=(ParticleStore&& o) noexcept {
 
 void ParticleStore::release_all() noexcept {
     if (ids_ == nullptr) return;
-    for (std::uint32_t c = 0; c < count_; ++c) pool_->release(ids_[(head_ + c) % max_chunks_]);
+    for (std::uint32_t c = 0; c < count_; ++c) pool_->release(ids_[ring(c)]);
     count_ = 0;
     fill_ = 0;
+    next_slot_ = ParticlePool::none;
 }
 
 bool ParticleStore::spawn(const Particle& p) noexcept {
@@ -151,24 +154,25 @@ bool ParticleStore::spawn(const Particle& p) noexcept {
             ++refused_;
             return false;
         }
-        const std::uint32_t ring = (head_ + count_) % max_chunks_;
-        ids_[ring] = chunk;
-        last_death_[ring] = p.death_tick;
+        const std::uint32_t entry = ring(count_);
+        ids_[entry] = chunk;
+        last_death_[entry] = p.death_tick;
         ++count_;
         fill_ = 0;
     }
-    const std::uint32_t ring = (head_ + count_ - 1U) % max_chunks_;
-    const std::uint32_t i = ids_[ring] * ParticlePool::chunk_particles + fill_;
+    const std::uint32_t newest = ring(count_ - 1U);
+    const std::uint32_t i = ids_[newest] * ParticlePool::chunk_particles + fill_;
     pool_->slots_[i] = p;
     if (p.birth_tick != births_tick_ || live_ == 0U) {
         births_tick_ = p.birth_tick;
-        births_ring_ = ring;
+        births_ring_ = newest;
         births_offset_ = fill_;
     }
-    if (static_cast<std::int32_t>(p.death_tick - last_death_[ring]) > 0) {
-        last_death_[ring] = p.death_tick;
+    if (static_cast<std::int32_t>(p.death_tick - last_death_[newest]) > 0) {
+        last_death_[newest] = p.death_tick;
     }
     ++fill_;
+    next_slot_ = fill_ < ParticlePool::chunk_particles ? i + 1U : ParticlePool::none;
     ++wheel_[p.death_tick & wheel_mask_];
     ++live_;
     ++spawned_;
@@ -182,8 +186,11 @@ void ParticleStore::retire(std::uint32_t tick) noexcept {
     // Chunks go back once their latest death has come; the newest only when it is the last.
     while (count_ > 0U && static_cast<std::int32_t>(last_death_[head_] - tick) <= 0) {
         pool_->release(ids_[head_]);
-        head_ = (head_ + 1U) % max_chunks_;
-        if (--count_ == 0U) fill_ = 0;
+        head_ = head_ + 1U == max_chunks_ ? 0U : head_ + 1U;
+        if (--count_ == 0U) {
+            fill_ = 0;
+            next_slot_ = ParticlePool::none;
+        }
     }
 }
 

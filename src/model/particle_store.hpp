@@ -141,7 +141,8 @@ public:
     void prefetch(std::uint32_t tick) const noexcept {
         __builtin_prefetch(&wheel_[tick & wheel_mask_], 1);
         __builtin_prefetch(&last_death_[head_]);
-        if (count_ > 0U) __builtin_prefetch(&ids_[(head_ + count_ - 1U) % max_chunks_]);
+        if (count_ > 0U) __builtin_prefetch(&ids_[ring(count_ - 1U)]);
+        if (next_slot_ != ParticlePool::none) __builtin_prefetch(&pool_->slots_[next_slot_], 1);
     }
     /// Moves every particle alive at `tick` (birth order kept) into `to`, a store of another
     /// size; what does not fit is refused there.
@@ -186,7 +187,8 @@ public:
         if (births_tick_ == tick) {
             // The newest births: from where spawn() saw the tick's first, without a look at
             // the older slots (a chunk holds many ticks of a thinned wake's births).
-            const std::uint32_t first = (births_ring_ + max_chunks_ - head_) % max_chunks_;
+            const std::uint32_t first =
+                births_ring_ >= head_ ? births_ring_ - head_ : births_ring_ + max_chunks_ - head_;
             std::uint32_t offset = births_offset_;
             for (std::uint32_t c = first; c < count_; ++c) {
                 const std::uint32_t base = chunk_base(c);
@@ -229,7 +231,13 @@ private:
     }
     /// The pool index of the first slot of the c-th chunk from the oldest.
     [[nodiscard]] std::uint32_t chunk_base(std::uint32_t c) const noexcept {
-        return ids_[(head_ + c) % max_chunks_] * ParticlePool::chunk_particles;
+        return ids_[ring(c)] * ParticlePool::chunk_particles;
+    }
+    /// The ring entry of the c-th chunk from the oldest, c ≤ max_chunks_ (no division: this is
+    /// in every spawn).
+    [[nodiscard]] std::uint32_t ring(std::uint32_t c) const noexcept {
+        const std::uint32_t r = head_ + c;
+        return r >= max_chunks_ ? r - max_chunks_ : r;
     }
     /// fn(pool index) for every slot held, from the `from`-th chunk on, oldest first.
     template <class Fn>
@@ -259,6 +267,9 @@ private:
     std::uint32_t births_tick_ = 0;
     std::uint32_t births_ring_ = 0;
     std::uint32_t births_offset_ = 0;
+    // The pool slot the next spawn writes, if it goes into the newest chunk (none otherwise):
+    // only for prefetch().
+    std::uint32_t next_slot_ = ParticlePool::none;
 };
 
 }  // namespace wake::model

@@ -519,13 +519,17 @@ int main(int argc, char** argv) {
         delta("wake_source_queue_drops_total"));
     std::printf(
         "ticks: %.0f in %.1f s (%.1f/s), mean %.2f ms, p50 ≤ %.1f ms, p99 ≤ %.1f ms "
-        "(histogram bucket), %.2f %% within 8 ms; overruns %.0f, skipped %.0f; began late by "
-        "%.2f ms on average, p99 ≤ %.2f ms\n",
+        "(histogram bucket), %.2f %% within 8 ms; overruns %.0f, skipped %.0f; ",
         ticks, measured_s, ticks / measured_s,
         ticks > 0 ? 1e3 * delta("wake_tick_duration_seconds_sum") / ticks : 0.0, 1e3 * p50_bound,
-        1e3 * p99_bound, ticks > 0 ? 100.0 * within_8ms / ticks : 0.0, overruns, skipped,
-        ticks > 0 ? 1e3 * delta("wake_tick_start_delay_seconds_sum") / ticks : 0.0,
-        1e3 * delay_p99_bound);
+        1e3 * p99_bound, ticks > 0 ? 100.0 * within_8ms / ticks : 0.0, overruns, skipped);
+    if (d1.empty()) {
+        std::printf("start delays not exported (an older waked)\n");
+    } else {
+        std::printf("began late by %.2f ms on average, p99 ≤ %.2f ms\n",
+                    ticks > 0 ? 1e3 * delta("wake_tick_start_delay_seconds_sum") / ticks : 0.0,
+                    1e3 * delay_p99_bound);
+    }
     std::printf("full frames: %.0f built, %.1f ticks each on average\n",
                 delta("wake_frames_built_total"),
                 delta("wake_frames_built_total") > 0
