@@ -11,12 +11,11 @@
 // tick, on the tick's worker pool, until the frame is whole, and unholds. The frame is that of
 // tick T exactly, whatever the model did since: the same bytes as FrameEncoder's of tick T.
 //
-// On a thread of its own (FrameBuild::on_a_thread): a frame of more than
-// `thread_particles` (64 Ki by default, a millisecond or so of work) particles is gathered and
-// put together
-// by a thread of the build's at a lower priority than the tick's (nice 10), so that no tick
-// carries any of it; the tick that starts a build only notes the views, and step() only looks
-// whether the thread is done (and gives the pool back when it is). The thread reads nothing but
+// On a thread of its own (FrameBuild::on_a_thread, what waked uses): a frame of more than
+// `thread_particles` particles (64 Ki by default, a millisecond or so of work) is gathered and
+// put together by a thread of the build's, at a lower priority than the tick's (nice 10), so
+// that no tick carries any of it; the tick that starts a build only notes the views, and step()
+// only looks whether the thread is done (and gives the pool back when it is). The thread reads nothing but
 // the views and the held pool's slots, which no tick writes while they are held: a view's
 // slots were all written before it was noted, and a held chunk is not handed out again.
 //
