@@ -305,6 +305,7 @@ int main(int argc, char** argv) {
     }
     wake::testing::WakedProcess w = wake::testing::start_waked(waked, config);
     if (w.stream_port == 0) {
+        w.keep_dir = true;
         std::fprintf(stderr, "wake-bench-fleet: waked gave no readiness line (%s)\n",
                      (w.dir / "stderr.log").c_str());
         return 1;
@@ -596,6 +597,6 @@ int main(int argc, char** argv) {
     }
 
     w.proc->signal(SIGTERM);
-    if (w.proc->wait_exit(10s)) fs::remove_all(w.dir);
+    w.keep_dir = !w.proc->wait_exit(10s);  // its log stays if it would not stop
     return 0;
 }

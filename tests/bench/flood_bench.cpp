@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
     }
     wake::testing::WakedProcess w = wake::testing::start_waked(waked, config);
     if (w.stream_port == 0) {
+        w.keep_dir = true;
         std::fprintf(stderr, "wake-bench-flood: waked gave no readiness line (%s)\n",
                      (w.dir / "stderr.log").c_str());
         return 1;
@@ -278,9 +279,8 @@ int main(int argc, char** argv) {
     const auto status = w.proc->wait_exit(10s);
     std::printf("SIGTERM to exit: %.3f s%s\n", seconds_since(stop_t0),
                 status ? "" : " (still running: killed)");
-    if (status) {
-        fs::remove_all(w.dir);
-    } else {
+    if (!status) {
+        w.keep_dir = true;
         std::printf("its log: %s\n", (w.dir / "stderr.log").c_str());
     }
     return std::isnan(fill_s) || std::isnan(late_s) ? 1 : 0;

@@ -274,6 +274,7 @@ int main(int argc, char** argv) {
 
     wake::testing::WakedProcess w = wake::testing::start_waked(WAKED_BIN);
     if (w.stream_port == 0) {
+        w.keep_dir = true;
         std::fprintf(stderr, "wake-bench-latency: waked gave no readiness line (%s)\n",
                      (w.dir / "stderr.log").c_str());
         return 1;
@@ -315,7 +316,6 @@ int main(int argc, char** argv) {
 
     w.proc->signal(SIGTERM);
     const auto status = w.proc->wait_exit(2s);
-    fs::remove_all(w.dir);
     std::printf(
         "\ndatagram to reflecting ParticleFrame, random phase: p99 %.2f ms "
         "(target <= one tick + 2 ms = %.2f ms): %s\n",

@@ -29,6 +29,20 @@ fs::path work_dir() {
     return d;
 }
 
+// The pictures and tables go once every test has run, unless WAKE_KEEP_TEST_FILES is set (to
+// look at them).
+class RemoveWorkDir final : public ::testing::Environment {
+public:
+    void TearDown() override {
+        if (std::getenv("WAKE_KEEP_TEST_FILES") != nullptr) return;
+        std::error_code ec;
+        fs::remove_all(
+            fs::temp_directory_path() / ("wake-snapshot-test-" + std::to_string(::getpid())), ec);
+    }
+};
+[[maybe_unused]] ::testing::Environment* const remove_work_dir =
+    ::testing::AddGlobalTestEnvironment(new RemoveWorkDir);
+
 std::string slurp(const fs::path& p) {
     std::ifstream in{p, std::ios::binary};
     std::ostringstream os;

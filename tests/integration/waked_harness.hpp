@@ -99,13 +99,35 @@ inline bool wait_taken(std::uint16_t metrics_port, double datagrams,
     return false;
 }
 
-/// A running waked and where it listens; ports stay 0 if no readiness line came.
+/// A running waked and where it listens; ports stay 0 if no readiness line came. Going out of
+/// scope it stops the process (Process: by PID) and removes `dir`, unless told to keep it.
 struct WakedProcess {
     std::unique_ptr<Process> proc;
     std::uint16_t stream_port = 0;
     std::uint16_t source_port = 0;
     std::uint16_t metrics_port = 0;
     std::filesystem::path dir;  ///< its configuration and stderr.log
+    bool keep_dir = false;      ///< set where something went wrong, to look at the log after
+
+    WakedProcess() = default;
+    WakedProcess(WakedProcess&& o) noexcept
+        : proc(std::move(o.proc)),
+          stream_port(o.stream_port),
+          source_port(o.source_port),
+          metrics_port(o.metrics_port),
+          dir(std::move(o.dir)),
+          keep_dir(o.keep_dir) {
+        o.dir.clear();
+    }
+    WakedProcess& operator=(WakedProcess&&) = delete;
+    WakedProcess(const WakedProcess&) = delete;
+    WakedProcess& operator=(const WakedProcess&) = delete;
+    ~WakedProcess() {
+        proc.reset();
+        if (keep_dir || dir.empty()) return;
+        std::error_code ignored;
+        std::filesystem::remove_all(dir, ignored);
+    }
 };
 
 /// Starts `waked_bin` with the configuration `config` (written as given), one UDP source,

@@ -450,6 +450,7 @@ TEST(Waked, APortInUseExitsTwoNamingIt) {
         EXPECT_NE(text.find("cannot start"), std::string::npos) << text;
         EXPECT_NE(text.find(uri + ": cannot listen: Address already in use"), std::string::npos)
             << text;
+        fs::remove_all(dir);
     }
 }
 
@@ -531,6 +532,7 @@ TEST(Waked, ConfigErrorsExitTwoBeforeAnySocketOpens) {
     std::string text{std::istreambuf_iterator<char>{err}, {}};
     EXPECT_EQ(text,
               (dir / "bad.toml").string() + ":2: max_vessels: value -3 outside [1, 100000]\n");
+    fs::remove_all(dir);
 }
 
 }  // namespace

@@ -238,6 +238,7 @@ ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayRefe
     }
 
     testing::WakedProcess w = start(waked_bin, config_text(ref));
+    w.keep_dir = true;  // until it has all gone right
     const std::string log_hint = " (waked's stderr: " + (w.dir / "stderr.log").string() + ")";
     if (w.stream_port == 0) {
         result.error = "waked printed no readiness line" + log_hint;
@@ -327,8 +328,7 @@ ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayRefe
         result.error = "waked did not exit cleanly on SIGTERM" + log_hint;
         return result;
     }
-    std::error_code ignored;
-    fs::remove_all(w.dir, ignored);  // kept above, where something went wrong
+    w.keep_dir = false;
     return result;
 }
 

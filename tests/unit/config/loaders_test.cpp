@@ -16,12 +16,31 @@ namespace {
 
 const std::string source_dir = WAKE_SOURCE_DIR;
 
+std::string temp_prefix() {
+    return "wake-config-test-" + std::to_string(::getpid()) + "-";
+}
+
 std::string write_temp(const std::string& name, const std::string& text) {
-    const auto path = std::filesystem::temp_directory_path() /
-                      ("wake-config-test-" + std::to_string(::getpid()) + "-" + name);
+    const auto path = std::filesystem::temp_directory_path() / (temp_prefix() + name);
     std::ofstream{path} << text;
     return path.string();
 }
+
+// The files write_temp made go once every test has run.
+class RemoveTempFiles final : public ::testing::Environment {
+public:
+    void TearDown() override {
+        std::error_code ec;
+        for (const auto& entry :
+             std::filesystem::directory_iterator{std::filesystem::temp_directory_path(), ec}) {
+            if (entry.path().filename().string().starts_with(temp_prefix())) {
+                std::filesystem::remove(entry.path(), ec);
+            }
+        }
+    }
+};
+[[maybe_unused]] ::testing::Environment* const remove_temp_files =
+    ::testing::AddGlobalTestEnvironment(new RemoveTempFiles);
 
 TEST(Config, ShippedVesselClassesRestateTheBuiltIns) {
     const auto loaded = load_vessel_classes(source_dir + "/config/vessel-classes.toml");
