@@ -424,11 +424,7 @@ void Fleet::move_poses(Parallel* parallel, const std::function<void(std::size_t)
         vessels_[i]->advance(clock_.dt_s(), now);
         if (then) then(i);
     };
-    if (parallel != nullptr && vessels_.size() > 1) {
-        parallel->for_each(vessels_.size(), one);
-    } else {
-        for (std::size_t i = 0; i < vessels_.size(); ++i) one(i);
-    }
+    for_each_index(parallel, vessels_.size(), one);
 }
 
 void Fleet::emit(Parallel* parallel, const std::function<void(std::size_t)>& then) {
@@ -443,11 +439,7 @@ void Fleet::emit(Parallel* parallel, const std::function<void(std::size_t)>& the
         vessels_[i]->retire_and_emit(tick_, clock_.dt_s(), now);
         if (then) then(i);
     };
-    if (parallel != nullptr && vessels_.size() > 1) {
-        parallel->for_each(vessels_.size(), one);
-    } else {
-        for (std::size_t i = 0; i < vessels_.size(); ++i) one(i);
-    }
+    for_each_index(parallel, vessels_.size(), one);
 }
 
 }  // namespace wake::model

@@ -114,6 +114,17 @@ public:
     virtual void for_each(std::size_t n, const std::function<void(std::size_t)>& fn) = 0;
 };
 
+/// fn(i) for every i in [0, n): on `parallel`'s threads if given (and n > 1), otherwise in
+/// order on the caller (without wrapping fn in a std::function, which may allocate).
+template <class Fn>
+void for_each_index(Parallel* parallel, std::size_t n, const Fn& fn) {
+    if (parallel != nullptr && n > 1) {
+        parallel->for_each(n, fn);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) fn(i);
+    }
+}
+
 /// A vessel and its wake.
 class WakeVessel {
 public:

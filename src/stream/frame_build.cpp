@@ -55,7 +55,6 @@ void FrameBuild::thread_main() {
                 break;
             }
             gather(v);
-            for (const auto& view : v.views) particles_ += view.live;
         }
         if (whole) put_together();
         lock.lock();
@@ -109,6 +108,7 @@ void FrameBuild::start(model::Fleet& fleet, std::vector<FrameRequest> requests, 
     const std::size_t n = vessels ? fleet_vessels.size() : 0U;
     if (vessels_.capacity() < n) vessels_.reserve(n);
     vessels_.resize(n);
+    particles_ = 0;
     for (std::size_t i = 0; i < n; ++i) {
         Vessel& v = vessels_[i];
         v.key = fleet_vessels[i]->vessel().key();
@@ -116,19 +116,15 @@ void FrameBuild::start(model::Fleet& fleet, std::vector<FrameRequest> requests, 
             fleet_vessels[i]
                 ->store(static_cast<model::Emitter>(e))
                 .view(v.views[static_cast<std::size_t>(e)]);
+            particles_ += v.views[static_cast<std::size_t>(e)].live;
         }
         v.parts.resize(encodings_.size());
     }
     next_ = 0;
     gathered_ = false;
     steps_ = 0;
-    particles_ = 0;
     results_.clear();
-    std::uint64_t live = 0;
-    for (const Vessel& v : vessels_) {
-        for (const auto& view : v.views) live += view.live;
-    }
-    threaded_ = thread_.joinable() && live > thread_particles_;
+    threaded_ = thread_.joinable() && particles_ > thread_particles_;
     if (threaded_) {
         whole_.store(false);
         {
@@ -174,12 +170,8 @@ bool FrameBuild::step(model::Parallel* parallel, std::chrono::steady_clock::dura
             ++end;
         }
         const std::size_t first = next_;
-        if (parallel != nullptr && end - first > 1) {
-            parallel->for_each(end - first, [&](std::size_t i) { gather(vessels_[first + i]); });
-        } else {
-            for (std::size_t i = first; i < end; ++i) gather(vessels_[i]);
-        }
-        particles_ += particles;
+        model::for_each_index(parallel, end - first,
+                              [&](std::size_t i) { gather(vessels_[first + i]); });
         next_ = end;
         if (std::chrono::steady_clock::now() - start >= budget) break;
     }

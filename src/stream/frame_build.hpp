@@ -15,9 +15,9 @@
 // `thread_particles` particles (64 Ki by default, a millisecond or so of work) is gathered and
 // put together by a thread of the build's, at a lower priority than the tick's (nice 10), so
 // that no tick carries any of it; the tick that starts a build only notes the views, and step()
-// only looks whether the thread is done (and gives the pool back when it is). The thread reads nothing but
-// the views and the held pool's slots, which no tick writes while they are held: a view's
-// slots were all written before it was noted, and a held chunk is not handed out again.
+// only looks whether the thread is done (and gives the pool back when it is). The thread reads
+// nothing but the views and the held pool's slots, which no tick writes while they are held: a
+// view's slots were all written before it was noted, and a held chunk is not handed out again.
 //
 // Encoding: each vessel's VesselParticles is serialized on its own, once per distinct encoding
 // asked for; a request's frame is the ParticleFrame header and the parts of the vessels its
@@ -92,7 +92,8 @@ public:
     [[nodiscard]] const std::vector<SharedBytes>& results() const noexcept { return results_; }
     /// Whether the build under way is its thread's.
     [[nodiscard]] bool on_its_thread() const noexcept { return threaded_; }
-    /// Steps the last whole build took (1: all within its first tick), and its particles.
+    /// Steps the last whole build took (1: all within its first tick), and its particles (the
+    /// live counts its views noted).
     [[nodiscard]] std::uint32_t steps_taken() const noexcept { return steps_; }
     [[nodiscard]] std::uint64_t particles() const noexcept { return particles_; }
 

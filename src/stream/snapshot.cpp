@@ -218,13 +218,9 @@ void fill_fleet_vessel(const model::Fleet& fleet, const model::GeoFrame* frame, 
 void fill_fleet(const model::Fleet& fleet, const model::GeoFrame* frame, Snapshot& out,
                 model::Parallel* parallel, const VesselAnnotator& annotate, bool fleet_parts) {
     begin_fleet_fill(fleet, frame, out, fleet_parts);
-    const std::size_t n = out.vessels().size();
-    const auto one = [&](std::size_t i) { fill_fleet_vessel(fleet, frame, out, i, annotate); };
-    if (parallel != nullptr && n > 1) {
-        parallel->for_each(n, one);
-    } else {
-        for (std::size_t i = 0; i < n; ++i) one(i);
-    }
+    model::for_each_index(parallel, out.vessels().size(), [&](std::size_t i) {
+        fill_fleet_vessel(fleet, frame, out, i, annotate);
+    });
 }
 
 WakesFill::WakesFill(const model::Fleet& fleet, Snapshot& out, SnapshotContent content)
@@ -306,13 +302,7 @@ void WakesFill::finish() {
 void fill_wakes(const model::Fleet& fleet, Snapshot& out, SnapshotContent content,
                 model::Parallel* parallel) {
     WakesFill fill{fleet, out, std::move(content)};
-    const std::size_t n = fleet.vessels().size();
-    const auto one = [&](std::size_t i) { fill.vessel(i); };
-    if (parallel != nullptr && n > 1) {
-        parallel->for_each(n, one);
-    } else {
-        for (std::size_t i = 0; i < n; ++i) one(i);
-    }
+    model::for_each_index(parallel, fleet.vessels().size(), [&](std::size_t i) { fill.vessel(i); });
     fill.finish();
 }
 
