@@ -307,7 +307,11 @@ void Daemon::tick() {
         // on (the tracker is only read), and each vessel's FleetState entry encoded there too.
         const stream::VesselAnnotator annotate = [&](std::size_t i, stream::SnapshotVessel& v) {
             const TrackedVessel* t = tracked_[i];
-            if (t == nullptr) return;
+            if (t == nullptr) {
+                v.name.clear();
+                v.sources.clear();
+                return;
+            }
             v.mmsi = t->mmsi;
             v.name = t->name;
             v.sources = t->sources;
@@ -324,6 +328,12 @@ void Daemon::tick() {
         };
         stream::begin_fleet_fill(fleet_, nullptr, snapshot_, /*fleet_parts=*/true);
         fleet_.move_poses(&workers_, [&](std::size_t i) {
+            // The tracker's entry two ahead asked for in time, as the fleet asks for its vessels.
+            if (i + 2 < tracked_.size() && tracked_[i + 2] != nullptr) {
+                const auto* p = reinterpret_cast<const char*>(tracked_[i + 2]);
+                for (std::size_t k = 0; k < sizeof(TrackedVessel); k += 64)
+                    __builtin_prefetch(p + k);
+            }
             stream::fill_fleet_vessel(fleet_, nullptr, snapshot_, i, annotate);
         });
         snapshot_.origin_lat_deg = frame->origin().lat_deg;

@@ -3,9 +3,11 @@
 
 #include <bit>
 #include <cmath>
+#include <vector>
 
 #include "stream/client/births.hpp"
 #include "stream/client/varint.hpp"
+#include "stream/round.hpp"
 #include "wake/v1/stream.pb.h"
 
 namespace wake::stream {
@@ -17,40 +19,60 @@ namespace {
 // (which it never makes) goes as 0 rather than as undefined behaviour.
 std::int64_t quanta(double value, double quantum) noexcept {
     constexpr double limit = 9007199254740992.0;  // 2^53
-    const double q = std::nearbyint(value / quantum);
+    const double q = round_to_even(value / quantum);
     return q >= -limit && q <= limit ? static_cast<std::int64_t>(q) : 0;
 }
 
+// The most bytes one particle takes: a head varint (life × 2 + 1 < 2^33: 5 bytes) and az, then
+// six varints of up to 10 bytes (QUANTIZED) or six floats.
+constexpr std::size_t max_birth_bytes = 5 + 4 + 6 * client::max_varint64_bytes;
+
 void put_particles(const LaunchSet& set, bool quantized, double resolution_m, double step_s,
                    std::string& bytes) {
+    // Written through a pointer into a block of this thread's, sized for the worst case, and
+    // appended a block at a time: appending byte by byte checked the string's capacity at each.
+    constexpr std::size_t block_particles = 1024;
+    thread_local std::vector<char> block(block_particles * max_birth_bytes);
     bytes.clear();
-    // Typical sizes: 9-12 bytes a particle quantized, 26 in float32.
-    bytes.reserve(set.particles.size() * (quantized ? 12U : 26U));
     float az = 0.0F;
     std::int64_t previous[3] = {0, 0, 0};
+    std::uint32_t quantum_life = 0;  // the life `qv` is for (lives repeat within a tick's births)
+    double qv = 0.0;
+    char* w = block.data();
+    std::size_t in_block = 0;
     for (const model::Particle& p : set.particles) {
+        if (in_block == block_particles) {
+            bytes.append(block.data(), w);
+            w = block.data();
+            in_block = 0;
+        }
+        ++in_block;
         const std::uint32_t life = p.death_tick - p.birth_tick;  // ≥ 1, the store's promise
         const bool new_az = std::bit_cast<std::uint32_t>(p.az) != std::bit_cast<std::uint32_t>(az);
-        client::put_varint(bytes, std::uint64_t{life} * 2U + (new_az ? 1U : 0U));
+        w = client::put_varint(w, std::uint64_t{life} * 2U + (new_az ? 1U : 0U));
         if (new_az) {
-            client::put_f32(bytes, p.az);
+            w = client::put_f32(w, p.az);
             az = p.az;
         }
         const float position[3] = {p.x0, p.y0, p.z0};
         const float velocity[3] = {p.vx, p.vy, p.vz};
         if (!quantized) {
-            for (const float v : position) client::put_f32(bytes, v);
-            for (const float v : velocity) client::put_f32(bytes, v);
+            for (const float v : position) w = client::put_f32(w, v);
+            for (const float v : velocity) w = client::put_f32(w, v);
             continue;
         }
         for (int a = 0; a < 3; ++a) {
             const std::int64_t q = quanta(position[a], resolution_m);
-            client::put_varint(bytes, client::zigzag(q - previous[a]));
+            w = client::put_varint(w, client::zigzag(q - previous[a]));
             previous[a] = q;
         }
-        const double qv = client::velocity_quantum_mps(resolution_m, life, step_s);
-        for (const float v : velocity) client::put_varint(bytes, client::zigzag(quanta(v, qv)));
+        if (life != quantum_life) {
+            qv = client::velocity_quantum_mps(resolution_m, life, step_s);
+            quantum_life = life;
+        }
+        for (const float v : velocity) w = client::put_varint(w, client::zigzag(quanta(v, qv)));
     }
+    bytes.append(block.data(), w);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <limits>
 
 #include "stream/births_encoder.hpp"
+#include "stream/client/varint.hpp"
+#include "stream/round.hpp"
 #include "stream/wire.hpp"
 #include "wake/v1/stream.pb.h"
 
@@ -83,7 +85,7 @@ void encode_int16(const SnapshotVessel& v, float requested_m, bool delta,
     out.set_resolution_m(res_m);
     std::string& bytes = *out.mutable_positions();
     const auto quantum = [&](std::size_t i) {
-        const double q = std::nearbyint((static_cast<double>(xyz[i]) - origin[i % 3]) * inv);
+        const double q = round_to_even((static_cast<double>(xyz[i]) - origin[i % 3]) * inv);
         // The clamp only ever acts on a non-finite input (NaN compares false: 0).
         return static_cast<std::int32_t>(q >= -int16_limit && q <= int16_limit ? q : 0.0);
     };
@@ -106,12 +108,7 @@ void encode_int16(const SnapshotVessel& v, float requested_m, bool delta,
         const std::int32_t d = c - previous[i % 3];
         previous[i % 3] = c;
         // Zigzag, then base-128 varint, as protobuf's sint32.
-        auto z = (static_cast<std::uint32_t>(d) << 1U) ^ static_cast<std::uint32_t>(d >> 31);
-        while (z >= 0x80U) {
-            *w++ = static_cast<char>((z & 0x7FU) | 0x80U);
-            z >>= 7U;
-        }
-        *w++ = static_cast<char>(z);
+        w = client::put_varint(w, client::zigzag(d));
     }
     bytes.resize(static_cast<std::size_t>(w - bytes.data()));
 }

@@ -198,15 +198,18 @@ void fill_fleet_vessel(const model::Fleet& fleet, const model::GeoFrame* frame, 
     SnapshotVessel& sv = out.vessels()[i];
     fill_kinematics(*fleet.vessels()[i], frame, out.time_s, sv);
     sv.mmsi = 0;
-    sv.name.clear();
-    sv.sources.clear();
+    if (!annotate) {
+        sv.name.clear();
+        sv.sources.clear();
+    }
     sv.xyz.clear();
     sv.runs.clear();
     sv.births.clear();
     sv.live.clear();
     sv.has_live = false;
     sv.births_continue = false;
-    sv.births_parts.clear();
+    // births_parts are left as they are, for their memory: the fill with births rewrites them,
+    // and without one Snapshot::births_part_encodings says there are none.
     if (annotate) annotate(i, sv);
     if (out.has_fleet_parts) {
         encode_fleet_part(sv, sv.fleet_part);
@@ -253,8 +256,12 @@ WakesFill::WakesFill(const model::Fleet& fleet, Snapshot& out, SnapshotContent c
             if (it != by_key.end()) was[i] = &it->second;
         }
     }
-    out.births_part_encodings =
-        content_.births ? content_.births_encodings : std::vector<ParticleEncoding>{};
+    // Assigned in place (a conditional expression would copy into a new vector first).
+    if (content_.births) {
+        out.births_part_encodings = content_.births_encodings;
+    } else {
+        out.births_part_encodings.clear();
+    }
 }
 
 void WakesFill::vessel(std::size_t i) const {

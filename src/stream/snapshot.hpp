@@ -104,6 +104,8 @@ struct SnapshotVessel {
     bool births_continue = false;
     /// Per Snapshot::births_part_encodings: this vessel's entry of the tick's BirthsFrame
     /// (not a live-set snapshot) in that layout, serialized; empty when it has nothing to send.
+    /// Only the first births_part_encodings.size() are this tick's: a fill without births
+    /// leaves what an earlier one wrote (its memory is reused).
     std::vector<std::string> births_parts;
     /// Where Snapshot::has_fleet_parts: this vessel's entry of the tick's FleetState,
     /// serialized (encode_fleet_part).
@@ -209,10 +211,12 @@ void fill_live(const model::WakeVessel& v, std::uint32_t tick, LaunchSet& out);
 
 /// The first half of a tick's fill, once the fleet has advanced (model::Fleet::advance):
 /// time, tick, origin and every vessel's kinematics, in the fleet's order, with no particles.
-/// mmsi, name and sources are emptied; callers that know them set them after. What a FleetState
-/// needs, before the tick's particles are born. On `parallel`'s threads if given.
+/// Without an annotator, mmsi, name and sources are emptied. What a FleetState needs, before
+/// the tick's particles are born. On `parallel`'s threads if given.
 /// What a caller adds to vessel i's slot (mmsi, name, sources, its own positions) once the
-/// fill has set it, on the fill's thread for that vessel.
+/// fill has set it, on the fill's thread for that vessel. It sets name and sources every time,
+/// emptying what it does not know: they hold the slot's last values until then, so that
+/// assigning the same strings again reuses their memory (a tick allocates nothing for them).
 using VesselAnnotator = std::function<void(std::size_t, SnapshotVessel&)>;
 /// With `fleet_parts`, each vessel's FleetState entry is serialized too, on the same threads
 /// (after `annotate`), so that a FleetState of a thousand vessels is only put together after.

@@ -34,6 +34,16 @@ inline void put_varint(std::string& out, std::uint64_t n) {
 /// A 64-bit varint takes at most 10 bytes.
 inline constexpr std::size_t max_varint64_bytes = 10;
 
+/// put_varint into a buffer with room for it (max_varint64_bytes); returns the byte after.
+inline char* put_varint(char* w, std::uint64_t n) noexcept {
+    while (n >= 0x80U) {
+        *w++ = static_cast<char>((n & 0x7FU) | 0x80U);
+        n >>= 7U;
+    }
+    *w++ = static_cast<char>(n);
+    return w;
+}
+
 /// Reads a varint at `at` of `bytes`, advancing `at`; false if it runs past the end or past
 /// 10 bytes (then `at` is left wherever it stopped).
 [[nodiscard]] inline bool get_varint(const std::string& bytes, std::size_t& at,
@@ -51,6 +61,13 @@ inline constexpr std::size_t max_varint64_bytes = 10;
 inline void put_f32(std::string& out, float v) {
     const auto u = std::bit_cast<std::uint32_t>(v);
     for (unsigned b = 0; b < 4; ++b) out.push_back(static_cast<char>((u >> (8U * b)) & 0xFFU));
+}
+
+/// put_f32 into a buffer with room for 4 bytes; returns the byte after.
+inline char* put_f32(char* w, float v) noexcept {
+    const auto u = std::bit_cast<std::uint32_t>(v);
+    for (unsigned b = 0; b < 4; ++b) *w++ = static_cast<char>((u >> (8U * b)) & 0xFFU);
+    return w;
 }
 
 [[nodiscard]] inline bool get_f32(const std::string& bytes, std::size_t& at, float& out) noexcept {

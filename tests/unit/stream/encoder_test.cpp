@@ -7,8 +7,10 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
+#include <random>
 
 #include "stream/encoder.hpp"
+#include "stream/round.hpp"
 #include "stream/wire.hpp"
 #include "stream_test_support.hpp"
 #include "wake/v1/stream.pb.h"
@@ -26,6 +28,59 @@ void expect_runs_equal(const SnapshotVessel& v, const v1::ParticleFrame_VesselPa
         EXPECT_EQ(r.count(), v.runs[i].count) << i;
         EXPECT_EQ(r.age_s(), v.runs[i].age_s) << i;
     }
+}
+
+// The quantizers' rounding is nearbyint's, value for value: ties to even, either sign, near
+// and past 2^51 and 2^52 where it hands over, and what is not finite.
+TEST(StreamEncoder, RoundToEvenIsNearbyint) {
+    const auto same = [](double v) {
+        const double want = std::nearbyint(v);
+        const double got = round_to_even(v);
+        return (std::isnan(want) && std::isnan(got)) || got == want;
+    };
+    constexpr double two51 = 2251799813685248.0;
+    for (const double v : {0.5,
+                           1.5,
+                           2.5,
+                           -0.5,
+                           -1.5,
+                           -2.5,
+                           0.49999999999999994,
+                           -0.0,
+                           0.0,
+                           1e-300,
+                           two51 - 0.5,
+                           two51 - 1.5,
+                           -(two51 - 0.5),
+                           two51,
+                           two51 + 0.5,
+                           two51 + 1.5,
+                           -(two51 + 0.5),
+                           2.0 * two51,
+                           2.0 * two51 + 1.0,
+                           3.0 * two51 + 2.0,
+                           1e300,
+                           std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+        EXPECT_TRUE(same(v)) << v;
+    }
+    std::mt19937_64 rng{42};
+    std::uniform_real_distribution<double> small{-70000.0, 70000.0};
+    std::uniform_int_distribution<std::int64_t> ties{-(std::int64_t{1} << 40),
+                                                     std::int64_t{1} << 40};
+    std::uniform_int_distribution<int> exponent{-60, 60};
+    int wrong = 0;
+    for (int k = 0; k < 200000; ++k) {
+        const double tie = static_cast<double>(ties(rng)) + 0.5;
+        const double any = std::ldexp(small(rng), exponent(rng));
+        wrong += same(small(rng)) ? 0 : 1;
+        wrong += same(tie) ? 0 : 1;
+        wrong += same(any) ? 0 : 1;
+    }
+    EXPECT_EQ(wrong, 0);
+    EXPECT_EQ(round_to_even(2.5), 2.0);
+    EXPECT_EQ(round_to_even(-3.5), -4.0);
 }
 
 TEST(StreamEncoder, Float32RoundTripIsExact) {
