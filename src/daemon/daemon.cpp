@@ -310,11 +310,17 @@ void Daemon::tick() {
             if (t == nullptr) {
                 v.name.clear();
                 v.sources.clear();
+                v.labels_revision = 0;
                 return;
             }
+            // Name and sources are copied only when they changed (each copy reads and writes
+            // strings elsewhere in memory, for every vessel every tick otherwise).
+            if (v.labels_revision != t->labels_revision) {
+                v.name = t->name;
+                v.sources = t->sources;
+                v.labels_revision = t->labels_revision;
+            }
             v.mmsi = t->mmsi;
-            v.name = t->name;
-            v.sources = t->sources;
             const model::Vessel& vessel = fleet_.vessels()[i]->vessel();
             if (v.has_position && t->has_position) {
                 const GeoPose g = tracker_.geodetic(*t, vessel.pose());

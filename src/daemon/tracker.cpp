@@ -126,6 +126,7 @@ TrackedVessel* Tracker::admit(const std::string& key, double now_s) {
     TrackedVessel& t = it->second.vessel;
     t.key = key;
     t.last_update_s = now_s;
+    t.labels_revision = ++labels_revisions_;
     fleet_.vessel(key);
     return &t;
 }
@@ -194,6 +195,7 @@ void Tracker::apply_static(TrackedVessel& t, const codec::Observation& obs, int 
     }
     if (obs.name && !obs.name->empty() && *obs.name != t.name) {
         t.name = *obs.name;
+        t.labels_revision = ++labels_revisions_;
         identity_changed = true;
     }
     if (obs.callsign) t.callsign = *obs.callsign;
@@ -265,6 +267,7 @@ std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const
     if (t.sources.size() < max_sources_per_vessel &&
         std::find(t.sources.begin(), t.sources.end(), source.name) == t.sources.end()) {
         t.sources.push_back(source.name);
+        t.labels_revision = ++labels_revisions_;
     }
     apply_static(t, obs, prio, now_s);
 

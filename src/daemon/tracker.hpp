@@ -93,6 +93,9 @@ struct TrackedVessel {
     bool has_position = false;
     double last_update_s = 0.0;
     std::vector<std::string> sources;  ///< at most max_sources_per_vessel, first come
+    /// Changes whenever name or sources do, to a value no other vessel's ever had (the
+    /// tracker's count of such changes, from 1): a copy made at one revision is still current.
+    std::uint64_t labels_revision = 0;
     /// Never evicted: a source's own ship, or a vessel the configuration names.
     bool pinned = false;
     std::string source_class;  ///< an own ship's class, from its source
@@ -180,6 +183,7 @@ private:
         std::list<std::string>::iterator lru;  // lru_.end() when pinned
     };
     Map entries_;
+    std::uint64_t labels_revisions_ = 0;  ///< TrackedVessel::labels_revision's count
     std::array<std::uint64_t, reject_reason_count> rejects_{};
     std::uint64_t evictions_ = 0;
     std::uint64_t accepted_ = 0;

@@ -201,6 +201,7 @@ void fill_fleet_vessel(const model::Fleet& fleet, const model::GeoFrame* frame, 
     if (!annotate) {
         sv.name.clear();
         sv.sources.clear();
+        sv.labels_revision = 0;
     }
     sv.xyz.clear();
     sv.runs.clear();

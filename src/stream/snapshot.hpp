@@ -82,6 +82,9 @@ struct SnapshotVessel {
     bool stale = false;
     bool emitting = false;  ///< making a wake this tick
     std::vector<std::string> sources;
+    /// The annotator's own (VesselAnnotator): which of its copies name and sources hold, so
+    /// that it writes them only when they changed. A fill without an annotator sets it to 0.
+    std::uint64_t labels_revision = 0;
 
     /// World ENU metres, 3 floats per particle, in run order.
     std::vector<float> xyz;
@@ -214,9 +217,9 @@ void fill_live(const model::WakeVessel& v, std::uint32_t tick, LaunchSet& out);
 /// Without an annotator, mmsi, name and sources are emptied. What a FleetState needs, before
 /// the tick's particles are born. On `parallel`'s threads if given.
 /// What a caller adds to vessel i's slot (mmsi, name, sources, its own positions) once the
-/// fill has set it, on the fill's thread for that vessel. It sets name and sources every time,
-/// emptying what it does not know: they hold the slot's last values until then, so that
-/// assigning the same strings again reuses their memory (a tick allocates nothing for them).
+/// fill has set it, on the fill's thread for that vessel. Name and sources hold the slot's
+/// last values until then, with its labels_revision: the annotator sets them, emptying what it
+/// does not know, where they are not already what it would write.
 using VesselAnnotator = std::function<void(std::size_t, SnapshotVessel&)>;
 /// With `fleet_parts`, each vessel's FleetState entry is serialized too, on the same threads
 /// (after `annotate`), so that a FleetState of a thousand vessels is only put together after.

@@ -618,6 +618,45 @@ TEST(Waked, RealDevicesSentencesAreAcceptedAsGpsdAcceptsThem) {
     EXPECT_EQ(body.find("udp://127.0.0.1:0\""), std::string::npos) << body;
 }
 
+// A vessel's name and sources go into each tick's FleetState only when they changed: a name
+// heard after the vessel was tracked (a type 5 after its position reports) still shows.
+TEST(Waked, ANameHeardLaterShowsInTheFleetState) {
+    Waked w = start_waked();
+    ASSERT_NE(w.stream_port, 0);
+    Client client{w.stream_port};
+    udp_send(w.source_port, wake::testing::flood_report(431000932, 0));
+    const auto unnamed = client.until(
+        [](const auto& fs) {
+            const auto* v = find(fs, "431000932");
+            return v != nullptr && v->has_lat_deg();
+        },
+        5s);
+    ASSERT_TRUE(unnamed.has_value());
+    EXPECT_EQ(find(*unnamed, "431000932")->name(), "");
+    ASSERT_EQ(find(*unnamed, "431000932")->sources_size(), 1);
+    // Ticks go by with it unnamed, then its static data (gpsd's sample, as above).
+    ASSERT_TRUE(client.until([&](const auto& fs) { return fs.tick() > unnamed->tick() + 5; }, 5s));
+    udp_send(w.source_port,
+             "!AIVDM,2,1,0,A,56K2=I02ADS``C;W3J0PuE8Tr0pvs>222222221@6`8376630:2T81SP`3iQ`888,0*51"
+             "\r\n");
+    udp_send(w.source_port, "!AIVDM,2,2,0,A,8888880,2*24\r\n");
+    const auto named = client.until(
+        [](const auto& fs) {
+            const auto* v = find(fs, "431000932");
+            return v != nullptr && v->name() == "HOURIN NO.3";
+        },
+        5s);
+    ASSERT_TRUE(named.has_value());
+    EXPECT_EQ(find(*named, "431000932")->sources(0),
+              "udp://127.0.0.1:" + std::to_string(w.source_port));
+    // And it stays named in the ticks after.
+    const auto later =
+        client.until([&](const auto& fs) { return fs.tick() > named->tick() + 3; }, 5s);
+    ASSERT_TRUE(later.has_value());
+    ASSERT_NE(find(*later, "431000932"), nullptr);
+    EXPECT_EQ(find(*later, "431000932")->name(), "HOURIN NO.3");
+}
+
 TEST(Waked, TheOwnShipTakesItsSizeFromTheTableByKey) {
     // The demo's 200 m container ship was drawn as a 100 × 16 m default: NMEA carries no size.
     Waked w = start_waked(

@@ -265,6 +265,40 @@ TEST(Tracker, AFloodOfNewcomersEvictsTheStalestAndStaysBounded) {
     EXPECT_EQ(r.tracker.evictions(), 1000U + 1U - 64U);
 }
 
+// What the daemon copies into each tick's FleetState only when it changed: a vessel's labels
+// revision moves with its name and sources, and with nothing else, and no two vessels share one.
+TEST(Tracker, ALabelsRevisionMovesWithTheNameAndSourcesOnly) {
+    Rig r;
+    Observation a = ais(244000001);
+    a.lat_deg = 51.95;
+    a.lon_deg = 4.05;
+    ASSERT_FALSE(r.tracker.ingest(a, r.gps, 0.0));
+    ASSERT_FALSE(r.tracker.ingest(ais(244000002), r.gps, 0.0));
+    const TrackedVessel* t = r.tracker.find("244000001");
+    const TrackedVessel* other = r.tracker.find("244000002");
+    ASSERT_NE(t, nullptr);
+    ASSERT_NE(other, nullptr);
+    const std::uint64_t first = t->labels_revision;
+    EXPECT_NE(first, 0U);
+    EXPECT_NE(first, other->labels_revision);
+    a.sog_kn = 7.0;
+    a.heading_true_deg = 30.0;
+    ASSERT_FALSE(r.tracker.ingest(a, r.gps, 1.0));  // a position report: same labels
+    EXPECT_EQ(t->labels_revision, first);
+    Observation named = ais(244000001);
+    named.name = "NORDIC STAR";
+    ASSERT_FALSE(r.tracker.ingest(named, r.gps, 2.0));
+    const std::uint64_t after_name = t->labels_revision;
+    EXPECT_NE(after_name, first);
+    EXPECT_EQ(t->name, "NORDIC STAR");
+    ASSERT_FALSE(r.tracker.ingest(named, r.gps, 3.0));  // the same name again
+    EXPECT_EQ(t->labels_revision, after_name);
+    ASSERT_FALSE(r.tracker.ingest(a, r.backup, 4.0));  // a second source
+    EXPECT_NE(t->labels_revision, after_name);
+    EXPECT_EQ(t->sources.size(), 2U);
+    EXPECT_NE(t->labels_revision, other->labels_revision);
+}
+
 TEST(Tracker, ForgetsVesselsTheModelDropped) {
     Rig r;
     Observation o = ais(244000003);
