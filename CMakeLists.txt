@@ -9,6 +9,9 @@ option(WAKE_WERROR "Treat compiler warnings as errors" OFF)
 option(WAKE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(WAKE_BUILD_TESTS "Build the test suite" ON)
 option(WAKE_BUILD_BENCH "Build the benchmarks (not run by the test suite)" ON)
+# wake-view and the daemon's own view: GLFW, libepoxy, GLM and Dear ImGui (tools/wake.sh
+# installs them); off builds the server and its tools alone.
+option(WAKE_BUILD_RENDER "Build the OpenGL viewer (wake-view) and the daemon's view" ON)
 # The `fuzz` preset: libFuzzer targets (tests/fuzz) with clang, every library they link built
 # with ASan, UBSan and coverage instrumentation. Their corpus replays are built without it too.
 option(WAKE_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -42,6 +45,10 @@ add_subdirectory(src/codec)
 add_subdirectory(src/stream)
 add_subdirectory(src/ingest)
 add_subdirectory(src/daemon)
+if(WAKE_BUILD_RENDER)
+    add_subdirectory(src/render)
+    add_subdirectory(tools/wake-view)
+endif()
 add_subdirectory(tools/wake-snapshot)
 add_subdirectory(tools/wake-tap)
 add_subdirectory(tools/wake-bridge-sim)

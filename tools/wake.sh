@@ -33,6 +33,9 @@ packages=(
     libasio-dev libprotobuf-dev protobuf-compiler libspdlog-dev
     gpsd-clients  # gpsdecode: the conformance oracle for the AIS decoder
     iproute2 util-linux  # ip and unshare: the multicast test's own network namespace
+    # wake-view and its render tests: GLFW, libepoxy, GLM, Dear ImGui; Xvfb and Mesa's
+    # software GL (llvmpipe) for pictures without a display
+    libglfw3-dev libepoxy-dev libglm-dev libimgui-dev xvfb xauth libgl1-mesa-dri
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.

@@ -66,8 +66,7 @@ void LiveSet::retire(std::uint64_t tick) {
 
 LiveSet::Outcome LiveSet::take(const v1::BirthsFrame& births) {
     const bool snapshot = births.live_set();
-    if (!snapshot && (!in_step_ || births.tick() != tick_ + 1)) {
-        // Births whose predecessor this set never saw would build on a set it does not have.
+    if (!births_apply(births, in_step_, tick_)) {
         in_step_ = false;
         ++stats_.out_of_step;
         return Outcome::out_of_step;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "births_messages.hpp"
 #include "stream/client/births.hpp"
 #include "stream/client/frame_pairer.hpp"
 #include "stream/client/live_set.hpp"
@@ -18,45 +19,11 @@
 namespace wake::client {
 namespace {
 
-constexpr double step_s = 1.0 / 60.0;
-
-/// A particle of emitter `e` as the test writes it: launch state and life in ticks.
-struct Launch {
-    float x0, y0, z0, vx, vy, vz, az;
-    std::uint32_t life;
-};
-
-/// Appends FLOAT32 particles to `vb` as one run of `e` born `age` ticks before the frame.
-void add_run(v1::BirthsFrame_VesselBirths& vb, v1::Emitter e, std::uint32_t age,
-             const std::vector<Launch>& ps, bool with_age) {
-    vb.set_encoding(v1::BIRTH_ENCODING_FLOAT32);
-    vb.add_run_emitters(e);
-    vb.add_run_counts(static_cast<std::uint32_t>(ps.size()));
-    if (with_age) vb.add_run_ages(age);
-    std::string& bytes = *vb.mutable_particles();
-    for (const Launch& p : ps) {
-        // Every particle says its az (flag 1): valid, if not the shortest.
-        put_varint(bytes, std::uint64_t{p.life} * 2U + 1U);
-        put_f32(bytes, p.az);
-        for (const float v : {p.x0, p.y0, p.z0, p.vx, p.vy, p.vz}) put_f32(bytes, v);
-    }
-}
-
-v1::FleetState fleet_of(std::uint64_t tick, const std::vector<std::string>& keys) {
-    v1::FleetState f;
-    f.set_tick(tick);
-    for (const std::string& k : keys) f.add_vessels()->set_key(k);
-    return f;
-}
-
-v1::BirthsFrame births_frame(std::uint64_t tick, bool live_set) {
-    v1::BirthsFrame b;
-    b.set_tick(tick);
-    b.set_time_s(static_cast<double>(tick) * step_s);
-    b.set_step_s(step_s);
-    b.set_live_set(live_set);
-    return b;
-}
+constexpr double step_s = testing::births_step_s;
+using testing::add_run;
+using testing::births_frame;
+using testing::fleet_of;
+using testing::Launch;
 
 Launch at(float x, std::uint32_t life) {
     return {x, 0.0F, 0.0F, 1.0F, 0.0F, 0.0F, 0.0F, life};

@@ -1,0 +1,22 @@
+# wake::render: the OpenGL renderer that wake-view and the daemon's own view share (GLFW for
+# windows, libepoxy for GL 3.3 core, GLM for the maths, Dear ImGui for the HUD). Its pure part,
+# the births feed (births stream → the fleet and the particles to upload), is a library of its
+# own so that it is tested without a GL context.
+add_library(wake_render_feed births_feed.cpp)
+add_library(wake::render_feed ALIAS wake_render_feed)
+target_include_directories(wake_render_feed PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(wake_render_feed PUBLIC wake::client)
+wake_target_defaults(wake_render_feed)
+
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glm REQUIRED CONFIG)
+
+add_library(wake_render gl.cpp particle_buffer.cpp camera.cpp renderer.cpp hud.cpp)
+add_library(wake::render ALIAS wake_render)
+target_include_directories(wake_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(wake_render
+    PUBLIC wake::render_feed wake::raster PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI
+           glm::glm)
+wake_target_defaults(wake_render)

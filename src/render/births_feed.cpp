@@ -1,0 +1,184 @@
+// The births stream → the renderer's fleet and particle uploads; see births_feed.hpp.
+#include "render/births_feed.hpp"
+
+#include <algorithm>
+
+#include "wake/v1/stream.pb.h"
+
+namespace wake::render {
+
+std::string ViewVessel::label() const {
+    if (!name.empty()) return name;
+    if (mmsi != 0) return std::to_string(mmsi);
+    return key;
+}
+
+BirthsFeed::BirthsFeed() : wheel_(wheel_ticks) {}
+
+const ViewVessel* BirthsFeed::find(std::string_view key) const noexcept {
+    const auto it = index_.find(std::string{key});
+    return it == index_.end() ? nullptr : &vessels_[it->second];
+}
+
+void BirthsFeed::reset() {
+    for (const auto& [key, slot] : slots_) invalidate(slot);
+    slots_.clear();
+    free_slots_.clear();
+    vessels_.clear();
+    index_.clear();
+    pending_.clear();
+    std::fill(wheel_.begin(), wheel_.end(), std::array<std::uint32_t, client::emitter_count>{});
+    live_ = {};
+    have_tick_ = false;
+    in_step_ = false;
+}
+
+std::uint32_t BirthsFeed::slot_for(const std::string& key) {
+    if (const auto it = slots_.find(key); it != slots_.end()) return it->second;
+    std::uint32_t slot = 0;
+    if (!free_slots_.empty()) {
+        slot = free_slots_.back();
+        free_slots_.pop_back();
+    } else if (generations_.size() < max_slots) {
+        slot = static_cast<std::uint32_t>(generations_.size());
+        generations_.push_back(0);
+        generations_changed_ = true;
+    } else {
+        ++stats_.vessels_without_slot;
+        return static_cast<std::uint32_t>(max_slots);
+    }
+    slots_.emplace(key, slot);
+    return slot;
+}
+
+void BirthsFeed::invalidate(std::uint32_t slot) {
+    if (slot >= generations_.size()) return;
+    generations_[slot] = (generations_[slot] + 1U) & 0xFFFFU;
+    generations_changed_ = true;
+}
+
+void BirthsFeed::take(const v1::FleetState& fleet) {
+    std::vector<ViewVessel> next;
+    next.reserve(static_cast<std::size_t>(fleet.vessels_size()));
+    std::unordered_map<std::string, std::size_t> index;
+    index.reserve(static_cast<std::size_t>(fleet.vessels_size()));
+    for (const auto& fv : fleet.vessels()) {
+        if (!index.try_emplace(fv.key(), next.size()).second) continue;  // listed twice
+        ViewVessel v;
+        v.key = fv.key();
+        v.mmsi = fv.mmsi();
+        v.name = fv.name();
+        v.has_position = fv.has_east_m() && fv.has_north_m();
+        v.east_m = fv.east_m();
+        v.north_m = fv.north_m();
+        v.has_heading = fv.has_heading_deg();
+        v.heading_deg = fv.heading_deg();
+        v.has_speed = fv.has_speed_kn();
+        v.speed_kn = fv.speed_kn();
+        v.length_m = fv.length_m();
+        v.beam_m = fv.beam_m();
+        v.stale = fv.stale();
+        v.emitting = fv.emitting();
+        v.slot = slot_for(v.key);
+        next.push_back(std::move(v));
+    }
+    // Vessels no longer listed: their particles go at once and their slots are free again.
+    for (auto it = slots_.begin(); it != slots_.end();) {
+        if (index.contains(it->first)) {
+            ++it;
+            continue;
+        }
+        invalidate(it->second);
+        free_slots_.push_back(it->second);
+        it = slots_.erase(it);
+    }
+    vessels_ = std::move(next);
+    index_ = std::move(index);
+    advance_to(fleet.tick());
+    time_s_ = fleet.time_s();
+}
+
+void BirthsFeed::advance_to(std::uint64_t tick) {
+    if (!have_tick_ || tick < tick_ || tick - tick_ >= wheel_ticks) {
+        // The first tick, or a jump past the wheel: whatever it counted has died by now.
+        if (have_tick_ && tick != tick_) {
+            std::fill(wheel_.begin(), wheel_.end(),
+                      std::array<std::uint32_t, client::emitter_count>{});
+            live_ = {};
+        }
+    } else {
+        for (std::uint64_t t = tick_ + 1; t <= tick; ++t) {
+            auto& due = wheel_[t % wheel_ticks];
+            for (std::size_t e = 0; e < due.size(); ++e)
+                live_[e] -= std::min<std::uint64_t>(live_[e], due[e]);
+            due = {};
+        }
+    }
+    tick_ = tick;
+    have_tick_ = true;
+}
+
+void BirthsFeed::append(std::uint32_t slot, const client::Particle& p, client::Emitter e) {
+    const auto k = static_cast<std::size_t>(e);
+    ++stats_.births;
+    ++stats_.births_by_emitter[k];
+    if (p.death_tick <= tick_) return;  // dead already: nothing to draw
+    const std::uint64_t left = std::min<std::uint64_t>(p.death_tick - tick_, wheel_ticks - 1);
+    ++wheel_[(tick_ + left) % wheel_ticks][k];
+    ++live_[k];
+    if (slot >= generations_.size()) return;
+    pending_.push_back({p.x0, p.y0, p.z0, p.vx, p.vy, p.vz, p.az,
+                        static_cast<std::uint32_t>(p.birth_tick),
+                        static_cast<std::uint32_t>(p.death_tick),
+                        vessel_tag(slot, generations_[slot]), static_cast<std::uint32_t>(e)});
+}
+
+BirthsFeed::Outcome BirthsFeed::take(const v1::BirthsFrame& births) {
+    const bool snapshot = births.live_set();
+    if (!client::births_apply(births, in_step_, births_tick_)) {
+        in_step_ = false;
+        ++stats_.out_of_step;
+        return Outcome::out_of_step;
+    }
+    if (snapshot) {
+        // Everything drawn before goes: every slot's generation moves on.
+        for (const auto& [key, slot] : slots_) invalidate(slot);
+        std::fill(wheel_.begin(), wheel_.end(), std::array<std::uint32_t, client::emitter_count>{});
+        live_ = {};
+        pending_.clear();
+    }
+    advance_to(births.tick());
+    births_tick_ = births.tick();
+    time_s_ = births.time_s();
+    if (births.step_s() > 0.0) step_s_ = births.step_s();
+    for (const auto& vb : births.vessels()) {
+        scratch_.clear();
+        runs_.clear();
+        const client::BirthsError e =
+            client::decode_births(vb, births.tick(), births.step_s(), scratch_, runs_);
+        if (e != client::BirthsError::none) {
+            last_error_ = e;
+            in_step_ = false;
+            ++stats_.bad_messages;
+            return Outcome::bad_message;
+        }
+        const std::uint32_t slot = slot_for(vb.key());
+        if (vb.live_set() && !snapshot) {
+            invalidate(slot);
+            ++stats_.vessel_sets;
+        }
+        std::size_t at = 0;
+        for (const client::BirthRun& r : runs_) {
+            for (std::size_t i = at; i < at + r.count; ++i) append(slot, scratch_[i], r.emitter);
+            at += r.count;
+        }
+    }
+    if (snapshot) {
+        ++stats_.resyncs;
+        in_step_ = true;
+        return Outcome::resynced;
+    }
+    return Outcome::applied;
+}
+
+}  // namespace wake::render

@@ -1,0 +1,82 @@
+// One picture of the fleet: sky, sea, hulls and the wakes' point sprites, into whatever
+// framebuffer is bound (a window's, or an offscreen one for a screenshot).
+//
+// The scene is what a BirthsFeed holds (vessels) and a ParticleBuffer holds (every particle,
+// evaluated on the GPU at the tick drawn). Shared by wake-view and the daemon's own view.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/births_feed.hpp"
+#include "render/camera.hpp"
+#include "render/gl.hpp"
+#include "render/particle_buffer.hpp"
+
+namespace wake::render {
+
+struct DrawOptions {
+    std::uint32_t tick = 0;  ///< the tick drawn …
+    float frac = 0.0F;       ///< … and how far past it, in ticks [0, 1)
+    float step_s = 1.0F / 60.0F;
+    bool plain_spray = false;  ///< every particle white
+};
+
+class Renderer {
+public:
+    /// Needs a current GL 3.3 core context.
+    Renderer();
+    [[nodiscard]] bool ok(std::string* why = nullptr) const;
+
+    /// Clears and draws the whole picture at `width` × `height` into the bound framebuffer.
+    void draw(const std::vector<ViewVessel>& vessels, const ParticleBuffer& particles,
+              const CameraView& view, int width, int height, const DrawOptions& options);
+
+    /// Positions of particles [0, particles.size()) at options.tick + frac as the sprite shader
+    /// evaluates them, with whether each is drawn (transform feedback: tests compare them with
+    /// the CPU evaluator).
+    struct Probe {
+        float x, y, z;
+        std::uint32_t drawn;
+    };
+    [[nodiscard]] std::vector<Probe> probe(const ParticleBuffer& particles,
+                                           const DrawOptions& options);
+
+private:
+    void draw_hulls(const std::vector<ViewVessel>& vessels, const CameraView& view);
+
+    gl::Program sky_, sea_, hull_, sprites_, probe_;
+    gl::VertexArray empty_vao_;
+    gl::Buffer sea_vbo_;
+    gl::VertexArray sea_vao_;
+    gl::Buffer hull_vbo_;
+    gl::VertexArray hull_vao_;
+    GLsizei hull_vertices_ = 0;
+    gl::Buffer probe_buffer_;
+    std::string error_;
+};
+
+/// An offscreen colour and depth target, read back as RGB rows from the top.
+class OffscreenTarget {
+public:
+    OffscreenTarget(int width, int height);
+    void bind() const;
+    /// RGB, width × height × 3 bytes, top row first.
+    [[nodiscard]] std::vector<std::uint8_t> read_rgb() const;
+    [[nodiscard]] int width() const noexcept { return width_; }
+    [[nodiscard]] int height() const noexcept { return height_; }
+
+private:
+    int width_;
+    int height_;
+    gl::Framebuffer fbo_;
+    gl::Renderbuffer color_;
+    gl::Renderbuffer depth_;
+};
+
+/// Writes RGB rows (top first) as a PNG; false if it could not be written.
+[[nodiscard]] bool write_png(const std::string& path, const std::vector<std::uint8_t>& rgb,
+                             int width, int height);
+
+}  // namespace wake::render

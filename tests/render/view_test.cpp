@@ -1,0 +1,151 @@
+// wake-view against the real waked (label render, under tests/render/xvfb.sh): a ship heading
+// east at 12 kn, fed as a bridge simulator feeds the daemon; once three seconds of its wake are
+// in the stream, wake-view draws a top view headless and writes a PNG. The wake's pixels lie
+// astern of the hull (west), none ahead of the bow, and the hull is where the FleetState puts
+// it. A wrong URI or no daemon: wake-view says so and exits 1 instead of hanging.
+#include <gtest/gtest.h>
+
+#include <stb_image.h>
+
+#include <asio/io_context.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "stream/stream_client.hpp"
+#include "stream/stream_uri.hpp"
+#include "wake/v1/stream.pb.h"
+#include "waked_harness.hpp"
+
+namespace wake::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Picture {
+    int width = 0;
+    int height = 0;
+    std::vector<unsigned char> rgb;
+};
+
+Picture load(const std::string& path) {
+    Picture p;
+    int channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &p.width, &p.height, &channels, 3);
+    if (data == nullptr) return p;
+    p.rgb.assign(data, data + static_cast<std::size_t>(p.width) * p.height * 3);
+    stbi_image_free(data);
+    return p;
+}
+
+/// Waits on the stream until its tick is `ticks` past the first one seen.
+bool wait_ticks(std::uint16_t port, std::uint64_t ticks) {
+    asio::io_context io;
+    stream::StreamClient client{io};
+    const auto uri = stream::parse_stream_uri("tcp://127.0.0.1:" + std::to_string(port)).uri;
+    if (!uri || client.connect(*uri, 2s)) return false;
+    v1::Subscribe s;
+    s.set_include_particles(false);
+    s.set_max_rate_hz(0.0);
+    if (client.subscribe(s, 2s)) return false;
+    std::optional<std::uint64_t> first;
+    v1::ServerMessage m;
+    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (client.read(m, 2s)) return false;
+        if (!m.has_fleet() || m.fleet().vessels_size() == 0) continue;
+        if (!first) first = m.fleet().tick();
+        if (m.fleet().tick() >= *first + ticks) return true;
+    }
+    return false;
+}
+
+TEST(WakeView, ATopViewShowsTheWakeAsternOfTheShip) {
+    WakedProcess w = start_waked(WAKED_BIN);
+    ASSERT_NE(w.stream_port, 0) << "waked did not start";
+    UdpSender feed{w.source_port};
+    ASSERT_TRUE(feed.send(own_ship_datagram(90.0, 12.0)));
+    ASSERT_TRUE(wait_ticks(w.stream_port, 180));
+    const std::string png = (w.dir / "top.png").string();
+    Process view{{WAKE_VIEW_BIN, "tcp://127.0.0.1:" + std::to_string(w.stream_port), "--screenshot",
+                  png, "--after-frames", "3", "--camera", "top", "--top-half-m", "120", "--size",
+                  "640x480", "--no-hud", "--timeout", "20"},
+                 (w.dir / "view.log").string()};
+    const auto said = view.read_line(60s);
+    const auto status = view.wait_exit(30s);
+    ASSERT_TRUE(status.has_value()) << "wake-view did not exit";
+    ASSERT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0)
+        << (said ? *said : std::string{"(nothing on stdout)"});
+    ASSERT_TRUE(said && said->starts_with("wake-view: wrote ")) << *said;
+    const Picture p = load(png);
+    ASSERT_EQ(p.width, 640);
+    ASSERT_EQ(p.height, 480);
+    // The hull: red pixels; its extent along x gives stern and bow (the ship heads east).
+    int hull = 0;
+    int hull_lo = p.width;
+    int hull_hi = -1;
+    for (int y = 0; y < p.height; ++y) {
+        for (int x = 0; x < p.width; ++x) {
+            const unsigned char* c = &p.rgb[(static_cast<std::size_t>(y) * p.width + x) * 3];
+            if (c[0] > 110 && c[0] > 2 * c[1]) {
+                ++hull;
+                hull_lo = std::min(hull_lo, x);
+                hull_hi = std::max(hull_hi, x);
+            }
+        }
+    }
+    ASSERT_GT(hull, 100) << "no hull in " << png;
+    int astern = 0;
+    int ahead = 0;
+    const int margin = (hull_hi - hull_lo) / 5;
+    for (int y = 0; y < p.height; ++y) {
+        for (int x = 0; x < p.width; ++x) {
+            const unsigned char* c = &p.rgb[(static_cast<std::size_t>(y) * p.width + x) * 3];
+            const bool white = c[0] + c[1] + c[2] > 3 * 150 && std::abs(c[0] - c[2]) < 60;
+            if (!white) continue;
+            if (x < hull_lo) ++astern;
+            if (x > hull_hi + margin) ++ahead;
+        }
+    }
+    EXPECT_GT(astern, 500) << png;
+    EXPECT_LT(ahead, astern / 100 + 5) << png;
+    if (::testing::Test::HasFailure()) w.keep_dir = true;
+}
+
+TEST(WakeView, NoDaemonIsSaidAndTheScreenshotGivesUp) {
+    // A port nothing listens on: one the kernel gave a socket that is closed again.
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    ASSERT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len), 0);
+    ::close(fd);
+    const std::string port = std::to_string(ntohs(a.sin_port));
+    const std::string dir = std::filesystem::temp_directory_path() / "wake-view-nodaemon.png";
+    Process view{{WAKE_VIEW_BIN, "tcp://127.0.0.1:" + port, "--screenshot", dir, "--timeout", "1",
+                  "--size", "64x64"},
+                 "/dev/null"};
+    const auto status = view.wait_exit(20s);
+    ASSERT_TRUE(status.has_value());
+    EXPECT_TRUE(WIFEXITED(*status));
+    EXPECT_EQ(WEXITSTATUS(*status), 1);
+    EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(WakeView, BadArgumentsExitTwo) {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"--camera", "sideways"}, {"--size", "12"}, {"not-a-uri"}}) {
+        std::vector<std::string> argv{WAKE_VIEW_BIN};
+        argv.insert(argv.end(), args.begin(), args.end());
+        Process view{argv, "/dev/null"};
+        const auto status = view.wait_exit(10s);
+        ASSERT_TRUE(status.has_value());
+        EXPECT_EQ(WEXITSTATUS(*status), 2) << args[0];
+    }
+}
+
+}  // namespace
+}  // namespace wake::testing

@@ -1,0 +1,181 @@
+// The viewer's births feed without a GL context: births appended once with their vessel's slot
+// and generation, generations moving on when a vessel's particles are replaced or it leaves,
+// gaps refused until a live-set snapshot, and the live counts per emitter.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "births_messages.hpp"
+#include "render/births_feed.hpp"
+
+namespace wake::render {
+namespace {
+
+using testing::add_run;
+using testing::births_frame;
+using testing::fleet_of;
+using testing::Launch;
+
+Launch at(float x, std::uint32_t life) {
+    return {x, 1.0F, 0.5F, 2.0F, 0.0F, 1.0F, -9.8F, life};
+}
+
+/// Whether `p` is drawn with the feed's generations as they are (the shaders' test).
+bool drawn(const BirthsFeed& feed, const GpuParticle& p) {
+    const std::uint32_t slot = p.vessel >> 16U;
+    return slot < feed.generations().size() && feed.generations()[slot] == (p.vessel & 0xFFFFU);
+}
+
+TEST(RenderBirthsFeed, AppendsEachBirthOnceWithItsVesselAndLife) {
+    BirthsFeed feed;
+    feed.take(fleet_of(10, {"a", "b"}));
+    v1::BirthsFrame snap = births_frame(10, true);
+    auto* a = snap.add_vessels();
+    a->set_key("a");
+    a->set_live_set(true);
+    add_run(*a, v1::EMITTER_SHIP_WAVE, 4, {at(1.0F, 30), at(2.0F, 30)}, true);
+    add_run(*a, v1::EMITTER_BOW, 0, {at(3.0F, 5)}, true);
+    ASSERT_EQ(feed.take(snap), BirthsFeed::Outcome::resynced);
+    EXPECT_TRUE(feed.in_step());
+    ASSERT_EQ(feed.pending().size(), 3U);
+    const GpuParticle first = feed.pending()[0];
+    EXPECT_EQ(first.x0, 1.0F);
+    EXPECT_EQ(first.vz, 1.0F);
+    EXPECT_EQ(first.az, -9.8F);
+    EXPECT_EQ(first.birth_tick, 6U);
+    EXPECT_EQ(first.death_tick, 36U);
+    EXPECT_EQ(first.emitter, 0U);
+    EXPECT_EQ(feed.pending()[2].emitter, 1U);
+    EXPECT_EQ(feed.pending()[2].death_tick, 15U);
+    EXPECT_TRUE(drawn(feed, first));
+    EXPECT_EQ(feed.live()[0], 2U);
+    EXPECT_EQ(feed.live()[1], 1U);
+    feed.pending().clear();
+
+    // The next tick's births: appended, and nothing else is.
+    feed.take(fleet_of(11, {"a", "b"}));
+    v1::BirthsFrame t11 = births_frame(11, false);
+    auto* b = t11.add_vessels();
+    b->set_key("b");
+    add_run(*b, v1::EMITTER_STERN, 0, {at(7.0F, 4)}, false);
+    ASSERT_EQ(feed.take(t11), BirthsFeed::Outcome::applied);
+    ASSERT_EQ(feed.pending().size(), 1U);
+    EXPECT_EQ(feed.pending()[0].birth_tick, 11U);
+    EXPECT_EQ(feed.pending()[0].emitter, 2U);
+    EXPECT_NE(feed.pending()[0].vessel >> 16U, first.vessel >> 16U) << "a slot of its own";
+    EXPECT_EQ(feed.stats().births, 4U);
+    EXPECT_EQ(feed.stats().births_by_emitter[2], 1U);
+
+    // Deaths come off the live counts at their ticks: the bow particle at 15, b's at 15.
+    for (std::uint64_t t = 12; t <= 15; ++t) {
+        feed.take(fleet_of(t, {"a", "b"}));
+        ASSERT_EQ(feed.take(births_frame(t, false)), BirthsFeed::Outcome::applied);
+    }
+    EXPECT_EQ(feed.live()[0], 2U);
+    EXPECT_EQ(feed.live()[1], 0U);
+    EXPECT_EQ(feed.live()[2], 0U);
+}
+
+TEST(RenderBirthsFeed, AVesselsLiveSetOrDepartureStopsItsOlderParticlesAtOnce) {
+    BirthsFeed feed;
+    feed.take(fleet_of(1, {"a", "b"}));
+    v1::BirthsFrame snap = births_frame(1, true);
+    for (const char* key : {"a", "b"}) {
+        auto* v = snap.add_vessels();
+        v->set_key(key);
+        v->set_live_set(true);
+        add_run(*v, v1::EMITTER_SHIP_WAVE, 0, {at(1.0F, 600)}, true);
+    }
+    ASSERT_EQ(feed.take(snap), BirthsFeed::Outcome::resynced);
+    const std::vector<GpuParticle> before = feed.pending();
+    feed.pending().clear();
+    ASSERT_EQ(before.size(), 2U);
+    EXPECT_TRUE(drawn(feed, before[0]));
+    EXPECT_TRUE(drawn(feed, before[1]));
+
+    // a is refitted: its live set comes whole; its old particle is no longer drawn, b's is.
+    feed.take(fleet_of(2, {"a", "b"}));
+    v1::BirthsFrame t2 = births_frame(2, false);
+    auto* a = t2.add_vessels();
+    a->set_key("a");
+    a->set_live_set(true);
+    add_run(*a, v1::EMITTER_SHIP_WAVE, 1, {at(5.0F, 600)}, true);
+    ASSERT_EQ(feed.take(t2), BirthsFeed::Outcome::applied);
+    ASSERT_EQ(feed.pending().size(), 1U);
+    EXPECT_FALSE(drawn(feed, before[0])) << "a's particle from before its live set";
+    EXPECT_TRUE(drawn(feed, before[1]));
+    EXPECT_TRUE(drawn(feed, feed.pending()[0]));
+    EXPECT_EQ(feed.stats().vessel_sets, 1U);
+
+    // b leaves the FleetState: its particle goes, and a newcomer reusing its slot does not
+    // bring it back.
+    feed.take(fleet_of(3, {"a"}));
+    EXPECT_FALSE(drawn(feed, before[1]));
+    feed.take(fleet_of(4, {"a", "c"}));
+    ASSERT_NE(feed.find("c"), nullptr);
+    EXPECT_EQ(feed.find("c")->slot, before[1].vessel >> 16U) << "the free slot, reused";
+    EXPECT_FALSE(drawn(feed, before[1]));
+    EXPECT_EQ(feed.find("b"), nullptr);
+}
+
+TEST(RenderBirthsFeed, BirthsWithoutTheirPredecessorWaitForASnapshot) {
+    BirthsFeed feed;
+    feed.take(fleet_of(5, {"a"}));
+    v1::BirthsFrame early = births_frame(5, false);
+    add_run(*early.add_vessels(), v1::EMITTER_BOW, 0, {at(1.0F, 9)}, false);
+    early.mutable_vessels(0)->set_key("a");
+    EXPECT_EQ(feed.take(early), BirthsFeed::Outcome::out_of_step) << "no snapshot yet";
+    EXPECT_TRUE(feed.pending().empty());
+
+    v1::BirthsFrame snap = births_frame(6, true);
+    auto* a = snap.add_vessels();
+    a->set_key("a");
+    a->set_live_set(true);
+    add_run(*a, v1::EMITTER_BOW, 0, {at(2.0F, 9)}, true);
+    ASSERT_EQ(feed.take(snap), BirthsFeed::Outcome::resynced);
+    const GpuParticle old = feed.pending()[0];
+    feed.pending().clear();
+    // Tick 7 is lost: 8 does not apply, nor anything until the next snapshot.
+    v1::BirthsFrame t8 = births_frame(8, false);
+    auto* b = t8.add_vessels();
+    b->set_key("a");
+    add_run(*b, v1::EMITTER_BOW, 0, {at(3.0F, 9)}, false);
+    EXPECT_EQ(feed.take(t8), BirthsFeed::Outcome::out_of_step);
+    EXPECT_EQ(feed.take(births_frame(9, false)), BirthsFeed::Outcome::out_of_step);
+    EXPECT_FALSE(feed.in_step());
+    EXPECT_TRUE(feed.pending().empty());
+    EXPECT_EQ(feed.stats().out_of_step, 3U);
+    // The snapshot after the gap replaces everything: the particle from before is not drawn.
+    ASSERT_EQ(feed.take(births_frame(10, true)), BirthsFeed::Outcome::resynced);
+    EXPECT_FALSE(drawn(feed, old));
+    EXPECT_EQ(feed.live()[1], 0U);
+}
+
+TEST(RenderBirthsFeed, AVesselThatDoesNotDecodeIsABadMessage) {
+    BirthsFeed feed;
+    feed.take(fleet_of(1, {"a"}));
+    v1::BirthsFrame snap = births_frame(1, true);
+    auto* a = snap.add_vessels();
+    a->set_key("a");
+    a->set_live_set(true);
+    add_run(*a, v1::EMITTER_BOW, 0, {at(2.0F, 9)}, true);
+    a->mutable_particles()->pop_back();  // the last float cut short
+    EXPECT_EQ(feed.take(snap), BirthsFeed::Outcome::bad_message);
+    EXPECT_EQ(feed.last_error(), client::BirthsError::truncated);
+    EXPECT_FALSE(feed.in_step());
+    EXPECT_EQ(feed.stats().bad_messages, 1U);
+}
+
+TEST(RenderBirthsFeed, LabelsAreTheNameThenTheMmsiThenTheKey) {
+    ViewVessel v;
+    v.key = "244000001";
+    EXPECT_EQ(v.label(), "244000001");
+    v.mmsi = 244000001;
+    v.key = "own";
+    EXPECT_EQ(v.label(), "244000001");
+    v.name = "NORDIC STAR";
+    EXPECT_EQ(v.label(), "NORDIC STAR");
+}
+
+}  // namespace
+}  // namespace wake::render
