@@ -99,11 +99,25 @@ demo() {
     source=$(sed -n 's/.* sources=udp:\/\/\([^ ,]*\).*/\1/p' <<< "$ready")
     echo "$ready"
     "$bin/tools/wake-bridge-sim/wake-bridge-sim" --scenario config/scenarios/harbour.toml \
-        --udp "$source" --seconds 40 2> "$out/bridge-sim.log" &
+        --udp "$source" --seconds 60 2> "$out/bridge-sim.log" &
     pids+=($!)
     # Two frames per simulated second for 30 s, then the picture.
     "$bin/tools/wake-tap/wake-tap" "$stream" --json --rate 2 --frames 60 --encoding int16-delta \
         --png "$out/harbour.png" > "$out/tap.jsonl"
+    # The render client: live where there is a display (close its window to go on), otherwise
+    # headless under an X server of its own, a top view and a view from astern of the own ship.
+    local view="$bin/tools/wake-view/wake-view"
+    if [ -x "$view" ]; then
+        if [ -n "${DISPLAY:-}" ] && [ -z "${WAKE_DEMO_HEADLESS:-}" ]; then
+            log "wake-view: the live viewer (keys: wake-view --help; Q quits)"
+            "$view" "$stream" || true
+        else
+            tests/render/xvfb.sh "$view" "$stream" --screenshot "$out/view-top.png" \
+                --camera top --after-frames 10 > "$out/view.log"
+            tests/render/xvfb.sh "$view" "$stream" --screenshot "$out/view-follow.png" \
+                --camera follow:own --after-frames 10 >> "$out/view.log"
+        fi
+    fi
     kill -TERM "${pids[@]}" 2>/dev/null
     wait 2>/dev/null
     trap - EXIT
@@ -112,6 +126,10 @@ demo() {
     echo "harbour scenario, 30 s through waked at 60 Hz:"
     echo "  top view (waked, as wake-tap received it): $out/harbour.png"
     echo "  top view (model alone, wake-snapshot):     $out/harbour-model.png"
+    if [ -f "$out/view-top.png" ]; then
+        echo "  wake-view, top view:                       $out/view-top.png"
+        echo "  wake-view, following the own ship:         $out/view-follow.png"
+    fi
     echo "  last frame: $(tail -n 1 "$out/tap.jsonl" | cut -c1-600)"
     echo "  logs: $out/waked.log, $out/bridge-sim.log"
 }

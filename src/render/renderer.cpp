@@ -80,6 +80,26 @@ void set_float(const gl::Program& p, const char* name, float v) {
     glUniform1f(gl::uniform(p, name), v);
 }
 
+/// The state both point passes draw in: blended over what is there, depth-tested against the
+/// hulls without writing depth, sizes from the vertex shader.
+void begin_points(const gl::Program& program) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glUseProgram(program.id());
+}
+
+void draw_points(const ParticleBuffer& particles) {
+    glBindVertexArray(particles.vertex_array());
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(particles.size()));
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
 }  // namespace
 
 Renderer::Renderer() {
@@ -95,6 +115,7 @@ Renderer::Renderer() {
     const std::string probe = with_particle_inputs(shaders::probe_vertex);
     static const char* const probe_varyings[] = {"o_position", "o_drawn"};
     build(probe_, {probe.c_str(), nullptr, nullptr, probe_varyings, 2});
+    build(bare_, {shaders::bare_vertex, nullptr, shaders::bare_fragment});
 
     empty_vao_ = gl::make_vertex_array();
     const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
@@ -199,31 +220,36 @@ void Renderer::draw(const std::vector<ViewVessel>& vessels, const ParticleBuffer
     glDrawArrays(GL_TRIANGLES, 0, 6);
     draw_hulls(vessels, view);
 
-    // The wakes: blended sprites, tested against the hulls' depth, writing none.
-    if (particles.size() > 0) {
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
-        glEnable(GL_PROGRAM_POINT_SIZE);
-        glUseProgram(sprites_.id());
-        glUniform1ui(gl::uniform(sprites_, "u_tick"), o.tick);
-        set_float(sprites_, "u_frac", o.frac);
-        set_float(sprites_, "u_step_s", o.step_s);
-        set_mat4(sprites_, "u_view_proj", view.view_proj);
-        set_vec3(sprites_, "u_eye", view.eye);
-        set_vec3(sprites_, "u_shift", glm::vec3{view.shift});
-        set_float(sprites_, "u_px_per_m_at_1m", view.px_per_m_at_1m);
-        set_float(sprites_, "u_ortho_px_per_m", view.ortho_px_per_m);
-        glUniform1i(gl::uniform(sprites_, "u_plain"), o.plain_spray ? 1 : 0);
-        particles.bind_generations(GL_TEXTURE0);
-        glUniform1i(gl::uniform(sprites_, "u_generations"), 0);
-        glBindVertexArray(particles.vertex_array());
-        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(particles.size()));
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
-    }
+    draw_sprites(particles, view, o);
     glBindVertexArray(0);
     glUseProgram(0);
+}
+
+void Renderer::draw_sprites(const ParticleBuffer& particles, const CameraView& view,
+                            const DrawOptions& o) {
+    if (particles.size() == 0) return;
+    begin_points(sprites_);
+    glUniform1ui(gl::uniform(sprites_, "u_tick"), o.tick);
+    set_float(sprites_, "u_frac", o.frac);
+    set_float(sprites_, "u_step_s", o.step_s);
+    set_mat4(sprites_, "u_view_proj", view.view_proj);
+    set_vec3(sprites_, "u_eye", view.eye);
+    set_vec3(sprites_, "u_shift", glm::vec3{view.shift});
+    set_float(sprites_, "u_px_per_m_at_1m", view.px_per_m_at_1m);
+    set_float(sprites_, "u_ortho_px_per_m", view.ortho_px_per_m);
+    glUniform1i(gl::uniform(sprites_, "u_plain"), o.plain_spray ? 1 : 0);
+    particles.bind_generations(GL_TEXTURE0);
+    glUniform1i(gl::uniform(sprites_, "u_generations"), 0);
+    draw_points(particles);
+}
+
+void Renderer::draw_bare_points(const ParticleBuffer& particles, const CameraView& view,
+                                float point_px) {
+    if (particles.size() == 0) return;
+    begin_points(bare_);
+    set_mat4(bare_, "u_view_proj", view.view_proj);
+    set_float(bare_, "u_point_px", point_px);
+    draw_points(particles);
 }
 
 std::vector<Renderer::Probe> Renderer::probe(const ParticleBuffer& particles,

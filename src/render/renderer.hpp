@@ -33,6 +33,13 @@ public:
     void draw(const std::vector<ViewVessel>& vessels, const ParticleBuffer& particles,
               const CameraView& view, int width, int height, const DrawOptions& options);
 
+    /// The particles alone, over whatever the framebuffer holds (draw() calls it last).
+    void draw_sprites(const ParticleBuffer& particles, const CameraView& view,
+                      const DrawOptions& options);
+    /// The same points as a bare glDrawArrays(GL_POINTS): their launch positions, static, one
+    /// size, one colour, blended alike: the baseline the sprite pass is measured against.
+    void draw_bare_points(const ParticleBuffer& particles, const CameraView& view, float point_px);
+
     /// Positions of particles [0, particles.size()) at options.tick + frac as the sprite shader
     /// evaluates them, with whether each is drawn (transform feedback: tests compare them with
     /// the CPU evaluator).
@@ -46,7 +53,7 @@ public:
 private:
     void draw_hulls(const std::vector<ViewVessel>& vessels, const CameraView& view);
 
-    gl::Program sky_, sea_, hull_, sprites_, probe_;
+    gl::Program sky_, sea_, hull_, sprites_, probe_, bare_;
     gl::VertexArray empty_vao_;
     gl::Buffer sea_vbo_;
     gl::VertexArray sea_vao_;

@@ -53,3 +53,10 @@ if(TARGET waked AND TARGET wake_bridge_sim_lib)
     add_dependencies(wake-bench-fleet waked)
     wake_target_defaults(wake-bench-fleet)
 endif()
+
+# The viewer's sprite pass beside a bare point draw (run under tests/render/xvfb.sh headless).
+if(TARGET wake_render)
+    add_executable(wake-bench-view view_bench.cpp)
+    target_link_libraries(wake-bench-view PRIVATE wake::render CLI11::CLI11)
+    wake_target_defaults(wake-bench-view)
+endif()

@@ -4,8 +4,6 @@
 // (client::position_at), read back with transform feedback; then pictures of a synthetic
 // scene: the wake lies behind the hull, and the sea and sky are drawn.
 #include <epoxy/gl.h>
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +15,7 @@
 #include "render/camera.hpp"
 #include "render/particle_buffer.hpp"
 #include "render/renderer.hpp"
+#include "render/window.hpp"
 #include "stream/client/births.hpp"
 
 namespace wake::render {
@@ -26,20 +25,11 @@ namespace {
 class Context : public ::testing::Environment {
 public:
     void SetUp() override {
-        ASSERT_EQ(glfwInit(), GLFW_TRUE) << "no display: run under tests/render/xvfb.sh";
-        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-        glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-        glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-        glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-        window_ = glfwCreateWindow(64, 64, "gl_test", nullptr, nullptr);
-        ASSERT_NE(window_, nullptr) << "no OpenGL 3.3 core context";
-        glfwMakeContextCurrent(window_);
+        std::string why;
+        window_ = open_gl_window(64, 64, "gl_test", false, why);
+        ASSERT_NE(window_, nullptr) << why;
     }
-    void TearDown() override {
-        if (window_ != nullptr) glfwDestroyWindow(window_);
-        glfwTerminate();
-    }
+    void TearDown() override { close_gl_window(window_); }
 
 private:
     GLFWwindow* window_ = nullptr;

@@ -72,12 +72,14 @@ TEST(WakeView, ATopViewShowsTheWakeAsternOfTheShip) {
                   png, "--after-frames", "3", "--camera", "top", "--top-half-m", "120", "--size",
                   "640x480", "--no-hud", "--timeout", "20"},
                  (w.dir / "view.log").string()};
-    const auto said = view.read_line(60s);
+    std::optional<std::string> said;
+    while ((said = view.read_line(60s)) && !said->starts_with("wake-view: wrote ")) {
+    }
     const auto status = view.wait_exit(30s);
     ASSERT_TRUE(status.has_value()) << "wake-view did not exit";
     ASSERT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0)
         << (said ? *said : std::string{"(nothing on stdout)"});
-    ASSERT_TRUE(said && said->starts_with("wake-view: wrote ")) << *said;
+    ASSERT_TRUE(said.has_value());
     const Picture p = load(png);
     ASSERT_EQ(p.width, 640);
     ASSERT_EQ(p.height, 480);
@@ -110,6 +112,65 @@ TEST(WakeView, ATopViewShowsTheWakeAsternOfTheShip) {
     }
     EXPECT_GT(astern, 500) << png;
     EXPECT_LT(ahead, astern / 100 + 5) << png;
+    if (::testing::Test::HasFailure()) w.keep_dir = true;
+}
+
+/// The next line of `p` that starts with `prefix`, within `timeout`.
+std::optional<std::string> line_starting(Process& p, const std::string& prefix,
+                                         std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
+        const auto line = p.read_line(left);
+        if (!line) return std::nullopt;
+        if (line->starts_with(prefix)) return line;
+    }
+    return std::nullopt;
+}
+
+/// waked on a given stream port (the one a viewer is connecting to), and its source's port.
+std::uint16_t start_on(std::unique_ptr<Process>& proc, const std::filesystem::path& dir,
+                       std::uint16_t stream_port) {
+    proc = std::make_unique<Process>(
+        std::vector<std::string>{WAKED_BIN, "--config", (dir / "waked.toml").string(), "--source",
+                                 "udp://127.0.0.1:0", "--stream",
+                                 "tcp://127.0.0.1:" + std::to_string(stream_port), "--metrics",
+                                 "http://127.0.0.1:0"},
+        (dir / "again.log").string());
+    const auto line = proc->read_line(10s);
+    if (!line) return 0;
+    const auto at = line->find("sources=udp://127.0.0.1:");
+    if (at == std::string::npos) return 0;
+    return static_cast<std::uint16_t>(std::stoi(line->substr(at + 24)));
+}
+
+// A viewer left running while the daemon restarts: it says it lost the stream, connects again
+// by itself and shows the fleet of the new daemon; SIGTERM ends it cleanly.
+TEST(WakeView, ItKeepsRunningThroughADaemonRestartAndShowsTheFleetAgain) {
+    WakedProcess w = start_waked(WAKED_BIN);
+    ASSERT_NE(w.stream_port, 0);
+    UdpSender{w.source_port}.send(own_ship_datagram(90.0, 12.0));
+    Process view{
+        {WAKE_VIEW_BIN, "tcp://127.0.0.1:" + std::to_string(w.stream_port), "--size", "320x240"},
+        (w.dir / "view.log").string()};
+    ASSERT_TRUE(line_starting(view, "wake-view: connected to", 20s));
+    ASSERT_TRUE(line_starting(view, "wake-view: fleet of 1 vessels", 20s));
+    const std::uint16_t port = w.stream_port;
+    w.proc->signal(SIGTERM);
+    ASSERT_TRUE(w.proc->wait_exit(10s).has_value());
+    ASSERT_TRUE(line_starting(view, "wake-view: connecting", 20s)) << "the loss not said";
+    EXPECT_TRUE(view.running());
+    std::unique_ptr<Process> again;
+    const std::uint16_t source = start_on(again, w.dir, port);
+    ASSERT_NE(source, 0) << "waked did not start again on port " << port;
+    UdpSender{source}.send(own_ship_datagram(180.0, 8.0));
+    ASSERT_TRUE(line_starting(view, "wake-view: connected to", 20s));
+    ASSERT_TRUE(line_starting(view, "wake-view: fleet of 1 vessels", 20s));
+    view.signal(SIGTERM);
+    const auto status = view.wait_exit(10s);
+    ASSERT_TRUE(status.has_value());
+    EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
     if (::testing::Test::HasFailure()) w.keep_dir = true;
 }
 

@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -26,11 +27,17 @@
 #include "render/hud.hpp"
 #include "render/particle_buffer.hpp"
 #include "render/renderer.hpp"
+#include "render/window.hpp"
 #include "stream_reader.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t stop_requested = 0;
+void on_signal(int) {
+    stop_requested = 1;
+}
 
 struct Input {
     wake::render::CameraState* camera = nullptr;
@@ -187,39 +194,21 @@ int main(int argc, char** argv) {
     }
     const bool headless = !screenshot.empty();
 
-    if (glfwInit() != GLFW_TRUE) {
-        const char* why = nullptr;
-        glfwGetError(&why);
-        std::cerr << "wake-view: no display: " << (why != nullptr ? why : "glfwInit failed")
-                  << " (run it under Xvfb, e.g. xvfb-run, for --screenshot)\n";
-        return 1;
-    }
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    if (headless) glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-    GLFWwindow* window = glfwCreateWindow(width, height, "wake-view", nullptr, nullptr);
+    std::string why;
+    GLFWwindow* window = wake::render::open_gl_window(width, height, "wake-view", !headless, why);
     if (window == nullptr) {
-        const char* why = nullptr;
-        glfwGetError(&why);
-        std::cerr << "wake-view: no OpenGL 3.3 core context: " << (why != nullptr ? why : "?")
-                  << '\n';
-        glfwTerminate();
+        std::cerr << "wake-view: " << why << '\n';
         return 1;
     }
-    glfwMakeContextCurrent(window);
     glfwSwapInterval(headless ? 0 : 1);
 
     int status = 0;
     {
         wake::render::Renderer renderer;
         wake::render::ParticleBuffer particles{max_particles};
-        std::string why;
         if (!renderer.ok(&why) || !particles.ok(&why)) {
             std::cerr << "wake-view: a shader did not build: " << why << '\n';
-            glfwDestroyWindow(window);
-            glfwTerminate();
+            wake::render::close_gl_window(window);
             return 1;
         }
         std::unique_ptr<wake::render::OffscreenTarget> target;
@@ -257,8 +246,15 @@ int main(int argc, char** argv) {
         double bytes_per_s = 0.0;
         wake::render::HudFigures figures;
         figures.source = parsed.uri->to_string();
+        // What changes, one line each on stdout, for scripts and tests: the connection's state
+        // and the fleet's size.
+        bool said_connected = false;
+        std::size_t said_vessels = 0;
+        bool said_any = false;
 
-        while (glfwWindowShouldClose(window) == GLFW_FALSE) {
+        std::signal(SIGTERM, on_signal);
+        std::signal(SIGINT, on_signal);
+        while (glfwWindowShouldClose(window) == GLFW_FALSE && stop_requested == 0) {
             glfwPollEvents();
             incoming.clear();
             reader.take(incoming);
@@ -268,6 +264,7 @@ int main(int argc, char** argv) {
                     // a live set.
                     feed.reset();
                     connection = in.connection;
+                    said_vessels = 0;
                 }
                 if (in.message.has_fleet()) feed.take(in.message.fleet());
                 if (in.message.has_births()) {
@@ -323,6 +320,17 @@ int main(int argc, char** argv) {
             }
             figures.connected = reader.connected();
             figures.connection = reader.state();
+            if (!said_any || figures.connected != said_connected) {
+                std::cout << "wake-view: " << (figures.connected ? "connected to " : "")
+                          << (figures.connected ? figures.source : figures.connection) << std::endl;
+                said_connected = figures.connected;
+                said_any = true;
+            }
+            if (feed.in_step() && feed.vessels().size() != said_vessels) {
+                said_vessels = feed.vessels().size();
+                std::cout << "wake-view: fleet of " << said_vessels << " vessels at tick "
+                          << feed.tick() << std::endl;
+            }
             figures.fps = fps;
             figures.frame_ms = frame_ms;
             figures.bytes_per_s = bytes_per_s;
@@ -372,7 +380,6 @@ int main(int argc, char** argv) {
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
     }
-    glfwDestroyWindow(window);
-    glfwTerminate();
+    wake::render::close_gl_window(window);
     return status;
 }

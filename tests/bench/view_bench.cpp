@@ -1,0 +1,139 @@
+// wake-bench-view: the viewer's frame time against a bare draw of as many points.
+//
+// For each particle count, a frame of the sprite pass (every particle evaluated in the vertex
+// shader from its launch state, sized by distance and age, faded, coloured, soft and round)
+// beside a bare glDrawArrays(GL_POINTS) of the same buffer's launch positions at the sprites'
+// mean size, blended alike, into the same offscreen target, in the same run; then the ratio,
+// which says what the evaluation costs beyond drawing. The particles are a harbour's wakes
+// spread over 1.5 km, seen from the orbit camera; their ages are spread over their lives.
+// Run under tests/render/xvfb.sh where there is no display (Mesa's llvmpipe, software), or on
+// a machine with a GPU. Prints the GL renderer it ran on.
+#include <epoxy/gl.h>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/particle_buffer.hpp"
+#include "render/renderer.hpp"
+#include "render/window.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+/// The median of `frames` frames of `draw`, each finished (glFinish) before the next.
+template <class Draw>
+double frame_ms(int frames, Draw draw) {
+    draw();  // warm: shaders compiled, buffers resident
+    glFinish();
+    std::vector<double> ms;
+    for (int i = 0; i < frames; ++i) {
+        const auto t0 = Clock::now();
+        draw();
+        glFinish();
+        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    return median(ms);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Frame time of the viewer's sprites beside a bare point draw"};
+    std::vector<std::size_t> counts = {54000, 200000, 1000000, 4000000};
+    int width = 1280;
+    int height = 720;
+    int frames = 9;
+    app.add_option("--particles", counts, "particle counts")->capture_default_str();
+    app.add_option("--width", width)->capture_default_str();
+    app.add_option("--height", height)->capture_default_str();
+    app.add_option("--frames", frames, "frames timed per figure (the median is printed)")
+        ->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+
+    std::string why;
+    GLFWwindow* window = wake::render::open_gl_window(64, 64, "wake-bench-view", false, why);
+    if (window == nullptr) {
+        std::fprintf(stderr, "wake-bench-view: %s\n", why.c_str());
+        return 1;
+    }
+    std::printf("renderer: %s (%s), %dx%d, median of %d frames\n",
+                reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
+                reinterpret_cast<const char*>(glGetString(GL_VERSION)), width, height, frames);
+    std::printf("%10s %12s %12s %8s\n", "particles", "sprites ms", "bare ms", "ratio");
+    {
+        wake::render::Renderer renderer;
+        wake::render::OffscreenTarget target{width, height};
+        if (!renderer.ok(&why)) {
+            std::fprintf(stderr, "wake-bench-view: %s\n", why.c_str());
+            return 1;
+        }
+        wake::render::CameraState camera;
+        camera.mode = wake::render::CameraMode::orbit;
+        camera.distance_m = 1800.0;
+        camera.pitch_deg = 35.0;
+        camera.target = glm::dvec2{0.0, 0.0};
+        const wake::render::CameraView view = camera_view(camera, {}, width, height);
+        constexpr std::uint32_t tick = 10000;
+        for (const std::size_t n : counts) {
+            wake::render::ParticleBuffer buffer{n, n};
+            const std::vector<std::uint32_t> generations = {0};
+            buffer.set_generations(generations);
+            std::mt19937 rng{static_cast<std::uint32_t>(n)};
+            std::uniform_real_distribution<float> u{-750.0F, 750.0F};
+            std::uniform_real_distribution<float> speed{-1.5F, 1.5F};
+            std::vector<wake::render::GpuParticle> ps(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto life = static_cast<std::uint32_t>(60 + rng() % 1140);
+                const auto age = static_cast<std::uint32_t>(rng() % life);
+                ps[i] = {u(rng),
+                         u(rng),
+                         0.3F,
+                         speed(rng),
+                         speed(rng),
+                         1.0F,
+                         -9.81F,
+                         tick - age,
+                         tick - age + life,
+                         wake::render::vessel_tag(0, 0),
+                         static_cast<std::uint32_t>(i % 3)};
+            }
+            buffer.append(ps, tick, n);
+            wake::render::DrawOptions o;
+            o.tick = tick;
+            target.bind();
+            glViewport(0, 0, width, height);
+            const auto clear = [] {
+                glClearColor(0.1F, 0.2F, 0.3F, 1.0F);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            };
+            // The sprites' size at the camera's distance: what the bare points are drawn at.
+            const float point_px =
+                std::clamp(1.2F * 1.75F * view.px_per_m_at_1m / 1800.0F, 1.0F, 64.0F);
+            const int f = n >= 1000000 ? std::max(3, frames / 3) : frames;
+            const double sprites = frame_ms(f, [&] {
+                clear();
+                renderer.draw_sprites(buffer, view, o);
+            });
+            const double bare = frame_ms(f, [&] {
+                clear();
+                renderer.draw_bare_points(buffer, view, point_px);
+            });
+            std::printf("%10zu %12.2f %12.2f %8.3f\n", n, sprites, bare, sprites / bare);
+            std::fflush(stdout);
+        }
+    }
+    wake::render::close_gl_window(window);
+    return 0;
+}
