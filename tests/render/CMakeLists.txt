@@ -25,3 +25,20 @@ set_target_properties(render_view_test PROPERTIES
     CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
 gtest_discover_tests(render_view_test PROPERTIES LABELS render TIMEOUT 120
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The model's wakes drawn: picture checks and the golden image (tests/render/golden/).
+add_executable(render_scene_test scene_test.cpp)
+target_link_libraries(render_scene_test PRIVATE wake::render wake::model PkgConfig::STB
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(render_scene_test PRIVATE WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           STB_IMAGE_IMPLEMENTATION)
+wake_target_defaults(render_scene_test)
+set_target_properties(render_scene_test PROPERTIES
+    CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
+gtest_discover_tests(render_scene_test PROPERTIES LABELS render TIMEOUT 120
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Rewrites the golden image from this build (say why in the commit that changes it).
+add_custom_target(regold-render
+    COMMAND ${CMAKE_COMMAND} -E env WAKE_REGOLD=1 ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh
+            $<TARGET_FILE:render_scene_test> --gtest_filter=RenderScene.*Golden*
+    DEPENDS render_scene_test VERBATIM)

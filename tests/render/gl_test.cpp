@@ -11,31 +11,15 @@
 #include <vector>
 
 #include "births_messages.hpp"
+#include "gl_context.hpp"
 #include "render/births_feed.hpp"
 #include "render/camera.hpp"
 #include "render/particle_buffer.hpp"
 #include "render/renderer.hpp"
-#include "render/window.hpp"
 #include "stream/client/births.hpp"
 
 namespace wake::render {
 namespace {
-
-/// A hidden window's GL 3.3 core context, current for the test.
-class Context : public ::testing::Environment {
-public:
-    void SetUp() override {
-        std::string why;
-        window_ = open_gl_window(64, 64, "gl_test", false, why);
-        ASSERT_NE(window_, nullptr) << why;
-    }
-    void TearDown() override { close_gl_window(window_); }
-
-private:
-    GLFWwindow* window_ = nullptr;
-};
-
-const ::testing::Environment* const context = ::testing::AddGlobalTestEnvironment(new Context);
 
 GpuParticle particle(float x, std::uint32_t birth, std::uint32_t death, std::uint32_t tag,
                      std::uint32_t emitter = 0) {
