@@ -6,6 +6,10 @@
 
 #include <string>
 
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include "render/window.hpp"
 
 namespace wake::render::testing {
@@ -17,7 +21,12 @@ public:
         window_ = open_gl_window(64, 64, "render test", false, why);
         ASSERT_NE(window_, nullptr) << why;
     }
-    void TearDown() override { close_gl_window(window_); }
+    // The window goes; GLFW stays initialised until the process exits: glfwTerminate unloads
+    // Mesa's driver, which leaves 112 bytes behind that LeakSanitizer (the dev preset) then
+    // reports from an unknown module. Everything the tests themselves allocate is checked.
+    void TearDown() override {
+        if (window_ != nullptr) glfwDestroyWindow(window_);
+    }
 
 private:
     GLFWwindow* window_ = nullptr;

@@ -39,6 +39,18 @@ Picture load(const std::string& path) {
     return p;
 }
 
+/// wake-view with `args`. In a sanitizer build its exit would report the 112 bytes Mesa's
+/// driver leaves when GLFW unloads it (from a module LeakSanitizer cannot name), so leak
+/// checking is off for wake-view alone; the render library's own allocations are checked by
+/// render_gl_test and render_scene_test.
+std::unique_ptr<Process> start_view(std::vector<std::string> args, const std::string& log) {
+    args.insert(args.begin(), WAKE_VIEW_BIN);
+    ::setenv("LSAN_OPTIONS", "detect_leaks=0", 1);
+    auto p = std::make_unique<Process>(args, log);
+    ::unsetenv("LSAN_OPTIONS");
+    return p;
+}
+
 /// Waits on the stream until its tick is `ticks` past the first one seen.
 bool wait_ticks(std::uint16_t port, std::uint64_t ticks) {
     asio::io_context io;
@@ -68,10 +80,11 @@ TEST(WakeView, ATopViewShowsTheWakeAsternOfTheShip) {
     ASSERT_TRUE(feed.send(own_ship_datagram(90.0, 12.0)));
     ASSERT_TRUE(wait_ticks(w.stream_port, 180));
     const std::string png = (w.dir / "top.png").string();
-    Process view{{WAKE_VIEW_BIN, "tcp://127.0.0.1:" + std::to_string(w.stream_port), "--screenshot",
-                  png, "--after-frames", "3", "--camera", "top", "--top-half-m", "120", "--size",
-                  "640x480", "--no-hud", "--timeout", "20"},
-                 (w.dir / "view.log").string()};
+    auto started = start_view({"tcp://127.0.0.1:" + std::to_string(w.stream_port), "--screenshot",
+                               png, "--after-frames", "3", "--camera", "top", "--top-half-m", "120",
+                               "--size", "640x480", "--no-hud", "--timeout", "20"},
+                              (w.dir / "view.log").string());
+    Process& view = *started;
     std::optional<std::string> said;
     while ((said = view.read_line(60s)) && !said->starts_with("wake-view: wrote ")) {
     }
@@ -151,9 +164,10 @@ TEST(WakeView, ItKeepsRunningThroughADaemonRestartAndShowsTheFleetAgain) {
     WakedProcess w = start_waked(WAKED_BIN);
     ASSERT_NE(w.stream_port, 0);
     UdpSender{w.source_port}.send(own_ship_datagram(90.0, 12.0));
-    Process view{
-        {WAKE_VIEW_BIN, "tcp://127.0.0.1:" + std::to_string(w.stream_port), "--size", "320x240"},
-        (w.dir / "view.log").string()};
+    auto started =
+        start_view({"tcp://127.0.0.1:" + std::to_string(w.stream_port), "--size", "320x240"},
+                   (w.dir / "view.log").string());
+    Process& view = *started;
     ASSERT_TRUE(line_starting(view, "wake-view: connected to", 20s));
     ASSERT_TRUE(line_starting(view, "wake-view: fleet of 1 vessels", 20s));
     const std::uint16_t port = w.stream_port;
@@ -186,9 +200,10 @@ TEST(WakeView, NoDaemonIsSaidAndTheScreenshotGivesUp) {
     ::close(fd);
     const std::string port = std::to_string(ntohs(a.sin_port));
     const std::string dir = std::filesystem::temp_directory_path() / "wake-view-nodaemon.png";
-    Process view{{WAKE_VIEW_BIN, "tcp://127.0.0.1:" + port, "--screenshot", dir, "--timeout", "1",
-                  "--size", "64x64"},
-                 "/dev/null"};
+    auto started = start_view(
+        {"tcp://127.0.0.1:" + port, "--screenshot", dir, "--timeout", "1", "--size", "64x64"},
+        "/dev/null");
+    Process& view = *started;
     const auto status = view.wait_exit(20s);
     ASSERT_TRUE(status.has_value());
     EXPECT_TRUE(WIFEXITED(*status));
@@ -199,9 +214,8 @@ TEST(WakeView, NoDaemonIsSaidAndTheScreenshotGivesUp) {
 TEST(WakeView, BadArgumentsExitTwo) {
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"--camera", "sideways"}, {"--size", "12"}, {"not-a-uri"}}) {
-        std::vector<std::string> argv{WAKE_VIEW_BIN};
-        argv.insert(argv.end(), args.begin(), args.end());
-        Process view{argv, "/dev/null"};
+        auto started = start_view(args, "/dev/null");
+        Process& view = *started;
         const auto status = view.wait_exit(10s);
         ASSERT_TRUE(status.has_value());
         EXPECT_EQ(WEXITSTATUS(*status), 2) << args[0];
