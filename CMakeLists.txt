@@ -48,6 +48,10 @@ add_subdirectory(src/daemon)
 if(WAKE_BUILD_RENDER)
     add_subdirectory(src/render)
     add_subdirectory(tools/wake-view)
+    # waked --view: the same renderer on the daemon's own ticks (the daemon's library itself
+    # never includes GL; only its executable links the renderer).
+    target_link_libraries(waked PRIVATE wake::render)
+    target_compile_definitions(waked PRIVATE WAKE_HAVE_VIEW=1)
 endif()
 add_subdirectory(tools/wake-snapshot)
 add_subdirectory(tools/wake-tap)

@@ -7,7 +7,10 @@
 
 #include "config/config_error.hpp"
 #include "daemon/protobuf_log.hpp"
+#include "stream/births_encoder.hpp"
+#include "stream/encoder.hpp"
 #include "stream/stream_uri.hpp"
+#include "wake/v1/stream.pb.h"
 
 namespace wake::daemon {
 
@@ -289,7 +292,8 @@ void Daemon::tick() {
     // what the clients that take this tick ask for (positions for full frames, launch states
     // for births, live sets for a births client that starts or lost ticks).
     const model::GeoFrame* frame = tracker_.frame();
-    const bool fill = frame != nullptr && stream_->client_count() > 0;
+    const bool fill =
+        frame != nullptr && (stream_->client_count() > 0 || tick_listener_ != nullptr);
     if (fill) {
         // No frame given: the plane's lat/lon are only near the origin exact; the tracker's
         // are exact everywhere.
@@ -354,7 +358,14 @@ void Daemon::tick() {
         snapshot_.tick = fleet_.tick_count();
         snapshot_.step_s = fleet_.clock().dt_s();
     }
-    const stream::SnapshotContent content = stream_->publish_fleet(snapshot_);
+    stream::SnapshotContent content = stream_->publish_fleet(snapshot_);
+    // The daemon's own view takes births every tick, and live sets when it starts or lost some.
+    const bool to_listener = fill && tick_listener_ != nullptr;
+    const bool listener_live_set = to_listener && tick_listener_->wants_live_set();
+    if (to_listener) {
+        content.births = true;
+        content.live_sets = content.live_sets || listener_live_set;
+    }
     phase_done(TickPhase::fleet_state);
     // The second half: births and deaths, and each vessel's births gathered for the stream
     // right after it is born them, on the same worker; then the full frames.
@@ -383,6 +394,14 @@ void Daemon::tick() {
     }
     phase_done(TickPhase::gather);
     stream_->publish_particles(snapshot_);
+    if (to_listener) {
+        v1::ServerMessage fleet;
+        v1::ServerMessage births;
+        stream::encode_fleet_state(snapshot_, {}, *fleet.mutable_fleet());
+        stream::encode_births_frame(snapshot_, {}, {stream::Encoding::float32, 0.0F},
+                                    listener_live_set, *births.mutable_births());
+        tick_listener_->on_tick(fleet, births);
+    }
     phase_done(TickPhase::encode);
     const auto t1 = std::chrono::steady_clock::now();
     last_tick_work_ = t1 - work_t0;

@@ -39,6 +39,10 @@
 #include "stream/snapshot.hpp"
 #include "stream/stream_server.hpp"
 
+namespace wake::v1 {
+class ServerMessage;
+}  // namespace wake::v1
+
 namespace wake::daemon {
 
 /// Tick durations, for the metrics histogram (upper bounds in seconds).
@@ -53,6 +57,20 @@ inline constexpr std::size_t tick_phase_count = 5;
                                                      "encode"};
     return names[static_cast<std::size_t>(p)];
 }
+
+/// Takes each tick's FleetState and BirthsFrame of every vessel (FLOAT32 launch states), as a
+/// births subscriber would get them, on the daemon's thread, without a socket: the daemon's own
+/// view (waked --view). Nothing is made for it before the world frame has its origin.
+class TickListener {
+public:
+    virtual ~TickListener() = default;
+    /// Whether the next BirthsFrame should be a live-set snapshot (at first, and after the
+    /// listener dropped ticks); asked once a tick.
+    [[nodiscard]] virtual bool wants_live_set() = 0;
+    /// The tick's messages, each a ServerMessage with its `fleet` or `births` set; the listener
+    /// may move from them.
+    virtual void on_tick(v1::ServerMessage& fleet, v1::ServerMessage& births) = 0;
+};
 
 class Daemon {
 public:
@@ -69,6 +87,9 @@ public:
     void reload();
 
     [[nodiscard]] std::string metrics_text() const;
+    /// Before start(): every tick's messages also go to `listener` (null: none), which outlives
+    /// the daemon's ticks.
+    void set_tick_listener(TickListener* listener) noexcept { tick_listener_ = listener; }
 
 private:
     void await_signal();
@@ -114,6 +135,7 @@ private:
     std::uint64_t overruns_ = 0;
     std::uint64_t skipped_ticks_ = 0;
     stream::FrameBuild frame_build_{stream::FrameBuild::on_a_thread};  // a full frame under way
+    TickListener* tick_listener_ = nullptr;
     std::uint64_t frames_built_ = 0;
     std::uint64_t frame_build_steps_ = 0;
     std::uint64_t removed_seen_ = 0;

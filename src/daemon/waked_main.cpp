@@ -15,6 +15,36 @@
 #include "config/config_error.hpp"
 #include "daemon/daemon.hpp"
 #include "daemon/protobuf_log.hpp"
+#ifdef WAKE_HAVE_VIEW
+#include <asio/post.hpp>
+
+#include <atomic>
+#include <thread>
+
+#include "render/camera.hpp"
+#include "render/viewer.hpp"
+#include "wake/v1/stream.pb.h"
+#endif
+
+#ifdef WAKE_HAVE_VIEW
+namespace {
+
+/// The daemon's ticks into the view's queue.
+class ViewListener : public wake::daemon::TickListener {
+public:
+    explicit ViewListener(wake::render::MessageQueue& queue) : queue_(queue) {}
+    bool wants_live_set() override { return queue_.take_live_set_request(); }
+    void on_tick(wake::v1::ServerMessage& fleet, wake::v1::ServerMessage& births) override {
+        queue_.push(std::move(fleet));
+        queue_.push(std::move(births));
+    }
+
+private:
+    wake::render::MessageQueue& queue_;
+};
+
+}  // namespace
+#endif
 
 int main(int argc, char** argv) {
     // A tick's frames are buffers of hundreds of kilobytes to tens of megabytes, made and
@@ -35,7 +65,54 @@ int main(int argc, char** argv) {
     app.add_option("--stream", stream, "stream endpoint, tcp://HOST:PORT");
     app.add_option("--metrics", metrics, "metrics endpoint, http://HOST:PORT, or \"\" for none");
     app.add_option("--log-level", log_level, "debug, info, warn or error");
+    // The daemon's own view: the renderer of wake-view on the daemon's ticks, in-process.
+    bool view = false;
+    std::string view_screenshot;
+    int view_after_frames = 30;
+    std::string view_camera = "top";
+    std::string view_size = "1280x720";
+    app.add_flag("--view", view, "open a window drawing the fleet and its wakes (as wake-view)");
+    app.add_option("--view-screenshot", view_screenshot,
+                   "with --view: draw headless, write this PNG once, and go on without a window");
+    app.add_option("--view-after-frames", view_after_frames,
+                   "with --view-screenshot: frames drawn once the fleet's particles arrived")
+        ->check(CLI::Range(1, 100000));
+    app.add_option("--view-camera", view_camera, "with --view: top, orbit, follow or follow:KEY");
+    app.add_option("--view-size", view_size, "with --view: window or picture size, WxH");
+    bool view_no_hud = false;
+    app.add_flag("--view-no-hud", view_no_hud, "with --view: no labels or panels");
     CLI11_PARSE(app, argc, argv);
+    if (!view_screenshot.empty()) view = true;
+#ifndef WAKE_HAVE_VIEW
+    if (view) {
+        std::cerr << "--view: this waked was built without the viewer (WAKE_BUILD_RENDER=OFF)\n";
+        return 2;
+    }
+#else
+    wake::render::ViewerOptions view_options;
+    if (view) {
+        const auto camera = wake::render::parse_camera(view_camera);
+        if (!camera) {
+            std::cerr << "--view-camera: expected top, orbit, follow or follow:KEY, got '"
+                      << view_camera << "'\n";
+            return 2;
+        }
+        if (std::sscanf(view_size.c_str(), "%dx%d", &view_options.width, &view_options.height) !=
+                2 ||
+            view_options.width < 16 || view_options.height < 16 || view_options.width > 8192 ||
+            view_options.height > 8192) {
+            std::cerr << "--view-size: expected WxH between 16x16 and 8192x8192, got '" << view_size
+                      << "'\n";
+            return 2;
+        }
+        view_options.name = "waked view";
+        view_options.source_label = "in-process";
+        view_options.camera = *camera;
+        view_options.screenshot = view_screenshot;
+        view_options.after_frames = view_after_frames;
+        view_options.no_hud = view_no_hud;
+    }
+#endif
 
     // Logs go to stderr; stdout carries only the readiness line.
     auto logger = spdlog::stderr_color_mt("waked");
@@ -64,6 +141,11 @@ int main(int argc, char** argv) {
 
     asio::io_context io{1};
     wake::daemon::Daemon daemon{io, std::move(config)};
+#ifdef WAKE_HAVE_VIEW
+    wake::render::MessageQueue view_queue;
+    ViewListener listener{view_queue};
+    if (view) daemon.set_tick_listener(&listener);
+#endif
     std::string error;
     // A listener that cannot be had (port in use, address not local) is a start-up error
     // like a configuration error: status 2, naming the URI and why, and nothing left open.
@@ -72,6 +154,27 @@ int main(int argc, char** argv) {
         return 2;
     }
     std::cout << daemon.ready_line() << std::endl;
+#ifdef WAKE_HAVE_VIEW
+    if (view) {
+        // The view needs the main thread (GLFW's windows and events live there): the daemon
+        // runs on another. Closing the window stops the daemon; the daemon stopping (SIGTERM)
+        // closes the window. A screenshot's view ends once written, and the daemon goes on.
+        std::atomic<bool> stopped{false};
+        std::thread daemon_thread{[&] {
+            io.run();
+            stopped = true;
+        }};
+        const int status = wake::render::run_viewer(view_options, view_queue, &stopped);
+        // On the daemon's thread, which reads it every tick: the view is gone.
+        asio::post(io, [&daemon] { daemon.set_tick_listener(nullptr); });
+        if (view_options.screenshot.empty() || status != 0) {
+            asio::post(io, [&daemon] { daemon.stop(); });
+        }
+        daemon_thread.join();
+        spdlog::info("stopped");
+        return status;
+    }
+#endif
     io.run();
     spdlog::info("stopped");
     return 0;

@@ -13,7 +13,8 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(glm REQUIRED CONFIG)
 
-add_library(wake_render gl.cpp particle_buffer.cpp camera.cpp renderer.cpp hud.cpp window.cpp)
+add_library(wake_render gl.cpp particle_buffer.cpp camera.cpp renderer.cpp hud.cpp window.cpp
+            viewer.cpp)
 add_library(wake::render ALIAS wake_render)
 target_include_directories(wake_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wake_render

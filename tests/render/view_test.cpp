@@ -73,26 +73,9 @@ bool wait_ticks(std::uint16_t port, std::uint64_t ticks) {
     return false;
 }
 
-TEST(WakeView, ATopViewShowsTheWakeAsternOfTheShip) {
-    WakedProcess w = start_waked(WAKED_BIN);
-    ASSERT_NE(w.stream_port, 0) << "waked did not start";
-    UdpSender feed{w.source_port};
-    ASSERT_TRUE(feed.send(own_ship_datagram(90.0, 12.0)));
-    ASSERT_TRUE(wait_ticks(w.stream_port, 180));
-    const std::string png = (w.dir / "top.png").string();
-    auto started = start_view({"tcp://127.0.0.1:" + std::to_string(w.stream_port), "--screenshot",
-                               png, "--after-frames", "3", "--camera", "top", "--top-half-m", "120",
-                               "--size", "640x480", "--no-hud", "--timeout", "20"},
-                              (w.dir / "view.log").string());
-    Process& view = *started;
-    std::optional<std::string> said;
-    while ((said = view.read_line(60s)) && !said->starts_with("wake-view: wrote ")) {
-    }
-    const auto status = view.wait_exit(30s);
-    ASSERT_TRUE(status.has_value()) << "wake-view did not exit";
-    ASSERT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0)
-        << (said ? *said : std::string{"(nothing on stdout)"});
-    ASSERT_TRUE(said.has_value());
+/// A top view of a ship heading east: its hull (red pixels) and its wake's bright pixels astern
+/// (west) of it, hardly any ahead of the bow.
+void expect_wake_astern(const std::string& png) {
     const Picture p = load(png);
     ASSERT_EQ(p.width, 640);
     ASSERT_EQ(p.height, 480);
@@ -125,6 +108,29 @@ TEST(WakeView, ATopViewShowsTheWakeAsternOfTheShip) {
     }
     EXPECT_GT(astern, 500) << png;
     EXPECT_LT(ahead, astern / 100 + 5) << png;
+}
+
+TEST(WakeView, ATopViewShowsTheWakeAsternOfTheShip) {
+    WakedProcess w = start_waked(WAKED_BIN);
+    ASSERT_NE(w.stream_port, 0) << "waked did not start";
+    UdpSender feed{w.source_port};
+    ASSERT_TRUE(feed.send(own_ship_datagram(90.0, 12.0)));
+    ASSERT_TRUE(wait_ticks(w.stream_port, 180));
+    const std::string png = (w.dir / "top.png").string();
+    auto started = start_view({"tcp://127.0.0.1:" + std::to_string(w.stream_port), "--screenshot",
+                               png, "--after-frames", "3", "--camera", "top", "--top-half-m", "120",
+                               "--size", "640x480", "--no-hud", "--timeout", "20"},
+                              (w.dir / "view.log").string());
+    Process& view = *started;
+    std::optional<std::string> said;
+    while ((said = view.read_line(60s)) && !said->starts_with("wake-view: wrote ")) {
+    }
+    const auto status = view.wait_exit(30s);
+    ASSERT_TRUE(status.has_value()) << "wake-view did not exit";
+    ASSERT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0)
+        << (said ? *said : std::string{"(nothing on stdout)"});
+    ASSERT_TRUE(said.has_value());
+    expect_wake_astern(png);
     if (::testing::Test::HasFailure()) w.keep_dir = true;
 }
 
@@ -186,6 +192,39 @@ TEST(WakeView, ItKeepsRunningThroughADaemonRestartAndShowsTheFleetAgain) {
     ASSERT_TRUE(status.has_value());
     EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
     if (::testing::Test::HasFailure()) w.keep_dir = true;
+}
+
+// waked --view: the same renderer on the daemon's own ticks, in-process (no socket between
+// them), headless here: its picture shows the wake astern, and the daemon goes on serving
+// after the view has written it.
+TEST(WakedView, TheDaemonsOwnViewDrawsItsTicks) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("waked-view-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream{dir / "waked.toml"} << "[origin]\nlat = 51.95\nlon = 4.05\n";
+    const std::string png = (dir / "view.png").string();
+    ::setenv("LSAN_OPTIONS", "detect_leaks=0", 1);  // Mesa's driver at exit (start_view)
+    Process waked{{WAKED_BIN, "--config", (dir / "waked.toml").string(), "--source",
+                   "udp://127.0.0.1:0", "--stream", "tcp://127.0.0.1:0", "--metrics", "",
+                   "--view-screenshot", png, "--view-camera", "top", "--view-size", "640x480",
+                   "--view-after-frames", "90", "--view-no-hud"},
+                  (dir / "stderr.log").string()};
+    ::unsetenv("LSAN_OPTIONS");
+    const auto ready = waked.read_line(10s);
+    ASSERT_TRUE(ready && ready->starts_with("waked ready ")) << (ready ? *ready : "nothing");
+    const auto at = ready->find("sources=udp://127.0.0.1:");
+    ASSERT_NE(at, std::string::npos);
+    UdpSender{static_cast<std::uint16_t>(std::stoi(ready->substr(at + 24)))}.send(
+        own_ship_datagram(90.0, 12.0));
+    const auto wrote = line_starting(waked, "waked view: wrote ", 60s);
+    ASSERT_TRUE(wrote.has_value()) << "see " << dir / "stderr.log";
+    EXPECT_TRUE(waked.running()) << "the daemon goes on after its view's picture";
+    expect_wake_astern(png);
+    waked.signal(SIGTERM);
+    const auto status = waked.wait_exit(10s);
+    ASSERT_TRUE(status.has_value());
+    EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);
 }
 
 TEST(WakeView, NoDaemonIsSaidAndTheScreenshotGivesUp) {

@@ -18,16 +18,13 @@
 #include <thread>
 #include <vector>
 
+#include "render/viewer.hpp"
 #include "stream/stream_uri.hpp"
 #include "wake/v1/stream.pb.h"
 
 namespace wake::view {
 
-struct Incoming {
-    std::uint64_t connection = 0;  ///< changes with each new connection
-    std::chrono::steady_clock::time_point arrived;
-    v1::ServerMessage message;
-};
+using render::Incoming;
 
 struct ReaderOptions {
     /// BIRTH_ENCODING_QUANTIZED at this resolution; 0: FLOAT32.
@@ -35,20 +32,20 @@ struct ReaderOptions {
     std::size_t max_queued = 600;
 };
 
-class StreamReader {
+class StreamReader : public render::MessageSource {
 public:
     StreamReader(stream::StreamUri uri, ReaderOptions options);
-    ~StreamReader();
+    ~StreamReader() override;
     StreamReader(const StreamReader&) = delete;
     StreamReader& operator=(const StreamReader&) = delete;
 
     /// Moves what arrived since the last call onto the end of `out`.
-    void take(std::vector<Incoming>& out);
-    [[nodiscard]] bool connected() const noexcept { return connected_.load(); }
+    void take(std::vector<Incoming>& out) override;
+    [[nodiscard]] bool connected() const override { return connected_.load(); }
     /// "connecting…", "connected", or why the last attempt failed.
-    [[nodiscard]] std::string state() const;
-    [[nodiscard]] std::uint64_t bytes_received() const noexcept { return bytes_.load(); }
-    [[nodiscard]] std::uint64_t overflows() const noexcept { return overflows_.load(); }
+    [[nodiscard]] std::string state() const override;
+    [[nodiscard]] std::uint64_t bytes_received() const override { return bytes_.load(); }
+    [[nodiscard]] std::uint64_t overflows() const override { return overflows_.load(); }
 
 private:
     void run();
