@@ -36,6 +36,7 @@ packages=(
     # wake-view and its render tests: GLFW, libepoxy, GLM, Dear ImGui; Xvfb and Mesa's
     # software GL (llvmpipe) for pictures without a display
     libglfw3-dev libepoxy-dev libglm-dev libimgui-dev xvfb xauth libgl1-mesa-dri
+    xdotool  # keys pressed as a user would, in wake-view's test
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.

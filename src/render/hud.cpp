@@ -51,6 +51,15 @@ void labels(const BirthsFeed& feed, const CameraView& view, int width, int heigh
 
 }  // namespace
 
+std::string camera_description(const CameraState& camera, const CameraView& view) {
+    std::string s = camera.mode == CameraMode::top            ? "top"
+                    : camera.mode == CameraMode::orbit        ? "orbit"
+                    : camera.follow_view == FollowView::chase ? "follow, chase"
+                                                              : "follow, bridge wing";
+    if (view.followed != nullptr) s += ": " + view.followed->label();
+    return s;
+}
+
 void draw_hud(const BirthsFeed& feed, const ParticleBuffer& particles, const CameraState& camera,
               const CameraView& view, int width, int height, const HudFigures& f,
               const HudOptions& options) {
@@ -80,12 +89,7 @@ void draw_hud(const BirthsFeed& feed, const ParticleBuffer& particles, const Cam
                     static_cast<unsigned long long>(live[static_cast<std::size_t>(e)]));
     }
     ImGui::Text("on the GPU %zu of %zu", particles.size(), particles.capacity());
-    const char* mode = camera.mode == CameraMode::top            ? "top"
-                       : camera.mode == CameraMode::orbit        ? "orbit"
-                       : camera.follow_view == FollowView::chase ? "follow, chase"
-                                                                 : "follow, bridge wing";
-    ImGui::Text("camera %s%s%s", mode, view.followed != nullptr ? ": " : "",
-                view.followed != nullptr ? view.followed->label().c_str() : "");
+    ImGui::Text("camera %s", camera_description(camera, view).c_str());
     ImGui::Separator();
     ImGui::Text("%zu vessels", feed.vessels().size());
     if (ImGui::BeginTable("vessels", 4, ImGuiTableFlags_SizingFixedFit)) {

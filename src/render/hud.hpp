@@ -35,6 +35,9 @@ struct HudOptions {
     bool keys = false;   ///< the key list
 };
 
+/// "top", "orbit", "follow, chase: NAME", "follow, bridge wing: NAME", as the HUD says it.
+[[nodiscard]] std::string camera_description(const CameraState& camera, const CameraView& view);
+
 void draw_hud(const BirthsFeed& feed, const ParticleBuffer& particles, const CameraState& camera,
               const CameraView& view, int width, int height, const HudFigures& figures,
               const HudOptions& options);

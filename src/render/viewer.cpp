@@ -177,21 +177,21 @@ int run_viewer(const ViewerOptions& o, MessageSource& reader, const std::atomic<
         std::unique_ptr<OffscreenTarget> target;
         if (headless) target = std::make_unique<OffscreenTarget>(width, height);
 
-        IMGUI_CHECKVERSION();
-        ImGui::CreateContext();
-        ImGui::GetIO().IniFilename = nullptr;
-        ImGui_ImplGlfw_InitForOpenGL(window, !headless);
-        ImGui_ImplOpenGL3_Init("#version 330 core");
-
         BirthsFeed feed;
         Input input{&*camera, &feed, plain, !no_hud, false};
         glfwSetWindowUserPointer(window, &input);
         if (!headless) {
+            // Before ImGui's backend, which installs its own and calls these after them.
             glfwSetKeyCallback(window, on_key);
             glfwSetScrollCallback(window, on_scroll);
             glfwSetMouseButtonCallback(window, on_button);
             glfwSetCursorPosCallback(window, on_cursor);
         }
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;
+        ImGui_ImplGlfw_InitForOpenGL(window, !headless);
+        ImGui_ImplOpenGL3_Init("#version 330 core");
 
         std::vector<Incoming> incoming;
         std::uint64_t connection = 0;
@@ -213,6 +213,7 @@ int run_viewer(const ViewerOptions& o, MessageSource& reader, const std::atomic<
         bool said_connected = false;
         std::size_t said_vessels = 0;
         bool said_any = false;
+        std::string said_camera;
 
         while (glfwWindowShouldClose(window) == GLFW_FALSE && !(stop != nullptr && stop->load())) {
             glfwPollEvents();
@@ -289,6 +290,10 @@ int run_viewer(const ViewerOptions& o, MessageSource& reader, const std::atomic<
                 said_vessels = feed.vessels().size();
                 std::cout << o.name << ": fleet of " << said_vessels << " vessels at tick "
                           << feed.tick() << std::endl;
+            }
+            if (const std::string c = camera_description(*camera, view); c != said_camera) {
+                said_camera = c;
+                std::cout << o.name << ": camera " << c << std::endl;
             }
             figures.fps = fps;
             figures.frame_ms = frame_ms;

@@ -164,15 +164,19 @@ std::uint16_t start_on(std::unique_ptr<Process>& proc, const std::filesystem::pa
     return static_cast<std::uint16_t>(std::stoi(line->substr(at + 24)));
 }
 
+/// `w` fed an own ship heading east at 12 kn, and a wake-view window on its stream.
+std::unique_ptr<Process> view_of_a_ship(WakedProcess& w) {
+    UdpSender{w.source_port}.send(own_ship_datagram(90.0, 12.0));
+    return start_view({"tcp://127.0.0.1:" + std::to_string(w.stream_port), "--size", "320x240"},
+                      (w.dir / "view.log").string());
+}
+
 // A viewer left running while the daemon restarts: it says it lost the stream, connects again
 // by itself and shows the fleet of the new daemon; SIGTERM ends it cleanly.
 TEST(WakeView, ItKeepsRunningThroughADaemonRestartAndShowsTheFleetAgain) {
     WakedProcess w = start_waked(WAKED_BIN);
     ASSERT_NE(w.stream_port, 0);
-    UdpSender{w.source_port}.send(own_ship_datagram(90.0, 12.0));
-    auto started =
-        start_view({"tcp://127.0.0.1:" + std::to_string(w.stream_port), "--size", "320x240"},
-                   (w.dir / "view.log").string());
+    auto started = view_of_a_ship(w);
     Process& view = *started;
     ASSERT_TRUE(line_starting(view, "wake-view: connected to", 20s));
     ASSERT_TRUE(line_starting(view, "wake-view: fleet of 1 vessels", 20s));
@@ -225,6 +229,45 @@ TEST(WakedView, TheDaemonsOwnViewDrawsItsTicks) {
     ASSERT_TRUE(status.has_value());
     EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
     if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);
+}
+
+/// Runs xdotool (Debian's xdotool, which tools/wake.sh installs) on the test's X server.
+int xdotool(const std::vector<std::string>& args) {
+    std::vector<std::string> argv{"/usr/bin/xdotool"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    Process p{argv, "/dev/null"};
+    const auto status = p.wait_exit(10s);
+    return status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1;
+}
+
+// The keys, pressed as a user would (XTEST through xdotool, on the test's own X server): the
+// cameras change and say so, and Q quits.
+TEST(WakeView, TheKeysChangeTheCameraAndQQuits) {
+    ASSERT_TRUE(std::filesystem::exists("/usr/bin/xdotool"))
+        << "xdotool is not installed (Debian: xdotool; tools/wake.sh installs it)";
+    WakedProcess w = start_waked(WAKED_BIN);
+    ASSERT_NE(w.stream_port, 0);
+    auto started = view_of_a_ship(w);
+    Process& view = *started;
+    ASSERT_TRUE(line_starting(view, "wake-view: fleet of 1 vessels", 20s));
+    // No window manager here: the window is given the input focus, then the keys go to it.
+    ASSERT_EQ(xdotool({"search", "--sync", "--name", "^wake-view$", "windowfocus", "--sync"}), 0);
+    const std::pair<const char*, const char*> presses[] = {
+        {"2", "wake-view: camera orbit"},
+        {"3", "wake-view: camera follow, chase: own"},
+        {"c", "wake-view: camera follow, bridge wing: own"},
+        {"1", "wake-view: camera top"},
+    };
+    for (const auto& [key, said] : presses) {
+        SCOPED_TRACE(key);
+        ASSERT_EQ(xdotool({"key", key}), 0);
+        EXPECT_TRUE(line_starting(view, said, 10s));
+    }
+    ASSERT_EQ(xdotool({"key", "q"}), 0);
+    const auto status = view.wait_exit(10s);
+    ASSERT_TRUE(status.has_value()) << "Q did not quit";
+    EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
+    if (::testing::Test::HasFailure()) w.keep_dir = true;
 }
 
 TEST(WakeView, NoDaemonIsSaidAndTheScreenshotGivesUp) {
