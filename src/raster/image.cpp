@@ -96,4 +96,16 @@ bool Image::write_png(const std::string& path) const {
     return stbi_write_png(path.c_str(), width_, height_, 3, rgb_.data(), width_ * 3) != 0;
 }
 
+bool write_rgb_png(const std::string& path, const std::vector<std::uint8_t>& rgb, int width,
+                   int height) {
+    Image image{width, height, {}};
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
+            image.set(x, y, {rgb[i], rgb[i + 1], rgb[i + 2]});
+        }
+    }
+    return image.write_png(path);
+}
+
 }  // namespace wake::raster

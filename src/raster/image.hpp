@@ -36,4 +36,8 @@ private:
     std::vector<std::uint8_t> rgb_;
 };
 
+/// Writes RGB rows (top first, 3 bytes a pixel) as a PNG; false if it could not be written.
+[[nodiscard]] bool write_rgb_png(const std::string& path, const std::vector<std::uint8_t>& rgb,
+                                 int width, int height);
+
 }  // namespace wake::raster

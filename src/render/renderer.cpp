@@ -322,14 +322,7 @@ std::vector<std::uint8_t> OffscreenTarget::read_rgb() const {
 
 bool write_png(const std::string& path, const std::vector<std::uint8_t>& rgb, int width,
                int height) {
-    raster::Image image{width, height, {}};
-    for (int y = 0; y < height; ++y) {
-        for (int x = 0; x < width; ++x) {
-            const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
-            image.set(x, y, {rgb[i], rgb[i + 1], rgb[i + 2]});
-        }
-    }
-    return image.write_png(path);
+    return raster::write_rgb_png(path, rgb, width, height);
 }
 
 }  // namespace wake::render

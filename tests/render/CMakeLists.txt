@@ -13,12 +13,13 @@ gtest_discover_tests(render_gl_test PROPERTIES LABELS render TIMEOUT 120
 # wake-view end to end against the real waked: ephemeral loopback ports, readiness lines,
 # processes stopped by PID (tests/integration's harness).
 add_executable(render_view_test view_test.cpp)
-target_link_libraries(render_view_test PRIVATE wake::stream_client PkgConfig::STB GTest::gtest
-                      GTest::gtest_main)
+target_link_libraries(render_view_test PRIVATE wake::stream_client wake::raster PkgConfig::STB
+                      GTest::gtest GTest::gtest_main)
 target_include_directories(render_view_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
                            ${PROJECT_SOURCE_DIR}/tests/integration)
 target_compile_definitions(render_view_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
-                           WAKE_VIEW_BIN="$<TARGET_FILE:wake-view>" STB_IMAGE_IMPLEMENTATION)
+                           WAKE_VIEW_BIN="$<TARGET_FILE:wake-view>" STB_IMAGE_IMPLEMENTATION
+                           WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 wake_target_defaults(render_view_test)
 add_dependencies(render_view_test waked wake-view)
 set_target_properties(render_view_test PROPERTIES
@@ -41,4 +42,6 @@ gtest_discover_tests(render_scene_test PROPERTIES LABELS render TIMEOUT 120
 add_custom_target(regold-render
     COMMAND ${CMAKE_COMMAND} -E env WAKE_REGOLD=1 ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh
             $<TARGET_FILE:render_scene_test> --gtest_filter=RenderScene.*Golden*
-    DEPENDS render_scene_test VERBATIM)
+    COMMAND ${CMAKE_COMMAND} -E env WAKE_REGOLD=1 ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh
+            $<TARGET_FILE:render_view_test> --gtest_filter=WakeView.*Golden*
+    DEPENDS render_scene_test render_view_test VERBATIM)

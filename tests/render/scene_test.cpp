@@ -6,7 +6,6 @@
 // WAKE_REGOLD=1 rewrites the golden instead (the regold-render target).
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "gl_context.hpp"
+#include "golden.hpp"
 #include "model/fleet.hpp"
 #include "model/vessel_class.hpp"
 #include "render/camera.hpp"
@@ -191,38 +191,7 @@ TEST(RenderScene, TheStraightRunMatchesItsGoldenImage) {
     CameraView view;
     const std::vector<std::uint8_t> rgb =
         top_view(s, {s.vessels[0].east_m - 180.0, s.vessels[0].north_m}, 200.0, view);
-    const std::filesystem::path golden =
-        std::filesystem::path{WAKE_SOURCE_DIR} / "tests/render/golden/straight-top.png";
-    if (std::getenv("WAKE_REGOLD") != nullptr) {
-        std::filesystem::create_directories(golden.parent_path());
-        ASSERT_TRUE(write_png(golden.string(), rgb, width, height));
-        GTEST_SKIP() << "regold: wrote " << golden;
-    }
-    int w = 0;
-    int h = 0;
-    int channels = 0;
-    unsigned char* want = stbi_load(golden.string().c_str(), &w, &h, &channels, 3);
-    ASSERT_NE(want, nullptr) << "no golden at " << golden
-                             << " (cmake --build … --target regold-render)";
-    ASSERT_EQ(w, width);
-    ASSERT_EQ(h, height);
-    double total = 0.0;
-    std::size_t far = 0;
-    for (std::size_t i = 0; i < rgb.size(); ++i) {
-        const int d = std::abs(static_cast<int>(rgb[i]) - static_cast<int>(want[i]));
-        total += d;
-        if (d > 48) ++far;
-    }
-    stbi_image_free(want);
-    const double mean = total / static_cast<double>(rgb.size());
-    // The same Mesa gives the same bytes; another driver may round sprites' edges otherwise.
-    EXPECT_LE(mean, 1.5);
-    EXPECT_LE(static_cast<double>(far) / static_cast<double>(rgb.size()), 0.005);
-    if (::testing::Test::HasFailure()) {
-        const auto got = std::filesystem::temp_directory_path() / "straight-top-got.png";
-        (void)write_png(got.string(), rgb, width, height);
-        ADD_FAILURE() << "the picture drawn is at " << got;
-    }
+    EXPECT_TRUE(testing::matches_golden(rgb, width, height, "straight-top.png"));
 }
 
 }  // namespace

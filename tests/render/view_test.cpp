@@ -5,14 +5,13 @@
 // it. A wrong URI or no daemon: wake-view says so and exits 1 instead of hanging.
 #include <gtest/gtest.h>
 
-#include <stb_image.h>
-
 #include <asio/io_context.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
+#include "golden.hpp"
 #include "stream/stream_client.hpp"
 #include "stream/stream_uri.hpp"
 #include "wake/v1/stream.pb.h"
@@ -268,6 +267,43 @@ TEST(WakeView, TheKeysChangeTheCameraAndQQuits) {
     ASSERT_TRUE(status.has_value()) << "Q did not quit";
     EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
     if (::testing::Test::HasFailure()) w.keep_dir = true;
+}
+
+// A recorded births stream (tests/render/golden/README.md) played back headless: the picture
+// of its last tick, the same on every run, against its golden. And a recording cut short is
+// refused, saying where.
+TEST(WakeView, ARecordedStreamPlaysBackToItsGoldenImage) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("wake-view-replay-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string png = (dir / "replay.png").string();
+    const std::string recording = render::testing::golden_path("harbour-births.wake").string();
+    auto started =
+        start_view({"file:" + recording, "--screenshot", png, "--camera", "top", "--top-half-m",
+                    "160", "--size", "640x480", "--no-hud", "--after-frames", "2"},
+                   (dir / "view.log").string());
+    const auto status = started->wait_exit(60s);
+    ASSERT_TRUE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0);
+    const Picture p = load(png);
+    ASSERT_EQ(p.width, 640);
+    EXPECT_TRUE(
+        render::testing::matches_golden(p.rgb, p.width, p.height, "harbour-replay-top.png"));
+
+    // The same recording without its last 100 bytes.
+    std::ifstream in{recording, std::ios::binary};
+    std::string bytes{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+    bytes.resize(bytes.size() - 100);
+    const auto cut = dir / "cut.wake";
+    std::ofstream{cut, std::ios::binary} << bytes;
+    auto refused =
+        start_view({"file:" + cut.string(), "--screenshot", png}, (dir / "cut.log").string());
+    const auto cut_status = refused->wait_exit(20s);
+    ASSERT_TRUE(cut_status.has_value());
+    EXPECT_EQ(WEXITSTATUS(*cut_status), 2);
+    std::ifstream log{dir / "cut.log"};
+    const std::string said{std::istreambuf_iterator<char>{log}, std::istreambuf_iterator<char>{}};
+    EXPECT_NE(said.find("ends inside message"), std::string::npos) << said;
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir);
 }
 
 TEST(WakeView, NoDaemonIsSaidAndTheScreenshotGivesUp) {

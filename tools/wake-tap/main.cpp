@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "raster/views.hpp"
 #include "stream/stream_client.hpp"
 #include "stream/stream_uri.hpp"
+#include "stream/wire.hpp"
 #include "tap.hpp"
 
 namespace {
@@ -87,6 +89,10 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 1000.0));
     app.add_option("--timeout", timeout_s, "seconds to wait for the connection and each message")
         ->check(CLI::Range(0.001, 86400.0));
+    std::string record;
+    app.add_option("--record", record,
+                   "write every message received to this file, as the stream frames them "
+                   "(wake-view plays it back: wake-view file:FILE)");
     CLI11_PARSE(app, argc, argv);
     int width = 0;
     int height = 0;
@@ -122,6 +128,11 @@ int main(int argc, char** argv) {
         return fail("cannot subscribe at " + uri.to_string() + ": " + ec.message());
     }
 
+    std::ofstream recording;
+    if (!record.empty()) {
+        recording.open(record, std::ios::binary | std::ios::trunc);
+        if (!recording) return fail("cannot write " + record);
+    }
     wake::tap::FramePairer pairer;
     wake::v1::ServerMessage msg;
     int status = 0;
@@ -139,6 +150,10 @@ int main(int argc, char** argv) {
                 status = fail("reading from " + uri.to_string() + ": " + ec.message());
             }
             break;
+        }
+        if (recording.is_open()) {
+            const std::string bytes = wake::stream::serialize_delimited(msg);
+            recording.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         }
         if (!pairer.take(msg)) {
             if (msg.has_births() &&
@@ -162,6 +177,7 @@ int main(int argc, char** argv) {
         }
         bytes_before = client.bytes_received();
     }
+    if (recording.is_open() && !recording.flush()) return fail("cannot write " + record);
     if (!png.empty()) {
         if (pairer.frames() == 0) return fail("no frame received: " + png + " not written");
         if (!write_png(pairer, png, width, height)) return fail("cannot write " + png);

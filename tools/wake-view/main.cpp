@@ -8,9 +8,11 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "file_source.hpp"
 #include "render/camera.hpp"
 #include "render/hud.hpp"
 #include "render/viewer.hpp"
@@ -40,7 +42,8 @@ int main(int argc, char** argv) {
     bool plain = false;
     double top_half_m = 0.0;
     std::size_t max_particles = 16U << 20U;
-    app.add_option("uri", uri_text, "the daemon's stream")->capture_default_str();
+    app.add_option("uri", uri_text, "the daemon's stream, or file:PATH, a wake-tap --record")
+        ->capture_default_str();
     app.add_option("--screenshot", screenshot,
                    "render headless (no window shown), write this PNG and exit");
     app.add_option("--after-frames", after_frames,
@@ -79,14 +82,26 @@ int main(int argc, char** argv) {
         return 2;
     }
     camera->top_half_height_m = top_half_m;
-    const wake::stream::ParsedStreamUri parsed = wake::stream::parse_stream_uri(uri_text);
-    if (!parsed.uri) {
+    // A recording (wake-tap --births --record FILE) instead of a daemon: file:PATH.
+    std::unique_ptr<wake::view::FileSource> recording;
+    if (uri_text.starts_with("file:")) {
+        std::string path = uri_text.substr(5);
+        if (path.starts_with("//")) path = path.substr(2);
+        recording = std::make_unique<wake::view::FileSource>(path, !screenshot.empty());
+        if (!recording->ok()) {
+            std::cerr << "wake-view: " << recording->error() << '\n';
+            return 2;
+        }
+    }
+    const wake::stream::ParsedStreamUri parsed =
+        recording ? wake::stream::ParsedStreamUri{} : wake::stream::parse_stream_uri(uri_text);
+    if (!recording && !parsed.uri) {
         std::cerr << "wake-view: " << parsed.error << '\n';
         return 2;
     }
 
     wake::render::ViewerOptions options;
-    options.source_label = parsed.uri->to_string();
+    options.source_label = recording ? uri_text : parsed.uri->to_string();
     options.width = width;
     options.height = height;
     options.camera = *camera;
@@ -96,8 +111,9 @@ int main(int argc, char** argv) {
     options.no_hud = no_hud;
     options.plain = plain;
     options.max_particles = max_particles;
-    wake::view::StreamReader reader{*parsed.uri, {resolution_m, 600}};
     std::signal(SIGTERM, on_signal);
     std::signal(SIGINT, on_signal);
+    if (recording) return wake::render::run_viewer(options, *recording, &stop_requested);
+    wake::view::StreamReader reader{*parsed.uri, {resolution_m, 600}};
     return wake::render::run_viewer(options, reader, &stop_requested);
 }
