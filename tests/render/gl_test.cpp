@@ -6,6 +6,7 @@
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -222,6 +223,44 @@ TEST(RenderPicture, TheWakeIsDrawnBehindTheHullAndTheSeaAroundIt) {
     if (const char* keep = std::getenv("WAKE_KEEP_TEST_FILES")) {
         (void)write_png(std::string{keep} + "/render-synthetic-top.png", rgb, width, height);
     }
+}
+
+// A stale vessel is drawn as stale: its hull grey, where a vessel under way is red and one not
+// making a wake slate.
+TEST(RenderPicture, AStaleVesselsHullIsGrey) {
+    constexpr int width = 160;
+    constexpr int height = 120;
+    const OffscreenTarget target{width, height};
+    Renderer renderer;
+    const ParticleBuffer none{1024};
+    ViewVessel v;
+    v.key = "a";
+    v.has_position = v.has_heading = true;
+    v.heading_deg = 90.0;
+    v.length_m = 100.0;
+    v.beam_m = 20.0;
+    CameraState camera;
+    camera.top_half_height_m = 60.0;
+    camera.target = glm::dvec2{0.0, 0.0};
+    const auto centre = [&](bool stale, bool emitting) {
+        v.stale = stale;
+        v.emitting = emitting;
+        const std::vector<ViewVessel> vessels{v};
+        const CameraView view = camera_view(camera, vessels, width, height);
+        target.bind();
+        renderer.draw(vessels, none, view, width, height, DrawOptions{});
+        const std::vector<std::uint8_t> rgb = target.read_rgb();
+        const std::size_t i = (static_cast<std::size_t>(height / 2) * width + width / 2) * 3;
+        return std::array<int, 3>{rgb[i], rgb[i + 1], rgb[i + 2]};
+    };
+    const auto under_way = centre(false, true);
+    const auto idle = centre(false, false);
+    const auto stale = centre(true, false);
+    EXPECT_GT(under_way[0], 2 * under_way[1]) << "red";
+    EXPECT_GT(idle[2], idle[0]) << "slate";
+    EXPECT_LT(std::abs(stale[0] - stale[1]), 8) << "grey";
+    EXPECT_LT(std::abs(stale[1] - stale[2]), 8) << "grey";
+    EXPECT_GT(stale[0], 60);
 }
 
 }  // namespace
