@@ -103,11 +103,11 @@ uniform int u_plain;
 out vec4 v_color;
 out float v_point_px;
 
-const vec3 colors[3] = vec3[3](vec3(0.82, 0.90, 1.00),   // ship waves: pale blue-white
-                               vec3(1.00, 1.00, 1.00),   // bow spray: white
-                               vec3(0.90, 0.96, 0.95));  // stern wash: foam
-const float sizes_m[3] = float[3](1.2, 0.45, 1.6);
-const float alphas[3] = float[3](0.55, 0.75, 0.16);
+// Per emitter (ship waves, bow spray, stern wash), chosen with selects rather than indexed
+// arrays, which a software renderer runs through memory for every vertex.
+vec3 emitter_color(bool bow, bool stern) {
+    return bow ? vec3(1.00, 1.00, 1.00) : stern ? vec3(0.90, 0.96, 0.95) : vec3(0.82, 0.90, 1.00);
+}
 
 void main() {
     if (!drawn()) {
@@ -124,16 +124,18 @@ void main() {
     p.z = max(a_p0.z + (a_v.z + 0.5 * a_az * t) * t, 0.0);
     vec3 world = p - u_shift;
     gl_Position = u_view_proj * vec4(world, 1.0);
-    int e = int(min(a_emitter, 2u));
+    bool bow = a_emitter == 1u;
+    bool stern = a_emitter >= 2u;
     // Foam spreads as it ages; spray stays small.
-    float size_m = sizes_m[e] * (e == 1 ? 1.0 : 1.0 + 1.5 * f);
+    float size_m = bow ? 0.45 : (stern ? 1.6 : 1.2) * (1.0 + 1.5 * f);
     float px = u_ortho_px_per_m > 0.0 ? size_m * u_ortho_px_per_m
                                       : size_m * u_px_per_m_at_1m / max(distance(world, u_eye), 1.0);
     gl_PointSize = clamp(px, 1.0, 64.0);
     v_point_px = gl_PointSize;
     // Fades in over its first tenth and out with age; a sprite under a pixel keeps its share.
-    float alpha = alphas[e] * smoothstep(0.0, 0.1, f) * (1.0 - f) * min(px * px, 1.0);
-    v_color = vec4(u_plain != 0 ? vec3(1.0) : colors[e], alpha);
+    float base = bow ? 0.75 : stern ? 0.16 : 0.55;
+    float alpha = base * smoothstep(0.0, 0.1, f) * (1.0 - f) * min(px * px, 1.0);
+    v_color = vec4(u_plain != 0 ? vec3(1.0) : emitter_color(bow, stern), alpha);
 }
 )";
 
