@@ -3,6 +3,7 @@
 
 #include <imgui.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace wake::render {
@@ -57,7 +58,15 @@ std::string camera_description(const CameraState& camera, const CameraView& view
                     : camera.follow_view == FollowView::chase ? "follow, chase"
                                                               : "follow, bridge wing";
     if (view.followed != nullptr) s += ": " + view.followed->label();
-    return s;
+    char detail[96] = "";
+    if (camera.mode == CameraMode::orbit && view.followed == nullptr) {
+        std::snprintf(detail, sizeof detail, ", yaw %.0f°, pitch %.0f°, %.0f m",
+                      std::fmod(std::fmod(camera.yaw_deg, 360.0) + 360.0, 360.0), camera.pitch_deg,
+                      camera.distance_m);
+    } else if (camera.mode == CameraMode::top && camera.top_half_height_m > 0.0) {
+        std::snprintf(detail, sizeof detail, ", %.0f m to the top edge", camera.top_half_height_m);
+    }
+    return s + detail;
 }
 
 void draw_hud(const BirthsFeed& feed, const ParticleBuffer& particles, const CameraState& camera,

@@ -35,7 +35,8 @@ struct HudOptions {
     bool keys = false;   ///< the key list
 };
 
-/// "top", "orbit", "follow, chase: NAME", "follow, bridge wing: NAME", as the HUD says it.
+/// "top", "orbit", "follow, chase: NAME", "follow, bridge wing: NAME", as the HUD says it; the
+/// orbit's yaw, pitch and distance, and the top view's scale once zoomed, after a comma.
 [[nodiscard]] std::string camera_description(const CameraState& camera, const CameraView& view);
 
 void draw_hud(const BirthsFeed& feed, const ParticleBuffer& particles, const CameraState& camera,

@@ -129,16 +129,18 @@ void on_scroll(GLFWwindow* w, double, double dy) {
 void on_button(GLFWwindow* w, int button, int action, int) {
     auto& in = *static_cast<Input*>(glfwGetWindowUserPointer(w));
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    // The drag starts where the last cursor event put the pointer: asking GLFW for the pointer
+    // now would give where it is after every event of this poll (a quick drag would be lost).
     in.dragging = action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
-    glfwGetCursorPos(w, &in.last_x, &in.last_y);
 }
 
 void on_cursor(GLFWwindow* w, double x, double y) {
     auto& in = *static_cast<Input*>(glfwGetWindowUserPointer(w));
-    if (!in.dragging) return;
-    auto& camera = *in.camera;
-    camera.yaw_deg += (x - in.last_x) * 0.3;
-    camera.pitch_deg = std::clamp(camera.pitch_deg + (y - in.last_y) * 0.2, 3.0, 89.0);
+    if (in.dragging) {
+        auto& camera = *in.camera;
+        camera.yaw_deg += (x - in.last_x) * 0.3;
+        camera.pitch_deg = std::clamp(camera.pitch_deg + (y - in.last_y) * 0.2, 3.0, 89.0);
+    }
     in.last_x = x;
     in.last_y = y;
 }
@@ -291,7 +293,9 @@ int run_viewer(const ViewerOptions& o, MessageSource& reader, const std::atomic<
                 std::cout << o.name << ": fleet of " << said_vessels << " vessels at tick "
                           << feed.tick() << std::endl;
             }
-            if (const std::string c = camera_description(*camera, view); c != said_camera) {
+            // Said once a drag is over, not at every step of it.
+            if (const std::string c = camera_description(*camera, view);
+                c != said_camera && !input.dragging) {
                 said_camera = c;
                 std::cout << o.name << ": camera " << c << std::endl;
             }

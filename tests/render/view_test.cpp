@@ -269,6 +269,33 @@ TEST(WakeView, TheKeysChangeTheCameraAndQQuits) {
     if (::testing::Test::HasFailure()) w.keep_dir = true;
 }
 
+// The mouse as a user moves it: in the orbit camera a drag of 100 pixels to the right turns
+// it by 30° (0.3° a pixel), a notch of the wheel brings it 15 % nearer.
+TEST(WakeView, DraggingTurnsTheOrbitAndTheWheelZooms) {
+    ASSERT_TRUE(std::filesystem::exists("/usr/bin/xdotool"))
+        << "xdotool is not installed (Debian: xdotool; tools/wake.sh installs it)";
+    WakedProcess w = start_waked(WAKED_BIN);
+    ASSERT_NE(w.stream_port, 0);
+    UdpSender{w.source_port}.send(own_ship_datagram(90.0, 12.0));
+    // No HUD: nothing under the pointer takes the mouse.
+    auto started = start_view({"tcp://127.0.0.1:" + std::to_string(w.stream_port), "--size",
+                               "320x240", "--camera", "orbit", "--no-hud"},
+                              (w.dir / "view.log").string());
+    Process& view = *started;
+    ASSERT_TRUE(line_starting(view, "wake-view: fleet of 1 vessels", 20s));
+    ASSERT_EQ(xdotool({"search", "--sync", "--name", "^wake-view$", "windowfocus", "--sync"}), 0);
+    ASSERT_EQ(
+        xdotool({"search", "--name", "^wake-view$", "mousemove", "--window", "%1", "100", "120",
+                 "mousedown", "1", "mousemove", "--window", "%1", "200", "120", "mouseup", "1"}),
+        0);
+    EXPECT_TRUE(line_starting(view, "wake-view: camera orbit, yaw 230°, pitch 30°, 600 m", 10s));
+    ASSERT_EQ(xdotool({"click", "4"}), 0);
+    EXPECT_TRUE(line_starting(view, "wake-view: camera orbit, yaw 230°, pitch 30°, 510 m", 10s));
+    view.signal(SIGTERM);
+    ASSERT_TRUE(view.wait_exit(10s).has_value());
+    if (::testing::Test::HasFailure()) w.keep_dir = true;
+}
+
 // A recorded births stream (tests/render/golden/README.md) played back headless: the picture
 // of its last tick, the same on every run, against its golden. And a recording cut short is
 // refused, saying where.
