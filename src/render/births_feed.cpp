@@ -27,8 +27,7 @@ void BirthsFeed::reset() {
     vessels_.clear();
     index_.clear();
     pending_.clear();
-    std::fill(wheel_.begin(), wheel_.end(), std::array<std::uint32_t, client::emitter_count>{});
-    live_ = {};
+    forget_live();
     have_tick_ = false;
     in_step_ = false;
 }
@@ -98,21 +97,23 @@ void BirthsFeed::take(const v1::FleetState& fleet) {
     time_s_ = fleet.time_s();
 }
 
+void BirthsFeed::forget_live() {
+    std::fill(wheel_.begin(), wheel_.end(), std::array<std::uint32_t, client::emitter_count>{});
+    live_ = {};
+}
+
 void BirthsFeed::advance_to(std::uint64_t tick) {
-    if (!have_tick_ || tick < tick_ || tick - tick_ >= wheel_ticks) {
-        // The first tick, or a jump past the wheel: whatever it counted has died by now.
-        if (have_tick_ && tick != tick_) {
-            std::fill(wheel_.begin(), wheel_.end(),
-                      std::array<std::uint32_t, client::emitter_count>{});
-            live_ = {};
-        }
-    } else {
+    if (have_tick_ && tick > tick_ && tick - tick_ < wheel_ticks) {
         for (std::uint64_t t = tick_ + 1; t <= tick; ++t) {
             auto& due = wheel_[t % wheel_ticks];
-            for (std::size_t e = 0; e < due.size(); ++e)
+            for (std::size_t e = 0; e < due.size(); ++e) {
                 live_[e] -= std::min<std::uint64_t>(live_[e], due[e]);
+            }
             due = {};
         }
+    } else if (have_tick_ && tick != tick_) {
+        // Back in time, or a jump past the wheel: whatever it counted has died by now.
+        forget_live();
     }
     tick_ = tick;
     have_tick_ = true;
@@ -143,8 +144,7 @@ BirthsFeed::Outcome BirthsFeed::take(const v1::BirthsFrame& births) {
     if (snapshot) {
         // Everything drawn before goes: every slot's generation moves on.
         for (const auto& [key, slot] : slots_) invalidate(slot);
-        std::fill(wheel_.begin(), wheel_.end(), std::array<std::uint32_t, client::emitter_count>{});
-        live_ = {};
+        forget_live();
         pending_.clear();
     }
     advance_to(births.tick());

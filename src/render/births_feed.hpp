@@ -134,6 +134,7 @@ private:
     std::uint32_t slot_for(const std::string& key);
     void invalidate(std::uint32_t slot);
     void advance_to(std::uint64_t tick);
+    void forget_live();
     void append(std::uint32_t slot, const client::Particle& p, client::Emitter e);
 
     std::vector<ViewVessel> vessels_;

@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 
-#include "raster/image.hpp"
 #include "render/shaders.hpp"
 
 namespace wake::render {
@@ -318,11 +317,6 @@ std::vector<std::uint8_t> OffscreenTarget::read_rgb() const {
                          rows.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
     }
     return rows;
-}
-
-bool write_png(const std::string& path, const std::vector<std::uint8_t>& rgb, int width,
-               int height) {
-    return raster::write_rgb_png(path, rgb, width, height);
 }
 
 }  // namespace wake::render

@@ -82,8 +82,4 @@ private:
     gl::Renderbuffer depth_;
 };
 
-/// Writes RGB rows (top first) as a PNG; false if it could not be written.
-[[nodiscard]] bool write_png(const std::string& path, const std::vector<std::uint8_t>& rgb,
-                             int width, int height);
-
 }  // namespace wake::render

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 
+#include "raster/image.hpp"
 #include "render/births_feed.hpp"
 #include "render/hud.hpp"
 #include "render/particle_buffer.hpp"
@@ -322,7 +323,7 @@ int run_viewer(const ViewerOptions& o, MessageSource& reader, const std::atomic<
                 if (feed.in_step() && frames_after < 0) frames_after = 0;
                 if (frames_after >= 0 && ++frames_after >= after_frames) {
                     const std::vector<std::uint8_t> rgb = target->read_rgb();
-                    if (!write_png(screenshot, rgb, width, height)) {
+                    if (!raster::write_rgb_png(screenshot, rgb, width, height)) {
                         std::cerr << o.name << ": cannot write " << screenshot << '\n';
                         status = 1;
                     } else {

@@ -1,44 +1,36 @@
 # Render tests (label render): a real GL 3.3 core context from Mesa's llvmpipe, each test on an
 # X server of its own (xvfb.sh, run as the tests' emulator so that discovery and every test go
 # through it), never skipped.
-add_executable(render_gl_test gl_test.cpp)
-target_link_libraries(render_gl_test PRIVATE wake::render GTest::gtest GTest::gtest_main)
-target_include_directories(render_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-wake_target_defaults(render_gl_test)
-set_target_properties(render_gl_test PROPERTIES
-    CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
-gtest_discover_tests(render_gl_test PROPERTIES LABELS render TIMEOUT 120
-                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+function(wake_render_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
+                               ${PROJECT_SOURCE_DIR}/tests/integration)
+    target_compile_definitions(${name} PRIVATE WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               ${ARG_DEFINITIONS})
+    wake_target_defaults(${name})
+    set_target_properties(${name} PROPERTIES
+        CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
+    gtest_discover_tests(${name} PROPERTIES LABELS render TIMEOUT 120
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+wake_render_test(render_gl_test SOURCES gl_test.cpp LIBS wake::render)
 
 # wake-view end to end against the real waked: ephemeral loopback ports, readiness lines,
 # processes stopped by PID (tests/integration's harness).
-add_executable(render_view_test view_test.cpp)
-target_link_libraries(render_view_test PRIVATE wake::stream_client wake::raster PkgConfig::STB
-                      GTest::gtest GTest::gtest_main)
-target_include_directories(render_view_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
-                           ${PROJECT_SOURCE_DIR}/tests/integration)
-target_compile_definitions(render_view_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
-                           WAKE_VIEW_BIN="$<TARGET_FILE:wake-view>" STB_IMAGE_IMPLEMENTATION
-                           WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-wake_target_defaults(render_view_test)
+wake_render_test(render_view_test SOURCES view_test.cpp
+    LIBS wake::stream_client wake::raster PkgConfig::STB
+    DEFINITIONS WAKED_BIN="$<TARGET_FILE:waked>" WAKE_VIEW_BIN="$<TARGET_FILE:wake-view>"
+                STB_IMAGE_IMPLEMENTATION)
 add_dependencies(render_view_test waked wake-view)
-set_target_properties(render_view_test PROPERTIES
-    CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
-gtest_discover_tests(render_view_test PROPERTIES LABELS render TIMEOUT 120
-                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The model's wakes drawn: picture checks and the golden image (tests/render/golden/).
-add_executable(render_scene_test scene_test.cpp)
-target_link_libraries(render_scene_test PRIVATE wake::render wake::model PkgConfig::STB
-                      GTest::gtest GTest::gtest_main)
-target_compile_definitions(render_scene_test PRIVATE WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           STB_IMAGE_IMPLEMENTATION)
-wake_target_defaults(render_scene_test)
-set_target_properties(render_scene_test PROPERTIES
-    CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
-gtest_discover_tests(render_scene_test PROPERTIES LABELS render TIMEOUT 120
-                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# Rewrites the golden image from this build (say why in the commit that changes it).
+wake_render_test(render_scene_test SOURCES scene_test.cpp
+    LIBS wake::render wake::model PkgConfig::STB DEFINITIONS STB_IMAGE_IMPLEMENTATION)
+
+# Rewrites the golden images from this build (say why in the commit that changes one).
 add_custom_target(regold-render
     COMMAND ${CMAKE_COMMAND} -E env WAKE_REGOLD=1 ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh
             $<TARGET_FILE:render_scene_test> --gtest_filter=RenderScene.*Golden*

@@ -13,6 +13,7 @@
 
 #include "births_messages.hpp"
 #include "gl_context.hpp"
+#include "raster/image.hpp"
 #include "render/births_feed.hpp"
 #include "render/camera.hpp"
 #include "render/particle_buffer.hpp"
@@ -221,7 +222,8 @@ TEST(RenderPicture, TheWakeIsDrawnBehindTheHullAndTheSeaAroundIt) {
     EXPECT_GT(hull, 200);
     EXPECT_GT(sea, width * height / 2);
     if (const char* keep = std::getenv("WAKE_KEEP_TEST_FILES")) {
-        (void)write_png(std::string{keep} + "/render-synthetic-top.png", rgb, width, height);
+        (void)raster::write_rgb_png(std::string{keep} + "/render-synthetic-top.png", rgb, width,
+                                    height);
     }
 }
 

@@ -2,9 +2,7 @@
 #include "file_source.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <fstream>
-#include <iterator>
 
 #include "stream/wire.hpp"
 
@@ -17,27 +15,31 @@ FileSource::FileSource(const std::string& path, bool all_at_once)
         error_ = "cannot read " + path;
         return;
     }
-    const std::string bytes{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+    // Read a piece at a time straight into the reader: a long recording is not held twice.
     stream::FrameReader reader{stream::max_server_message_bytes};
-    const auto room = reader.prepare(bytes.size());
-    std::memcpy(room.data(), bytes.data(), bytes.size());
-    reader.commit(bytes.size());
     for (;;) {
-        const stream::FrameReader::Next n = reader.next();
-        if (n.status == stream::FrameReader::Status::need_more) break;
-        if (n.status != stream::FrameReader::Status::message) {
-            error_ = path + ": message " + std::to_string(messages_.size() + 1) +
-                     ": a size that is not a varint or too large";
-            return;
+        const auto room = reader.prepare(64 * 1024);
+        in.read(reinterpret_cast<char*>(room.data()), static_cast<std::streamsize>(room.size()));
+        const auto got = static_cast<std::size_t>(in.gcount());
+        reader.commit(got);
+        for (;;) {
+            const stream::FrameReader::Next n = reader.next();
+            if (n.status == stream::FrameReader::Status::need_more) break;
+            if (n.status != stream::FrameReader::Status::message) {
+                error_ = path + ": message " + std::to_string(messages_.size() + 1) +
+                         ": a size that is not a varint or too large";
+                return;
+            }
+            v1::ServerMessage m;
+            if (!m.ParseFromArray(n.body.data(), static_cast<int>(n.body.size()))) {
+                error_ = path + ": message " + std::to_string(messages_.size() + 1) +
+                         ": not a ServerMessage";
+                return;
+            }
+            bytes_ += n.body.size();
+            messages_.push_back(std::move(m));
         }
-        v1::ServerMessage m;
-        if (!m.ParseFromArray(n.body.data(), static_cast<int>(n.body.size()))) {
-            error_ = path + ": message " + std::to_string(messages_.size() + 1) +
-                     ": not a ServerMessage";
-            return;
-        }
-        bytes_ += n.body.size();
-        messages_.push_back(std::move(m));
+        if (got == 0) break;
     }
     if (reader.buffered() > 0) {
         error_ = path + ": ends inside message " + std::to_string(messages_.size() + 1);
