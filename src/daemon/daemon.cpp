@@ -255,10 +255,12 @@ void Daemon::take_observations() {
     const auto start = std::chrono::steady_clock::now();
     const auto budget = std::max(period_, last_tick_work_);
     const double now = fleet_.time_s();
+    taken_queued_at_.clear();
     observations_taken_ += ingest::drain_in_order(
         queue_order_, ingest::next_sequence(arrivals_),
         [&](const ingest::QueuedObservation& q, std::size_t source) {
             (void)tracker_.ingest(q.observation, source_info_[source], now);
+            taken_queued_at_.push_back(q.queued_at);
         },
         [&] {
             if (std::chrono::steady_clock::now() - start < budget) return false;
@@ -359,6 +361,18 @@ void Daemon::tick() {
         snapshot_.step_s = fleet_.clock().dt_s();
     }
     stream::SnapshotContent content = stream_->publish_fleet(snapshot_);
+    // What the tick took is in the FleetStates just handed to the stream (and written, to a
+    // client that keeps up).
+    if (!taken_queued_at_.empty()) {
+        const auto published = std::chrono::steady_clock::now();
+        for (const auto queued : taken_queued_at_) {
+            const double s = std::chrono::duration<double>(published - queued).count();
+            latency_seconds_sum_ += s;
+            std::size_t b = 0;
+            while (b < latency_buckets_s.size() && s > latency_buckets_s[b]) ++b;
+            ++latency_histogram_[b];
+        }
+    }
     // The daemon's own view takes births every tick, and live sets when it starts or lost some.
     const bool to_listener = fill && tick_listener_ != nullptr;
     const bool listener_live_set = to_listener && tick_listener_->wants_live_set();
@@ -610,14 +624,14 @@ std::string Daemon::metrics_text() const {
         }
     }
     const auto histogram = [&](const std::string& name, const char* help,
-                               const std::array<std::uint64_t, tick_buckets_s.size() + 1>& counts,
-                               double sum) {
+                               std::span<const double> bounds,
+                               std::span<const std::uint64_t> counts, double sum) {
         m.family(name, "histogram", help);
         std::uint64_t cumulative = 0;
-        for (std::size_t b = 0; b < tick_buckets_s.size(); ++b) {
+        for (std::size_t b = 0; b < bounds.size(); ++b) {
             cumulative += counts[b];
             char le[32];
-            std::snprintf(le, sizeof le, "%g", tick_buckets_s[b]);
+            std::snprintf(le, sizeof le, "%g", bounds[b]);
             m.sample(name + "_bucket", static_cast<double>(cumulative),
                      std::string{"le=\""} + le + "\"");
         }
@@ -626,11 +640,15 @@ std::string Daemon::metrics_text() const {
         m.sample(name + "_sum", sum);
         m.sample(name + "_count", static_cast<double>(cumulative));
     };
-    histogram("wake_tick_duration_seconds", "Time spent in one simulation tick", tick_histogram_,
-              tick_seconds_sum_);
+    histogram("wake_tick_duration_seconds", "Time spent in one simulation tick", tick_buckets_s,
+              tick_histogram_, tick_seconds_sum_);
     histogram("wake_tick_start_delay_seconds",
-              "How late each simulation tick began after its scheduled time", delay_histogram_,
-              delay_seconds_sum_);
+              "How late each simulation tick began after its scheduled time", tick_buckets_s,
+              delay_histogram_, delay_seconds_sum_);
+    histogram("wake_observation_to_stream_seconds",
+              "From an observation's arrival (received, decoded and queued by its source) to the "
+              "FleetState of the tick that took it, handed to the stream",
+              latency_buckets_s, latency_histogram_, latency_seconds_sum_);
     m.family("wake_frames_built_total", "counter",
              "Full frames built for frames clients, each over one tick or more");
     m.sample("wake_frames_built_total", static_cast<double>(frames_built_));

@@ -49,6 +49,12 @@ namespace wake::daemon {
 inline constexpr std::array<double, 12> tick_buckets_s = {
     0.0001, 0.00025, 0.0005, 0.001, 0.002, 0.003, 0.004, 0.006, 0.008, 0.012, 0.016, 0.033};
 
+/// An observation's time from its source's queue to the stream (upper bounds in seconds): finer
+/// about one period (16.7 ms at 60 Hz), where the tick's wait puts most of them.
+inline constexpr std::array<double, 17> latency_buckets_s = {
+    0.001, 0.002, 0.004, 0.008, 0.012, 0.016, 0.017, 0.018, 0.019,
+    0.020, 0.025, 0.033, 0.050, 0.100, 0.250, 1.0,   5.0};
+
 /// The parts of a tick, in order, timed for /metrics (wake_tick_phase_seconds_total).
 enum class TickPhase : std::uint8_t { ingest, fleet_state, emit, gather, encode };
 inline constexpr std::size_t tick_phase_count = 5;
@@ -138,14 +144,18 @@ private:
     TickListener* tick_listener_ = nullptr;
     std::uint64_t frames_built_ = 0;
     std::uint64_t frame_build_steps_ = 0;
-    std::uint64_t removed_seen_ = 0;
+    std::uint64_t removed_seen_ = 0;             // fleet_.removed_vessels() at the last prune
     std::vector<const TrackedVessel*> tracked_;  // the tracker's entry per fleet vessel
-    std::uint64_t tracked_revision_ = ~std::uint64_t{
-        0};  // fleet_.roster_revision() then  // fleet_.removed_vessels() at the last prune
+    std::uint64_t tracked_revision_ = ~std::uint64_t{0};  // fleet_.roster_revision() then
     std::array<std::uint64_t, tick_buckets_s.size() + 1> tick_histogram_{};
     // How late each tick began after its time (wake_tick_start_delay_seconds).
     std::array<std::uint64_t, tick_buckets_s.size() + 1> delay_histogram_{};
     double delay_seconds_sum_ = 0.0;
+    // When each observation the tick took was queued, and how long each took from there to its
+    // FleetState (wake_observation_to_stream_seconds).
+    std::vector<std::chrono::steady_clock::time_point> taken_queued_at_;
+    std::array<std::uint64_t, latency_buckets_s.size() + 1> latency_histogram_{};
+    double latency_seconds_sum_ = 0.0;
     double tick_seconds_sum_ = 0.0;
     std::array<double, tick_phase_count> phase_seconds_{};
     std::uint64_t reloads_ = 0;

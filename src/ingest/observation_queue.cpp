@@ -16,11 +16,12 @@ bool ObservationQueue::push(codec::Observation&& obs) {
         drops_.fetch_add(1, std::memory_order_relaxed);
         return false;
     }
+    const auto now = std::chrono::steady_clock::now();
     const std::lock_guard lock{mutex_};
     // Numbered under the lock: whoever reads the counter and then takes the lock finds every
     // observation numbered below what it read (next_sequence).
     const std::uint64_t n = sequence_.fetch_add(1, std::memory_order_acq_rel);
-    incoming_.push_back({n, std::move(obs)});
+    incoming_.push_back({n, now, std::move(obs)});
     depth_.fetch_add(1, std::memory_order_relaxed);
     return true;
 }

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <mutex>
@@ -28,6 +29,8 @@ namespace wake::ingest {
 struct QueuedObservation {
     /// Arrival order across every queue that shares the counter.
     std::uint64_t sequence = 0;
+    /// When its source queued it (decoded, just after receiving it).
+    std::chrono::steady_clock::time_point queued_at{};
     codec::Observation observation;
 };
 

@@ -489,6 +489,17 @@ int main(int argc, char** argv) {
             delay_p99_bound = d1[b].first;
         }
     }
+    // Waked's own figure for every observation: from its source's queue to the FleetState.
+    const auto l0 = tick_histogram(before, "wake_observation_to_stream_seconds");
+    const auto l1 = tick_histogram(after, "wake_observation_to_stream_seconds");
+    const double observed = delta("wake_observation_to_stream_seconds_count");
+    double waked_p50_bound = INFINITY;
+    double waked_p99_bound = INFINITY;
+    for (std::size_t b = 0; b < l1.size() && b < l0.size(); ++b) {
+        const double n = l1[b].second - l0[b].second;
+        if (n >= 0.99 * observed && std::isinf(waked_p99_bound)) waked_p99_bound = l1[b].first;
+        if (n >= 0.50 * observed && std::isinf(waked_p50_bound)) waked_p50_bound = l1[b].first;
+    }
     const double live = now_value("wake_live_particles{emitter=\"ship_wave\"}") +
                         now_value("wake_live_particles{emitter=\"bow\"}") +
                         now_value("wake_live_particles{emitter=\"stern\"}");
@@ -554,6 +565,16 @@ int main(int argc, char** argv) {
         latencies_ms.empty() ? std::nan("")
                              : *std::max_element(latencies_ms.begin(), latencies_ms.end()),
         static_cast<unsigned long long>(probe_missed));
+    if (l1.empty()) {
+        std::printf("waked: observation to stream not exported (an older waked)\n");
+    } else {
+        std::printf(
+            "waked: %.0f observations from queue to FleetState, mean %.2f ms, p50 ≤ %.0f ms, "
+            "p99 ≤ %.0f ms (histogram bucket)\n",
+            observed,
+            observed > 0 ? 1e3 * delta("wake_observation_to_stream_seconds_sum") / observed : 0.0,
+            1e3 * waked_p50_bound, 1e3 * waked_p99_bound);
+    }
     if (!no_clients) {
         std::printf(
             "births client: %llu frames (%.1f/s), %.2f MB/s, %llu live sets after the "

@@ -811,6 +811,30 @@ TEST(Waked, TheBudgetsAndThreadsAreConfiguredAndExported) {
     EXPECT_EQ(metric(body, "wake_births_thinned_total"), 0.0) << body;
 }
 
+TEST(Waked, EachObservationTakenIsTimedToTheStream) {
+    Waked w = start_waked("");
+    ASSERT_NE(w.stream_port, 0);
+    const std::string body = metrics_when(
+        w.metrics_port,
+        [&](const std::string& b) {
+            if (metric(b, "wake_tick_observations_taken_total") >= 5.0) return true;
+            udp_send(w.source_port, own_ship(45.0, 12.0));
+            return false;
+        },
+        10s);
+    const double taken = metric(body, "wake_tick_observations_taken_total");
+    ASSERT_GE(taken, 5.0) << body;
+    // One figure for every observation a tick took, from its queue to that tick's FleetState
+    // (the scrape is answered between ticks, so the two counts agree).
+    EXPECT_EQ(metric(body, "wake_observation_to_stream_seconds_count"), taken) << body;
+    EXPECT_EQ(metric(body, "wake_observation_to_stream_seconds_bucket{le=\"+Inf\"}"), taken)
+        << body;
+    EXPECT_GT(metric(body, "wake_observation_to_stream_seconds_sum"), 0.0) << body;
+    EXPECT_LE(metric(body, "wake_observation_to_stream_seconds_bucket{le=\"0.001\"}"),
+              metric(body, "wake_observation_to_stream_seconds_bucket{le=\"0.033\"}"))
+        << body;
+}
+
 TEST(Waked, ThreadsAutoIsAccepted) {
     Waked w = start_waked("threads = \"auto\"\n");
     ASSERT_NE(w.stream_port, 0);
