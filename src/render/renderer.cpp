@@ -90,9 +90,9 @@ void begin_points(const gl::Program& program) {
     glUseProgram(program.id());
 }
 
-void draw_points(const ParticleBuffer& particles) {
-    glBindVertexArray(particles.vertex_array());
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(particles.size()));
+void draw_points(GLuint vertex_array, std::size_t count) {
+    glBindVertexArray(vertex_array);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glBindVertexArray(0);
@@ -115,6 +115,9 @@ Renderer::Renderer() {
     static const char* const probe_varyings[] = {"o_position", "o_drawn"};
     build(probe_, {probe.c_str(), nullptr, nullptr, probe_varyings, 2});
     build(bare_, {shaders::bare_vertex, nullptr, shaders::bare_fragment});
+    static const char* const sprite_varyings[] = {"gl_Position", "v_color", "v_point_px"};
+    build(sprite_capture_, {sprite.c_str(), nullptr, nullptr, sprite_varyings, 3});
+    build(static_sprites_, {shaders::static_sprite_vertex, nullptr, shaders::sprite_fragment});
 
     empty_vao_ = gl::make_vertex_array();
     const float quad[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
@@ -228,18 +231,69 @@ void Renderer::draw_sprites(const ParticleBuffer& particles, const CameraView& v
                             const DrawOptions& o) {
     if (particles.size() == 0) return;
     begin_points(sprites_);
-    glUniform1ui(gl::uniform(sprites_, "u_tick"), o.tick);
-    set_float(sprites_, "u_frac", o.frac);
-    set_float(sprites_, "u_step_s", o.step_s);
-    set_mat4(sprites_, "u_view_proj", view.view_proj);
-    set_vec3(sprites_, "u_eye", view.eye);
-    set_vec3(sprites_, "u_shift", glm::vec3{view.shift});
-    set_float(sprites_, "u_px_per_m_at_1m", view.px_per_m_at_1m);
-    set_float(sprites_, "u_ortho_px_per_m", view.ortho_px_per_m);
-    glUniform1i(gl::uniform(sprites_, "u_plain"), o.plain_spray ? 1 : 0);
+    set_sprite_uniforms(sprites_, particles, view, o);
+    draw_points(particles.vertex_array(), particles.size());
+}
+
+void Renderer::set_sprite_uniforms(const gl::Program& p, const ParticleBuffer& particles,
+                                   const CameraView& view, const DrawOptions& o) {
+    glUniform1ui(gl::uniform(p, "u_tick"), o.tick);
+    set_float(p, "u_frac", o.frac);
+    set_float(p, "u_step_s", o.step_s);
+    set_mat4(p, "u_view_proj", view.view_proj);
+    set_vec3(p, "u_eye", view.eye);
+    set_vec3(p, "u_shift", glm::vec3{view.shift});
+    set_float(p, "u_px_per_m_at_1m", view.px_per_m_at_1m);
+    set_float(p, "u_ortho_px_per_m", view.ortho_px_per_m);
+    glUniform1i(gl::uniform(p, "u_plain"), o.plain_spray ? 1 : 0);
     particles.bind_generations(GL_TEXTURE0);
-    glUniform1i(gl::uniform(sprites_, "u_generations"), 0);
-    draw_points(particles);
+    glUniform1i(gl::uniform(p, "u_generations"), 0);
+}
+
+void Renderer::capture_sprites(const ParticleBuffer& particles, const CameraView& view,
+                               const DrawOptions& o, StaticSprites& out) {
+    // gl_Position, v_color, v_point_px, interleaved.
+    constexpr GLsizei stride = 9 * sizeof(float);
+    out.count_ = particles.size();
+    if (out.buffer_.id() == 0) {
+        out.buffer_ = gl::make_buffer();
+        out.vertex_array_ = gl::make_vertex_array();
+        glBindVertexArray(out.vertex_array_.id());
+        glBindBuffer(GL_ARRAY_BUFFER, out.buffer_.id());
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, nullptr);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<const void*>(4 * sizeof(float)));  // NOLINT
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<const void*>(8 * sizeof(float)));  // NOLINT
+        glBindVertexArray(0);
+    }
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, out.buffer_.id());
+    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
+                 static_cast<GLsizeiptr>(std::max<std::size_t>(out.count_, 1) * stride), nullptr,
+                 GL_STATIC_DRAW);
+    if (out.count_ == 0) return;
+    glUseProgram(sprite_capture_.id());
+    set_sprite_uniforms(sprite_capture_, particles, view, o);
+    glBindVertexArray(particles.vertex_array());
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.buffer_.id());
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBeginTransformFeedback(GL_POINTS);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(out.count_));
+    glEndTransformFeedback();
+    glDisable(GL_RASTERIZER_DISCARD);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void Renderer::draw_static_sprites(const StaticSprites& sprites) {
+    if (sprites.count_ == 0) return;
+    begin_points(static_sprites_);
+    draw_points(sprites.vertex_array_.id(), sprites.count_);
 }
 
 void Renderer::draw_bare_points(const ParticleBuffer& particles, const CameraView& view,
@@ -248,7 +302,7 @@ void Renderer::draw_bare_points(const ParticleBuffer& particles, const CameraVie
     begin_points(bare_);
     set_mat4(bare_, "u_view_proj", view.view_proj);
     set_float(bare_, "u_point_px", point_px);
-    draw_points(particles);
+    draw_points(particles.vertex_array(), particles.size());
 }
 
 std::vector<Renderer::Probe> Renderer::probe(const ParticleBuffer& particles,

@@ -40,6 +40,24 @@ public:
     /// size, one colour, blended alike: the baseline the sprite pass is measured against.
     void draw_bare_points(const ParticleBuffer& particles, const CameraView& view, float point_px);
 
+    /// The sprites draw_sprites would draw at `options`, evaluated once and kept as static
+    /// points (clip position, colour, size; transform feedback) …
+    class StaticSprites {
+    public:
+        [[nodiscard]] std::size_t size() const noexcept { return count_; }
+
+    private:
+        friend class Renderer;
+        gl::Buffer buffer_;
+        gl::VertexArray vertex_array_;
+        std::size_t count_ = 0;
+    };
+    void capture_sprites(const ParticleBuffer& particles, const CameraView& view,
+                         const DrawOptions& options, StaticSprites& out);
+    /// … and drawn from there with the sprites' own fragment shader and blending: the same
+    /// picture without the evaluation, what the benchmark measures the sprite pass against.
+    void draw_static_sprites(const StaticSprites& sprites);
+
     /// Positions of particles [0, particles.size()) at options.tick + frac as the sprite shader
     /// evaluates them, with whether each is drawn (transform feedback: tests compare them with
     /// the CPU evaluator).
@@ -52,8 +70,10 @@ public:
 
 private:
     void draw_hulls(const std::vector<ViewVessel>& vessels, const CameraView& view);
+    void set_sprite_uniforms(const gl::Program& program, const ParticleBuffer& particles,
+                             const CameraView& view, const DrawOptions& options);
 
-    gl::Program sky_, sea_, hull_, sprites_, probe_, bare_;
+    gl::Program sky_, sea_, hull_, sprites_, probe_, bare_, sprite_capture_, static_sprites_;
     gl::VertexArray empty_vao_;
     gl::Buffer sea_vbo_;
     gl::VertexArray sea_vao_;

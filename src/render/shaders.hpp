@@ -271,6 +271,23 @@ void main() {
 }
 )";
 
+/// The sprites as the sprite shader left them (clip position, colour, size: captured by
+/// transform feedback), drawn again as static points with the same fragment shader: the same
+/// picture without the evaluation, the benchmark's baseline for what evaluating costs.
+inline constexpr const char* static_sprite_vertex = R"(#version 330 core
+layout(location = 0) in vec4 a_clip;
+layout(location = 1) in vec4 a_color;
+layout(location = 2) in float a_point_px;
+out vec4 v_color;
+out float v_point_px;
+void main() {
+    gl_Position = a_clip;
+    gl_PointSize = a_point_px;
+    v_color = a_color;
+    v_point_px = a_point_px;
+}
+)";
+
 /// A bare draw of static points, the benchmark's baseline for the sprite shader's cost.
 inline constexpr const char* bare_vertex = R"(#version 330 core
 layout(location = 0) in vec3 a_p0;

@@ -153,6 +153,68 @@ TEST(RenderShaders, TheSpriteShadersPositionsAreTheCpuEvaluators) {
     }
 }
 
+// The benchmark's baseline (wake-bench-view) draws the sprites once evaluated, as static points:
+// the same picture as the sprite pass, or the ratio would compare unequal drawing.
+TEST(RenderShaders, StaticSpritesDrawTheSpritesPicture) {
+    constexpr int width = 320;
+    constexpr int height = 240;
+    OffscreenTarget target{width, height};
+    Renderer renderer;
+    ASSERT_TRUE(renderer.ok());
+    ParticleBuffer buffer{1 << 14};
+    const std::vector<std::uint32_t> generations = {1, 0};
+    buffer.set_generations(generations);
+    std::vector<GpuParticle> ps;
+    std::mt19937 rng{11};
+    std::uniform_real_distribution<float> u{-150.0F, 150.0F};
+    std::uniform_real_distribution<float> speed{-2.0F, 2.0F};
+    constexpr std::uint32_t tick = 500;
+    for (std::uint32_t i = 0; i < 6000; ++i) {
+        const auto birth = static_cast<std::uint32_t>(tick - rng() % 400);
+        const auto death = static_cast<std::uint32_t>(birth + 20 + rng() % 500);
+        // Some dead, and slot 0's every seventh of its older generation: neither drawn.
+        const std::uint32_t slot = i % 2;
+        const std::uint32_t generation = slot == 0 && i % 7 != 0 ? 1 : 0;
+        ps.push_back({u(rng), u(rng), 0.3F, speed(rng), speed(rng), 1.5F, -9.81F, birth, death,
+                      vessel_tag(slot, generation), i % 3});
+    }
+    buffer.append(ps, tick, ps.size());
+    CameraState camera;
+    camera.mode = CameraMode::orbit;
+    camera.distance_m = 260.0;
+    camera.pitch_deg = 30.0;
+    camera.target = glm::dvec2{0.0, 0.0};
+    const CameraView view = camera_view(camera, {}, width, height);
+    DrawOptions o;
+    o.tick = tick;
+    o.frac = 0.25F;
+    const auto picture = [&](auto draw) {
+        target.bind();
+        glViewport(0, 0, width, height);
+        glClearColor(0.1F, 0.2F, 0.3F, 1.0F);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        draw();
+        return target.read_rgb();
+    };
+    const std::vector<std::uint8_t> sprites =
+        picture([&] { renderer.draw_sprites(buffer, view, o); });
+    Renderer::StaticSprites evaluated;
+    renderer.capture_sprites(buffer, view, o, evaluated);
+    EXPECT_EQ(evaluated.size(), ps.size());
+    const std::vector<std::uint8_t> still =
+        picture([&] { renderer.draw_static_sprites(evaluated); });
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    ASSERT_EQ(sprites.size(), still.size());
+    int lit = 0;
+    int max_diff = 0;
+    for (std::size_t i = 0; i < sprites.size(); ++i) {
+        if (i % 3 == 0 && sprites[i] > 60) ++lit;  // red: the clear colour has 26
+        max_diff = std::max(max_diff, std::abs(int{sprites[i]} - int{still[i]}));
+    }
+    EXPECT_GT(lit, 1000);
+    EXPECT_LE(max_diff, 1);
+}
+
 // A synthetic vessel heading east, its particles spread astern (west) in a V: in a top view
 // the wake's pixels lie west of the hull and none east of the bow.
 TEST(RenderPicture, TheWakeIsDrawnBehindTheHullAndTheSeaAroundIt) {
