@@ -64,6 +64,16 @@ TableReader& TableReader::text(std::string_view key, std::string& out) {
     return *this;
 }
 
+TableReader& TableReader::flag(std::string_view key, bool& out) {
+    seen_.emplace_back(key);
+    const toml::node* n = table_.get(key);
+    if (n == nullptr) return *this;
+    const auto v = n->value_exact<bool>();
+    if (!v) fail(key, "expected true or false");
+    out = *v;
+    return *this;
+}
+
 TableReader& TableReader::choice(std::string_view key, const std::vector<std::string_view>& allowed,
                                  std::function<void(std::size_t)> set) {
     std::string value;

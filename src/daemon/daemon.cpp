@@ -47,11 +47,6 @@ Daemon::Daemon(asio::io_context& io, DaemonConfig config)
     for (const SourceConfig& s : config_.sources) {
         const std::size_t index = source_info_.size();
         source_info_.push_back({s.uri, s.priority, s.own_key, s.own_class});
-        ingest::UdpSourceOptions options;
-        options.uri = s.uri;
-        options.require_checksum = s.require_checksum;
-        options.receive_buffer_bytes = s.receive_buffer_bytes;
-        options.decoder.sentence.max_sentence_length = s.max_sentence_length;
         receive_threads_.push_back(
             std::make_unique<ingest::ReceiveThread>("waked-rx" + std::to_string(index)));
         queues_.push_back(
@@ -59,12 +54,13 @@ Daemon::Daemon(asio::io_context& io, DaemonConfig config)
         queue_order_.push_back(queues_.back().get());
         // On the receive thread: the queue counts what does not fit, so the result is not
         // needed here.
-        sources_.push_back(std::make_unique<ingest::UdpSource>(
-            std::move(options), receive_threads_.back()->executor(),
-            [queue = queues_.back().get()](codec::Observation&& obs, double) {
-                (void)queue->push(std::move(obs));
-            },
-            [this] { return sim_time_s_.load(std::memory_order_relaxed); }));
+        sources_.push_back(
+            s.kind->make(s.uri, *s.options,
+                         {receive_threads_.back()->executor(),
+                          [queue = queues_.back().get()](codec::Observation&& obs, double) {
+                              (void)queue->push(std::move(obs));
+                          },
+                          [this] { return sim_time_s_.load(std::memory_order_relaxed); }}));
     }
     rejects_logged_.assign(sources_.size(), 0);
     queue_drops_logged_.assign(sources_.size(), 0);
@@ -114,7 +110,7 @@ bool Daemon::start(std::string& error) {
     }
     for (std::size_t i = 0; i < sources_.size(); ++i) {
         if (const std::error_code ec = sources_[i]->start()) {
-            error = "source " + sources_[i]->name() + ": cannot listen: " + ec.message();
+            error = "source " + sources_[i]->name() + ": cannot open: " + ec.message();
             return false;
         }
         // Vessels and metrics name a source by where it really listens (an ephemeral port is
@@ -509,6 +505,26 @@ std::string Daemon::metrics_text() const {
                [&](std::size_t i) { return stats[i].bytes; });
     per_source("wake_source_receive_errors_total", "counter", "Socket receive errors, per source",
                [&](std::size_t i) { return stats[i].receive_errors; });
+    per_source("wake_source_reconnects_total", "counter",
+               "Times a source came back after its device or socket went away",
+               [&](std::size_t i) { return stats[i].reconnects; });
+    per_source("wake_source_up", "gauge", "1 while a source is live, else 0",
+               [&](std::size_t i) { return sources_[i]->state() == ingest::SourceState::live; });
+    m.family("wake_source_state", "gauge",
+             "A source's state (stopped, live, reconnecting, failed): 1 on the current one, "
+             "with the reason when reconnecting or failed");
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        const ingest::SourceState now = sources_[i]->state();
+        const std::string reason = sources_[i]->state_reason();
+        for (std::size_t k = 0; k < ingest::source_state_count; ++k) {
+            const auto st = static_cast<ingest::SourceState>(k);
+            std::string labels = label[i] + ",state=\"" + ingest::source_state_name(st) + "\"";
+            if (st == now && !reason.empty()) {
+                labels += ",reason=\"" + MetricsText::escape(reason) + "\"";
+            }
+            m.sample("wake_source_state", st == now ? 1.0 : 0.0, labels);
+        }
+    }
     per_source("wake_source_kernel_drops_total", "counter",
                "Datagrams the kernel dropped with the receive queue full (SO_RXQ_OVFL)",
                [&](std::size_t i) { return stats[i].kernel_drops; });

@@ -33,7 +33,7 @@
 #include "daemon/worker_pool.hpp"
 #include "ingest/observation_queue.hpp"
 #include "ingest/receive_thread.hpp"
-#include "ingest/udp_source.hpp"
+#include "ingest/source.hpp"
 #include "model/fleet.hpp"
 #include "stream/frame_build.hpp"
 #include "stream/snapshot.hpp"
@@ -117,7 +117,7 @@ private:
     std::vector<std::unique_ptr<ingest::ReceiveThread>> receive_threads_;
     std::vector<std::unique_ptr<ingest::ObservationQueue>> queues_;
     std::vector<ingest::ObservationQueue*> queue_order_;  // queues_, for drain_in_order
-    std::vector<std::unique_ptr<ingest::UdpSource>> sources_;
+    std::vector<std::unique_ptr<ingest::Source>> sources_;
     std::vector<SourceInfo> source_info_;
     std::vector<std::uint64_t> rejects_logged_;      // per source, at the last summary
     std::vector<std::uint64_t> queue_drops_logged_;  // per source, at the last summary

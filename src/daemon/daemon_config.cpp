@@ -7,7 +7,7 @@
 
 #include "config/loaders.hpp"
 #include "config/toml_reader.hpp"
-#include "ingest/udp_source.hpp"
+#include "ingest/source_kind.hpp"
 
 namespace wake::daemon {
 
@@ -114,15 +114,17 @@ DaemonConfig load_daemon_config(const std::string& file) {
                                           "expected a string URI");
             }
             std::string why;
-            if (!ingest::parse_udp_uri(*uri, &why)) {
+            SourceConfig s = default_source(*uri, &why);
+            if (s.kind == nullptr) {
                 throw config::ConfigError(file, e.source().begin.line, "sources",
                                           "\"" + *uri + "\": " + why);
             }
-            c.sources.push_back({*uri});
+            c.sources.push_back(std::move(s));
         }
     }
     (void)sources_given;
-    // [source."udp://…"]: options per source. Class names are checked once the classes are in.
+    // [source."URI"]: options per source, the daemon's keys here and the rest its kind's. Class
+    // names are checked once the classes are in.
     struct ClassRef {
         std::string name;
         TableReader reader;
@@ -142,26 +144,13 @@ DaemonConfig load_daemon_config(const std::string& file) {
                 throw config::ConfigError(file, node.source().begin.line, p, "not in sources");
             }
             double prio = 0.0;
-            double rcvbuf = 0.0;
-            auto max_length = static_cast<double>(s->max_sentence_length);
-            bool require = false;
             TableReader r{*t, file, p};
             r.number("priority", prio, -1000.0, 1000.0)
                 .text("own_key", s->own_key)
-                .text("own_class", s->own_class)
-                .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0)
-                .number("max_sentence_length", max_length, 82.0, 1024.0)
-                .known("require_checksum")
-                .finish();
-            s->receive_buffer_bytes = static_cast<int>(rcvbuf);
-            s->max_sentence_length = static_cast<std::size_t>(max_length);
-            if (const toml::node* rc = t->get("require_checksum")) {
-                const auto b = rc->value_exact<bool>();
-                if (!b) r.fail("require_checksum", "expected true or false");
-                require = *b;
-            }
+                .text("own_class", s->own_class);
+            s->options = s->kind->read_options(&r);
+            r.finish();
             s->priority = static_cast<int>(prio);
-            s->require_checksum = require;
             if (s->own_key.empty()) r.fail("own_key", "must not be empty");
             if (!s->own_class.empty()) own_classes.push_back({s->own_class, r});
         }
@@ -217,16 +206,27 @@ DaemonConfig load_daemon_config(const std::string& file) {
     return c;
 }
 
-void override_sources(DaemonConfig& config, const std::vector<std::string>& uris) {
+SourceConfig default_source(const std::string& uri, std::string* error) {
+    SourceConfig s;
+    s.uri = uri;
+    s.kind = ingest::find_source_kind(uri, error);
+    if (s.kind != nullptr) s.options = s.kind->read_options(nullptr);
+    return s;
+}
+
+std::string override_sources(DaemonConfig& config, const std::vector<std::string>& uris) {
     std::vector<SourceConfig> out;
     for (const std::string& uri : uris) {
-        SourceConfig s{uri};
+        std::string why;
+        SourceConfig s = default_source(uri, &why);
+        if (s.kind == nullptr) return uri + ": " + why;
         for (const SourceConfig& known : config.sources) {
             if (known.uri == uri) s = known;
         }
-        out.push_back(s);
+        out.push_back(std::move(s));
     }
     config.sources = std::move(out);
+    return {};
 }
 
 }  // namespace wake::daemon

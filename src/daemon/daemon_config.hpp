@@ -3,29 +3,35 @@
 
 #include "model/fleet.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "codec/framing.hpp"
 #include "daemon/metrics_server.hpp"
 #include "daemon/tracker.hpp"
+#include "ingest/source_kind.hpp"
 #include "model/geo_frame.hpp"
 #include "model/vessel_class.hpp"
 #include "stream/stream_server.hpp"
 
 namespace wake::daemon {
 
+/// A feed: what every source has (the daemon's keys of `[source."URI"]`) and what its kind
+/// read of the rest (ingest/source_kind.hpp).
 struct SourceConfig {
-    std::string uri;              ///< udp://HOST:PORT
+    std::string uri;              ///< udp://HOST:PORT, …: one of ingest::source_kinds()
     int priority = 0;             ///< higher wins a field (tracker.hpp)
     std::string own_key = "own";  ///< vessel key of this feed's own-ship sentences
     std::string own_class{};      ///< vessel class of that ship; empty: the default class
-    bool require_checksum = false;
-    int receive_buffer_bytes = 0;  ///< SO_RCVBUF; 0: the kernel's default
-    /// Longest sentence accepted, with `$`/`!` and CRLF, tag block apart (codec/framing.hpp).
-    std::size_t max_sentence_length = codec::nmea::max_sentence_length;
+    /// The kind of `uri`, and its options (its defaults when it has no table).
+    const ingest::SourceKind* kind = nullptr;
+    std::shared_ptr<const ingest::SourceOptions> options;
 };
+
+/// `uri` as a source with the daemon's defaults and its kind's; the kind's message in `error`
+/// and an empty kind if no kind takes it.
+[[nodiscard]] SourceConfig default_source(const std::string& uri, std::string* error);
 
 struct DaemonConfig {
     std::string file;  ///< where it was read from ("" for the built-in defaults)
@@ -46,7 +52,7 @@ struct DaemonConfig {
     MetricsServerOptions metrics_options{};
     double log_interval_s = 5.0;
     std::optional<model::Geodetic> origin;  ///< absent: the first position heard
-    std::vector<SourceConfig> sources = {{"udp://127.0.0.1:10110"}};
+    std::vector<SourceConfig> sources = {default_source("udp://127.0.0.1:10110", nullptr)};
     /// Decoded observations that may wait for the tick, per source (ingest/observation_queue.hpp);
     /// more are dropped and counted.
     std::size_t source_queue_limit = 65'536;
@@ -58,7 +64,8 @@ struct DaemonConfig {
 [[nodiscard]] DaemonConfig load_daemon_config(const std::string& file);
 
 /// Replaces the sources with `uris` (command-line --source), keeping per-source options of
-/// URIs the file also lists.
-void override_sources(DaemonConfig& config, const std::vector<std::string>& uris);
+/// URIs the file also lists; the problem with the first URI no kind takes, or empty.
+[[nodiscard]] std::string override_sources(DaemonConfig& config,
+                                           const std::vector<std::string>& uris);
 
 }  // namespace wake::daemon

@@ -128,16 +128,14 @@ int main(int argc, char** argv) {
         std::cerr << e.what() << '\n';
         return 2;
     }
-    if (!sources.empty()) wake::daemon::override_sources(config, sources);
-    if (!stream.empty()) config.stream = stream;
-    if (app.count("--metrics") > 0) config.metrics = metrics;
-    for (const auto& s : config.sources) {
-        std::string why;
-        if (!wake::ingest::parse_udp_uri(s.uri, &why)) {
-            std::cerr << "--source: " << s.uri << ": " << why << '\n';
+    if (!sources.empty()) {
+        if (const std::string why = wake::daemon::override_sources(config, sources); !why.empty()) {
+            std::cerr << "--source: " << why << '\n';
             return 2;
         }
     }
+    if (!stream.empty()) config.stream = stream;
+    if (app.count("--metrics") > 0) config.metrics = metrics;
 
     asio::io_context io{1};
     wake::daemon::Daemon daemon{io, std::move(config)};

@@ -23,6 +23,7 @@ SourceStats SourceCounters::snapshot() const {
     s.observations = observations_.load(std::memory_order_relaxed);
     s.fragments_buffered = fragments_buffered_.load(std::memory_order_relaxed);
     s.receive_errors = receive_errors_.load(std::memory_order_relaxed);
+    s.reconnects = reconnects_.load(std::memory_order_relaxed);
     s.kernel_drops = kernel_drops_.load(std::memory_order_relaxed);
     for (std::size_t r = 0; r < rejects_.size(); ++r) {
         s.rejects[r] = rejects_[r].load(std::memory_order_relaxed);

@@ -21,12 +21,21 @@
 #include <string_view>
 #include <system_error>
 
+#include "codec/ais.hpp"
 #include "codec/error.hpp"
 #include "codec/observation.hpp"
 
 namespace wake::ingest {
 
-enum class SourceState : std::uint8_t { stopped, live, failed };
+/// live: receiving; reconnecting: its device or socket went away and it is trying again (with
+/// a bounded backoff); failed: it gave up, for state_reason(); stopped: not started, or
+/// stopped, or (a file) at its end.
+enum class SourceState : std::uint8_t { stopped, live, reconnecting, failed };
+[[nodiscard]] constexpr const char* source_state_name(SourceState s) noexcept {
+    constexpr const char* names[] = {"stopped", "live", "reconnecting", "failed"};
+    return names[static_cast<std::size_t>(s)];
+}
+inline constexpr std::size_t source_state_count = 4;
 
 inline constexpr std::size_t codec_error_count = codec::error_count;
 
@@ -40,6 +49,7 @@ struct SourceStats {
     std::uint64_t observations = 0;        ///< decoded and handed on
     std::uint64_t fragments_buffered = 0;  ///< AIS fragments taken in to wait for the rest
     std::uint64_t receive_errors = 0;
+    std::uint64_t reconnects = 0;  ///< times it went from reconnecting back to live
     /// Datagrams the kernel dropped because the socket's receive queue was full
     /// (SO_RXQ_OVFL): input lost before it could be counted any other way.
     std::uint64_t kernel_drops = 0;
@@ -74,6 +84,7 @@ public:
         rejects_[static_cast<std::size_t>(e)].fetch_add(1, std::memory_order_relaxed);
     }
     void add_receive_error() noexcept { receive_errors_.fetch_add(1, std::memory_order_relaxed); }
+    void add_reconnect() noexcept { reconnects_.fetch_add(1, std::memory_order_relaxed); }
     void add_kernel_drops(std::uint64_t n) noexcept {
         kernel_drops_.fetch_add(n, std::memory_order_relaxed);
     }
@@ -93,6 +104,7 @@ private:
     Counter observations_{0};
     Counter fragments_buffered_{0};
     Counter receive_errors_{0};
+    Counter reconnects_{0};
     Counter kernel_drops_{0};
     std::array<Counter, codec_error_count> rejects_{};
     // The receiving thread looks kinds up without the lock (it is the only one that changes
@@ -117,6 +129,10 @@ public:
     [[nodiscard]] virtual const std::string& name() const noexcept = 0;
     [[nodiscard]] virtual std::string bound_uri() const = 0;
     [[nodiscard]] virtual SourceState state() const noexcept = 0;
+    /// Why it is reconnecting or failed ("interface vcan0 is down"); empty otherwise.
+    [[nodiscard]] virtual std::string state_reason() const { return {}; }
+    /// Multi-sentence AIS messages it dropped unfinished (none for a feed without AIS).
+    [[nodiscard]] virtual codec::ais::AssemblerStats ais_stats() const noexcept { return {}; }
     /// A copy of the counters, safe from any thread.
     [[nodiscard]] virtual SourceStats stats() const = 0;
 };

@@ -10,41 +10,81 @@
 
 #include <asio/ip/multicast.hpp>
 
+#include "config/toml_reader.hpp"
 #include "ingest/ship_state_datagram.hpp"
+#include "uri/uri.hpp"
 
 namespace wake::ingest {
 
-std::optional<UdpEndpoint> parse_udp_uri(std::string_view uri, std::string* error) {
-    const auto fail = [&](const char* why) -> std::optional<UdpEndpoint> {
-        if (error != nullptr) *error = why;
+std::optional<UdpEndpoint> parse_udp_uri(std::string_view text, std::string* error) {
+    const auto fail = [&](std::string why) -> std::optional<UdpEndpoint> {
+        if (error != nullptr) *error = std::move(why);
         return std::nullopt;
     };
-    constexpr std::string_view scheme = "udp://";
-    if (uri.substr(0, scheme.size()) != scheme) return fail("expected udp://HOST:PORT");
-    std::string_view rest = uri.substr(scheme.size());
-    std::string_view host;
-    std::string_view port;
-    if (!rest.empty() && rest.front() == '[') {  // [IPv6]:port
-        const auto close = rest.find(']');
-        if (close == std::string_view::npos || close + 1 >= rest.size() || rest[close + 1] != ':') {
-            return fail("expected udp://[IPV6]:PORT");
+    if (uri::scheme_of(text) != "udp" || text.substr(3, 3) != "://") {
+        return fail("expected udp://HOST:PORT");
+    }
+    uri::Parsed parsed = uri::parse(text);
+    if (!parsed.uri) return fail(std::move(parsed.error));
+    const uri::Uri& u = *parsed.uri;
+    if (!u.query.empty()) return fail("unexpected query after the port");
+    if (std::string why = uri::check_port(u, 0); !why.empty()) return fail(std::move(why));
+    std::string host = u.host == "localhost" ? std::string{"127.0.0.1"} : u.host;
+    std::error_code ec;
+    const asio::ip::address address = asio::ip::make_address(host, ec);
+    if (ec) {
+        return fail("host '" + u.host +
+                    "' is not an IPv4 address, a bracketed IPv6 address or localhost");
+    }
+    if (u.bracketed != address.is_v6()) {
+        return fail(u.bracketed ? "host '" + u.host + "' in brackets is not an IPv6 address"
+                                : "IPv6 host '" + u.host + "' must be in brackets");
+    }
+    return UdpEndpoint{std::move(host), *u.port};
+}
+
+namespace {
+
+struct UdpKindOptions final : SourceOptions {
+    UdpSourceOptions udp;
+};
+
+class UdpKind final : public SourceKind {
+public:
+    [[nodiscard]] std::string_view scheme() const noexcept override { return "udp"; }
+    [[nodiscard]] std::string_view form() const noexcept override { return "udp://HOST:PORT"; }
+    [[nodiscard]] std::string check_uri(std::string_view uri) const override {
+        std::string why;
+        return parse_udp_uri(uri, &why) ? std::string{} : why;
+    }
+    [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
+        config::TableReader* table) const override {
+        auto o = std::make_shared<UdpKindOptions>();
+        if (table != nullptr) {
+            double rcvbuf = 0.0;
+            auto max_length = static_cast<double>(o->udp.decoder.sentence.max_sentence_length);
+            table->flag("require_checksum", o->udp.require_checksum)
+                .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0)
+                .number("max_sentence_length", max_length, 82.0, 1024.0);
+            o->udp.receive_buffer_bytes = static_cast<int>(rcvbuf);
+            o->udp.decoder.sentence.max_sentence_length = static_cast<std::size_t>(max_length);
         }
-        host = rest.substr(1, close - 1);
-        port = rest.substr(close + 2);
-    } else {
-        const auto colon = rest.rfind(':');
-        if (colon == std::string_view::npos) return fail("missing :PORT");
-        host = rest.substr(0, colon);
-        port = rest.substr(colon + 1);
+        return o;
     }
-    if (host.empty()) return fail("missing HOST");
-    unsigned value = 0;
-    const auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), value);
-    if (ec != std::errc{} || end != port.data() + port.size() || value > 65535U) {
-        return fail("PORT is not a number in 0..65535");
+    [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
+                                               SourceContext context) const override {
+        UdpSourceOptions o = dynamic_cast<const UdpKindOptions&>(options).udp;
+        o.uri = uri;
+        return std::make_unique<UdpSource>(std::move(o), std::move(context.executor),
+                                           std::move(context.sink), std::move(context.clock));
     }
-    return UdpEndpoint{std::string{host == "localhost" ? "127.0.0.1" : host},
-                       static_cast<std::uint16_t>(value)};
+};
+
+}  // namespace
+
+const SourceKind& udp_source_kind() {
+    static const UdpKind kind;
+    return kind;
 }
 
 UdpSource::UdpSource(UdpSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
@@ -64,8 +104,7 @@ UdpSource::~UdpSource() {
 }
 
 std::error_code UdpSource::start() {
-    std::string why;
-    const auto ep = parse_udp_uri(options_.uri, &why);
+    const auto ep = parse_udp_uri(options_.uri, nullptr);
     if (!ep) return std::make_error_code(std::errc::invalid_argument);
     std::error_code ec;
     const asio::ip::address address = asio::ip::make_address(ep->host, ec);

@@ -17,6 +17,7 @@
 
 #include "codec/decoder.hpp"
 #include "ingest/source.hpp"
+#include "ingest/source_kind.hpp"
 
 namespace wake::ingest {
 
@@ -31,6 +32,11 @@ struct UdpSourceOptions {
     /// Passed on to the codec (accepted sentence length and so on).
     codec::DecoderOptions decoder{};
 };
+
+/// The `udp` kind: URIs `udp://HOST:PORT` (HOST an IPv4 or bracketed IPv6 literal, or
+/// localhost; a multicast group is joined; port 0 lets the kernel choose), options
+/// require_checksum, receive_buffer_bytes and max_sentence_length.
+[[nodiscard]] const SourceKind& udp_source_kind();
 
 /// HOST and PORT of a `udp://` URI; an error message if it is not one.
 struct UdpEndpoint {
@@ -59,7 +65,7 @@ public:
     [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
     /// AIS fragments dropped while waiting for the rest (timeout, eviction, reused key), as of
     /// the last datagram.
-    [[nodiscard]] codec::ais::AssemblerStats ais_stats() const noexcept;
+    [[nodiscard]] codec::ais::AssemblerStats ais_stats() const noexcept override;
 
 private:
     void receive();

@@ -51,7 +51,7 @@ add_library(wake_stream_client
 add_library(wake::stream_client ALIAS wake_stream_client)
 target_include_directories(wake_stream_client PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(wake_stream_client PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
-target_link_libraries(wake_stream_client PUBLIC wake::client Threads::Threads)
+target_link_libraries(wake_stream_client PUBLIC wake::client wake::uri Threads::Threads)
 wake_target_defaults(wake_stream_client)
 
 # wake::stream: snapshots from the model, the frame and births encoders, subscriptions and the

@@ -1,7 +1,7 @@
 // Parsing tcp://HOST:PORT; see stream_uri.hpp.
 #include "stream/stream_uri.hpp"
 
-#include <charconv>
+#include "uri/uri.hpp"
 
 namespace wake::stream {
 
@@ -13,14 +13,7 @@ ParsedStreamUri fail(std::string message) {
     return {std::nullopt, std::move(message)};
 }
 
-// Built by append: GCC 12 at -O3 warns falsely (-Wrestrict, its bug 105329) on the
-// temporaries of "'" + s + "'".
-std::string quoted(std::string_view s) {
-    std::string out;
-    out.reserve(s.size() + 2);
-    out.append(1, '\'').append(s).append(1, '\'');
-    return out;
-}
+using uri::quoted;
 
 }  // namespace
 
@@ -34,52 +27,23 @@ std::string StreamUri::to_string() const {
 }
 
 ParsedStreamUri parse_stream_uri(std::string_view text, UriRole role) {
-    const std::size_t sep = text.find("://");
-    if (sep == std::string_view::npos) {
+    const std::string_view given = uri::scheme_of(text);
+    if (given.empty() || text.substr(given.size(), 3) != "://") {
         return fail("expected tcp://HOST:PORT, got " + quoted(text));
     }
-    if (text.substr(0, sep) != "tcp") {
-        return fail("unsupported scheme " + quoted(text.substr(0, sep)) +
-                    " (only tcp://HOST:PORT)");
+    if (given != "tcp") {
+        return fail("unsupported scheme " + quoted(given) + " (only tcp://HOST:PORT)");
     }
-    std::string_view rest = text.substr(scheme.size());
-    std::string_view host;
-    std::string_view port_text;
-    const bool bracketed = !rest.empty() && rest.front() == '[';
-    if (bracketed) {
-        const std::size_t close = rest.find(']');
-        if (close == std::string_view::npos) return fail("missing ']' after IPv6 host");
-        host = rest.substr(1, close - 1);
-        rest = rest.substr(close + 1);
-        if (rest.empty() || rest.front() != ':') return fail("missing :PORT after the host");
-        port_text = rest.substr(1);
-    } else {
-        const std::size_t colon = rest.rfind(':');
-        if (colon == std::string_view::npos) return fail("missing :PORT after the host");
-        host = rest.substr(0, colon);
-        port_text = rest.substr(colon + 1);
-        if (host.find(':') != std::string_view::npos) {
-            return fail("IPv6 host " + quoted(host) + " must be in brackets: tcp://[" +
-                        std::string{host} + "]:PORT");
-        }
+    uri::Parsed parsed = uri::parse(text);
+    if (!parsed.uri) return fail(std::move(parsed.error));
+    const uri::Uri& u = *parsed.uri;
+    if (!u.query.empty()) return fail("unexpected query after the port");
+    if (std::string why = uri::check_port(u, role == UriRole::listen ? 0U : 1U); !why.empty()) {
+        return fail(std::move(why));
     }
-    if (host.empty()) return fail("missing host");
-    if (port_text.empty()) return fail("missing port");
-    const unsigned lowest = role == UriRole::listen ? 0U : 1U;
-    const std::string range = role == UriRole::listen ? "0..65535" : "1..65535";
-    unsigned port = 0;
-    const auto [end, ec] =
-        std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
-    if (ec != std::errc{} || end != port_text.data() + port_text.size()) {
-        const std::size_t slash = port_text.find('/');
-        if (slash != std::string_view::npos && slash > 0) {
-            return fail("unexpected path " + quoted(port_text.substr(slash)) + " after the port");
-        }
-        return fail("port " + quoted(port_text) + " is not a number " + range);
-    }
-    if (port < lowest || port > 65535) {
-        return fail("port " + quoted(port_text) + " out of " + range);
-    }
+    const std::string_view host = u.host;
+    const bool bracketed = u.bracketed;
+    const unsigned port = *u.port;
 
     StreamUri uri;
     uri.host = std::string{host};

@@ -448,8 +448,9 @@ TEST(Waked, APortInUseExitsTwoNamingIt) {
         std::ifstream err{dir / "err.log"};
         const std::string text{std::istreambuf_iterator<char>{err}, {}};
         EXPECT_NE(text.find("cannot start"), std::string::npos) << text;
-        EXPECT_NE(text.find(uri + ": cannot listen: Address already in use"), std::string::npos)
-            << text;
+        // A source is opened (a socket, a bus, a file); the stream and the metrics listen.
+        const std::string how = c.udp ? ": cannot open: " : ": cannot listen: ";
+        EXPECT_NE(text.find(uri + how + "Address already in use"), std::string::npos) << text;
         fs::remove_all(dir);
     }
 }
@@ -519,6 +520,61 @@ TEST(Waked, AWakeTapIsServedWhileThreeHundredIdleConnectionsAreHeld) {
     EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"too_many_from_address\"}"), 0.0);
 }
 #endif
+
+// Each source kind reads its own keys of [source."URI"]; the daemon its common ones; a key
+// nobody reads, a value of the wrong type or a URI no kind takes is named with its line.
+TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
+    const fs::path dir = fs::temp_directory_path() / ("waked-src-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    struct Case {
+        const char* text;
+        const char* error;
+    };
+    const Case cases[] = {
+        {"sources = [\"udp://127.0.0.1:0\"]\n[source.\"udp://127.0.0.1:0\"]\n"
+         "require_checksum = \"yes\"\n",
+         ":3: source.\"udp://127.0.0.1:0\".require_checksum: expected true or false\n"},
+        {"sources = [\"udp://127.0.0.1:0\"]\n[source.\"udp://127.0.0.1:0\"]\npriority = 5\n"
+         "baud = 4800\n",
+         ":4: source.\"udp://127.0.0.1:0\".baud: unknown key\n"},
+        {"sources = [\n  \"udp://127.0.0.1:0\",\n  \"serial:/dev/ttyUSB0\",\n]\n",
+         ":3: sources: \"serial:/dev/ttyUSB0\": unsupported scheme 'serial' (sources are "
+         "udp://HOST:PORT)\n"},
+        {"sources = [\"udp://127.0.0.1\"]\n",
+         ":1: sources: \"udp://127.0.0.1\": missing :PORT after the host\n"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.text);
+        std::ofstream{dir / "bad.toml"} << c.text;
+        Process p{{waked_bin, "--config", (dir / "bad.toml").string()}, (dir / "err.log").string()};
+        const auto status = p.wait_exit(5s);
+        ASSERT_TRUE(status.has_value());
+        EXPECT_EQ(WEXITSTATUS(*status), 2);
+        std::ifstream err{dir / "err.log"};
+        const std::string text{std::istreambuf_iterator<char>{err}, {}};
+        EXPECT_EQ(text, (dir / "bad.toml").string() + c.error);
+    }
+    // On the command line, likewise, without a file to name.
+    Process p{{waked_bin, "--config", "/dev/null", "--source", "can0"}, (dir / "err.log").string()};
+    const auto status = p.wait_exit(5s);
+    ASSERT_TRUE(status.has_value());
+    EXPECT_EQ(WEXITSTATUS(*status), 2);
+    std::ifstream err{dir / "err.log"};
+    const std::string text{std::istreambuf_iterator<char>{err}, {}};
+    EXPECT_EQ(text, "--source: can0: expected a URI (udp://HOST:PORT)\n");
+    fs::remove_all(dir);
+}
+
+TEST(Waked, EachSourcesStateIsExported) {
+    Waked w = start_waked("");
+    ASSERT_NE(w.stream_port, 0);
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    const std::string source = "source=\"udp://127.0.0.1:" + std::to_string(w.source_port) + "\"";
+    EXPECT_EQ(metric(body, "wake_source_up{" + source + "}"), 1.0) << body;
+    EXPECT_EQ(metric(body, "wake_source_state{" + source + ",state=\"live\"}"), 1.0) << body;
+    EXPECT_EQ(metric(body, "wake_source_state{" + source + ",state=\"failed\"}"), 0.0) << body;
+    EXPECT_EQ(metric(body, "wake_source_reconnects_total{" + source + "}"), 0.0) << body;
+}
 
 TEST(Waked, ConfigErrorsExitTwoBeforeAnySocketOpens) {
     const fs::path dir = fs::temp_directory_path() / ("waked-bad-" + std::to_string(::getpid()));

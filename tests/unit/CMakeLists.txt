@@ -25,6 +25,8 @@ wake_unit_test(model_purity_test SOURCES model/purity_test.cpp LIBS wake::model)
 
 wake_unit_test(config_test SOURCES config/loaders_test.cpp LIBS wake::config)
 
+wake_unit_test(uri_test SOURCES uri/uri_test.cpp LIBS wake::uri)
+
 add_subdirectory(codec)
 add_subdirectory(stream)
 add_subdirectory(client)

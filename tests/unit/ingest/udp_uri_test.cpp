@@ -1,6 +1,7 @@
 // udp:// URIs as sources are written: unicast, multicast, IPv6, localhost; and the errors.
 #include <gtest/gtest.h>
 
+#include "ingest/source_kind.hpp"
 #include "ingest/udp_source.hpp"
 
 namespace wake::ingest {
@@ -35,10 +36,18 @@ TEST(UdpUri, RejectsWithAReason) {
     };
     const Case cases[] = {
         {"tcp://127.0.0.1:1", "expected udp://HOST:PORT"},
-        {"udp://127.0.0.1", "missing :PORT"},
-        {"udp://:10110", "missing HOST"},
-        {"udp://127.0.0.1:70000", "PORT is not a number in 0..65535"},
-        {"udp://[::1:5", "expected udp://[IPV6]:PORT"},
+        {"udp:127.0.0.1:1", "expected udp://HOST:PORT"},
+        {"udp://127.0.0.1", "missing :PORT after the host"},
+        {"udp://:10110", "missing host"},
+        {"udp://127.0.0.1:70000", "port '70000' out of 0..65535"},
+        {"udp://127.0.0.1:x", "port 'x' is not a number 0..65535"},
+        {"udp://[::1:5", "missing ']' after IPv6 host"},
+        {"udp://::1:5", "IPv6 host '::1' must be in brackets: udp://[::1]:PORT"},
+        {"udp://[10.0.0.1]:5", "host '10.0.0.1' in brackets is not an IPv6 address"},
+        {"udp://bridge.local:5",
+         "host 'bridge.local' is not an IPv4 address, a bracketed IPv6 address or localhost"},
+        {"udp://127.0.0.1:5?rate=2", "unexpected query after the port"},
+        {"udp://127.0.0.1:5/x", "unexpected path '/x' after the port"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.uri);
@@ -46,6 +55,22 @@ TEST(UdpUri, RejectsWithAReason) {
         EXPECT_FALSE(parse_udp_uri(c.uri, &why).has_value());
         EXPECT_EQ(why, c.why);
     }
+}
+
+TEST(SourceKinds, FindTheKindByItsSchemeAndCheckTheUri) {
+    std::string why;
+    const SourceKind* udp = find_source_kind("udp://127.0.0.1:10110", &why);
+    ASSERT_NE(udp, nullptr) << why;
+    EXPECT_EQ(udp->scheme(), "udp");
+    EXPECT_EQ(find_source_kind("udp://127.0.0.1", &why), nullptr);
+    EXPECT_EQ(why, "missing :PORT after the host");
+    EXPECT_EQ(find_source_kind("tcp://127.0.0.1:1", &why), nullptr);
+    EXPECT_EQ(why, "unsupported scheme 'tcp' (sources are udp://HOST:PORT)");
+    EXPECT_EQ(find_source_kind("127.0.0.1:10110", &why), nullptr);
+    EXPECT_EQ(why, "expected a URI (udp://HOST:PORT)");
+    // Its defaults, without a table.
+    const auto options = udp->read_options(nullptr);
+    ASSERT_NE(options, nullptr);
 }
 
 }  // namespace

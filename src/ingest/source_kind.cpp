@@ -1,0 +1,39 @@
+// The table of source kinds; see source_kind.hpp.
+#include "ingest/source_kind.hpp"
+
+#include <array>
+
+#include "ingest/udp_source.hpp"
+#include "uri/uri.hpp"
+
+namespace wake::ingest {
+
+std::span<const SourceKind* const> source_kinds() {
+    static const std::array<const SourceKind*, 1> kinds = {&udp_source_kind()};
+    return kinds;
+}
+
+const SourceKind* find_source_kind(std::string_view uri, std::string* error) {
+    const std::string_view scheme = uri::scheme_of(uri);
+    for (const SourceKind* kind : source_kinds()) {
+        if (!scheme.empty() && scheme == kind->scheme()) {
+            std::string why = kind->check_uri(uri);
+            if (why.empty()) return kind;
+            if (error != nullptr) *error = std::move(why);
+            return nullptr;
+        }
+    }
+    if (error != nullptr) {
+        std::string forms;
+        for (const SourceKind* kind : source_kinds()) {
+            if (!forms.empty()) forms += ", ";
+            forms += kind->form();
+        }
+        *error = scheme.empty() ? "expected a URI (" + forms + ")"
+                                : "unsupported scheme '" + std::string{scheme} + "' (sources are " +
+                                      forms + ")";
+    }
+    return nullptr;
+}
+
+}  // namespace wake::ingest

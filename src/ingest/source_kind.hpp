@@ -1,0 +1,67 @@
+// The one place a kind of feed plugs in: URI schemes → source kinds.
+//
+// A feed is named by a URI (`udp://HOST:PORT` today; `can://IFNAME`, `candump:PATH`,
+// `file:PATH`, `modbus-tcp://…` beside it). Each kind checks its own URIs, reads its own keys of
+// the configuration's `[source."URI"]` table (the keys every source has, such as priority and
+// own_key, are the daemon's: daemon/daemon_config.cpp) and makes its Source. The daemon knows
+// sources only as `Source`; adding a kind means adding it to source_kinds() in
+// source_kind.cpp, not editing the daemon.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <asio/any_io_executor.hpp>
+
+#include "ingest/source.hpp"
+
+namespace wake::config {
+class TableReader;
+}  // namespace wake::config
+
+namespace wake::ingest {
+
+/// A kind's own options (what it read from `[source."URI"]`, or its defaults).
+struct SourceOptions {
+    virtual ~SourceOptions() = default;
+};
+
+/// What a source is made with: the executor of its receive thread (its callbacks run there),
+/// where its observations go, and the daemon's simulation clock.
+struct SourceContext {
+    asio::any_io_executor executor;
+    ObservationSink sink;
+    Clock clock;
+};
+
+class SourceKind {
+public:
+    virtual ~SourceKind() = default;
+    /// The URI scheme it serves ("udp") and the form of its URIs, for messages
+    /// ("udp://HOST:PORT").
+    [[nodiscard]] virtual std::string_view scheme() const noexcept = 0;
+    [[nodiscard]] virtual std::string_view form() const noexcept = 0;
+    /// Empty if `uri` (of this scheme) is one this kind can open, else the problem.
+    [[nodiscard]] virtual std::string check_uri(std::string_view uri) const = 0;
+    /// Its keys of `[source."URI"]`, read through `table` (which rejects, with file:line:
+    /// key: problem, keys that nobody reads once the daemon has read its own), or its defaults
+    /// when `table` is null (a source given on the command line, or without a table).
+    [[nodiscard]] virtual std::shared_ptr<const SourceOptions> read_options(
+        config::TableReader* table) const = 0;
+    /// A stopped source for `uri`, with options this kind's read_options made.
+    [[nodiscard]] virtual std::unique_ptr<Source> make(const std::string& uri,
+                                                       const SourceOptions& options,
+                                                       SourceContext context) const = 0;
+};
+
+/// Every kind there is.
+[[nodiscard]] std::span<const SourceKind* const> source_kinds();
+
+/// The kind of `uri`, by its scheme, with the URI checked; null and the problem in `error`
+/// ("unsupported scheme 'tcp' (sources are udp://HOST:PORT, …)" or the kind's own) if none
+/// takes it.
+[[nodiscard]] const SourceKind* find_source_kind(std::string_view uri, std::string* error);
+
+}  // namespace wake::ingest
