@@ -64,8 +64,22 @@ ensure_packages() {
     "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+# The NMEA 2000 conformance oracle: canboat's own decoder, @canboat/canboatjs (its analyzerjs
+# reads candump logs), from the npm registry into build/npm, where the conformance test looks.
+canboatjs_version=3.20.0
+ensure_canboatjs() {
+    local dir="$root/build/npm"
+    [ -x "$dir/node_modules/.bin/analyzerjs" ] && return 0
+    command -v npm >/dev/null || ensure_packages nodejs npm
+    log "installing @canboat/canboatjs@$canboatjs_version into $dir"
+    mkdir -p "$dir"
+    npm install --prefix "$dir" --no-audit --no-fund --no-save --loglevel=error \
+        "@canboat/canboatjs@$canboatjs_version"
+}
+
 build() {
     ensure_packages
+    ensure_canboatjs
     cmake --preset release >/dev/null
     cmake --build --preset release
 }

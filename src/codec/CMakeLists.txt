@@ -3,9 +3,11 @@
 # list), so a recorded log decodes the same anywhere.
 add_library(wake_codec
     ais.cpp
+    candump.cpp
     decoder.cpp
     framing.cpp
     iec61162_450.cpp
+    n2k.cpp
     nmea0183.cpp)
 add_library(wake::codec ALIAS wake_codec)
 target_include_directories(wake_codec PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -46,6 +46,12 @@ enum class Error : std::uint8_t {
     unsupported_type,       ///< an AIS message type that carries nothing for a vessel's state
     // Our own protobuf ShipState datagrams (proto/wake/v1/ship_state.proto).
     bad_record,  ///< a record whose length or protobuf encoding does not parse
+    // CAN frames and NMEA 2000 (candump logs, SocketCAN).
+    bad_frame,         ///< a line or frame that is not a CAN frame (syntax, length, standard id)
+    unsupported_pgn,   ///< a PGN this module does not decode (or an RTR, error or CAN FD frame)
+    fast_packet_lost,  ///< a fast packet left unfinished: a frame missing, a new one begun, a
+                       ///< timeout
+    fast_packet_too_long,  ///< a fast packet announcing more than 223 bytes, or frames beyond it
 };
 
 /// The reason as a snake_case word, for counters and `{"reason": ...}` lines.
@@ -107,6 +113,14 @@ enum class Error : std::uint8_t {
             return "unsupported_type";
         case Error::bad_record:
             return "bad_record";
+        case Error::bad_frame:
+            return "bad_frame";
+        case Error::unsupported_pgn:
+            return "unsupported_pgn";
+        case Error::fast_packet_lost:
+            return "fast_packet_lost";
+        case Error::fast_packet_too_long:
+            return "fast_packet_too_long";
     }
     return "?";
 }
@@ -118,6 +132,7 @@ enum class Error : std::uint8_t {
 inline constexpr std::size_t max_name_bytes = 64;
 
 /// Number of reasons, for per-reason counter arrays indexed by `static_cast<size_t>(Error)`.
-inline constexpr std::size_t error_count = static_cast<std::size_t>(Error::bad_record) + 1;
+inline constexpr std::size_t error_count =
+    static_cast<std::size_t>(Error::fast_packet_too_long) + 1;
 
 }  // namespace wake::codec

@@ -48,6 +48,8 @@ struct Observation {
 
     /// NMEA 0183 v4.10 tag block `s:` field (IEC 61162-450 source identity), when present.
     std::optional<std::string> tag_source;
+    /// NMEA 2000: the sending device's source address on its bus (0..253).
+    std::optional<std::uint8_t> can_source;
 };
 
 }  // namespace wake::codec

@@ -5,6 +5,9 @@ wake_unit_test(codec_test
 
 wake_unit_test(codec_purity_test SOURCES purity_test.cpp LIBS wake::codec)
 
+# CAN: candump lines and NMEA 2000.
+wake_unit_test(codec_can_test SOURCES n2k_test.cpp candump_test.cpp LIBS wake::codec)
+
 # Replay (label `replay`): wake-decode over the logs in tests/replay against the golden .chk
 # beside each; `cmake --build <dir> --target regold-decode` rewrites the goldens. Registered here,
 # beside the codec's unit tests, as tests/replay has no CMake directory of its own.

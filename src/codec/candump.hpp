@@ -1,0 +1,42 @@
+// Lines of can-utils' candump, in each form it writes (and canplayer reads):
+//
+//   (1502984866.421964) can0 09F112CC#FF725AFF7FFF7FFD   `candump -l` log (also -L), canplayer's
+//                                                         input: `ID#DATA`, `ID#R` (remote
+//                                                         request), `ID##FDATA` (CAN FD)
+//   (000.000123)  can0  09F8027F   [8]  00 FC FF FF ...  the screen form, with or without the
+//     can0  09F8027F   [8]  00 FC FF FF 00 00 FF FF      timestamp of -t
+//   <0x18eeff01> [8] 05 a0 be 1c 00 a0 a0 c0            candump of can-utils 4.0 and older
+//
+// An identifier of 8 hex digits is extended (29 bits), of 3 standard (11 bits); an identifier
+// with bit 29 set is an error frame (SocketCAN's CAN_ERR_FLAG), as candump prints one. Blank
+// lines, `#` comments and the `interface = …` header of the old form are skipped. Pure.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "codec/n2k.hpp"
+#include "codec/result.hpp"
+
+namespace wake::codec::candump {
+
+struct Line {
+    std::optional<double> time_s;  ///< the `(seconds.micros)` stamp, when the line has one
+    std::string interface;         ///< "can0"; empty in the old form
+    n2k::CanFrame frame;
+};
+
+/// One line (no line terminator needed): a frame, an empty optional for a line with nothing
+/// to read (blank, comment, header), or bad_frame.
+[[nodiscard]] Result<std::optional<Line>> parse_line(std::string_view line);
+
+/// The line `candump -l` would write for `frame` (canplayer reads it back).
+[[nodiscard]] std::string format_log_line(double time_s, std::string_view interface,
+                                          const n2k::CanFrame& frame);
+
+/// Whether `text` (the start of a file) looks like candump output in any of its forms: its
+/// first line that is not blank or a comment parses as a frame.
+[[nodiscard]] bool looks_like_candump(std::string_view text);
+
+}  // namespace wake::codec::candump

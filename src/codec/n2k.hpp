@@ -1,0 +1,128 @@
+// NMEA 2000 on CAN: 29-bit identifiers, fast-packet reassembly, and the PGNs that carry a
+// vessel's state, turned into observations.
+//
+// Field layouts, resolutions and the values that mean "not available" are those of canboat's
+// PGN database (github.com/canboat/canboat, docs/canboat.json, commit 01d0dc3), the public
+// reference for NMEA 2000; each decoder cites its PGN and fields. Values a field reserves
+// (the top three of an unsigned field, of a signed field's positive range: not available, out
+// of range, reserved) never become state. Pure: bytes in, observations out.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "codec/observation.hpp"
+#include "codec/result.hpp"
+
+namespace wake::codec::n2k {
+
+/// One classic CAN frame as a log or a socket gives it.
+struct CanFrame {
+    std::uint32_t id = 0;  ///< 11 or 29 bits
+    bool extended = false;
+    bool rtr = false;    ///< a remote request: no data
+    bool error = false;  ///< an error frame (SocketCAN CAN_ERR_FLAG)
+    bool fd = false;     ///< CAN FD (`##` in candump): not NMEA 2000
+    std::uint8_t length = 0;
+    std::array<std::uint8_t, 64> data{};  ///< `length` bytes (up to 8, 64 for CAN FD)
+};
+
+/// A 29-bit identifier's parts (ISO 11783-3 / J1939-21 as NMEA 2000 uses them).
+struct CanId {
+    std::uint8_t priority = 0;       ///< 0 (highest) .. 7
+    std::uint32_t pgn = 0;           ///< PDU1 PGNs with the destination byte cleared
+    std::uint8_t source = 0;         ///< sender's address
+    std::uint8_t destination = 255;  ///< PDU1's destination; 255 (global) for PDU2
+};
+[[nodiscard]] CanId parse_can_id(std::uint32_t id29) noexcept;
+/// The 29-bit identifier of `id` (its inverse; PDU1 PGNs get `destination` in PS).
+[[nodiscard]] std::uint32_t make_can_id(const CanId& id) noexcept;
+
+/// PGNs sent as fast packets (more than 8 bytes, in up to 32 frames) among those decoded here.
+[[nodiscard]] bool is_fast_packet(std::uint32_t pgn) noexcept;
+/// PGNs decoded here.
+[[nodiscard]] bool is_decoded(std::uint32_t pgn) noexcept;
+/// The PGNs decoded here, for the kernel's receive filters.
+[[nodiscard]] std::span<const std::uint32_t> decoded_pgns() noexcept;
+
+/// The most a fast packet carries: 6 bytes in its first frame, 7 in each of 31 more.
+inline constexpr std::size_t max_fast_packet_bytes = 223;
+
+struct FastPacketOptions {
+    /// A packet whose frames stop arriving for this long is dropped (frames of one packet come
+    /// back to back, a few milliseconds apart).
+    double timeout_s = 1.0;
+    /// Packets under way per sender at most; a new one beyond it drops the oldest.
+    std::size_t max_pending_per_source = 8;
+};
+
+struct FastPacketStats {
+    std::uint64_t completed = 0;
+    std::uint64_t lost = 0;      ///< unfinished: a new packet begun, a timeout, an eviction
+    std::uint64_t too_long = 0;  ///< announced more than 223 bytes, or a frame beyond its end
+};
+
+/// Puts fast packets together from their frames, per (sender, PGN): frames of a packet may come
+/// in any order; a first frame with another sequence counter begins a new packet (the old one
+/// counted lost); a packet waiting past the timeout is lost. Bounded: at most
+/// max_pending_per_source packets per sender, each at most 223 bytes.
+class FastPacketAssembler {
+public:
+    explicit FastPacketAssembler(FastPacketOptions options = {});
+
+    /// One frame of a fast-packet PGN: the whole payload once its last missing frame arrives
+    /// (valid until the next call), an empty optional while frames are missing, or why the
+    /// frame is refused (fast_packet_lost for the packet it ended, fast_packet_too_long,
+    /// bad_frame for an empty frame).
+    [[nodiscard]] Result<std::optional<std::span<const std::uint8_t>>> add(
+        const CanId& id, std::span<const std::uint8_t> data, double now_s);
+
+    [[nodiscard]] const FastPacketStats& stats() const noexcept { return stats_; }
+    /// Packets under way now, for tests.
+    [[nodiscard]] std::size_t pending() const noexcept;
+
+private:
+    struct Packet {
+        std::uint32_t pgn = 0;
+        std::uint8_t source = 0;
+        std::uint8_t sequence = 0;
+        std::int16_t length = -1;    ///< from the first frame; -1 until it arrives
+        std::uint32_t received = 0;  ///< bit n: frame n is in
+        double last_s = 0.0;
+        std::array<std::uint8_t, max_fast_packet_bytes> bytes{};
+    };
+    void expire(double now_s);
+
+    FastPacketOptions options_;
+    std::vector<Packet> pending_;
+    std::array<std::uint8_t, max_fast_packet_bytes> done_{};
+    FastPacketStats stats_;
+};
+
+/// A whole PGN's payload: the observation it carries; `empty_field` when every field of it is
+/// not available, `payload_too_short`, `out_of_range`, `invalid_status` (a GNSS fix of "no
+/// GNSS"), `unsupported_pgn`.
+[[nodiscard]] Result<Observation> decode_pgn(const CanId& id,
+                                             std::span<const std::uint8_t> payload);
+
+/// One sender's bus: frames in, observations out (fast packets put together first).
+class Decoder {
+public:
+    explicit Decoder(FastPacketOptions options = {}) : fast_(options) {}
+
+    /// An empty optional while a fast packet waits for more frames.
+    [[nodiscard]] Result<std::optional<Observation>> decode_frame(const CanFrame& frame,
+                                                                  double now_s);
+    [[nodiscard]] const FastPacketStats& fast_packet_stats() const noexcept {
+        return fast_.stats();
+    }
+
+private:
+    FastPacketAssembler fast_;
+};
+
+}  // namespace wake::codec::n2k

@@ -1,0 +1,127 @@
+// candump's forms, as can-utils writes them and canboat's samples hold them (../shared/corpora/
+// canboat): the -l log, the screen form, candump 4.0's; and what is not a frame.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "codec/candump.hpp"
+
+namespace wake::codec::candump {
+namespace {
+
+Line parsed(std::string_view text) {
+    const auto r = parse_line(text);
+    EXPECT_TRUE(r.has_value()) << text;
+    EXPECT_TRUE(r.has_value() && r->has_value()) << text;
+    return r.has_value() && r->has_value() ? **r : Line{};
+}
+
+TEST(Candump, ReadsTheLogForm) {
+    const Line l = parsed("(1502984866.421964) slcan0 09F112CC#FF725AFF7FFF7FFD");
+    ASSERT_TRUE(l.time_s);
+    EXPECT_DOUBLE_EQ(*l.time_s, 1502984866.421964);
+    EXPECT_EQ(l.interface, "slcan0");
+    EXPECT_TRUE(l.frame.extended);
+    EXPECT_EQ(l.frame.id, 0x09F112CCU);
+    ASSERT_EQ(l.frame.length, 8);
+    EXPECT_EQ(l.frame.data[0], 0xFF);
+    EXPECT_EQ(l.frame.data[7], 0xFD);
+    // Standard ids, remote requests, empty frames, CAN FD, an error frame, dots between bytes.
+    const Line standard = parsed("(0.5) vcan0 123#DEADBEEF");
+    EXPECT_FALSE(standard.frame.extended);
+    EXPECT_EQ(standard.frame.id, 0x123U);
+    EXPECT_EQ(standard.frame.length, 4);
+    const Line rtr = parsed("(0.5) vcan0 123#R");
+    EXPECT_TRUE(rtr.frame.rtr);
+    const Line rtr_len = parsed("(0.5) vcan0 123#R3");
+    EXPECT_EQ(rtr_len.frame.length, 3);
+    EXPECT_EQ(parsed("(0.5) vcan0 09F80101#").frame.length, 0);
+    const Line fd = parsed("(0.5) vcan0 09F80101##1" + std::string(24, 'A'));
+    EXPECT_TRUE(fd.frame.fd);
+    EXPECT_EQ(fd.frame.length, 12);
+    const Line err = parsed("(0.5) vcan0 20000080#0000000000000000");
+    EXPECT_TRUE(err.frame.error);
+    EXPECT_EQ(err.frame.id, 0x80U);
+    EXPECT_EQ(parsed("(0.5) vcan0 123#DE.AD.BE.EF").frame.length, 4);
+}
+
+TEST(Candump, ReadsTheScreenFormAndTheOldOne) {
+    const Line screen = parsed("  can0  09F8027F   [8]  00 FC FF FF 00 00 FF FF");
+    EXPECT_FALSE(screen.time_s);
+    EXPECT_EQ(screen.interface, "can0");
+    EXPECT_EQ(screen.frame.id, 0x09F8027FU);
+    EXPECT_EQ(screen.frame.length, 8);
+    EXPECT_EQ(screen.frame.data[1], 0xFC);
+    const Line stamped = parsed(" (000.000123)  can0  123   [2]  01 02   '..'");
+    EXPECT_DOUBLE_EQ(*stamped.time_s, 0.000123);
+    EXPECT_EQ(stamped.frame.length, 2);
+    const Line old = parsed("<0x18eeff01> [8] 05 a0 be 1c 00 a0 a0 c0 ");
+    EXPECT_TRUE(old.frame.extended);
+    EXPECT_EQ(old.frame.id, 0x18EEFF01U);
+    EXPECT_EQ(old.frame.data[7], 0xC0);
+    EXPECT_EQ(old.interface, "");
+}
+
+TEST(Candump, SkipsCommentsAndHeadersAndRejectsWhatIsNotAFrame) {
+    for (const char* nothing :
+         {"", "   ", "# candump sample", "interface = can0, family = 29, type = 3, proto = 1"}) {
+        const auto r = parse_line(nothing);
+        ASSERT_TRUE(r.has_value()) << nothing;
+        EXPECT_FALSE(r->has_value()) << nothing;
+    }
+    for (const char* bad :
+         {"(x) can0 123#00", "(1) can0 12345#00", "(1) can0 123#0", "(1) can0 123#GG",
+          "(1) can0 123#000102030405060708", "can0 123 [9] 00", "(1) can0", "  can0  123   [2]  01",
+          "<0x18eeff01 [8] 00", "$GPRMC,1,2,3*00", "(1) can0 123#00 trailing"}) {
+        const auto r = parse_line(bad);
+        ASSERT_FALSE(r.has_value()) << bad;
+        EXPECT_EQ(r.error(), Error::bad_frame) << bad;
+    }
+}
+
+TEST(Candump, WritesWhatItReadsBack) {
+    for (const char* text :
+         {"(1502984866.421964) slcan0 09F112CC#FF725AFF7FFF7FFD", "(0000000001.000000) vcan0 123#R",
+          "(0000000002.500000) vcan0 7FF#", "(0000000003.000001) vcan0 20000080#0102"}) {
+        const Line l = parsed(text);
+        EXPECT_EQ(parse_line(format_log_line(*l.time_s, l.interface, l.frame))->value().frame.id,
+                  l.frame.id);
+        EXPECT_EQ(format_log_line(*l.time_s, l.interface, l.frame).substr(20),
+                  std::string{text}.substr(std::string{text}.find(' ') + 1))
+            << text;
+    }
+}
+
+TEST(Candump, EveryLineOfCanboatsSamplesIsReadOrSkipped) {
+    const std::string dir = std::string{WAKE_SOURCE_DIR} + "/../shared/corpora/canboat/";
+    for (const char* file : {"candumpSample1.txt", "candumpSample2.txt", "candumpSample3.txt",
+                             "candump-fast.txt", "actisense-522.candump.log"}) {
+        SCOPED_TRACE(file);
+        std::ifstream in{dir + file};
+        ASSERT_TRUE(in) << "missing " << dir << file;
+        std::string line;
+        std::size_t frames = 0;
+        std::size_t lines = 0;
+        std::size_t content = 0;
+        while (std::getline(in, line)) {
+            ++lines;
+            const auto r = parse_line(line);
+            ASSERT_TRUE(r.has_value()) << lines << ": " << line;
+            frames += r->has_value() ? 1U : 0U;
+            const std::string_view t = line;
+            const auto first = t.find_first_not_of(" \t\r");
+            if (first != std::string_view::npos && t[first] != '#' &&
+                t.substr(first, 11) != "interface =") {
+                ++content;
+            }
+        }
+        // Every line with something on it is a frame.
+        EXPECT_EQ(frames, content);
+        EXPECT_GT(frames, 20U);
+    }
+}
+
+}  // namespace
+}  // namespace wake::codec::candump
