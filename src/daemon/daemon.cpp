@@ -423,6 +423,22 @@ void Daemon::tick() {
 }
 
 void Daemon::log_summaries() {
+    // A source's state when it changed (a log at its end, a bus gone and back), with why.
+    states_logged_.resize(sources_.size(), {ingest::SourceState::live, {}});
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        std::pair<ingest::SourceState, std::string> now{sources_[i]->state(),
+                                                         sources_[i]->state_reason()};
+        if (now == states_logged_[i]) continue;
+        const std::string why = now.second.empty() ? "" : ": " + now.second;
+        if (now.first == ingest::SourceState::failed) {
+            spdlog::error("{}: {}{}", source_info_[i].name, ingest::source_state_name(now.first),
+                          why);
+        } else {
+            spdlog::info("{}: {}{}", source_info_[i].name, ingest::source_state_name(now.first),
+                         why);
+        }
+        states_logged_[i] = std::move(now);
+    }
     // One line per source that rejected something since the last summary, never one per
     // datagram.
     for (std::size_t i = 0; i < sources_.size(); ++i) {

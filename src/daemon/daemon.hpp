@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <unordered_set>
 #include <vector>
 
@@ -120,6 +121,7 @@ private:
     std::vector<std::unique_ptr<ingest::Source>> sources_;
     std::vector<SourceInfo> source_info_;
     std::vector<std::uint64_t> rejects_logged_;      // per source, at the last summary
+    std::vector<std::pair<ingest::SourceState, std::string>> states_logged_;  // likewise
     std::vector<std::uint64_t> queue_drops_logged_;  // per source, at the last summary
     // The simulation time for the receive threads' clocks (AIS reassembly timeouts), stored
     // after each tick.

@@ -539,7 +539,7 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
          ":4: source.\"udp://127.0.0.1:0\".baud: unknown key\n"},
         {"sources = [\n  \"udp://127.0.0.1:0\",\n  \"serial:/dev/ttyUSB0\",\n]\n",
          ":3: sources: \"serial:/dev/ttyUSB0\": unsupported scheme 'serial' (sources are "
-         "udp://HOST:PORT)\n"},
+         "udp://HOST:PORT, candump:PATH[?speed=X|max][&loop=N|i])\n"},
         {"sources = [\"udp://127.0.0.1\"]\n",
          ":1: sources: \"udp://127.0.0.1\": missing :PORT after the host\n"},
     };
@@ -561,7 +561,9 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
     EXPECT_EQ(WEXITSTATUS(*status), 2);
     std::ifstream err{dir / "err.log"};
     const std::string text{std::istreambuf_iterator<char>{err}, {}};
-    EXPECT_EQ(text, "--source: can0: expected a URI (udp://HOST:PORT)\n");
+    EXPECT_EQ(text,
+              "--source: can0: expected a URI (udp://HOST:PORT, "
+              "candump:PATH[?speed=X|max][&loop=N|i])\n");
     fs::remove_all(dir);
 }
 
@@ -1204,6 +1206,153 @@ TEST(WakedBirths, AStalledBirthsClientLosesWholeTicksThenStartsAgainFromALiveSet
     EXPECT_GE(compare_for(3, 10s), 3) << "no common ticks after the resync";
     body = http_get(w.metrics_port, "/metrics");
     EXPECT_GE(metric(body, "wake_stream_live_sets_total"), 2.0) << body;
+}
+
+}  // namespace
+
+namespace {
+
+// candump logs as a source: canboat's real capture of an NMEA 2000 bus (../shared/corpora/
+// canboat/candumpSample3.txt), played by waked itself.
+const std::string canboat_sample3 =
+    std::string{WAKE_SOURCE_DIR} + "/../shared/corpora/canboat/candumpSample3.txt";
+
+struct CandumpWaked {
+    std::unique_ptr<Process> proc;
+    std::uint16_t stream_port = 0;
+    std::uint16_t metrics_port = 0;
+    fs::path dir;
+    ~CandumpWaked() {
+        proc.reset();
+        std::error_code ignored;
+        fs::remove_all(dir, ignored);
+    }
+};
+
+std::unique_ptr<CandumpWaked> start_candump(const std::string& uri) {
+    auto w = std::make_unique<CandumpWaked>();
+    w->dir = fs::temp_directory_path() /
+             ("waked-candump-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
+    fs::create_directories(w->dir);
+    std::ofstream{w->dir / "waked.toml"}
+        << "log_interval_s = 0.5\n[origin]\nlat = 46.0\nlon = -1.3\n";
+    w->proc = std::make_unique<Process>(
+        std::vector<std::string>{waked_bin, "--config", (w->dir / "waked.toml").string(),
+                                 "--source", uri, "--stream", "tcp://127.0.0.1:0", "--metrics",
+                                 "http://127.0.0.1:0"},
+        (w->dir / "stderr.log").string());
+    const auto line = w->proc->read_line(10s);
+    std::smatch m;
+    const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=(\S+) )"
+                           R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
+    if (line && std::regex_match(*line, m, ready)) {
+        EXPECT_EQ(m[2].str(), uri);
+        w->stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
+        w->metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
+    }
+    return w;
+}
+
+TEST(WakedCandump, AnNmea2000LogGivesTheOwnShipAndTheAisFleet) {
+    // Twenty times its own pace, round and round: about a second a play.
+    const std::string uri = "candump:" + canboat_sample3 + "?speed=20&loop=i";
+    const auto w = start_candump(uri);
+    ASSERT_NE(w->stream_port, 0);
+    Client client{w->stream_port};
+    // canboatjs reads this log's 129025 as 46.0008433 N 1.3214066 W, and its 129794 as
+    // 229569000 NAVIOS TAURUS, 225 by 32 m.
+    const auto fleet = client.until(
+        [](const auto& fs) {
+            const auto* own = find(fs, "own");
+            const auto* cargo = find(fs, "229569000");
+            return own != nullptr && own->has_lat_deg() && cargo != nullptr &&
+                   cargo->name() == "NAVIOS TAURUS";
+        },
+        10s);
+    ASSERT_TRUE(fleet.has_value());
+    const auto* own = find(*fleet, "own");
+    EXPECT_NEAR(own->lat_deg(), 46.0008433, 1e-3);
+    EXPECT_NEAR(own->lon_deg(), -1.3214066, 1e-3);
+    EXPECT_EQ(own->sources(0), uri);
+    const auto* cargo = find(*fleet, "229569000");
+    EXPECT_EQ(cargo->mmsi(), 229569000U);
+    EXPECT_DOUBLE_EQ(cargo->length_m(), 225.0);
+    EXPECT_DOUBLE_EQ(cargo->beam_m(), 32.0);
+    // Class A and B position reports of other vessels too (250428000, 227421910).
+    EXPECT_NE(find(*fleet, "250428000"), nullptr);
+    EXPECT_NE(find(*fleet, "227421910"), nullptr);
+    const std::string body = http_get(w->metrics_port, "/metrics");
+    const std::string label = "source=\"" + uri + "\"";
+    EXPECT_EQ(metric(body, "wake_source_up{" + label + "}"), 1.0) << body;
+    EXPECT_GT(metric(body, "wake_sentences_total{" + label + ",sentence=\"127250\"}"), 0.0);
+    // The bus's other PGNs (ISO requests, proprietary, engine, ...) are counted, not decoded.
+    EXPECT_GT(metric(body, "wake_rejects_total{" + label + ",reason=\"unsupported_pgn\"}"), 0.0);
+}
+
+TEST(WakedCandump, TheEndOfTheLogStopsTheSourceAndNotTheDaemon) {
+    const std::string uri = "candump:" + canboat_sample3 + "?speed=max&loop=2";
+    const auto w = start_candump(uri);
+    ASSERT_NE(w->metrics_port, 0);
+    const std::string label = "source=\"" + uri + "\"";
+    const std::string body = metrics_when(
+        w->metrics_port,
+        [&](const std::string& b) { return metric(b, "wake_source_up{" + label + "}") == 0.0; },
+        10s);
+    EXPECT_EQ(metric(body, "wake_source_state{" + label +
+                               ",state=\"stopped\",reason=\"end of file (2 plays)\"}"),
+              1.0)
+        << body;
+    // Every one of its 2,368 frames, twice, each decoded, refused or waiting in a fast packet.
+    EXPECT_EQ(metric(body, "wake_lines_total{" + label + "}"), 2.0 * 2368.0) << body;
+    // What it queued reaches the tracker with the ticks after.
+    const std::string tracked = metrics_when(
+        w->metrics_port, [&](const std::string& b) { return metric(b, "wake_vessels") > 3.0; },
+        5s);
+    EXPECT_GT(metric(tracked, "wake_vessels"), 3.0) << tracked;
+    // Still running: it answers, and its ticks go on.
+    const double ticks = metric(body, "wake_tick_duration_seconds_count");
+    const std::string later = metrics_when(
+        w->metrics_port,
+        [&](const std::string& b) {
+            return metric(b, "wake_tick_duration_seconds_count") > ticks + 5;
+        },
+        5s);
+    EXPECT_GT(metric(later, "wake_tick_duration_seconds_count"), ticks + 5) << later;
+}
+
+TEST(WakedCandump, BadCandumpUrisAndMissingLogsStopItAtStart) {
+    struct Case {
+        std::string uri;
+        std::string error;
+    };
+    const Case cases[] = {
+        {"candump:" + canboat_sample3 + "?speed=0",
+         "--source: candump:" + canboat_sample3 +
+             "?speed=0: speed '0' is not a number above 0 or max\n"},
+        {"candump:x.log?rate=2",
+         "--source: candump:x.log?rate=2: unknown option 'rate' (speed, loop)\n"},
+        {"candump:/nonexistent/bus.log", ""},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.uri);
+        const fs::path err = fs::temp_directory_path() / ("waked-cd-" + std::to_string(::getpid()));
+        Process p{{waked_bin, "--config", "/dev/null", "--source", c.uri, "--stream",
+                   "tcp://127.0.0.1:0", "--metrics", ""},
+                  err.string()};
+        const auto status = p.wait_exit(10s);
+        ASSERT_TRUE(status.has_value());
+        EXPECT_EQ(WEXITSTATUS(*status), 2);
+        std::ifstream in{err};
+        const std::string text{std::istreambuf_iterator<char>{in}, {}};
+        if (c.error.empty()) {
+            EXPECT_NE(text.find(c.uri + ": cannot open: No such file or directory"),
+                      std::string::npos)
+                << text;
+        } else {
+            EXPECT_EQ(text, c.error);
+        }
+        fs::remove(err);
+    }
 }
 
 }  // namespace
