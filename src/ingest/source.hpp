@@ -85,6 +85,20 @@ public:
     }
     void add_receive_error() noexcept { receive_errors_.fetch_add(1, std::memory_order_relaxed); }
     void add_reconnect() noexcept { reconnects_.fetch_add(1, std::memory_order_relaxed); }
+    /// The decoder's AIS reassembly drops as they stand now.
+    void set_ais(const codec::ais::AssemblerStats& a) noexcept {
+        ais_timed_out_.store(a.timed_out, std::memory_order_relaxed);
+        ais_evicted_.store(a.evicted, std::memory_order_relaxed);
+        ais_abandoned_.store(a.abandoned, std::memory_order_relaxed);
+    }
+    /// Any thread.
+    [[nodiscard]] codec::ais::AssemblerStats ais() const noexcept {
+        codec::ais::AssemblerStats a;
+        a.timed_out = ais_timed_out_.load(std::memory_order_relaxed);
+        a.evicted = ais_evicted_.load(std::memory_order_relaxed);
+        a.abandoned = ais_abandoned_.load(std::memory_order_relaxed);
+        return a;
+    }
     void add_kernel_drops(std::uint64_t n) noexcept {
         kernel_drops_.fetch_add(n, std::memory_order_relaxed);
     }
@@ -105,6 +119,9 @@ private:
     Counter fragments_buffered_{0};
     Counter receive_errors_{0};
     Counter reconnects_{0};
+    Counter ais_timed_out_{0};
+    Counter ais_evicted_{0};
+    Counter ais_abandoned_{0};
     Counter kernel_drops_{0};
     std::array<Counter, codec_error_count> rejects_{};
     // The receiving thread looks kinds up without the lock (it is the only one that changes

@@ -3,15 +3,15 @@
 
 #include <array>
 
-#include "ingest/candump_source.hpp"
+#include "ingest/log_source.hpp"
 #include "ingest/udp_source.hpp"
 #include "uri/uri.hpp"
 
 namespace wake::ingest {
 
 std::span<const SourceKind* const> source_kinds() {
-    static const std::array<const SourceKind*, 2> kinds = {&udp_source_kind(),
-                                                           &candump_source_kind()};
+    static const std::array<const SourceKind*, 3> kinds = {
+        &udp_source_kind(), &candump_source_kind(), &file_source_kind()};
     return kinds;
 }
 

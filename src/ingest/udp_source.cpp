@@ -160,21 +160,6 @@ std::string UdpSource::bound_uri() const {
     return bound_uri_.empty() ? options_.uri : bound_uri_;
 }
 
-codec::ais::AssemblerStats UdpSource::ais_stats() const noexcept {
-    codec::ais::AssemblerStats a;
-    a.timed_out = ais_timed_out_.load(std::memory_order_relaxed);
-    a.evicted = ais_evicted_.load(std::memory_order_relaxed);
-    a.abandoned = ais_abandoned_.load(std::memory_order_relaxed);
-    return a;
-}
-
-void UdpSource::publish_ais_stats() noexcept {
-    const codec::ais::AssemblerStats& a = decoder_.ais_stats();
-    ais_timed_out_.store(a.timed_out, std::memory_order_relaxed);
-    ais_evicted_.store(a.evicted, std::memory_order_relaxed);
-    ais_abandoned_.store(a.abandoned, std::memory_order_relaxed);
-}
-
 std::string UdpSource::find_bound_uri() const {
     std::error_code ec;
     const auto ep = socket_.local_endpoint(ec);
@@ -279,7 +264,7 @@ void UdpSource::handle(std::size_t bytes) {
                                      }
                                      counters_.add_line();
                                  });
-        publish_ais_stats();
+        counters_.set_ais(decoder_.ais_stats());
     }
     counters_.add_datagram(bytes);
 }

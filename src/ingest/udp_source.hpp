@@ -65,14 +65,15 @@ public:
     [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
     /// AIS fragments dropped while waiting for the rest (timeout, eviction, reused key), as of
     /// the last datagram.
-    [[nodiscard]] codec::ais::AssemblerStats ais_stats() const noexcept override;
+    [[nodiscard]] codec::ais::AssemblerStats ais_stats() const noexcept override {
+        return counters_.ais();
+    }
 
 private:
     void receive();
     void drain();
     void handle(std::size_t bytes);
     void accept(codec::Observation&& obs, double now);
-    void publish_ais_stats() noexcept;
     [[nodiscard]] std::string find_bound_uri() const;
 
     UdpSourceOptions options_;
@@ -82,10 +83,6 @@ private:
     codec::Decoder decoder_;
     std::atomic<SourceState> state_{SourceState::stopped};
     SourceCounters counters_;
-    // The decoder's reassembly counts, copied after each datagram for other threads to read.
-    std::atomic<std::uint64_t> ais_timed_out_{0};
-    std::atomic<std::uint64_t> ais_evicted_{0};
-    std::atomic<std::uint64_t> ais_abandoned_{0};
     std::string bound_uri_;                // found by start(), read-only afterwards
     std::uint32_t kernel_drops_seen_ = 0;  // SO_RXQ_OVFL's running count, as last read
     // The largest UDP payload over IPv4 (65,535 − 8 − 20 bytes).

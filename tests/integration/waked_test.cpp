@@ -539,7 +539,8 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
          ":4: source.\"udp://127.0.0.1:0\".baud: unknown key\n"},
         {"sources = [\n  \"udp://127.0.0.1:0\",\n  \"serial:/dev/ttyUSB0\",\n]\n",
          ":3: sources: \"serial:/dev/ttyUSB0\": unsupported scheme 'serial' (sources are "
-         "udp://HOST:PORT, candump:PATH[?speed=X|max][&loop=N|i])\n"},
+         "udp://HOST:PORT, candump:PATH[?speed=X|max][&loop=N|i], "
+         "file:PATH[?speed=X|max][&rate=N][&loop=N|i])\n"},
         {"sources = [\"udp://127.0.0.1\"]\n",
          ":1: sources: \"udp://127.0.0.1\": missing :PORT after the host\n"},
     };
@@ -561,9 +562,10 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
     EXPECT_EQ(WEXITSTATUS(*status), 2);
     std::ifstream err{dir / "err.log"};
     const std::string text{std::istreambuf_iterator<char>{err}, {}};
-    EXPECT_EQ(text,
-              "--source: can0: expected a URI (udp://HOST:PORT, "
-              "candump:PATH[?speed=X|max][&loop=N|i])\n");
+    EXPECT_EQ(
+        text,
+        "--source: can0: expected a URI (udp://HOST:PORT, "
+        "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i])\n");
     fs::remove_all(dir);
 }
 
@@ -1217,20 +1219,20 @@ namespace {
 const std::string canboat_sample3 =
     std::string{WAKE_SOURCE_DIR} + "/../shared/corpora/canboat/candumpSample3.txt";
 
-struct CandumpWaked {
+struct LogWaked {
     std::unique_ptr<Process> proc;
     std::uint16_t stream_port = 0;
     std::uint16_t metrics_port = 0;
     fs::path dir;
-    ~CandumpWaked() {
+    ~LogWaked() {
         proc.reset();
         std::error_code ignored;
         fs::remove_all(dir, ignored);
     }
 };
 
-std::unique_ptr<CandumpWaked> start_candump(const std::string& uri) {
-    auto w = std::make_unique<CandumpWaked>();
+std::unique_ptr<LogWaked> start_log(const std::string& uri) {
+    auto w = std::make_unique<LogWaked>();
     w->dir = fs::temp_directory_path() /
              ("waked-candump-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
     fs::create_directories(w->dir);
@@ -1253,10 +1255,25 @@ std::unique_ptr<CandumpWaked> start_candump(const std::string& uri) {
     return w;
 }
 
+/// /metrics once the log source `uri` has stopped, checked to have stopped at the end of its
+/// file after `plays` ("2 plays").
+std::string metrics_at_end(const LogWaked& w, const std::string& uri, const std::string& plays) {
+    const std::string label = "source=\"" + uri + "\"";
+    const std::string body = metrics_when(
+        w.metrics_port,
+        [&](const std::string& b) { return metric(b, "wake_source_up{" + label + "}") == 0.0; },
+        10s);
+    EXPECT_EQ(metric(body, "wake_source_state{" + label +
+                               ",state=\"stopped\",reason=\"end of file (" + plays + ")\"}"),
+              1.0)
+        << body;
+    return body;
+}
+
 TEST(WakedCandump, AnNmea2000LogGivesTheOwnShipAndTheAisFleet) {
     // Twenty times its own pace, round and round: about a second a play.
     const std::string uri = "candump:" + canboat_sample3 + "?speed=20&loop=i";
-    const auto w = start_candump(uri);
+    const auto w = start_log(uri);
     ASSERT_NE(w->stream_port, 0);
     Client client{w->stream_port};
     // canboatjs reads this log's 129025 as 46.0008433 N 1.3214066 W, and its 129794 as
@@ -1291,23 +1308,15 @@ TEST(WakedCandump, AnNmea2000LogGivesTheOwnShipAndTheAisFleet) {
 
 TEST(WakedCandump, TheEndOfTheLogStopsTheSourceAndNotTheDaemon) {
     const std::string uri = "candump:" + canboat_sample3 + "?speed=max&loop=2";
-    const auto w = start_candump(uri);
+    const auto w = start_log(uri);
     ASSERT_NE(w->metrics_port, 0);
     const std::string label = "source=\"" + uri + "\"";
-    const std::string body = metrics_when(
-        w->metrics_port,
-        [&](const std::string& b) { return metric(b, "wake_source_up{" + label + "}") == 0.0; },
-        10s);
-    EXPECT_EQ(metric(body, "wake_source_state{" + label +
-                               ",state=\"stopped\",reason=\"end of file (2 plays)\"}"),
-              1.0)
-        << body;
+    const std::string body = metrics_at_end(*w, uri, "2 plays");
     // Every one of its 2,368 frames, twice, each decoded, refused or waiting in a fast packet.
     EXPECT_EQ(metric(body, "wake_lines_total{" + label + "}"), 2.0 * 2368.0) << body;
     // What it queued reaches the tracker with the ticks after.
     const std::string tracked = metrics_when(
-        w->metrics_port, [&](const std::string& b) { return metric(b, "wake_vessels") > 3.0; },
-        5s);
+        w->metrics_port, [&](const std::string& b) { return metric(b, "wake_vessels") > 3.0; }, 5s);
     EXPECT_GT(metric(tracked, "wake_vessels"), 3.0) << tracked;
     // Still running: it answers, and its ticks go on.
     const double ticks = metric(body, "wake_tick_duration_seconds_count");
@@ -1353,6 +1362,51 @@ TEST(WakedCandump, BadCandumpUrisAndMissingLogsStopItAtStart) {
         }
         fs::remove(err);
     }
+}
+
+}  // namespace
+
+namespace {
+
+// NMEA 0183 / AIS logs as a source: gpsd's capture of a Saab R4 AIS transponder with its GNSS
+// (../shared/corpora/gpsd-daemon/saab-r4.log: 122 sentences over 11 s of GGA/RMC/ZDA times).
+const std::string saab_r4 =
+    std::string{WAKE_SOURCE_DIR} + "/../shared/corpora/gpsd-daemon/saab-r4.log";
+
+TEST(WakedFile, ANmeaLogPlaysAtItsSentencesTimesOrAsFastAsItReads) {
+    {
+        // At its own pace it is still playing once it has begun: its last sentence is 11 s on.
+        const std::string uri = "file:" + saab_r4;
+        const auto w = start_log(uri);
+        ASSERT_NE(w->metrics_port, 0);
+        const std::string label = "source=\"" + uri + "\"";
+        const std::string body = metrics_when(
+            w->metrics_port,
+            [&](const std::string& b) { return metric(b, "wake_lines_total{" + label + "}") > 0; },
+            10s);
+        EXPECT_GT(metric(body, "wake_lines_total{" + label + "}"), 0.0) << body;
+        EXPECT_LT(metric(body, "wake_lines_total{" + label + "}"), 122.0) << body;
+        EXPECT_EQ(metric(body, "wake_source_up{" + label + "}"), 1.0) << body;
+    }
+    // As fast as it reads, three times.
+    const std::string uri = "file:" + saab_r4 + "?speed=max&loop=3";
+    const auto w = start_log(uri);
+    ASSERT_NE(w->stream_port, 0);
+    Client client{w->stream_port};
+    const std::string label = "source=\"" + uri + "\"";
+    const std::string body = metrics_at_end(*w, uri, "3 plays");
+    // Comments and the blank line are not lines; every sentence is, three times.
+    EXPECT_EQ(metric(body, "wake_lines_total{" + label + "}"), 3.0 * 122.0) << body;
+    // Its GGA: 5012.7908 N 00806.8796 W.
+    const auto fleet = client.until(
+        [](const auto& fs) {
+            const auto* own = find(fs, "own");
+            return own != nullptr && own->has_lat_deg();
+        },
+        5s);
+    ASSERT_TRUE(fleet.has_value());
+    EXPECT_NEAR(find(*fleet, "own")->lat_deg(), 50.21318, 1e-3);
+    EXPECT_NEAR(find(*fleet, "own")->lon_deg(), -8.11466, 1e-3);
 }
 
 }  // namespace

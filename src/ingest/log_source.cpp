@@ -1,0 +1,314 @@
+// Logs as sources; see log_source.hpp.
+#include "ingest/log_source.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <limits>
+
+#include <asio/post.hpp>
+
+#include "codec/candump.hpp"
+#include "codec/framing.hpp"
+#include "config/toml_reader.hpp"
+#include "uri/uri.hpp"
+
+namespace wake::ingest {
+
+std::optional<LogPlay> parse_log_uri(std::string_view text, std::string* error) {
+    const auto fail = [&](std::string why) -> std::optional<LogPlay> {
+        if (error != nullptr) *error = std::move(why);
+        return std::nullopt;
+    };
+    uri::Parsed parsed = uri::parse(text);
+    if (!parsed.uri) return fail(std::move(parsed.error));
+    const uri::Uri& u = *parsed.uri;
+    LogPlay p;
+    if (u.scheme == "candump") {
+        p.format = LogFormat::candump;
+    } else if (u.scheme == "file") {
+        p.format = LogFormat::nmea;
+    } else {
+        return fail("expected candump:PATH or file:PATH");
+    }
+    if (u.has_authority) {
+        return fail("expected " + u.scheme + ":PATH (no //: a relative or absolute path)");
+    }
+    p.path = u.path;
+    const auto number = [](std::string_view v, double& out) {
+        const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+        return ec == std::errc{} && end == v.data() + v.size() && out > 0.0 && out <= 1e6;
+    };
+    for (const auto& [key, value] : u.query) {
+        if (key == "speed") {
+            if (value == "max") {
+                p.speed.reset();
+                continue;
+            }
+            double s = 0.0;
+            if (!number(value, s))
+                return fail("speed '" + value + "' is not a number above 0 or max");
+            p.speed = s;
+        } else if (key == "rate" && p.format == LogFormat::nmea) {
+            double r = 0.0;
+            if (!number(value, r))
+                return fail("rate '" + value + "' is not a number of lines a second above 0");
+            p.rate = r;
+        } else if (key == "loop") {
+            if (value == "i") {
+                p.plays = 0;
+                continue;
+            }
+            std::uint64_t n = 0;
+            const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+            if (ec != std::errc{} || end != value.data() + value.size() || n == 0) {
+                return fail("loop '" + value + "' is not a count of plays from 1, or i");
+            }
+            p.plays = n;
+        } else {
+            return fail("unknown option '" + key + "' (" +
+                        (p.format == LogFormat::nmea ? "speed, rate, loop" : "speed, loop") + ")");
+        }
+    }
+    return p;
+}
+
+namespace {
+
+struct NoOptions final : SourceOptions {};
+
+class LogKind final : public SourceKind {
+public:
+    LogKind(std::string_view scheme, std::string_view form) : scheme_(scheme), form_(form) {}
+    [[nodiscard]] std::string_view scheme() const noexcept override { return scheme_; }
+    [[nodiscard]] std::string_view form() const noexcept override { return form_; }
+    [[nodiscard]] std::string check_uri(std::string_view uri) const override {
+        std::string why;
+        return parse_log_uri(uri, &why) ? std::string{} : why;
+    }
+    [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
+        config::TableReader* /*table: no keys of its own*/) const override {
+        return std::make_shared<NoOptions>();
+    }
+    [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions&,
+                                               SourceContext context) const override {
+        return std::make_unique<LogSource>(uri, std::move(context.executor),
+                                           std::move(context.sink), std::move(context.clock));
+    }
+
+private:
+    std::string_view scheme_;
+    std::string_view form_;
+};
+
+/// The sentence without what a log appended after its checksum: trailing blanks, and the
+/// receiving station's metadata of USCG NAIS logs (`…,0*5D,s28089,d-103,T39.44,…`), which
+/// gpsd ignores too.
+std::string_view without_log_suffix(std::string_view line) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) {
+        line.remove_suffix(1);
+    }
+    const std::size_t star = line.rfind('*');
+    if (star != std::string_view::npos && star + 3 < line.size() &&
+        codec::nmea::hex_value(line[star + 1]) >= 0 &&
+        codec::nmea::hex_value(line[star + 2]) >= 0 && line[star + 3] == ',') {
+        line = line.substr(0, star + 3);
+    }
+    return line;
+}
+
+}  // namespace
+
+const SourceKind& candump_source_kind() {
+    static const LogKind kind{"candump", "candump:PATH[?speed=X|max][&loop=N|i]"};
+    return kind;
+}
+
+const SourceKind& file_source_kind() {
+    static const LogKind kind{"file", "file:PATH[?speed=X|max][&rate=N][&loop=N|i]"};
+    return kind;
+}
+
+LogSource::LogSource(std::string uri, asio::any_io_executor executor, ObservationSink sink,
+                     Clock clock)
+    : uri_(std::move(uri)),
+      play_(parse_log_uri(uri_, nullptr).value_or(LogPlay{})),
+      timer_(executor),
+      sink_(std::move(sink)),
+      clock_(std::move(clock)),
+      nmea_(std::make_unique<codec::Decoder>()) {}
+
+LogSource::~LogSource() {
+    stop();
+}
+
+std::error_code LogSource::start() {
+    if (!parse_log_uri(uri_, nullptr)) return std::make_error_code(std::errc::invalid_argument);
+    in_.open(play_.path, std::ios::binary);
+    if (!in_) return std::make_error_code(std::errc::no_such_file_or_directory);
+    state_ = SourceState::live;
+    asio::post(timer_.get_executor(), [this] { step(); });
+    return {};
+}
+
+void LogSource::stop() noexcept {
+    timer_.cancel();
+    if (state_ == SourceState::live) state_ = SourceState::stopped;
+}
+
+std::string LogSource::state_reason() const {
+    const std::lock_guard lock{reason_mutex_};
+    return reason_;
+}
+
+void LogSource::finish(std::string reason) {
+    {
+        const std::lock_guard lock{reason_mutex_};
+        reason_ = std::move(reason);
+    }
+    state_ = SourceState::stopped;
+}
+
+LogSource::Read LogSource::read_line() {
+    line_.resize(max_line_bytes + 1);
+    in_.getline(line_.data(), static_cast<std::streamsize>(line_.size()));
+    const auto n = static_cast<std::size_t>(in_.gcount());
+    if (in_.eof() && n == 0) return Read::end;
+    if (in_.fail() && !in_.eof()) {  // no newline within the buffer
+        in_.clear();
+        in_.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+        return Read::too_long;
+    }
+    if (in_.bad()) return Read::end;
+    // gcount counts the newline taken off, which getline does not store.
+    line_.resize(n > 0 && !in_.eof() ? n - 1 : n);
+    if (in_.eof()) in_.clear(std::ios::eofbit);
+    return Read::line;
+}
+
+void LogSource::rewind() {
+    in_.clear();
+    in_.seekg(0);
+    first_stamp_.reset();
+    last_day_s_.reset();
+    day_offset_s_ = 0.0;
+    lines_this_play_ = 0;
+}
+
+bool LogSource::prepare() {
+    Pending p;
+    p.bytes = line_.size();
+    if (play_.format == LogFormat::candump) {
+        auto parsed = codec::candump::parse_line(line_);
+        if (parsed && !*parsed) return false;  // blank, comment, header
+        if (!parsed) {
+            p.results.emplace_back(parsed.error());
+        } else {
+            const codec::candump::Line& l = **parsed;
+            p.stamp = l.time_s;
+            if (l.time_s) last_stamp_ = *l.time_s;
+            p.results.push_back(n2k_.decode_frame(l.frame, last_stamp_));
+        }
+    } else {
+        const std::string_view line = without_log_suffix(line_);
+        const auto first = line.find_first_not_of(" \t");
+        if (first == std::string_view::npos || line[first] == '#') return false;
+        auto r = nmea_->decode_line(line.substr(first), last_stamp_);
+        if (play_.rate) {
+            p.stamp = static_cast<double>(lines_this_play_) / *play_.rate;
+        } else if (r && *r && (*r)->utc_time_s_of_day) {
+            // The time of day, unwrapped across midnight (a jump back of over 12 h).
+            const double t = *(*r)->utc_time_s_of_day;
+            if (last_day_s_ && t < *last_day_s_ - 43200.0) day_offset_s_ += 86400.0;
+            last_day_s_ = t;
+            p.stamp = t + day_offset_s_;
+        }
+        if (p.stamp) last_stamp_ = *p.stamp;
+        p.results.push_back(std::move(r));
+        counters_.set_ais(nmea_->ais_stats());
+    }
+    pending_ = std::move(p);
+    return true;
+}
+
+void LogSource::deliver() {
+    Pending p = std::move(*pending_);
+    pending_.reset();
+    ++lines_this_play_;
+    const double now = clock_();
+    counters_.add_datagram(p.bytes);
+    for (auto& r : p.results) {
+        if (!r) {
+            counters_.add_reject(r.error());
+        } else if (!*r) {
+            counters_.add_fragment();  // a fast packet or an AIS message waiting for more
+        } else {
+            counters_.add_observation((*r)->sentence);
+            sink_(std::move(**r), now);
+        }
+        counters_.add_line();
+    }
+}
+
+void LogSource::step() {
+    if (state_ != SourceState::live) return;
+    // A bounded number of lines per turn, so that stop() and whatever else shares the thread
+    // get their turn even at speed=max.
+    constexpr int max_per_turn = 256;
+    for (int n = 0; n < max_per_turn; ++n) {
+        if (!pending_) {
+            const Read r = read_line();
+            if (r == Read::end) {
+                ++plays_done_;
+                if (in_.bad()) {
+                    counters_.add_receive_error();
+                    finish("read error in " + play_.path);
+                    return;
+                }
+                if (lines_this_play_ == 0) {
+                    finish("nothing to play in " + play_.path);
+                    return;
+                }
+                if (play_.plays != 0 && plays_done_ >= play_.plays) {
+                    finish("end of file (" + std::to_string(plays_done_) + " play" +
+                           (plays_done_ == 1 ? "" : "s") + ")");
+                    return;
+                }
+                rewind();
+                continue;
+            }
+            if (r == Read::too_long) {
+                ++lines_this_play_;
+                counters_.add_datagram(max_line_bytes);
+                counters_.add_reject(play_.format == LogFormat::candump ? codec::Error::bad_frame
+                                                                        : codec::Error::too_long);
+                counters_.add_line();
+                continue;
+            }
+            if (!prepare()) continue;
+        }
+        if (pending_->stamp && play_.speed) {
+            const double t = *pending_->stamp;
+            const auto now = std::chrono::steady_clock::now();
+            if (!first_stamp_) {
+                first_stamp_ = t;
+                first_played_ = now;
+            }
+            const double divisor = play_.rate ? 1.0 : *play_.speed;
+            const auto due =
+                first_played_ +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(std::max(0.0, t - *first_stamp_) / divisor));
+            if (due > now) {
+                timer_.expires_at(due);
+                timer_.async_wait([this](const std::error_code& ec) {
+                    if (!ec) step();
+                });
+                return;
+            }
+        }
+        deliver();
+    }
+    asio::post(timer_.get_executor(), [this] { step(); });
+}
+
+}  // namespace wake::ingest
