@@ -66,8 +66,9 @@ public:
     void stop() noexcept override;
     [[nodiscard]] const std::string& name() const noexcept override { return uri_; }
     [[nodiscard]] std::string bound_uri() const override { return uri_; }
+    /// Acquire: a reader that sees `stopped` at the end of the file sees everything it queued.
     [[nodiscard]] SourceState state() const noexcept override {
-        return state_.load(std::memory_order_relaxed);
+        return state_.load(std::memory_order_acquire);
     }
     [[nodiscard]] std::string state_reason() const override;
     [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }

@@ -1,5 +1,6 @@
-# The fleet replay tier: gpsd's real-device captures (../shared/corpora/gpsd-daemon, never
-# copied here) through the whole daemon, the fleet waked then tracks against the golden .chk
+# The fleet replay tier: gpsd's real-device captures (../shared/corpora/gpsd-daemon) and
+# canboat's NMEA 2000 captures (../shared/corpora/canboat), never copied here, through the whole
+# daemon (sent as datagrams, or read by its own file: and candump: sources), the fleet waked then tracks against the golden .chk
 # beside each reference in gpsd-daemon/ (label `replay`), and that fleet against gpsd's own
 # output for the same log (label `conformance`). `cmake --build <dir> --target regold-replay`
 # rewrites the goldens; the commit says why one changed. docs/replay.md has the details.
@@ -12,7 +13,11 @@ set(replay_references
     ${CMAKE_CURRENT_SOURCE_DIR}/gpsd-daemon/saab-r4.ref
     ${CMAKE_CURRENT_SOURCE_DIR}/gpsd-daemon/nmea-rtk.ref
     ${CMAKE_CURRENT_SOURCE_DIR}/gpsd-daemon/motorola-t805.ref
-    ${CMAKE_CURRENT_SOURCE_DIR}/gpsd-daemon/ais-raw-messages.ref)
+    ${CMAKE_CURRENT_SOURCE_DIR}/gpsd-daemon/ais-raw-messages.ref
+    ${CMAKE_CURRENT_SOURCE_DIR}/gpsd-daemon/saab-r4-file.ref
+    ${CMAKE_CURRENT_SOURCE_DIR}/canboat/candumpSample1.ref
+    ${CMAKE_CURRENT_SOURCE_DIR}/canboat/candumpSample2.ref
+    ${CMAKE_CURRENT_SOURCE_DIR}/canboat/candumpSample3.ref)
 
 add_library(wake_fleet_replay STATIC fleet_replay.cpp)
 target_include_directories(wake_fleet_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

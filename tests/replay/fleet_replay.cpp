@@ -209,8 +209,19 @@ std::optional<ReplayReference> read_reference(const fs::path& ref, const fs::pat
             }
             r.origin_lat_deg = lat;
             r.origin_lon_deg = lon;
+        } else if (key == "source") {
+            if (value == "udp") {
+                r.feed = ReplayReference::Feed::udp;
+            } else if (value == "file") {
+                r.feed = ReplayReference::Feed::file;
+            } else if (value == "candump") {
+                r.feed = ReplayReference::Feed::candump;
+            } else {
+                error = where + "source: expected udp, file or candump";
+                return std::nullopt;
+            }
         } else {
-            error = where + key + ": unknown key (log, origin)";
+            error = where + key + ": unknown key (log, origin, source)";
             return std::nullopt;
         }
     }
@@ -221,7 +232,75 @@ std::optional<ReplayReference> read_reference(const fs::path& ref, const fs::pat
     return r;
 }
 
+namespace {
+
+/// The fleet once every vessel of wake_vessels is in a FleetState, into `result`; then waked
+/// stopped by SIGTERM. False, and result.error said, if not.
+bool take_fleet(testing::WakedProcess& w, const std::string& log_hint, ReplayResult& result);
+
+/// waked reading the log itself: `SCHEME:LOG?speed=max` as its only source.
+ReplayResult replay_through_log_source(const std::string& waked_bin, const ReplayReference& ref) {
+    ReplayResult result;
+    if (!fs::exists(ref.log)) {
+        result.error = ref.log.string() + ": cannot read";
+        return result;
+    }
+    const std::string scheme = ref.feed == ReplayReference::Feed::candump ? "candump" : "file";
+    const std::string uri = scheme + ":" + ref.log.string() + "?speed=max";
+    testing::WakedProcess w;
+    w.dir = fs::temp_directory_path() /
+            ("waked-replay-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
+    fs::create_directories(w.dir);
+    std::ofstream{w.dir / "waked.toml"} << config_text(ref);
+    w.proc = std::make_unique<testing::Process>(
+        std::vector<std::string>{waked_bin, "--config", (w.dir / "waked.toml").string(), "--source",
+                                 uri, "--stream", "tcp://127.0.0.1:0", "--metrics",
+                                 "http://127.0.0.1:0"},
+        (w.dir / "stderr.log").string());
+    w.keep_dir = true;  // until it has all gone right
+    const std::string log_hint = " (waked's stderr: " + (w.dir / "stderr.log").string() + ")";
+    const auto line = w.proc->read_line(10s);
+    std::smatch m;
+    const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=\S+ )"
+                           R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
+    if (!line || !std::regex_match(*line, m, ready)) {
+        result.error = "waked printed no readiness line" + log_hint;
+        return result;
+    }
+    w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
+    w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[2]));
+    // The source stops at the end of the file; what it queued is tracked once its queue is
+    // empty (the tick takes a queue whole, in order, between scrapes).
+    const auto deadline = Clock::now() + 30s;
+    std::string body;
+    bool done = false;
+    while (!done && Clock::now() < deadline) {
+        if (const auto b = scrape(w.metrics_port)) {
+            body = *b;
+            done = metric_value(body, "wake_source_up{") == std::optional<double>{0.0} &&
+                   metric_value(body, "wake_source_queue_depth{") == std::optional<double>{0.0};
+        }
+    }
+    if (!done) {
+        result.error = "the source did not reach the end of the log within 30 s" + log_hint;
+        return result;
+    }
+    if (body.find("reason=\"end of file (1 play)\"") == std::string::npos) {
+        result.error = "the source stopped other than at the end of its file" + log_hint;
+        return result;
+    }
+    result.lines_sent =
+        static_cast<std::size_t>(metric_value(body, "wake_lines_total{").value_or(0));
+    result.metrics = body;
+    if (!take_fleet(w, log_hint, result)) return result;
+    w.keep_dir = false;
+    return result;
+}
+
+}  // namespace
+
 ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayReference& ref) {
+    if (ref.feed != ReplayReference::Feed::udp) return replay_through_log_source(waked_bin, ref);
     ReplayResult result;
     std::vector<std::string> lines;
     {
@@ -286,25 +365,34 @@ ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayRefe
     }
     result.metrics = body;
 
+    if (!take_fleet(w, log_hint, result)) return result;
+    w.keep_dir = false;
+    return result;
+}
+
+namespace {
+
+bool take_fleet(testing::WakedProcess& w, const std::string& log_hint, ReplayResult& result) {
+    const std::string& body = result.metrics;
     // Every vessel the tracker made is in the fleet once the FleetState has as many as
     // wake_vessels says; the subscription only lets FleetStates through (no particles).
     const auto vessels = metric_value(body, "wake_vessels ");
     if (!vessels) {
         result.error = "no wake_vessels in /metrics";
-        return result;
+        return false;
     }
     asio::io_context io;
     stream::StreamClient client{io};
     if (client.connect(asio::ip::tcp::endpoint{asio::ip::address_v4::loopback(), w.stream_port},
                        fleet_deadline)) {
         result.error = "cannot connect to the stream" + log_hint;
-        return result;
+        return false;
     }
     wake::v1::Subscribe subscribe;
     subscribe.set_include_particles(false);
     if (client.subscribe(subscribe, fleet_deadline)) {
         result.error = "cannot subscribe" + log_hint;
-        return result;
+        return false;
     }
     bool got = false;
     const auto deadline = Clock::now() + fleet_deadline;
@@ -319,23 +407,29 @@ ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayRefe
     client.close();
     if (!got) {
         result.error = "no FleetState with all " + fixed(*vessels, 0) + " vessels" + log_hint;
-        return result;
+        return false;
     }
 
     w.proc->signal(SIGTERM);
     const auto status = w.proc->wait_exit(5s);
     if (!status || !WIFEXITED(*status) || WEXITSTATUS(*status) != 0) {
         result.error = "waked did not exit cleanly on SIGTERM" + log_hint;
-        return result;
+        return false;
     }
-    w.keep_dir = false;
-    return result;
+    return true;
 }
+
+}  // namespace
 
 std::string fleet_chk(const ReplayReference& ref, const ReplayResult& result) {
     std::ostringstream out;
     out << "# waked's fleet after " << ref.log_name << " (" << ref.file.filename().string()
-        << "): " << result.lines_sent << " lines sent, one datagram each\n";
+        << "): " << result.lines_sent
+        << (ref.feed == ReplayReference::Feed::udp
+                ? " lines sent, one datagram each\n"
+                : std::string{" lines read by its "} +
+                      (ref.feed == ReplayReference::Feed::candump ? "candump:" : "file:") +
+                      " source at speed=max\n");
     std::vector<const Vessel*> vessels;
     for (const Vessel& v : result.fleet.vessels()) vessels.push_back(&v);
     std::sort(vessels.begin(), vessels.end(),
@@ -356,7 +450,7 @@ std::string fleet_chk(const ReplayReference& ref, const ReplayResult& result) {
                               "wake_lines_total",     "wake_sentences_total",
                               "wake_rejects_total",   "wake_ais_reassembly_drops_total",
                               "wake_vessels",         "wake_vessels_beyond_radius"};
-    const std::regex source_label{R"(source="udp://[^"]*")"};
+    const std::regex source_label{R"(source="[^"]*")"};
     std::map<std::string, std::vector<std::string>> samples;
     std::istringstream in{result.metrics};
     for (std::string line; std::getline(in, line);) {

@@ -12,6 +12,7 @@
 // wake_datagrams_total, so that the kernel drops none of them.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -24,6 +25,10 @@ namespace wake::replay {
 /// log, relative to the corpora folder (../shared/corpora); `origin = LAT, LON` the world
 /// frame's origin (absent: the first position heard).
 struct ReplayReference {
+    /// How the log reaches waked (`source = …`): its lines sent as UDP datagrams (the default),
+    /// or read by waked itself through its `file:` or `candump:` source at speed=max.
+    enum class Feed : std::uint8_t { udp, file, candump };
+    Feed feed = Feed::udp;
     std::filesystem::path file;
     std::string log_name;       ///< as written, e.g. "gpsd-daemon/saab-r4.log"
     std::filesystem::path log;  ///< the log's absolute path
