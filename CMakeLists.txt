@@ -1,7 +1,7 @@
 # wake: the networked ship-wake server.
 # One library target per module under src/, with one-way dependencies:
-#   model (pure) <- codec (pure) <- ingest -> daemon -> stream; config (TOML), raster (CPU
-#   pictures) and the tools beside them (../shared/STYLE.md has the table)
+#   model (pure) <- codec (pure) <- track (pure), ingest <- daemon -> stream; config (TOML),
+#   raster (CPU pictures) and the tools beside them (../shared/STYLE.md has the table)
 cmake_minimum_required(VERSION 3.25)
 project(wake VERSION 0.1.0 LANGUAGES CXX)
 
@@ -42,6 +42,7 @@ add_subdirectory(src/model)
 add_subdirectory(src/config)
 add_subdirectory(src/raster)
 add_subdirectory(src/codec)
+add_subdirectory(src/track)
 add_subdirectory(src/stream)
 add_subdirectory(src/ingest)
 add_subdirectory(src/daemon)
@@ -66,6 +67,9 @@ wake_forbid_links(wake_client wake_stream wake_stream_client wake_model wake_dae
                   wake_daemon_core GeographicLib::GeographicLib)
 wake_forbid_links(wake_stream_client wake_stream wake_model wake_daemon wake_daemon_core
                   GeographicLib::GeographicLib)
+# The tracker's: observations in, vessel state out, with no sockets or wire format below it.
+wake_forbid_links(wake_track wake_ingest wake_stream wake_stream_client wake_client wake_proto
+                  wake_daemon wake_daemon_core)
 
 if(WAKE_BUILD_TESTS)
     enable_testing()

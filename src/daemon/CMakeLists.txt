@@ -1,18 +1,18 @@
-# wake::daemon: waked's parts: fleet tracking, configuration, tick loop, metrics; and waked.
+# wake::daemon: waked's parts: configuration, tick loop, metrics; and waked. The fleet tracker
+# it drives is wake::track (src/track).
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(wake_daemon tracker.cpp http_request.cpp)
+add_library(wake_daemon http_request.cpp)
 add_library(wake::daemon ALIAS wake_daemon)
 target_include_directories(wake_daemon PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(wake_daemon PUBLIC wake::model wake::codec)
 wake_target_defaults(wake_daemon)
 
 add_library(wake_daemon_core daemon.cpp daemon_config.cpp metrics_server.cpp protobuf_log.cpp
             worker_pool.cpp)
-target_link_libraries(wake_daemon_core PUBLIC wake::daemon wake::ingest wake::stream wake::config
-                      spdlog::spdlog Threads::Threads)
+target_link_libraries(wake_daemon_core PUBLIC wake::daemon wake::track wake::ingest wake::stream
+                      wake::config spdlog::spdlog Threads::Threads)
 wake_target_defaults(wake_daemon_core)
 
 add_executable(waked waked_main.cpp)

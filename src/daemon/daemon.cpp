@@ -312,7 +312,7 @@ void Daemon::tick() {
         // With what the tracker knows, per vessel on the workers right after its pose moved
         // on (the tracker is only read), and each vessel's FleetState entry encoded there too.
         const stream::VesselAnnotator annotate = [&](std::size_t i, stream::SnapshotVessel& v) {
-            const TrackedVessel* t = tracked_[i];
+            const track::TrackedVessel* t = tracked_[i];
             if (t == nullptr) {
                 v.name.clear();
                 v.sources.clear();
@@ -329,13 +329,13 @@ void Daemon::tick() {
             v.mmsi = t->mmsi;
             const model::Vessel& vessel = fleet_.vessels()[i]->vessel();
             if (v.has_position && t->has_position) {
-                const GeoPose g = tracker_.geodetic(*t, vessel.pose());
+                const track::GeoPose g = tracker_.geodetic(*t, vessel.pose());
                 v.lat_deg = g.lat_deg;
                 v.lon_deg = g.lon_deg;
                 v.heading_deg = g.heading_true_deg;
             } else {
                 v.has_position = false;
-                v.heading_deg = Tracker::true_heading_deg(*t, vessel.pose().heading_rad);
+                v.heading_deg = track::Tracker::true_heading_deg(*t, vessel.pose().heading_rad);
             }
         };
         stream::begin_fleet_fill(fleet_, nullptr, snapshot_, /*fleet_parts=*/true);
@@ -343,7 +343,7 @@ void Daemon::tick() {
             // The tracker's entry two ahead asked for in time, as the fleet asks for its vessels.
             if (i + 2 < tracked_.size() && tracked_[i + 2] != nullptr) {
                 const auto* p = reinterpret_cast<const char*>(tracked_[i + 2]);
-                for (std::size_t k = 0; k < sizeof(TrackedVessel); k += 64)
+                for (std::size_t k = 0; k < sizeof(track::TrackedVessel); k += 64)
                     __builtin_prefetch(p + k);
             }
             stream::fill_fleet_vessel(fleet_, nullptr, snapshot_, i, annotate);
@@ -489,7 +489,7 @@ std::string Daemon::metrics_text() const {
     MetricsText m;
     // Sources are labelled with the URI they are bound to (the port a udp://…:0 got).
     std::vector<std::string> label;
-    for (const SourceInfo& info : source_info_) {
+    for (const track::SourceInfo& info : source_info_) {
         label.push_back("source=\"" + MetricsText::escape(info.name) + "\"");
     }
     // One copy of each source's counters, so that the families agree with one another (a
@@ -556,11 +556,12 @@ std::string Daemon::metrics_text() const {
                          std::string{codec::error_name(static_cast<codec::Error>(r))} + "\"");
         }
     }
-    for (std::size_t r = 0; r < reject_reason_count; ++r) {
+    for (std::size_t r = 0; r < track::reject_reason_count; ++r) {
         if (tracker_.rejects()[r] == 0) continue;
         m.sample("wake_rejects_total", static_cast<double>(tracker_.rejects()[r]),
                  "source=\"tracker\",reason=\"" +
-                     std::string{reject_reason_name(static_cast<RejectReason>(r))} + "\"");
+                     std::string{track::reject_reason_name(static_cast<track::RejectReason>(r))} +
+                     "\"");
     }
     m.family("wake_vessels", "gauge", "Vessels tracked");
     m.sample("wake_vessels", static_cast<double>(fleet_.vessels().size()));

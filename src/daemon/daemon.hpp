@@ -29,7 +29,6 @@
 
 #include "daemon/daemon_config.hpp"
 #include "daemon/metrics_server.hpp"
-#include "daemon/tracker.hpp"
 #include "daemon/worker_pool.hpp"
 #include "ingest/observation_queue.hpp"
 #include "ingest/receive_thread.hpp"
@@ -38,6 +37,7 @@
 #include "stream/frame_build.hpp"
 #include "stream/snapshot.hpp"
 #include "stream/stream_server.hpp"
+#include "track/tracker.hpp"
 
 namespace wake::v1 {
 class ServerMessage;
@@ -110,7 +110,7 @@ private:
     std::vector<model::VesselClass> classes_;  // the fleet points into this: never resized
     model::Fleet fleet_;
     WorkerPool workers_;
-    Tracker tracker_;
+    track::Tracker tracker_;
     // Per source, by index. Declared in this order so that a source's socket goes before its
     // io_context and its queue; the threads are joined (stop_receiving) before any of it goes.
     std::atomic<std::uint64_t> arrivals_{0};  // numbers observations across the queues
@@ -118,7 +118,7 @@ private:
     std::vector<std::unique_ptr<ingest::ObservationQueue>> queues_;
     std::vector<ingest::ObservationQueue*> queue_order_;  // queues_, for drain_in_order
     std::vector<std::unique_ptr<ingest::UdpSource>> sources_;
-    std::vector<SourceInfo> source_info_;
+    std::vector<track::SourceInfo> source_info_;
     std::vector<std::uint64_t> rejects_logged_;      // per source, at the last summary
     std::vector<std::uint64_t> queue_drops_logged_;  // per source, at the last summary
     // The simulation time for the receive threads' clocks (AIS reassembly timeouts), stored
@@ -144,8 +144,8 @@ private:
     TickListener* tick_listener_ = nullptr;
     std::uint64_t frames_built_ = 0;
     std::uint64_t frame_build_steps_ = 0;
-    std::uint64_t removed_seen_ = 0;             // fleet_.removed_vessels() at the last prune
-    std::vector<const TrackedVessel*> tracked_;  // the tracker's entry per fleet vessel
+    std::uint64_t removed_seen_ = 0;  // fleet_.removed_vessels() at the last prune
+    std::vector<const track::TrackedVessel*> tracked_;    // the tracker's entry per fleet vessel
     std::uint64_t tracked_revision_ = ~std::uint64_t{0};  // fleet_.roster_revision() then
     std::array<std::uint64_t, tick_buckets_s.size() + 1> tick_histogram_{};
     // How late each tick began after its time (wake_tick_start_delay_seconds).

@@ -194,7 +194,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
             const std::string path = "vessel[" + std::to_string(i++) + "]";
             if (t == nullptr)
                 throw config::ConfigError(file, e.source().begin.line, path, "expected a table");
-            KnownVessel k;
+            track::KnownVessel k;
             double mmsi = 0.0;
             TableReader r{*t, file, path};
             r.text("key", k.key)

@@ -9,16 +9,16 @@
 
 #include "codec/framing.hpp"
 #include "daemon/metrics_server.hpp"
-#include "daemon/tracker.hpp"
 #include "model/geo_frame.hpp"
 #include "model/vessel_class.hpp"
 #include "stream/stream_server.hpp"
+#include "track/tracker.hpp"
 
 namespace wake::daemon {
 
 struct SourceConfig {
     std::string uri;              ///< udp://HOST:PORT
-    int priority = 0;             ///< higher wins a field (tracker.hpp)
+    int priority = 0;             ///< higher wins a field (track/tracker.hpp)
     std::string own_key = "own";  ///< vessel key of this feed's own-ship sentences
     std::string own_class{};      ///< vessel class of that ship; empty: the default class
     bool require_checksum = false;
@@ -50,7 +50,7 @@ struct DaemonConfig {
     /// Decoded observations that may wait for the tick, per source (ingest/observation_queue.hpp);
     /// more are dropped and counted.
     std::size_t source_queue_limit = 65'536;
-    TrackerConfig tracker;
+    track::TrackerConfig tracker;
     std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
 };
 

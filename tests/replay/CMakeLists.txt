@@ -42,7 +42,7 @@ add_subdirectory(model)
 add_dependencies(regold-replay regold-model)
 
 add_executable(gpsd_fleet_cross_check_test gpsd_fleet_cross_check_test.cpp)
-target_link_libraries(gpsd_fleet_cross_check_test PRIVATE wake_fleet_replay wake::daemon GTest::gtest
+target_link_libraries(gpsd_fleet_cross_check_test PRIVATE wake_fleet_replay wake::track GTest::gtest
                       GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(gpsd_fleet_cross_check_test PRIVATE
     WAKED_BIN="$<TARGET_FILE:waked>" WAKE_CORPORA_DIR="${replay_corpora_dir}"

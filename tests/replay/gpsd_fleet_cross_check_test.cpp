@@ -38,9 +38,9 @@
 #include <string_view>
 #include <vector>
 
-#include "daemon/tracker.hpp"
 #include "fleet_replay.hpp"
 #include "model/vessel_class.hpp"
+#include "track/tracker.hpp"
 
 namespace {
 
@@ -312,7 +312,7 @@ TEST_P(GpsdFleetCrossCheck, FleetAgreesWithGpsdsReports) {
         } else {
             // No hull size in any report: the default of the class its ship type picks
             // (docs/daemon.md, Tracking).
-            const auto cls = wake::daemon::class_for_ship_type(g.ship_type.value_or(0));
+            const auto cls = wake::track::class_for_ship_type(g.ship_type.value_or(0));
             const auto& c = class_named(cls);
             EXPECT_DOUBLE_EQ(v->length_m(), c.default_length_m)
                 << "ship type " << g.ship_type.value_or(0) << ", class \"" << c.name << "\"";

@@ -1,4 +1,3 @@
-wake_unit_test(tracker_test SOURCES tracker_test.cpp LIBS wake::daemon)
 wake_unit_test(daemon_test SOURCES http_request_test.cpp metrics_server_test.cpp protobuf_log_test.cpp
     worker_pool_test.cpp
     LIBS wake_daemon_core)

@@ -1,5 +1,5 @@
 // Fleet tracking; see tracker.hpp.
-#include "daemon/tracker.hpp"
+#include "track/tracker.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "model/vessel_class.hpp"
 
-namespace wake::daemon {
+namespace wake::track {
 
 const char* reject_reason_name(RejectReason r) noexcept {
     switch (r) {
@@ -415,4 +415,4 @@ const TrackedVessel* Tracker::find(std::string_view key) const {
     return it == entries_.end() ? nullptr : &it->second.vessel;
 }
 
-}  // namespace wake::daemon
+}  // namespace wake::track

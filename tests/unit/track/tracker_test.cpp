@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "daemon/tracker.hpp"
+#include "track/tracker.hpp"
 
-namespace wake::daemon {
+namespace wake::track {
 namespace {
 
 using codec::Identity;
@@ -311,9 +311,9 @@ TEST(Tracker, ForgetsVesselsTheModelDropped) {
 }
 
 }  // namespace
-}  // namespace wake::daemon
+}  // namespace wake::track
 
-namespace wake::daemon {
+namespace wake::track {
 namespace {
 
 TEST(Tracker, TheFirstPositionHeardBecomesTheOriginWhenNoneIsConfigured) {
@@ -332,11 +332,11 @@ TEST(Tracker, TheFirstPositionHeardBecomesTheOriginWhenNoneIsConfigured) {
 }
 
 }  // namespace
-}  // namespace wake::daemon
+}  // namespace wake::track
 
 #include <GeographicLib/Geodesic.hpp>
 
-namespace wake::daemon {
+namespace wake::track {
 namespace {
 
 // The geodetic side of the tracker: fixes far from the origin, headings turned by the meridian
@@ -555,4 +555,4 @@ TEST(TrackerKnown, TheOwnShipIsSizedByKeyAndItsSourcesClass) {
 }
 
 }  // namespace
-}  // namespace wake::daemon
+}  // namespace wake::track

@@ -32,7 +32,7 @@
 #include "model/fleet.hpp"
 #include "model/geo_frame.hpp"
 
-namespace wake::daemon {
+namespace wake::track {
 
 enum class RejectReason : std::uint8_t {
     non_finite,            ///< NaN or infinity in any field
@@ -194,4 +194,4 @@ private:
 /// anything else empty (the default class).
 [[nodiscard]] std::string_view class_for_ship_type(std::uint32_t ship_type) noexcept;
 
-}  // namespace wake::daemon
+}  // namespace wake::track
