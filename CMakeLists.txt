@@ -67,9 +67,11 @@ wake_forbid_links(wake_client wake_stream wake_stream_client wake_model wake_dae
                   wake_daemon_core GeographicLib::GeographicLib)
 wake_forbid_links(wake_stream_client wake_stream wake_model wake_daemon wake_daemon_core
                   GeographicLib::GeographicLib)
-# The tracker's: observations in, vessel state out, with no sockets or wire format below it.
-wake_forbid_links(wake_track wake_ingest wake_stream wake_stream_client wake_client wake_proto
-                  wake_daemon wake_daemon_core)
+# The tracker's: observations in, vessel state out, with no sockets or stream below it
+# (libprotobuf it links through the codec's ShipState decoder; its purity test keeps protobuf
+# out of its includes).
+wake_forbid_links(wake_track wake_ingest wake_stream wake_stream_client wake_client wake_daemon
+                  wake_daemon_core)
 
 if(WAKE_BUILD_TESTS)
     enable_testing()

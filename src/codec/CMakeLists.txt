@@ -1,12 +1,16 @@
-# wake::codec: NMEA 0183, AIS and IEC 61162-450 framing, bytes in, observations out. Pure: no
-# sockets, Asio, files, threads or logging (tests/unit/codec/purity_test enforces the include
-# list), so a recorded log decodes the same anywhere.
+# wake::codec: NMEA 0183, AIS and IEC 61162-450 framing and ShipState datagrams, bytes in,
+# observations out. Pure: no sockets, Asio, files, threads or logging
+# (tests/unit/codec/purity_test enforces the include list), so a recorded log decodes the same
+# anywhere. The ShipState records are parsed by their generated message (wake::proto), which
+# no header of the codec shows: linked privately.
 add_library(wake_codec
     ais.cpp
     decoder.cpp
     framing.cpp
     iec61162_450.cpp
-    nmea0183.cpp)
+    nmea0183.cpp
+    ship_state_datagram.cpp)
 add_library(wake::codec ALIAS wake_codec)
 target_include_directories(wake_codec PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(wake_codec PRIVATE wake::proto)
 wake_target_defaults(wake_codec)

@@ -4,11 +4,10 @@
 add_library(wake_ingest
     observation_queue.cpp
     receive_thread.cpp
-    ship_state_datagram.cpp
     source.cpp
     udp_source.cpp)
 add_library(wake::ingest ALIAS wake_ingest)
 target_include_directories(wake_ingest PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(wake_ingest PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
-target_link_libraries(wake_ingest PUBLIC wake::codec wake::proto Threads::Threads)
+target_link_libraries(wake_ingest PUBLIC wake::codec Threads::Threads)
 wake_target_defaults(wake_ingest)

@@ -10,7 +10,7 @@
 
 #include <asio/ip/multicast.hpp>
 
-#include "ingest/ship_state_datagram.hpp"
+#include "codec/ship_state_datagram.hpp"
 
 namespace wake::ingest {
 
@@ -219,8 +219,8 @@ void UdpSource::handle(std::size_t bytes) {
     const double now = clock_();
     const std::string_view datagram{buffer_.data(), bytes};
     // Each line is counted once its outcome is (SourceCounters: `lines` publishes the rest).
-    if (is_ship_state_datagram(datagram)) {
-        decode_ship_state_datagram(datagram, [&](codec::Result<codec::Observation>&& r) {
+    if (codec::is_ship_state_datagram(datagram)) {
+        codec::decode_ship_state_datagram(datagram, [&](codec::Result<codec::Observation>&& r) {
             if (!r) {
                 counters_.add_reject(r.error());
             } else {

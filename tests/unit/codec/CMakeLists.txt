@@ -1,7 +1,8 @@
 # Unit tests of wake::codec (label `unit`): table-driven, exact error reasons.
 wake_unit_test(codec_test
     SOURCES nmea0183_test.cpp iec61162_450_test.cpp ais_test.cpp decoder_test.cpp
-    LIBS wake::codec)
+            ship_state_datagram_test.cpp
+    LIBS wake::codec wake::proto)
 
 wake_unit_test(codec_purity_test SOURCES purity_test.cpp LIBS wake::codec)
 

@@ -1,28 +1,28 @@
 // ShipState datagrams; see ship_state_datagram.hpp.
-#include "ingest/ship_state_datagram.hpp"
+#include "codec/ship_state_datagram.hpp"
 
 #include <cstring>
 
 #include "wake/v1/ship_state.pb.h"
 
-namespace wake::ingest {
+namespace wake::codec {
 
 namespace {
 
 constexpr char magic[4] = {'W', 'K', 'S', '1'};  // as stream/wire.hpp's ship_state_magic
 constexpr std::size_t max_varint_bytes = 5;
 
-codec::Result<codec::Observation> to_observation(const v1::ShipState& s) {
+Result<Observation> to_observation(const v1::ShipState& s) {
     // Key and name end up in every FleetState: bounded, the record refused whole past that.
-    if (s.key().size() > codec::max_name_bytes || s.name().size() > codec::max_name_bytes) {
-        return codec::Error::string_too_long;
+    if (s.key().size() > max_name_bytes || s.name().size() > max_name_bytes) {
+        return Error::string_too_long;
     }
-    codec::Observation o;
+    Observation o;
     o.sentence = "ShipState";
     if (s.has_key() && !s.key().empty()) o.vessel_key = s.key();
     if (s.has_mmsi() && s.mmsi() != 0) {
         o.mmsi = s.mmsi();
-        if (!o.vessel_key) o.identity = codec::Identity::mmsi;
+        if (!o.vessel_key) o.identity = Identity::mmsi;
     }
     if (s.has_name()) o.name = s.name();
     if (s.has_lat_deg() && s.has_lon_deg()) {
@@ -49,9 +49,8 @@ bool is_ship_state_datagram(std::string_view datagram) noexcept {
            std::memcmp(datagram.data(), magic, sizeof magic) == 0;
 }
 
-void decode_ship_state_datagram(
-    std::string_view datagram,
-    const std::function<void(codec::Result<codec::Observation>&&)>& sink) {
+void decode_ship_state_datagram(std::string_view datagram,
+                                const std::function<void(Result<Observation>&&)>& sink) {
     std::string_view rest = datagram.substr(sizeof magic);
     while (!rest.empty()) {
         std::uint64_t length = 0;
@@ -67,12 +66,12 @@ void decode_ship_state_datagram(
             }
         }
         if (!done || length > rest.size() - used) {
-            sink(codec::Error::bad_record);
+            sink(Error::bad_record);
             return;
         }
         v1::ShipState state;
         if (!state.ParseFromArray(rest.data() + used, static_cast<int>(length))) {
-            sink(codec::Error::bad_record);
+            sink(Error::bad_record);
             return;
         }
         sink(to_observation(state));
@@ -80,4 +79,4 @@ void decode_ship_state_datagram(
     }
 }
 
-}  // namespace wake::ingest
+}  // namespace wake::codec

@@ -1,6 +1,8 @@
 // Our own protobuf ShipState datagrams: the magic "WKS1", then records of a varint length and
 // a serialized wake.v1.ShipState (proto/wake/v1/ship_state.proto, proto/README.md). For
-// simulators that would rather send structured state than NMEA.
+// simulators that would rather send structured state than NMEA. A decoder like the codec's
+// others: bytes in, observations out, a reason per rejected record; a UDP source hands it the
+// datagrams that start with the magic.
 #pragma once
 
 #include <functional>
@@ -9,15 +11,14 @@
 #include "codec/observation.hpp"
 #include "codec/result.hpp"
 
-namespace wake::ingest {
+namespace wake::codec {
 
 /// True if the datagram starts with the ShipState magic.
 [[nodiscard]] bool is_ship_state_datagram(std::string_view datagram) noexcept;
 
 /// Decodes every record after the magic; `sink` gets one Result per record. A record that
 /// does not parse ends the datagram (its length can no longer be trusted).
-void decode_ship_state_datagram(
-    std::string_view datagram,
-    const std::function<void(codec::Result<codec::Observation>&&)>& sink);
+void decode_ship_state_datagram(std::string_view datagram,
+                                const std::function<void(Result<Observation>&&)>& sink);
 
-}  // namespace wake::ingest
+}  // namespace wake::codec

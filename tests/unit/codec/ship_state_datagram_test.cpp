@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "ingest/ship_state_datagram.hpp"
+#include "codec/ship_state_datagram.hpp"
 #include "wake/v1/ship_state.pb.h"
 
-namespace wake::ingest {
+namespace wake::codec {
 namespace {
 
 std::string record(const v1::ShipState& s) {
@@ -24,10 +24,10 @@ std::string record(const v1::ShipState& s) {
     return out + body;
 }
 
-std::vector<codec::Result<codec::Observation>> decode(const std::string& datagram) {
-    std::vector<codec::Result<codec::Observation>> out;
-    decode_ship_state_datagram(
-        datagram, [&](codec::Result<codec::Observation>&& r) { out.push_back(std::move(r)); });
+std::vector<Result<Observation>> decode(const std::string& datagram) {
+    std::vector<Result<Observation>> out;
+    decode_ship_state_datagram(datagram,
+                               [&](Result<Observation>&& r) { out.push_back(std::move(r)); });
     return out;
 }
 
@@ -54,7 +54,7 @@ TEST(ShipStateDatagram, DecodesEveryRecord) {
     EXPECT_DOUBLE_EQ(*got[0]->to_bow_m + *got[0]->to_stern_m, 80.0);
     EXPECT_DOUBLE_EQ(*got[0]->to_port_m, 6.0);
     ASSERT_TRUE(got[1].has_value());
-    EXPECT_EQ(got[1]->identity, codec::Identity::mmsi);
+    EXPECT_EQ(got[1]->identity, Identity::mmsi);
     EXPECT_EQ(got[1]->mmsi, 244000123U);
     EXPECT_FALSE(got[1]->heading_true_deg.has_value()) << "absent fields stay absent";
 }
@@ -79,7 +79,7 @@ TEST(ShipStateDatagram, RejectsMalformedRecords) {
         ASSERT_EQ(got.size(), c.good_before + 1);
         for (std::size_t i = 0; i < c.good_before; ++i) EXPECT_TRUE(got[i].has_value());
         ASSERT_FALSE(got.back().has_value());
-        EXPECT_EQ(got.back().error(), codec::Error::bad_record);
+        EXPECT_EQ(got.back().error(), Error::bad_record);
     }
     EXPECT_FALSE(is_ship_state_datagram("$GPHDT,1.0,T\r\n"));
     EXPECT_FALSE(is_ship_state_datagram("WKS"));
@@ -87,7 +87,7 @@ TEST(ShipStateDatagram, RejectsMalformedRecords) {
 
 TEST(ShipStateDatagram, KeysAndNamesAreBounded) {
     // 512 records with 32 KB keys and names once made every FleetState 32.8 MB.
-    const std::string at_limit(codec::max_name_bytes, 'k');
+    const std::string at_limit(max_name_bytes, 'k');
     v1::ShipState ok;
     ok.set_key(at_limit);
     ok.set_name(at_limit);
@@ -99,11 +99,11 @@ TEST(ShipStateDatagram, KeysAndNamesAreBounded) {
     const auto got = decode("WKS1" + record(long_key) + record(ok) + record(long_name));
     ASSERT_EQ(got.size(), 3U) << "a refused record does not end the datagram";
     ASSERT_FALSE(got[0].has_value());
-    EXPECT_EQ(got[0].error(), codec::Error::string_too_long);
+    EXPECT_EQ(got[0].error(), Error::string_too_long);
     ASSERT_TRUE(got[1].has_value());
     EXPECT_EQ(*got[1]->vessel_key, at_limit);
     ASSERT_FALSE(got[2].has_value());
-    EXPECT_EQ(got[2].error(), codec::Error::string_too_long);
+    EXPECT_EQ(got[2].error(), Error::string_too_long);
 }
 
 TEST(ShipStateDatagram, AStringThatIsNotUtf8IsABadRecord) {
@@ -116,8 +116,8 @@ TEST(ShipStateDatagram, AStringThatIsNotUtf8IsABadRecord) {
     const auto got = decode("WKS1" + body);
     ASSERT_EQ(got.size(), 1U);
     ASSERT_FALSE(got[0].has_value());
-    EXPECT_EQ(got[0].error(), codec::Error::bad_record);
+    EXPECT_EQ(got[0].error(), Error::bad_record);
 }
 
 }  // namespace
-}  // namespace wake::ingest
+}  // namespace wake::codec
