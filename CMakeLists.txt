@@ -38,6 +38,7 @@ set_target_properties(GeographicLib::GeographicLib PROPERTIES
     IMPORTED_LOCATION ${GEOGRAPHICLIB_LIBRARY}
     INTERFACE_INCLUDE_DIRECTORIES ${GEOGRAPHICLIB_INCLUDE_DIR})
 
+add_subdirectory(src/common)
 add_subdirectory(src/model)
 add_subdirectory(src/config)
 add_subdirectory(src/raster)

@@ -12,5 +12,5 @@ add_library(wake_codec
     ship_state_datagram.cpp)
 add_library(wake::codec ALIAS wake_codec)
 target_include_directories(wake_codec PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(wake_codec PRIVATE wake::proto)
+target_link_libraries(wake_codec PRIVATE wake::common wake::proto)
 wake_target_defaults(wake_codec)

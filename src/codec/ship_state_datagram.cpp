@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include "common/varint.hpp"
+
 #include "wake/v1/ship_state.pb.h"
 
 namespace wake::codec {
@@ -10,6 +12,7 @@ namespace wake::codec {
 namespace {
 
 constexpr char magic[4] = {'W', 'K', 'S', '1'};  // as stream/wire.hpp's ship_state_magic
+// A record's length is a 32-bit size, as protobuf's delimited reader (ReadVarint32) reads it.
 constexpr std::size_t max_varint_bytes = 5;
 
 Result<Observation> to_observation(const v1::ShipState& s) {
@@ -54,18 +57,8 @@ void decode_ship_state_datagram(std::string_view datagram,
     std::string_view rest = datagram.substr(sizeof magic);
     while (!rest.empty()) {
         std::uint64_t length = 0;
-        std::size_t used = 0;
-        bool done = false;
-        while (used < rest.size() && used < max_varint_bytes) {
-            const auto byte = static_cast<std::uint8_t>(rest[used]);
-            length |= static_cast<std::uint64_t>(byte & 0x7FU) << (7U * used);
-            ++used;
-            if ((byte & 0x80U) == 0) {
-                done = true;
-                break;
-            }
-        }
-        if (!done || length > rest.size() - used) {
+        const std::size_t used = common::read_varint(rest, length, max_varint_bytes);
+        if (used == 0 || used > max_varint_bytes || length > rest.size() - used) {
             sink(Error::bad_record);
             return;
         }

@@ -40,7 +40,7 @@ add_library(wake_client
     client/positions.cpp)
 add_library(wake::client ALIAS wake_client)
 target_include_directories(wake_client PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(wake_client PUBLIC wake::proto)
+target_link_libraries(wake_client PUBLIC wake::common wake::proto)
 wake_target_defaults(wake_client)
 
 # wake::stream_client: the deadline-bounded TCP client (StreamClient) and tcp:// URIs, over

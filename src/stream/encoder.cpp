@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 
+#include "common/varint.hpp"
 #include "stream/births_encoder.hpp"
 #include "stream/client/varint.hpp"
 #include "stream/round.hpp"
@@ -262,10 +263,10 @@ SharedBytes envelope(int field, const google::protobuf::MessageLite& body) {
     const std::size_t body_size = body.ByteSizeLong();
     std::string head;
     // Tag: field number, wire type 2 (length-delimited).
-    append_varint(head, (static_cast<std::uint64_t>(field) << 3U) | 2U);
-    append_varint(head, body_size);
+    common::put_varint(head, (static_cast<std::uint64_t>(field) << 3U) | 2U);
+    common::put_varint(head, body_size);
     auto out = std::make_shared<std::string>();
-    append_varint(*out, head.size() + body_size);
+    common::put_varint(*out, head.size() + body_size);
     out->append(head);
     const std::size_t at = out->size();
     out->resize(at + body_size);
@@ -293,10 +294,10 @@ SharedBytes from_parts(int field, const std::string& head,
     for (const std::string* p : parts) body += p->size();
     std::string tag;
     // Tag: field number, wire type 2 (length-delimited).
-    append_varint(tag, (static_cast<std::uint64_t>(field) << 3U) | 2U);
-    append_varint(tag, body);
+    common::put_varint(tag, (static_cast<std::uint64_t>(field) << 3U) | 2U);
+    common::put_varint(tag, body);
     auto out = std::make_shared<std::string>();
-    append_varint(*out, tag.size() + body);
+    common::put_varint(*out, tag.size() + body);
     out->reserve(out->size() + tag.size() + body);
     out->append(tag);
     out->append(head);

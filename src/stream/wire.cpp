@@ -6,6 +6,8 @@
 
 #include <google/protobuf/message_lite.h>
 
+#include "common/varint.hpp"
+
 namespace wake::stream {
 
 namespace {
@@ -30,18 +32,6 @@ public:
     }
 };
 
-// Decodes a varint from the front of `data`. Returns its byte length, 0 if incomplete, or
-// max_size_varint_bytes + 1 if it runs longer than allowed.
-std::size_t read_varint(std::span<const std::uint8_t> data, std::uint64_t& value) noexcept {
-    value = 0;
-    const std::size_t n = std::min(data.size(), max_size_varint_bytes);
-    for (std::size_t i = 0; i < n; ++i) {
-        value |= static_cast<std::uint64_t>(data[i] & 0x7FU) << (7U * i);
-        if ((data[i] & 0x80U) == 0U) return i + 1;
-    }
-    return data.size() >= max_size_varint_bytes ? max_size_varint_bytes + 1 : 0;
-}
-
 }  // namespace
 
 const std::error_category& wire_category() noexcept {
@@ -53,17 +43,9 @@ std::error_code make_error_code(WireError e) noexcept {
     return {static_cast<int>(e), wire_category()};
 }
 
-void append_varint(std::string& out, std::uint64_t n) {
-    while (n >= 0x80U) {
-        out.push_back(static_cast<char>((n & 0x7FU) | 0x80U));
-        n >>= 7U;
-    }
-    out.push_back(static_cast<char>(n));
-}
-
 void append_delimited(std::string& out, const google::protobuf::MessageLite& msg) {
     const std::size_t size = msg.ByteSizeLong();
-    append_varint(out, size);
+    common::put_varint(out, size);
     const std::size_t at = out.size();
     out.resize(at + size);
     // ByteSizeLong() above cached the sizes this relies on.
@@ -103,7 +85,7 @@ FrameReader::Next FrameReader::next() noexcept {
     if (error_ != Status::need_more) return {error_, {}};
     const std::span<const std::uint8_t> data{buf_.data() + begin_, end_ - begin_};
     std::uint64_t size = 0;
-    const std::size_t header = read_varint(data, size);
+    const std::size_t header = common::read_varint(data, size, max_size_varint_bytes);
     if (header == 0) return {Status::need_more, {}};
     if (header > max_size_varint_bytes) {
         error_ = Status::bad_varint;
@@ -121,7 +103,7 @@ FrameReader::Next FrameReader::next() noexcept {
 std::size_t FrameReader::missing() const noexcept {
     const std::span<const std::uint8_t> data{buf_.data() + begin_, end_ - begin_};
     std::uint64_t size = 0;
-    const std::size_t header = read_varint(data, size);
+    const std::size_t header = common::read_varint(data, size, max_size_varint_bytes);
     if (header == 0 || header > max_size_varint_bytes || size > max_body_) return 1;
     const std::size_t have = data.size() - header;
     return size > have ? static_cast<std::size_t>(size) - have : 1;

@@ -42,9 +42,6 @@ enum class WireError {
 [[nodiscard]] const std::error_category& wire_category() noexcept;
 [[nodiscard]] std::error_code make_error_code(WireError e) noexcept;
 
-/// Appends `n` as a protobuf base-128 varint (least significant group first).
-void append_varint(std::string& out, std::uint64_t n);
-
 /// Serializes `msg` preceded by its size varint: what goes on the socket.
 [[nodiscard]] std::string serialize_delimited(const google::protobuf::MessageLite& msg);
 /// The same, appended to `out`.

@@ -25,6 +25,7 @@ wake_unit_test(model_purity_test SOURCES model/purity_test.cpp LIBS wake::model)
 
 wake_unit_test(config_test SOURCES config/loaders_test.cpp LIBS wake::config)
 
+add_subdirectory(common)
 add_subdirectory(codec)
 add_subdirectory(track)
 add_subdirectory(stream)

@@ -2,6 +2,8 @@
 // wake::proto target (the generated proto/wake/v1 C++) exists.
 #include "proto_writer.hpp"
 
+#include "common/varint.hpp"
+
 #ifdef WAKE_BRIDGE_SIM_PROTO
 #include "wake/v1/ship_state.pb.h"
 #endif
@@ -14,14 +16,6 @@ bool proto_supported() noexcept {
 #else
     return false;
 #endif
-}
-
-void append_varint(std::string& out, std::uint64_t value) {
-    while (value >= 0x80U) {
-        out.push_back(static_cast<char>((value & 0x7FU) | 0x80U));
-        value >>= 7U;
-    }
-    out.push_back(static_cast<char>(value));
 }
 
 std::string encode_ship_state_record(const ShipStateFields& state) {
@@ -43,7 +37,7 @@ std::string encode_ship_state_record(const ShipStateFields& state) {
     const std::string body = message.SerializeAsString();
     std::string record;
     record.reserve(body.size() + 2);
-    append_varint(record, body.size());
+    common::put_varint(record, body.size());
     record.append(body);
     return record;
 #else

@@ -37,8 +37,4 @@ struct ShipStateFields {
 /// proto_supported() is false.
 [[nodiscard]] std::string encode_ship_state_record(const ShipStateFields& state);
 
-/// Appends `value` as a protobuf base-128 varint (protobuf encoding guide: 7 bits per byte,
-/// least significant group first, high bit set on all but the last).
-void append_varint(std::string& out, std::uint64_t value);
-
 }  // namespace wake::bridge_sim

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <string_view>
+
+#include "common/varint.hpp"
 
 #include "wake/v1/stream.pb.h"
 
@@ -108,19 +111,15 @@ PositionsError decode_positions(const v1::ParticleFrame_VesselParticles& in,
     std::int32_t value[3] = {0, 0, 0};
     std::size_t at = 0;
     for (std::size_t i = 0; i < xyz.size(); ++i) {
-        std::uint32_t z = 0;
-        unsigned shift = 0;
-        for (;;) {
-            if (at == bytes.size() || shift >= 7U * max_delta_bytes) {
-                xyz.clear();
-                return PositionsError::size_mismatch;
-            }
-            const auto byte = static_cast<unsigned char>(bytes[at++]);
-            z |= static_cast<std::uint32_t>(byte & 0x7FU) << shift;
-            shift += 7U;
-            if ((byte & 0x80U) == 0) break;
+        std::uint64_t z = 0;
+        const std::size_t used =
+            common::read_varint(std::string_view{bytes}.substr(at), z, max_delta_bytes);
+        if (used == 0 || used > max_delta_bytes) {
+            xyz.clear();
+            return PositionsError::size_mismatch;
         }
-        const auto delta = static_cast<std::int32_t>((z >> 1U) ^ (~(z & 1U) + 1U));
+        at += used;
+        const auto delta = static_cast<std::int32_t>(common::unzigzag(z));
         value[i % 3] += delta;
         if (value[i % 3] < -int16_limit || value[i % 3] > int16_limit) {
             xyz.clear();

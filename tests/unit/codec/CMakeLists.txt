@@ -2,7 +2,7 @@
 wake_unit_test(codec_test
     SOURCES nmea0183_test.cpp iec61162_450_test.cpp ais_test.cpp decoder_test.cpp
             ship_state_datagram_test.cpp
-    LIBS wake::codec wake::proto)
+    LIBS wake::codec wake::common wake::proto)
 
 wake_unit_test(codec_purity_test SOURCES purity_test.cpp LIBS wake::codec)
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "codec/ship_state_datagram.hpp"
+#include "common/varint.hpp"
 #include "wake/v1/ship_state.pb.h"
 
 namespace wake::codec {
@@ -14,13 +15,7 @@ namespace {
 std::string record(const v1::ShipState& s) {
     const std::string body = s.SerializeAsString();
     std::string out;
-    auto n = static_cast<std::uint64_t>(body.size());
-    do {
-        auto byte = static_cast<char>(n & 0x7FU);
-        n >>= 7U;
-        if (n != 0) byte = static_cast<char>(byte | 0x80);
-        out += byte;
-    } while (n != 0);
+    common::put_varint(out, body.size());
     return out + body;
 }
 

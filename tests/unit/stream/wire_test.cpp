@@ -1,4 +1,4 @@
-// Wire framing (varints, the incremental reader and its limits, error codes) and
+// Wire framing (size varints, the incremental reader and its limits, error codes) and
 // tcp://HOST:PORT parsing.
 #include <gtest/gtest.h>
 
@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/varint.hpp"
 #include "stream/stream_uri.hpp"
 #include "stream/wire.hpp"
 
@@ -21,7 +22,7 @@ std::string bytes(std::initializer_list<unsigned> b) {
 
 std::string delimited(std::string_view body) {
     std::string s;
-    append_varint(s, body.size());
+    common::put_varint(s, body.size());
     s.append(body);
     return s;
 }
@@ -45,29 +46,6 @@ std::vector<std::string> read_all(FrameReader& r, std::string_view data, std::si
         if (last != FrameReader::Status::need_more) break;
     }
     return out;
-}
-
-struct VarintCase {
-    const char* legend;
-    std::uint64_t value;
-    std::string encoded;
-};
-
-TEST(WireFraming, VarintsAreProtobufBase128) {
-    const VarintCase cases[] = {
-        {"zero is one byte", 0, bytes({0x00})},
-        {"127 is the largest one-byte value", 127, bytes({0x7F})},
-        {"128 needs a continuation byte", 128, bytes({0x80, 0x01})},
-        {"300, protobuf's documentation example", 300, bytes({0xAC, 0x02})},
-        {"64 KiB, the client message limit", 65536, bytes({0x80, 0x80, 0x04})},
-        {"2^32 - 1 fills five bytes", 4294967295U, bytes({0xFF, 0xFF, 0xFF, 0xFF, 0x0F})},
-    };
-    for (const VarintCase& c : cases) {
-        SCOPED_TRACE(c.legend);
-        std::string out;
-        append_varint(out, c.value);
-        EXPECT_EQ(out, c.encoded);
-    }
 }
 
 TEST(WireFraming, ReaderReassemblesMessagesSplitAnywhere) {
@@ -145,7 +123,7 @@ TEST(WireFraming, TheBufferGrowsWithTheBytesThatArriveNotWithTheAnnouncedSize) {
         SCOPED_TRACE(c.legend);
         FrameReader r{max_server_message_bytes};
         std::string header;
-        append_varint(header, c.announced_bytes);
+        common::put_varint(header, c.announced_bytes);
         auto space = r.prepare();
         std::copy(header.begin(), header.end(), space.begin());
         r.commit(header.size());
