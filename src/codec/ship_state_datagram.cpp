@@ -1,8 +1,6 @@
 // ShipState datagrams; see ship_state_datagram.hpp.
 #include "codec/ship_state_datagram.hpp"
 
-#include <cstring>
-
 #include "common/varint.hpp"
 
 #include "wake/v1/ship_state.pb.h"
@@ -11,7 +9,6 @@ namespace wake::codec {
 
 namespace {
 
-constexpr char magic[4] = {'W', 'K', 'S', '1'};  // as stream/wire.hpp's ship_state_magic
 // A record's length is a 32-bit size, as protobuf's delimited reader (ReadVarint32) reads it.
 constexpr std::size_t max_varint_bytes = 5;
 
@@ -48,13 +45,12 @@ Result<Observation> to_observation(const v1::ShipState& s) {
 }  // namespace
 
 bool is_ship_state_datagram(std::string_view datagram) noexcept {
-    return datagram.size() >= sizeof magic &&
-           std::memcmp(datagram.data(), magic, sizeof magic) == 0;
+    return datagram.starts_with(ship_state_magic);
 }
 
 void decode_ship_state_datagram(std::string_view datagram,
                                 const std::function<void(Result<Observation>&&)>& sink) {
-    std::string_view rest = datagram.substr(sizeof magic);
+    std::string_view rest = datagram.substr(ship_state_magic.size());
     while (!rest.empty()) {
         std::uint64_t length = 0;
         const std::size_t used = common::read_varint(rest, length, max_varint_bytes);

@@ -13,6 +13,10 @@
 
 namespace wake::codec {
 
+/// First bytes of every ShipState datagram (proto/wake/v1/ship_state.proto): what the UDP
+/// sources tell them from NMEA by, and what wake-bridge-sim writes.
+inline constexpr std::string_view ship_state_magic = "WKS1";
+
 /// True if the datagram starts with the ShipState magic.
 [[nodiscard]] bool is_ship_state_datagram(std::string_view datagram) noexcept;
 

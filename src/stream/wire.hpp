@@ -28,8 +28,6 @@ inline constexpr std::size_t max_server_message_bytes = 256 * 1024 * 1024;
 /// A size varint holds 7 bits per byte; 5 bytes cover 32 bits, as protobuf's own delimited
 /// reader (ReadVarint32) allows. Longer is garbage even when the value would be small.
 inline constexpr std::size_t max_size_varint_bytes = 5;
-/// First bytes of a UDP datagram of ShipState records (proto/wake/v1/ship_state.proto).
-inline constexpr char ship_state_magic[4] = {'W', 'K', 'S', '1'};
 
 /// What can be wrong with a peer's bytes. A std::error_code enum (category "wake.wire").
 enum class WireError {

@@ -8,7 +8,7 @@
 #include "protobuf_quiet.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    std::string datagram = "WKS1";
+    std::string datagram{wake::codec::ship_state_magic};
     datagram.append(wake::fuzz::as_text(data, size));
     if (!wake::codec::is_ship_state_datagram(datagram)) __builtin_trap();
     std::size_t decoded = 0;

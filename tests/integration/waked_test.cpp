@@ -22,6 +22,7 @@
 #include <asio/write.hpp>
 
 #include "ais_flood.hpp"
+#include "codec/ship_state_datagram.hpp"
 #include "config/loaders.hpp"
 #include "frame_compare.hpp"
 #include "model/scenario.hpp"
@@ -921,7 +922,7 @@ std::string ship_state(const std::string& key, std::optional<double> east_m,
     s.set_heading_deg(heading_deg);
     s.set_speed_kn(speed_kn);
     s.set_rate_of_turn_deg_min(turn_deg_s * 60.0);
-    std::string datagram{wake::stream::ship_state_magic, sizeof wake::stream::ship_state_magic};
+    std::string datagram{wake::codec::ship_state_magic};
     wake::stream::append_delimited(datagram, s);
     return datagram;
 }

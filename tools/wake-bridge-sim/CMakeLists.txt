@@ -11,7 +11,7 @@ add_library(wake_bridge_sim_lib
     proto_writer.cpp
     udp_sender.cpp)
 target_include_directories(wake_bridge_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model PRIVATE wake::common)
+target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model PRIVATE wake::codec wake::common)
 if(TARGET wake::proto)
     target_link_libraries(wake_bridge_sim_lib PRIVATE wake::proto)
     target_compile_definitions(wake_bridge_sim_lib PUBLIC WAKE_BRIDGE_SIM_PROTO=1)

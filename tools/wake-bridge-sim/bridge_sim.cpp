@@ -16,6 +16,7 @@
 #include <thread>
 #include <utility>
 
+#include "codec/ship_state_datagram.hpp"
 #include "proto_writer.hpp"
 
 namespace wake::bridge_sim {
@@ -232,7 +233,7 @@ std::vector<std::string> BridgeSim::datagrams(const model::ScenarioPlayer& playe
             f.unix_time_s = unix_time(player);
             records.push_back(encode_ship_state_record(f));
         }
-        pack(faults_.apply(std::move(records)), ship_state_magic, out);
+        pack(faults_.apply(std::move(records)), codec::ship_state_magic, out);
         ++step_count_;
         return out;
     }

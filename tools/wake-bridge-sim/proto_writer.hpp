@@ -1,7 +1,7 @@
 // The native source format of proto/wake/v1/ship_state.proto: a ShipState per vessel, each a
-// varint-length-prefixed record after the datagram magic "WKS1". Kept behind this small header
-// so that only proto_writer.cpp sees protobuf, and the tool still builds where the wire schemas
-// are not generated (then `--format proto` is refused).
+// varint-length-prefixed record after the datagram magic (codec::ship_state_magic). Kept behind
+// this small header so that only proto_writer.cpp sees protobuf, and the tool still builds where
+// the wire schemas are not generated (then `--format proto` is refused).
 #pragma once
 
 #include <cstdint>
@@ -9,9 +9,6 @@
 #include <string_view>
 
 namespace wake::bridge_sim {
-
-/// proto/wake/v1/ship_state.proto: the ASCII magic that starts every ShipState datagram.
-inline constexpr std::string_view ship_state_magic = "WKS1";
 
 /// True when this build can write ShipState (the wake::proto target existed).
 [[nodiscard]] bool proto_supported() noexcept;

@@ -10,7 +10,7 @@ add_executable(bridge_sim_test
     faults_test.cpp
     nmea_writer_test.cpp)
 target_include_directories(bridge_sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bridge_sim_test PRIVATE wake_bridge_sim_lib wake::config
+target_link_libraries(bridge_sim_test PRIVATE wake_bridge_sim_lib wake::codec wake::config
                       GTest::gtest GTest::gtest_main)
 if(TARGET wake::proto)
     target_link_libraries(bridge_sim_test PRIVATE wake::proto)

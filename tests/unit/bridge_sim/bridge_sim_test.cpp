@@ -17,6 +17,7 @@
 
 #include "bridge_sim.hpp"
 #include "bridge_sim_support.hpp"
+#include "codec/ship_state_datagram.hpp"
 #include "proto_writer.hpp"
 #include "sentence_reader.hpp"
 #include "udp_sender.hpp"
@@ -215,7 +216,7 @@ TEST(BridgeSimStep, ProtoRecordsOrAClearRefusal) {
     const std::vector<std::string> datagrams = h.sim.datagrams(h.player);
     ASSERT_EQ(datagrams.size(), 1U);
     std::string_view d = datagrams[0];
-    ASSERT_EQ(d.substr(0, 4), bs::ship_state_magic);
+    ASSERT_EQ(d.substr(0, 4), wake::codec::ship_state_magic);
     d.remove_prefix(4);
     std::vector<wake::v1::ShipState> states;
     while (!d.empty()) {

@@ -19,11 +19,17 @@ std::string record(const v1::ShipState& s) {
     return out + body;
 }
 
+const std::string magic{ship_state_magic};
+
 std::vector<Result<Observation>> decode(const std::string& datagram) {
     std::vector<Result<Observation>> out;
     decode_ship_state_datagram(datagram,
                                [&](Result<Observation>&& r) { out.push_back(std::move(r)); });
     return out;
+}
+
+TEST(ShipStateDatagram, MagicIsTheSchemas) {
+    EXPECT_EQ(ship_state_magic, "WKS1") << "proto/wake/v1/ship_state.proto";
 }
 
 TEST(ShipStateDatagram, DecodesEveryRecord) {
@@ -38,7 +44,7 @@ TEST(ShipStateDatagram, DecodesEveryRecord) {
     v1::ShipState b;
     b.set_mmsi(244000123);
     b.set_sog_kn(3.0);
-    const std::string datagram = "WKS1" + record(a) + record(b);
+    const std::string datagram = magic + record(a) + record(b);
     ASSERT_TRUE(is_ship_state_datagram(datagram));
     const auto got = decode(datagram);
     ASSERT_EQ(got.size(), 2U);
@@ -64,9 +70,9 @@ TEST(ShipStateDatagram, RejectsMalformedRecords) {
         std::size_t good_before;
     };
     const Case cases[] = {
-        {"length past the end", "WKS1" + good + std::string{"\x20\x01\x02", 3}, 1},
-        {"unterminated varint", std::string{"WKS1\xff\xff\xff\xff\xff\xff", 10}, 0},
-        {"not protobuf", "WKS1" + std::string{"\x03\xff\xff\xff", 4}, 0},
+        {"length past the end", magic + good + std::string{"\x20\x01\x02", 3}, 1},
+        {"unterminated varint", magic + std::string(6, '\xff'), 0},
+        {"not protobuf", magic + std::string{"\x03\xff\xff\xff", 4}, 0},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
@@ -91,7 +97,7 @@ TEST(ShipStateDatagram, KeysAndNamesAreBounded) {
     v1::ShipState long_name;
     long_name.set_key("x");
     long_name.set_name(at_limit + "n");
-    const auto got = decode("WKS1" + record(long_key) + record(ok) + record(long_name));
+    const auto got = decode(magic + record(long_key) + record(ok) + record(long_name));
     ASSERT_EQ(got.size(), 3U) << "a refused record does not end the datagram";
     ASSERT_FALSE(got[0].has_value());
     EXPECT_EQ(got[0].error(), Error::string_too_long);
@@ -108,7 +114,7 @@ TEST(ShipStateDatagram, AStringThatIsNotUtf8IsABadRecord) {
     s.set_key("ok");
     std::string body = record(s);
     body.back() = '\xff';  // "o\xff": not UTF-8
-    const auto got = decode("WKS1" + body);
+    const auto got = decode(magic + body);
     ASSERT_EQ(got.size(), 1U);
     ASSERT_FALSE(got[0].has_value());
     EXPECT_EQ(got[0].error(), Error::bad_record);
