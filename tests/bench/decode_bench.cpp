@@ -133,8 +133,7 @@ std::optional<Timing> run_child(const std::vector<std::string>& argv, const fs::
 }
 
 std::string checksummed(std::string_view body) {
-    unsigned c = 0;
-    for (const char ch : body) c ^= static_cast<unsigned char>(ch);
+    const unsigned c = wake::codec::nmea::checksum(body);
     char hex[4];
     std::snprintf(hex, sizeof hex, "%02X", c);
     return "$" + std::string{body} + "*" + hex;

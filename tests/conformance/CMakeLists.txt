@@ -2,7 +2,7 @@
 # gpsd-clients) and gpsd's golden output, over gpsd's AIS corpus in ../shared/corpora/gpsd.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(gpsd_conformance_test gpsd_conformance_test.cpp)
-target_link_libraries(gpsd_conformance_test PRIVATE GTest::gtest GTest::gtest_main
+target_link_libraries(gpsd_conformance_test PRIVATE wake::codec GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(gpsd_conformance_test PRIVATE
     WAKE_DECODE_BIN="$<TARGET_FILE:wake-decode>"

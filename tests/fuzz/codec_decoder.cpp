@@ -12,6 +12,7 @@
 #include <string>
 
 #include "codec/decoder.hpp"
+#include "codec/framing.hpp"
 #include "fuzz_support.hpp"
 
 namespace {
@@ -22,8 +23,7 @@ char hex_digit(unsigned v) {
 
 // XOR of [from, to) written as two hex digits at `at`, `at + 1` if they are inside the line.
 void put_checksum(std::string& s, std::size_t from, std::size_t to, std::size_t line_end) {
-    unsigned x = 0;
-    for (std::size_t i = from; i < to; ++i) x ^= static_cast<unsigned char>(s[i]);
+    const unsigned x = wake::codec::nmea::checksum(std::string_view{s}.substr(from, to - from));
     if (to + 2 < line_end + 1 && to + 2 <= s.size()) {
         s[to + 1] = hex_digit(x >> 4U);
         s[to + 2] = hex_digit(x);

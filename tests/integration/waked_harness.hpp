@@ -23,14 +23,14 @@
 #include <asio/ip/tcp.hpp>
 #include <asio/write.hpp>
 
+#include "codec/framing.hpp"
 #include "process.hpp"
 
 namespace wake::testing {
 
 /// `$body*hh` with its checksum (XOR of the characters between `$` and `*`) and CRLF.
 inline std::string nmea_sentence(const std::string& body) {
-    unsigned c = 0;
-    for (const char ch : body) c ^= static_cast<unsigned char>(ch);
+    const unsigned c = codec::nmea::checksum(body);
     char hex[4];
     std::snprintf(hex, sizeof hex, "%02X", c);
     return "$" + body + "*" + hex + "\r\n";

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "codec/framing.hpp"
+
 namespace wake::bridge_sim {
 namespace {
 
@@ -85,15 +87,9 @@ std::string talk(std::string_view talker, std::string_view sentence) {
 
 }  // namespace
 
-std::uint8_t nmea_checksum(std::string_view body) noexcept {
-    std::uint8_t sum = 0;
-    for (const char c : body) sum = static_cast<std::uint8_t>(sum ^ static_cast<std::uint8_t>(c));
-    return sum;
-}
-
 std::string finish_sentence(char start, std::string_view body) {
     static constexpr char hex[] = "0123456789ABCDEF";
-    const std::uint8_t sum = nmea_checksum(body);
+    const std::uint8_t sum = codec::nmea::checksum(body);
     std::string out;
     out.reserve(body.size() + 6);
     out.push_back(start);
@@ -201,7 +197,7 @@ std::string write_tag_block(std::string_view source, std::int64_t unix_time_s) {
     static constexpr char hex[] = "0123456789ABCDEF";
     std::string body = "s:";
     body.append(source).append(",c:").append(std::to_string(unix_time_s));
-    const std::uint8_t sum = nmea_checksum(body);
+    const std::uint8_t sum = codec::nmea::checksum(body);
     std::string out = "\\";
     out.append(body);
     out.push_back('*');

@@ -16,9 +16,6 @@ inline constexpr std::size_t nmea_max_sentence_chars = 82;
 /// Simulated UTC: 2026-01-01T00:00:00Z, a fixed start so that runs compare byte for byte.
 inline constexpr double default_start_unix_s = 1767225600.0;
 
-/// XOR of every character of `body` (NMEA 0183: the characters between `$`/`!` and `*`).
-[[nodiscard]] std::uint8_t nmea_checksum(std::string_view body) noexcept;
-
 /// `start` + body + `*hh` + CR LF, with the checksum in upper-case hex.
 [[nodiscard]] std::string finish_sentence(char start, std::string_view body);
 

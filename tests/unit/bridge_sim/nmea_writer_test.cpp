@@ -47,12 +47,6 @@ TEST(BridgeSimNmea, EverySentenceHasAValidChecksumAndFitsTheLimit) {
     }
 }
 
-TEST(BridgeSimNmea, ChecksumOfTheTextbookGgaExample) {
-    // The GGA example that NMEA references reprint, with its published checksum 47.
-    EXPECT_EQ(bs::nmea_checksum("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"),
-              0x47);
-}
-
 TEST(BridgeSimNmea, RmcAndGgaPositionsRoundTrip) {
     struct Case {
         const char* legend;

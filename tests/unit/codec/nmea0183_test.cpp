@@ -417,12 +417,28 @@ TEST(Nmea0183Parse, TakesTheLimitItIsGiven) {
     EXPECT_TRUE(nmea::parse(longer, {.max_sentence_length = 131}).has_value());
 }
 
+struct ChecksumCase {
+    const char* legend;
+    std::string_view body;  // between `$`/`!`/`\` and `*`
+    std::uint8_t expected;
+};
+constexpr ChecksumCase checksum_cases[] = {
+    {"nothing", "", 0x00},
+    {"a heading", "HEHDT,274.1,T", 0x2F},
+    {"the RMC example every NMEA 0183 reference quotes",
+     "GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W", 0x6A},
+    {"the GGA example NMEA references reprint",
+     "GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,", 0x47},
+    {"gpsd's AIVDM example (sample.aivdm)", "AIVDM,1,1,,B,177KQJ5000G?tO`K>RA1wUbN0TKH,0", 0x5C},
+    {"an IEC 61162-450 tag block", "s:WAKESIM,c:1767225600", 0x77},
+};
+
 TEST(Nmea0183Framing, ChecksumIsTheXorBetweenStartAndStar) {
-    // The second is the RMC example every NMEA 0183 reference quotes, ending *6A.
-    EXPECT_EQ(nmea::checksum("HEHDT,274.1,T"), 0x2F);
-    EXPECT_EQ(nmea::checksum(""), 0);
-    EXPECT_EQ(nmea::checksum("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W"),
-              0x6A);
+    for (const ChecksumCase& c : checksum_cases) {
+        SCOPED_TRACE(c.legend);
+        EXPECT_EQ(nmea::checksum(c.body), c.expected);
+    }
+    static_assert(nmea::checksum("HEHDT,274.1,T") == 0x2F, "usable at compile time");
 }
 
 TEST(Nmea0183Framing, SplitsFieldsIncludingEmptyOnes) {

@@ -1,5 +1,6 @@
-// Test input builders: NMEA 0183 sentences with their checksum computed here (so a case reads as
-// its fields, not as a hex digit to trust), and AIS payloads packed field by field and armoured,
+// Test input builders: NMEA 0183 sentences with their checksum computed (so a case reads as its
+// fields, not as a hex digit to trust; nmea::checksum, held to published sentences in
+// nmea0183_test), and AIS payloads packed field by field and armoured,
 // so every field of every message type can be set to the value a case needs.
 #pragma once
 
@@ -10,14 +11,9 @@
 #include <utility>
 #include <vector>
 
-namespace wake::codec::testing {
+#include "codec/framing.hpp"
 
-/// XOR of the characters between the start character and `*`.
-inline std::uint8_t xor_sum(std::string_view body) {
-    std::uint8_t sum = 0;
-    for (const char c : body) sum = static_cast<std::uint8_t>(sum ^ static_cast<unsigned char>(c));
-    return sum;
-}
+namespace wake::codec::testing {
 
 inline std::string hex2(unsigned v) {
     static constexpr char digits[] = "0123456789ABCDEF";
@@ -27,18 +23,19 @@ inline std::string hex2(unsigned v) {
 /// `$` + body + `*hh` + CRLF.
 inline std::string sentence(std::string_view body, char start = '$',
                             std::string_view end = "\r\n") {
-    return std::string(1, start) + std::string(body) + "*" + hex2(xor_sum(body)) + std::string(end);
+    return std::string(1, start) + std::string(body) + "*" + hex2(nmea::checksum(body)) +
+           std::string(end);
 }
 
 /// A sentence whose checksum is off by one.
 inline std::string with_bad_checksum(std::string_view body, char start = '$') {
     return std::string(1, start) + std::string(body) + "*" +
-           hex2(static_cast<unsigned>(xor_sum(body) ^ 1U)) + "\r\n";
+           hex2(static_cast<unsigned>(nmea::checksum(body) ^ 1U)) + "\r\n";
 }
 
 /// `\` + params + `*hh\` + sentence.
 inline std::string tag_block(std::string_view params) {
-    return "\\" + std::string(params) + "*" + hex2(xor_sum(params)) + "\\";
+    return "\\" + std::string(params) + "*" + hex2(nmea::checksum(params)) + "\\";
 }
 
 /// An AIS payload built field by field, most significant bit first (ITU-R M.1371 order).
