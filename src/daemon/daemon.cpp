@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/host_port.hpp"
 #include "config/config_error.hpp"
 #include "daemon/protobuf_log.hpp"
 #include "stream/births_encoder.hpp"
@@ -138,18 +139,14 @@ bool Daemon::start(std::string& error) {
 std::string Daemon::ready_line() const {
     std::string line = "waked ready stream=tcp://";
     const auto ep = stream_->local_endpoint();
-    if (ep.address().is_v6()) line += '[';
-    line += ep.address().to_string();
-    if (ep.address().is_v6()) line += ']';
-    line += ':';
-    line += std::to_string(ep.port());
+    line += common::host_port(ep.address().to_string(), ep.port());
     line += " sources=";
     for (std::size_t i = 0; i < sources_.size(); ++i) {
         line += (i ? "," : "") + sources_[i]->bound_uri();
     }
     if (metrics_) {
         const auto m = metrics_->local_endpoint();
-        line += " metrics=http://" + m.address().to_string() + ":" + std::to_string(m.port());
+        line += " metrics=http://" + common::host_port(m.address().to_string(), m.port());
     }
     return line;
 }

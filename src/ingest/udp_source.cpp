@@ -11,6 +11,7 @@
 #include <asio/ip/multicast.hpp>
 
 #include "codec/ship_state_datagram.hpp"
+#include "common/host_port.hpp"
 
 namespace wake::ingest {
 
@@ -147,13 +148,8 @@ std::string UdpSource::find_bound_uri() const {
         const auto group = asio::ip::make_address(configured->host, bad);
         if (!bad && group.is_multicast()) a = group;
     }
-    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on chained string +.
     std::string out = "udp://";
-    if (a.is_v6()) out += '[';
-    out += a.to_string();
-    if (a.is_v6()) out += ']';
-    out += ':';
-    out += std::to_string(ep.port());
+    out += common::host_port(a.to_string(), ep.port());
     return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include <asio/write.hpp>
 
+#include "common/host_port.hpp"
 #include "stream/subscription.hpp"
 #include "stream/wire.hpp"
 #include "wake/v1/stream.pb.h"
@@ -34,9 +35,7 @@ constexpr auto max_sweep_interval = std::chrono::milliseconds{1000};
 using Clock = std::chrono::steady_clock;
 
 std::string endpoint_text(const asio::ip::tcp::endpoint& ep) {
-    const asio::ip::address a = ep.address();
-    const std::string host = a.is_v6() ? "[" + a.to_string() + "]" : a.to_string();
-    return host + ":" + std::to_string(ep.port());
+    return common::host_port(ep.address().to_string(), ep.port());
 }
 
 DisconnectReason classify(const std::error_code& ec) {

@@ -3,6 +3,8 @@
 
 #include <charconv>
 
+#include "common/host_port.hpp"
+
 namespace wake::stream {
 
 namespace {
@@ -25,12 +27,8 @@ std::string quoted(std::string_view s) {
 }  // namespace
 
 std::string StreamUri::to_string() const {
-    const bool v6 = host.find(':') != std::string::npos;
     std::string out{scheme};
-    if (v6) out.append(1, '[');
-    out.append(host);
-    if (v6) out.append(1, ']');
-    return out.append(1, ':').append(std::to_string(port));
+    return out.append(common::host_port(host, port));
 }
 
 ParsedStreamUri parse_stream_uri(std::string_view text, UriRole role) {

@@ -13,7 +13,7 @@ TEST(CommonPurity, IncludesNothingForbidden) {
         std::string{wake::testing::impure_includes} +
             "|GeographicLib/|toml\\+\\+/|nlohmann/|wake/v1/|model/|codec/|track/|raster/|"
             "config/|ingest/|stream/|daemon/|render/",
-        1);
+        2);
 }
 
 }  // namespace
