@@ -352,13 +352,8 @@ int main(int argc, char** argv) {
     for (Input& in : inputs) in.text = read_file(in.path);
 
     const bool have_gpsdecode = ::access(gpsdecode_bin, X_OK) == 0;
-#ifdef WAKE_DECODE_BIN
     const std::string wake_decode_bin = WAKE_DECODE_BIN;
-#else
-    const std::string wake_decode_bin;
-#endif
-    const bool have_wake_decode =
-        !wake_decode_bin.empty() && ::access(wake_decode_bin.c_str(), X_OK) == 0;
+    const bool have_wake_decode = ::access(wake_decode_bin.c_str(), X_OK) == 0;
 
     std::printf("inputs in %s (%zu AIS sentences taken from %s)\n", dir.c_str(), ais.size(),
                 corpus.c_str());

@@ -9,35 +9,28 @@ wake_target_defaults(snapshot_test)
 add_dependencies(snapshot_test wake-snapshot)
 gtest_discover_tests(snapshot_test PROPERTIES LABELS integration TIMEOUT 300)
 
-if(TARGET waked AND TARGET wake-bridge-sim)
-    add_executable(waked_test waked_test.cpp)
-    target_link_libraries(waked_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
-                          wake::config wake_bridge_sim_lib)
-    target_compile_definitions(waked_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
-        WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    target_include_directories(waked_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-    wake_target_defaults(waked_test)
-    add_dependencies(waked_test waked wake-bridge-sim)
-    if(TARGET wake-tap)
-        target_compile_definitions(waked_test PRIVATE WAKE_TAP_BIN="$<TARGET_FILE:wake-tap>")
-        add_dependencies(waked_test wake-tap)
-    endif()
-    gtest_discover_tests(waked_test PROPERTIES LABELS integration TIMEOUT 120)
+add_executable(waked_test waked_test.cpp)
+target_link_libraries(waked_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
+                      wake::config wake_bridge_sim_lib)
+target_compile_definitions(waked_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_TAP_BIN="$<TARGET_FILE:wake-tap>"
+    WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(waked_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+wake_target_defaults(waked_test)
+add_dependencies(waked_test waked wake-bridge-sim wake-tap)
+gtest_discover_tests(waked_test PROPERTIES LABELS integration TIMEOUT 120)
 
-    # A flood of 20,000 MMSIs (issue 8): the AIS writer of the bridge simulator makes it.
-    add_executable(waked_flood_test flood_test.cpp)
-    target_link_libraries(waked_flood_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
-                          wake_bridge_sim_lib)
-    target_compile_definitions(waked_flood_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
-    wake_target_defaults(waked_flood_test)
-    add_dependencies(waked_flood_test waked)
-    gtest_discover_tests(waked_flood_test PROPERTIES LABELS integration TIMEOUT 120)
-endif()
+# A flood of 20,000 MMSIs (issue 8): the AIS writer of the bridge simulator makes it.
+add_executable(waked_flood_test flood_test.cpp)
+target_link_libraries(waked_flood_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
+                      wake_bridge_sim_lib)
+target_compile_definitions(waked_flood_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
+wake_target_defaults(waked_flood_test)
+add_dependencies(waked_flood_test waked)
+gtest_discover_tests(waked_flood_test PROPERTIES LABELS integration TIMEOUT 120)
 
-if(TARGET waked AND TARGET wake-bridge-sim AND TARGET wake-tap)
-    add_test(NAME Waked.JoinsAMulticastGroupInANetworkNamespace
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multicast_test.sh $<TARGET_FILE:waked>
-                     $<TARGET_FILE:wake-bridge-sim> $<TARGET_FILE:wake-tap> ${PROJECT_SOURCE_DIR})
-    set_tests_properties(Waked.JoinsAMulticastGroupInANetworkNamespace PROPERTIES
-                         LABELS integration TIMEOUT 60)
-endif()
+add_test(NAME Waked.JoinsAMulticastGroupInANetworkNamespace
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multicast_test.sh $<TARGET_FILE:waked>
+                 $<TARGET_FILE:wake-bridge-sim> $<TARGET_FILE:wake-tap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Waked.JoinsAMulticastGroupInANetworkNamespace PROPERTIES
+                     LABELS integration TIMEOUT 60)

@@ -487,7 +487,6 @@ TEST(Waked, InvalidUtf8SubscribesAreGarbageAndTheLogStaysBounded) {
     EXPECT_LT(lines, 100U);
 }
 
-#ifdef WAKE_TAP_BIN
 // The example: with 300 idle connections held, the 65th connection on was refused and
 // a real wake-tap got "Connection reset by peer". Now idle connections only evict each other.
 TEST(Waked, AWakeTapIsServedWhileThreeHundredIdleConnectionsAreHeld) {
@@ -519,7 +518,6 @@ TEST(Waked, AWakeTapIsServedWhileThreeHundredIdleConnectionsAreHeld) {
     EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"too_many_clients\"}"), 0.0);
     EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"too_many_from_address\"}"), 0.0);
 }
-#endif
 
 TEST(Waked, ConfigErrorsExitTwoBeforeAnySocketOpens) {
     const fs::path dir = fs::temp_directory_path() / ("waked-bad-" + std::to_string(::getpid()));

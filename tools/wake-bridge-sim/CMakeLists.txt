@@ -1,6 +1,6 @@
 # wake-bridge-sim: a scenario played as a bridge simulator's NMEA 0183 / AIS / ShipState UDP
 # feed. The writers and the stepper live in a library so the unit tests use them without a
-# socket; the ShipState format is compiled in only where the wake::proto target exists.
+# socket.
 find_package(CLI11 REQUIRED)
 
 add_library(wake_bridge_sim_lib
@@ -11,11 +11,8 @@ add_library(wake_bridge_sim_lib
     proto_writer.cpp
     udp_sender.cpp)
 target_include_directories(wake_bridge_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model PRIVATE wake::codec wake::common)
-if(TARGET wake::proto)
-    target_link_libraries(wake_bridge_sim_lib PRIVATE wake::proto)
-    target_compile_definitions(wake_bridge_sim_lib PUBLIC WAKE_BRIDGE_SIM_PROTO=1)
-endif()
+target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model
+                      PRIVATE wake::codec wake::common wake::proto)
 wake_target_defaults(wake_bridge_sim_lib)
 
 add_executable(wake-bridge-sim main.cpp)

@@ -91,9 +91,6 @@ BridgeSim::BridgeSim(const model::Scenario& scenario,
                      const std::vector<model::VesselClass>& classes, BridgeSimOptions options)
     : options_(std::move(options)), faults_(options_.faults, options_.seed) {
     if (scenario.vessels.empty()) throw std::invalid_argument("the scenario has no vessels");
-    if (options_.format == Format::proto && !proto_supported()) {
-        throw std::invalid_argument("this build has no proto/wake/v1 support");
-    }
     bool found = options_.own_id.empty();
     for (std::size_t i = 0; i < scenario.vessels.size(); ++i) {
         const model::ScenarioVessel& v = scenario.vessels[i];

@@ -65,8 +65,7 @@ struct SimVessel {
 
 class BridgeSim {
 public:
-    /// Throws std::invalid_argument when the scenario has no vessels or no vessel `own_id`, or
-    /// for Format::proto in a build without proto_supported().
+    /// Throws std::invalid_argument when the scenario has no vessels or no vessel `own_id`.
     BridgeSim(const model::Scenario& scenario, const std::vector<model::VesselClass>& classes,
               BridgeSimOptions options);
 

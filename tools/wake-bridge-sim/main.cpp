@@ -124,11 +124,6 @@ int main(int argc, char** argv) {
     options.own_id = own_id;
     options.seed = seed;
     options.static_interval_s = static_interval_s;
-    if (options.format == bs::Format::proto && !bs::proto_supported()) {
-        std::cerr << "wake-bridge-sim: --format proto needs the proto/wake/v1 schemas, and this "
-                     "build was made without them (no wake::proto target)\n";
-        return 2;
-    }
     if (!faults_text.empty()) {
         std::string error;
         const std::optional<bs::FaultRates> rates = bs::parse_faults(faults_text, error);

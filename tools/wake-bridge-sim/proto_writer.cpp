@@ -1,25 +1,13 @@
-// ShipState records; see proto_writer.hpp. WAKE_BRIDGE_SIM_PROTO is defined by CMake when the
-// wake::proto target (the generated proto/wake/v1 C++) exists.
+// ShipState records; see proto_writer.hpp.
 #include "proto_writer.hpp"
 
 #include "common/varint.hpp"
 
-#ifdef WAKE_BRIDGE_SIM_PROTO
 #include "wake/v1/ship_state.pb.h"
-#endif
 
 namespace wake::bridge_sim {
 
-bool proto_supported() noexcept {
-#ifdef WAKE_BRIDGE_SIM_PROTO
-    return true;
-#else
-    return false;
-#endif
-}
-
 std::string encode_ship_state_record(const ShipStateFields& state) {
-#ifdef WAKE_BRIDGE_SIM_PROTO
     wake::v1::ShipState message;
     message.set_key(state.key);
     if (state.mmsi != 0) message.set_mmsi(state.mmsi);
@@ -40,10 +28,6 @@ std::string encode_ship_state_record(const ShipStateFields& state) {
     common::put_varint(record, body.size());
     record.append(body);
     return record;
-#else
-    (void)state;
-    return {};
-#endif
 }
 
 }  // namespace wake::bridge_sim

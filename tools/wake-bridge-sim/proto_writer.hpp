@@ -1,7 +1,6 @@
 // The native source format of proto/wake/v1/ship_state.proto: a ShipState per vessel, each a
 // varint-length-prefixed record after the datagram magic (codec::ship_state_magic). Kept behind
-// this small header so that only proto_writer.cpp sees protobuf, and the tool still builds where
-// the wire schemas are not generated (then `--format proto` is refused).
+// this small header so that only proto_writer.cpp sees protobuf.
 #pragma once
 
 #include <cstdint>
@@ -9,9 +8,6 @@
 #include <string_view>
 
 namespace wake::bridge_sim {
-
-/// True when this build can write ShipState (the wake::proto target existed).
-[[nodiscard]] bool proto_supported() noexcept;
 
 /// One vessel's state in the units of ShipState.
 struct ShipStateFields {
@@ -30,8 +26,7 @@ struct ShipStateFields {
     double unix_time_s = 0.0;
 };
 
-/// One record: the protobuf varint byte count, then the serialized ShipState. Empty where
-/// proto_supported() is false.
+/// One record: the protobuf varint byte count, then the serialized ShipState.
 [[nodiscard]] std::string encode_ship_state_record(const ShipStateFields& state);
 
 }  // namespace wake::bridge_sim

@@ -11,10 +11,7 @@ add_executable(bridge_sim_test
     nmea_writer_test.cpp)
 target_include_directories(bridge_sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bridge_sim_test PRIVATE wake_bridge_sim_lib wake::codec wake::config
-                      GTest::gtest GTest::gtest_main)
-if(TARGET wake::proto)
-    target_link_libraries(bridge_sim_test PRIVATE wake::proto)
-endif()
+                      wake::proto GTest::gtest GTest::gtest_main)
 target_compile_definitions(bridge_sim_test PRIVATE WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 wake_target_defaults(bridge_sim_test)
 gtest_discover_tests(bridge_sim_test PROPERTIES LABELS unit TIMEOUT 120

@@ -22,9 +22,7 @@
 #include "sentence_reader.hpp"
 #include "udp_sender.hpp"
 
-#ifdef WAKE_BRIDGE_SIM_PROTO
 #include "wake/v1/ship_state.pb.h"
-#endif
 
 namespace bs = wake::bridge_sim;
 namespace rd = wake::bridge_sim::test;
@@ -202,16 +200,9 @@ TEST(BridgeSimStep, MadeUpMmsiForAVesselWithout) {
     EXPECT_EQ(sim.vessels()[2].mmsi, bs::made_up_mmsi("tug"));
 }
 
-TEST(BridgeSimStep, ProtoRecordsOrAClearRefusal) {
+TEST(BridgeSimStep, ProtoRecords) {
     bs::BridgeSimOptions o;
     o.format = bs::Format::proto;
-    const wake::model::Scenario scenario = rd::load_harbour();
-    if (!bs::proto_supported()) {
-        EXPECT_THROW((bs::BridgeSim{scenario, wake::model::builtin_vessel_classes(), o}),
-                     std::invalid_argument);
-        return;
-    }
-#ifdef WAKE_BRIDGE_SIM_PROTO
     rd::Harbour h{o};
     const std::vector<std::string> datagrams = h.sim.datagrams(h.player);
     ASSERT_EQ(datagrams.size(), 1U);
@@ -237,7 +228,6 @@ TEST(BridgeSimStep, ProtoRecordsOrAClearRefusal) {
     EXPECT_NEAR(states[0].speed_kn(), 18.0, 1e-9);
     EXPECT_DOUBLE_EQ(states[0].length_m(), 200.0);
     EXPECT_DOUBLE_EQ(states[0].unix_time_s(), bs::default_start_unix_s);
-#endif
 }
 
 TEST(BridgeSimLoopback, HarbourTwoSecondsOverUdp) {

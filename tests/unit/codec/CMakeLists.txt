@@ -9,18 +9,16 @@ wake_unit_test(codec_purity_test SOURCES purity_test.cpp LIBS wake::codec)
 # Replay (label `replay`): wake-decode over the logs in tests/replay against the golden .chk
 # beside each; `cmake --build <dir> --target regold-decode` rewrites the goldens. Registered here,
 # beside the codec's unit tests, as tests/replay has no CMake directory of its own.
-if(TARGET wake-decode)
-    set(decode_replay_logs ${PROJECT_SOURCE_DIR}/tests/replay/nmea0183/bc-5.11.log)
-    set(regold_commands)
-    foreach(log ${decode_replay_logs})
-        get_filename_component(name ${log} NAME_WLE)
-        set(args -DDECODE=$<TARGET_FILE:wake-decode> -DLOG=${log} -DGOLDEN=${log}.chk)
-        add_test(NAME DecodeReplay.${name}
-                 COMMAND ${CMAKE_COMMAND} ${args}
-                         -P ${PROJECT_SOURCE_DIR}/tests/replay/decode_golden.cmake)
-        set_tests_properties(DecodeReplay.${name} PROPERTIES LABELS replay TIMEOUT 60)
-        list(APPEND regold_commands COMMAND ${CMAKE_COMMAND} ${args} -DREGOLD=1
-             -P ${PROJECT_SOURCE_DIR}/tests/replay/decode_golden.cmake)
-    endforeach()
-    add_custom_target(regold-decode ${regold_commands} DEPENDS wake-decode VERBATIM)
-endif()
+set(decode_replay_logs ${PROJECT_SOURCE_DIR}/tests/replay/nmea0183/bc-5.11.log)
+set(regold_commands)
+foreach(log ${decode_replay_logs})
+    get_filename_component(name ${log} NAME_WLE)
+    set(args -DDECODE=$<TARGET_FILE:wake-decode> -DLOG=${log} -DGOLDEN=${log}.chk)
+    add_test(NAME DecodeReplay.${name}
+             COMMAND ${CMAKE_COMMAND} ${args}
+                     -P ${PROJECT_SOURCE_DIR}/tests/replay/decode_golden.cmake)
+    set_tests_properties(DecodeReplay.${name} PROPERTIES LABELS replay TIMEOUT 60)
+    list(APPEND regold_commands COMMAND ${CMAKE_COMMAND} ${args} -DREGOLD=1
+         -P ${PROJECT_SOURCE_DIR}/tests/replay/decode_golden.cmake)
+endforeach()
+add_custom_target(regold-decode ${regold_commands} DEPENDS wake-decode VERBATIM)

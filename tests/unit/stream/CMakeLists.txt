@@ -9,8 +9,6 @@ wake_unit_test(stream_test
 # Replaces global operator new to count allocations, so it gets an executable of its own.
 wake_unit_test(stream_alloc_test SOURCES snapshot_alloc_test.cpp LIBS wake::stream)
 
-if(TARGET wake_tap_lib)
-    wake_unit_test(tap_test SOURCES tap_test.cpp LIBS wake_tap_lib wake::stream)
-    target_compile_definitions(tap_test PRIVATE WAKE_TAP_BINARY="$<TARGET_FILE:wake-tap>")
-    add_dependencies(tap_test wake-tap)
-endif()
+wake_unit_test(tap_test SOURCES tap_test.cpp LIBS wake_tap_lib wake::stream)
+target_compile_definitions(tap_test PRIVATE WAKE_TAP_BINARY="$<TARGET_FILE:wake-tap>")
+add_dependencies(tap_test wake-tap)
