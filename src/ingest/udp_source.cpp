@@ -10,8 +10,9 @@
 
 #include <asio/ip/multicast.hpp>
 
+#include "codec/ship_state_datagram.hpp"
+#include "common/host_port.hpp"
 #include "config/toml_reader.hpp"
-#include "ingest/ship_state_datagram.hpp"
 #include "uri/uri.hpp"
 
 namespace wake::ingest {
@@ -171,13 +172,8 @@ std::string UdpSource::find_bound_uri() const {
         const auto group = asio::ip::make_address(configured->host, bad);
         if (!bad && group.is_multicast()) a = group;
     }
-    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on chained string +.
     std::string out = "udp://";
-    if (a.is_v6()) out += '[';
-    out += a.to_string();
-    if (a.is_v6()) out += ']';
-    out += ':';
-    out += std::to_string(ep.port());
+    out += common::host_port(a.to_string(), ep.port());
     return out;
 }
 
@@ -243,8 +239,8 @@ void UdpSource::handle(std::size_t bytes) {
     const double now = clock_();
     const std::string_view datagram{buffer_.data(), bytes};
     // Each line is counted once its outcome is (SourceCounters: `lines` publishes the rest).
-    if (is_ship_state_datagram(datagram)) {
-        decode_ship_state_datagram(datagram, [&](codec::Result<codec::Observation>&& r) {
+    if (codec::is_ship_state_datagram(datagram)) {
+        codec::decode_ship_state_datagram(datagram, [&](codec::Result<codec::Observation>&& r) {
             if (!r) {
                 counters_.add_reject(r.error());
             } else {

@@ -133,8 +133,7 @@ std::optional<Timing> run_child(const std::vector<std::string>& argv, const fs::
 }
 
 std::string checksummed(std::string_view body) {
-    unsigned c = 0;
-    for (const char ch : body) c ^= static_cast<unsigned char>(ch);
+    const unsigned c = wake::codec::nmea::checksum(body);
     char hex[4];
     std::snprintf(hex, sizeof hex, "%02X", c);
     return "$" + std::string{body} + "*" + hex;
@@ -353,13 +352,8 @@ int main(int argc, char** argv) {
     for (Input& in : inputs) in.text = read_file(in.path);
 
     const bool have_gpsdecode = ::access(gpsdecode_bin, X_OK) == 0;
-#ifdef WAKE_DECODE_BIN
     const std::string wake_decode_bin = WAKE_DECODE_BIN;
-#else
-    const std::string wake_decode_bin;
-#endif
-    const bool have_wake_decode =
-        !wake_decode_bin.empty() && ::access(wake_decode_bin.c_str(), X_OK) == 0;
+    const bool have_wake_decode = ::access(wake_decode_bin.c_str(), X_OK) == 0;
 
     std::printf("inputs in %s (%zu AIS sentences taken from %s)\n", dir.c_str(), ais.size(),
                 corpus.c_str());

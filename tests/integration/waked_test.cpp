@@ -22,6 +22,7 @@
 #include <asio/write.hpp>
 
 #include "ais_flood.hpp"
+#include "codec/ship_state_datagram.hpp"
 #include "config/loaders.hpp"
 #include "frame_compare.hpp"
 #include "model/scenario.hpp"
@@ -487,7 +488,6 @@ TEST(Waked, InvalidUtf8SubscribesAreGarbageAndTheLogStaysBounded) {
     EXPECT_LT(lines, 100U);
 }
 
-#ifdef WAKE_TAP_BIN
 // The example: with 300 idle connections held, the 65th connection on was refused and
 // a real wake-tap got "Connection reset by peer". Now idle connections only evict each other.
 TEST(Waked, AWakeTapIsServedWhileThreeHundredIdleConnectionsAreHeld) {
@@ -519,7 +519,6 @@ TEST(Waked, AWakeTapIsServedWhileThreeHundredIdleConnectionsAreHeld) {
     EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"too_many_clients\"}"), 0.0);
     EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"too_many_from_address\"}"), 0.0);
 }
-#endif
 
 // Each source kind reads its own keys of [source."URI"]; the daemon its common ones; a key
 // nobody reads, a value of the wrong type or a URI no kind takes is named with its line.
@@ -981,7 +980,7 @@ std::string ship_state(const std::string& key, std::optional<double> east_m,
     s.set_heading_deg(heading_deg);
     s.set_speed_kn(speed_kn);
     s.set_rate_of_turn_deg_min(turn_deg_s * 60.0);
-    std::string datagram{wake::stream::ship_state_magic, sizeof wake::stream::ship_state_magic};
+    std::string datagram{wake::codec::ship_state_magic};
     wake::stream::append_delimited(datagram, s);
     return datagram;
 }

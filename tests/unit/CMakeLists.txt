@@ -27,7 +27,9 @@ wake_unit_test(config_test SOURCES config/loaders_test.cpp LIBS wake::config)
 
 wake_unit_test(uri_test SOURCES uri/uri_test.cpp LIBS wake::uri)
 
+add_subdirectory(common)
 add_subdirectory(codec)
+add_subdirectory(track)
 add_subdirectory(stream)
 add_subdirectory(client)
 if(WAKE_BUILD_RENDER)

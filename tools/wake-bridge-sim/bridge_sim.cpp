@@ -16,6 +16,7 @@
 #include <thread>
 #include <utility>
 
+#include "codec/ship_state_datagram.hpp"
 #include "proto_writer.hpp"
 
 namespace wake::bridge_sim {
@@ -90,9 +91,6 @@ BridgeSim::BridgeSim(const model::Scenario& scenario,
                      const std::vector<model::VesselClass>& classes, BridgeSimOptions options)
     : options_(std::move(options)), faults_(options_.faults, options_.seed) {
     if (scenario.vessels.empty()) throw std::invalid_argument("the scenario has no vessels");
-    if (options_.format == Format::proto && !proto_supported()) {
-        throw std::invalid_argument("this build has no proto/wake/v1 support");
-    }
     bool found = options_.own_id.empty();
     for (std::size_t i = 0; i < scenario.vessels.size(); ++i) {
         const model::ScenarioVessel& v = scenario.vessels[i];
@@ -232,7 +230,7 @@ std::vector<std::string> BridgeSim::datagrams(const model::ScenarioPlayer& playe
             f.unix_time_s = unix_time(player);
             records.push_back(encode_ship_state_record(f));
         }
-        pack(faults_.apply(std::move(records)), ship_state_magic, out);
+        pack(faults_.apply(std::move(records)), codec::ship_state_magic, out);
         ++step_count_;
         return out;
     }

@@ -1,31 +1,13 @@
-// ShipState records; see proto_writer.hpp. WAKE_BRIDGE_SIM_PROTO is defined by CMake when the
-// wake::proto target (the generated proto/wake/v1 C++) exists.
+// ShipState records; see proto_writer.hpp.
 #include "proto_writer.hpp"
 
-#ifdef WAKE_BRIDGE_SIM_PROTO
+#include "common/varint.hpp"
+
 #include "wake/v1/ship_state.pb.h"
-#endif
 
 namespace wake::bridge_sim {
 
-bool proto_supported() noexcept {
-#ifdef WAKE_BRIDGE_SIM_PROTO
-    return true;
-#else
-    return false;
-#endif
-}
-
-void append_varint(std::string& out, std::uint64_t value) {
-    while (value >= 0x80U) {
-        out.push_back(static_cast<char>((value & 0x7FU) | 0x80U));
-        value >>= 7U;
-    }
-    out.push_back(static_cast<char>(value));
-}
-
 std::string encode_ship_state_record(const ShipStateFields& state) {
-#ifdef WAKE_BRIDGE_SIM_PROTO
     wake::v1::ShipState message;
     message.set_key(state.key);
     if (state.mmsi != 0) message.set_mmsi(state.mmsi);
@@ -43,13 +25,9 @@ std::string encode_ship_state_record(const ShipStateFields& state) {
     const std::string body = message.SerializeAsString();
     std::string record;
     record.reserve(body.size() + 2);
-    append_varint(record, body.size());
+    common::put_varint(record, body.size());
     record.append(body);
     return record;
-#else
-    (void)state;
-    return {};
-#endif
 }
 
 }  // namespace wake::bridge_sim

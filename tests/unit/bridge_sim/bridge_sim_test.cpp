@@ -17,13 +17,12 @@
 
 #include "bridge_sim.hpp"
 #include "bridge_sim_support.hpp"
+#include "codec/ship_state_datagram.hpp"
 #include "proto_writer.hpp"
 #include "sentence_reader.hpp"
 #include "udp_sender.hpp"
 
-#ifdef WAKE_BRIDGE_SIM_PROTO
 #include "wake/v1/ship_state.pb.h"
-#endif
 
 namespace bs = wake::bridge_sim;
 namespace rd = wake::bridge_sim::test;
@@ -201,21 +200,14 @@ TEST(BridgeSimStep, MadeUpMmsiForAVesselWithout) {
     EXPECT_EQ(sim.vessels()[2].mmsi, bs::made_up_mmsi("tug"));
 }
 
-TEST(BridgeSimStep, ProtoRecordsOrAClearRefusal) {
+TEST(BridgeSimStep, ProtoRecords) {
     bs::BridgeSimOptions o;
     o.format = bs::Format::proto;
-    const wake::model::Scenario scenario = rd::load_harbour();
-    if (!bs::proto_supported()) {
-        EXPECT_THROW((bs::BridgeSim{scenario, wake::model::builtin_vessel_classes(), o}),
-                     std::invalid_argument);
-        return;
-    }
-#ifdef WAKE_BRIDGE_SIM_PROTO
     rd::Harbour h{o};
     const std::vector<std::string> datagrams = h.sim.datagrams(h.player);
     ASSERT_EQ(datagrams.size(), 1U);
     std::string_view d = datagrams[0];
-    ASSERT_EQ(d.substr(0, 4), bs::ship_state_magic);
+    ASSERT_EQ(d.substr(0, 4), wake::codec::ship_state_magic);
     d.remove_prefix(4);
     std::vector<wake::v1::ShipState> states;
     while (!d.empty()) {
@@ -236,7 +228,6 @@ TEST(BridgeSimStep, ProtoRecordsOrAClearRefusal) {
     EXPECT_NEAR(states[0].speed_kn(), 18.0, 1e-9);
     EXPECT_DOUBLE_EQ(states[0].length_m(), 200.0);
     EXPECT_DOUBLE_EQ(states[0].unix_time_s(), bs::default_start_unix_s);
-#endif
 }
 
 TEST(BridgeSimLoopback, HarbourTwoSecondsOverUdp) {
