@@ -1,7 +1,9 @@
 # wake: the networked ship-wake server.
 # One library target per module under src/, with one-way dependencies:
 #   model (pure) <- codec (pure) <- track (pure), ingest <- daemon -> stream; config (TOML),
-#   raster (CPU pictures) and the tools beside them (../shared/STYLE.md has the table)
+#   raster (CPU pictures) and the tools beside them (../shared/STYLE.md has the table). Each
+#   target's include root holds its own module alone (cmake/WakeModule.cmake), so a module
+#   includes only the headers of the modules it links.
 cmake_minimum_required(VERSION 3.25)
 project(wake VERSION 0.1.0 LANGUAGES CXX)
 
@@ -23,6 +25,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WakeWarnings)
+include(WakeModule)
 
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)

@@ -11,6 +11,6 @@ add_library(wake_codec
     nmea0183.cpp
     ship_state_datagram.cpp)
 add_library(wake::codec ALIAS wake_codec)
-target_include_directories(wake_codec PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_codec codec)
 target_link_libraries(wake_codec PRIVATE wake::common wake::proto)
 wake_target_defaults(wake_codec)

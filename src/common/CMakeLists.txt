@@ -6,5 +6,5 @@
 # (tests/unit/common/purity_test enforces the include list).
 add_library(wake_common INTERFACE)
 add_library(wake::common ALIAS wake_common)
-target_include_directories(wake_common INTERFACE ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_common common)
 target_compile_features(wake_common INTERFACE cxx_std_20)

@@ -6,7 +6,7 @@ find_package(Threads REQUIRED)
 
 add_library(wake_daemon http_request.cpp)
 add_library(wake::daemon ALIAS wake_daemon)
-target_include_directories(wake_daemon PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_daemon daemon)
 wake_target_defaults(wake_daemon)
 
 add_library(wake_daemon_core daemon.cpp daemon_config.cpp metrics_server.cpp protobuf_log.cpp

@@ -7,7 +7,7 @@ add_library(wake_ingest
     source.cpp
     udp_source.cpp)
 add_library(wake::ingest ALIAS wake_ingest)
-target_include_directories(wake_ingest PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_ingest ingest)
 target_compile_definitions(wake_ingest PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
 target_link_libraries(wake_ingest PUBLIC wake::codec Threads::Threads PRIVATE wake::common)
 wake_target_defaults(wake_ingest)

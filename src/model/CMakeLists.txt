@@ -9,6 +9,6 @@ add_library(wake_model
     track_history.cpp
     vessel_class.cpp)
 add_library(wake::model ALIAS wake_model)
-target_include_directories(wake_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_model model)
 target_link_libraries(wake_model PUBLIC GeographicLib::GeographicLib)
 wake_target_defaults(wake_model)

@@ -4,7 +4,7 @@
 # own so that it is tested without a GL context.
 add_library(wake_render_feed births_feed.cpp)
 add_library(wake::render_feed ALIAS wake_render_feed)
-target_include_directories(wake_render_feed PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_render_feed render)
 target_link_libraries(wake_render_feed PUBLIC wake::client)
 wake_target_defaults(wake_render_feed)
 
@@ -16,7 +16,7 @@ find_package(glm REQUIRED CONFIG)
 add_library(wake_render gl.cpp particle_buffer.cpp camera.cpp renderer.cpp hud.cpp window.cpp
             viewer.cpp)
 add_library(wake::render ALIAS wake_render)
-target_include_directories(wake_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_render render)
 target_link_libraries(wake_render
     PUBLIC wake::render_feed wake::raster PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI
            glm::glm)

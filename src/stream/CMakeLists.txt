@@ -39,7 +39,7 @@ add_library(wake_client
     client/live_set.cpp
     client/positions.cpp)
 add_library(wake::client ALIAS wake_client)
-target_include_directories(wake_client PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_client stream)
 target_link_libraries(wake_client PUBLIC wake::common wake::proto)
 wake_target_defaults(wake_client)
 
@@ -49,7 +49,7 @@ add_library(wake_stream_client
     stream_client.cpp
     stream_uri.cpp)
 add_library(wake::stream_client ALIAS wake_stream_client)
-target_include_directories(wake_stream_client PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_stream_client stream)
 target_compile_definitions(wake_stream_client PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
 target_link_libraries(wake_stream_client PUBLIC wake::client Threads::Threads)
 wake_target_defaults(wake_stream_client)
@@ -64,7 +64,7 @@ add_library(wake_stream
     stream_server.cpp
     subscription.cpp)
 add_library(wake::stream ALIAS wake_stream)
-target_include_directories(wake_stream PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_stream stream)
 target_link_libraries(wake_stream PUBLIC wake::stream_client wake::client wake::proto wake::model
                       Threads::Threads)
 wake_target_defaults(wake_stream)

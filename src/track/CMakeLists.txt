@@ -4,6 +4,6 @@
 # tracks the same as the daemon.
 add_library(wake_track tracker.cpp)
 add_library(wake::track ALIAS wake_track)
-target_include_directories(wake_track PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_track track)
 target_link_libraries(wake_track PUBLIC wake::model wake::codec)
 wake_target_defaults(wake_track)

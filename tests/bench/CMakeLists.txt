@@ -14,7 +14,7 @@ wake_target_defaults(wake-bench-decode)
 
 # Datagram in to first particle frame out, through the real waked.
 add_executable(wake-bench-latency latency_bench.cpp)
-target_link_libraries(wake-bench-latency PRIVATE wake::stream CLI11::CLI11)
+target_link_libraries(wake-bench-latency PRIVATE wake::stream wake::codec CLI11::CLI11)
 target_include_directories(wake-bench-latency PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
 target_compile_definitions(wake-bench-latency PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
 add_dependencies(wake-bench-latency waked)
@@ -22,7 +22,8 @@ wake_target_defaults(wake-bench-latency)
 
 # Fleet fill time under a flood of new MMSIs, through the real waked.
 add_executable(wake-bench-flood flood_bench.cpp)
-target_link_libraries(wake-bench-flood PRIVATE wake::stream wake_bridge_sim_lib CLI11::CLI11)
+target_link_libraries(wake-bench-flood PRIVATE wake::stream wake::codec wake_bridge_sim_lib
+                      CLI11::CLI11)
 target_include_directories(wake-bench-flood PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
 target_compile_definitions(wake-bench-flood PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
 add_dependencies(wake-bench-flood waked)
@@ -35,7 +36,8 @@ wake_target_defaults(wake-bench-stream-size)
 
 # waked end to end with a thousand moving AIS vessels and its clients.
 add_executable(wake-bench-fleet fleet_bench.cpp)
-target_link_libraries(wake-bench-fleet PRIVATE wake::stream wake_bridge_sim_lib CLI11::CLI11)
+target_link_libraries(wake-bench-fleet PRIVATE wake::stream wake::codec wake_bridge_sim_lib
+                      CLI11::CLI11)
 target_include_directories(wake-bench-fleet PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
 target_compile_definitions(wake-bench-fleet PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
 add_dependencies(wake-bench-fleet waked)

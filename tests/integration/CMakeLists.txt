@@ -11,7 +11,7 @@ gtest_discover_tests(snapshot_test PROPERTIES LABELS integration TIMEOUT 300)
 
 add_executable(waked_test waked_test.cpp)
 target_link_libraries(waked_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
-                      wake::config wake_bridge_sim_lib)
+                      wake::codec wake::config wake_bridge_sim_lib)
 target_compile_definitions(waked_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
     WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_TAP_BIN="$<TARGET_FILE:wake-tap>"
     WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -23,7 +23,7 @@ gtest_discover_tests(waked_test PROPERTIES LABELS integration TIMEOUT 120)
 # A flood of 20,000 MMSIs (issue 8): the AIS writer of the bridge simulator makes it.
 add_executable(waked_flood_test flood_test.cpp)
 target_link_libraries(waked_flood_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
-                      wake_bridge_sim_lib)
+                      wake::codec wake_bridge_sim_lib)
 target_compile_definitions(waked_flood_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
 wake_target_defaults(waked_flood_test)
 add_dependencies(waked_flood_test waked)

@@ -21,7 +21,7 @@ wake_render_test(render_gl_test SOURCES gl_test.cpp LIBS wake::render)
 # wake-view end to end against the real waked: ephemeral loopback ports, readiness lines,
 # processes stopped by PID (tests/integration's harness).
 wake_render_test(render_view_test SOURCES view_test.cpp
-    LIBS wake::stream_client wake::raster PkgConfig::STB
+    LIBS wake::stream_client wake::raster wake::codec PkgConfig::STB
     DEFINITIONS WAKED_BIN="$<TARGET_FILE:waked>" WAKE_VIEW_BIN="$<TARGET_FILE:wake-view>"
                 STB_IMAGE_IMPLEMENTATION)
 add_dependencies(render_view_test waked wake-view)

@@ -17,7 +17,7 @@ set(replay_references
 add_library(wake_fleet_replay STATIC fleet_replay.cpp)
 target_include_directories(wake_fleet_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/tests/integration)
-target_link_libraries(wake_fleet_replay PUBLIC wake::stream)
+target_link_libraries(wake_fleet_replay PUBLIC wake::stream wake::codec)
 wake_target_defaults(wake_fleet_replay)
 
 add_executable(wake-fleet-replay fleet_replay_main.cpp)
