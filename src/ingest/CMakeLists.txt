@@ -9,7 +9,7 @@ add_library(wake_ingest
     source_kind.cpp
     udp_source.cpp)
 add_library(wake::ingest ALIAS wake_ingest)
-target_include_directories(wake_ingest PUBLIC ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_ingest ingest)
 target_compile_definitions(wake_ingest PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
 target_link_libraries(wake_ingest PUBLIC wake::codec wake::config wake::uri Threads::Threads
                       PRIVATE wake::common)
