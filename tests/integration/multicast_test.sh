@@ -17,6 +17,9 @@ ip route add 224.0.0.0/4 dev lo
 
 group=239.192.0.1:60001
 printf '[origin]\nlat = 51.95\nlon = 4.05\n' > "$work/waked.toml"
+# Made here, not by the redirection below: that happens in the background job, which may not
+# have run yet when tail opens the file.
+: > "$work/waked.out"
 "$waked" --config "$work/waked.toml" --source "udp://$group" --stream tcp://127.0.0.1:0 \
     --metrics "" > "$work/waked.out" 2> "$work/waked.log" &
 waked_pid=$!
