@@ -41,7 +41,7 @@ packages=(
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.
 fuzz_packages=(clang-14 libclang-rt-14-dev)
-fuzz_targets=(codec_decoder ship_state_datagram client_message server_message http_request
+fuzz_targets=(codec_decoder can_decoder ship_state_datagram client_message server_message http_request
               daemon_config scenario)
 
 log() { printf 'wake.sh: %s\n' "$*" >&2; }
@@ -173,6 +173,9 @@ fuzz() {
                 [ -d "$d" ] && dirs+=("$d")
             done
             opts+=(-dict=tests/fuzz/nmea.dict -max_len=4096)
+        elif [ "$t" = can_decoder ]; then
+            [ -d ../shared/corpora/canboat ] && dirs+=(../shared/corpora/canboat)
+            opts+=(-max_len=4096)
         fi
         log "fuzzing $t for ${seconds} s"
         build/fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$seconds" -print_final_stats=1 \

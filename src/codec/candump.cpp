@@ -125,7 +125,7 @@ bool spaced(std::string_view rest, n2k::CanFrame& f) noexcept {
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
     if (ec != std::errc{} || end != digits.data() + digits.size() || n > 64) return false;
     rest = trim(rest);
-    if (rest.substr(0, 6) == "remote") {
+    if (rest.substr(0, 14) == "remote request") {
         f.rtr = true;
         f.length = static_cast<std::uint8_t>(std::min(n, 8U));
         return true;
@@ -206,8 +206,9 @@ std::string format_log_line(double time_s, std::string_view interface, const n2k
     const int id_digits = f.extended || f.error ? 8 : 3;
     for (int i = id_digits - 1; i >= 0; --i) out.push_back(digits[(shown >> (4 * i)) & 0xFU]);
     out.push_back('#');
-    if (f.rtr) {
+    if (f.rtr) {  // with its requested length, if any, as candump writes it
         out.push_back('R');
+        if (f.length > 0 && f.length <= 8) out.push_back(digits[f.length]);
         return out;
     }
     if (f.fd) out += "#0";

@@ -54,6 +54,9 @@ TEST(Candump, ReadsTheScreenFormAndTheOldOne) {
     EXPECT_EQ(screen.frame.id, 0x09F8027FU);
     EXPECT_EQ(screen.frame.length, 8);
     EXPECT_EQ(screen.frame.data[1], 0xFC);
+    const Line remote = parsed("  can0  123   [4]  remote request");
+    EXPECT_TRUE(remote.frame.rtr);
+    EXPECT_EQ(remote.frame.length, 4);
     const Line stamped = parsed(" (000.000123)  can0  123   [2]  01 02   '..'");
     EXPECT_DOUBLE_EQ(*stamped.time_s, 0.000123);
     EXPECT_EQ(stamped.frame.length, 2);
@@ -74,7 +77,8 @@ TEST(Candump, SkipsCommentsAndHeadersAndRejectsWhatIsNotAFrame) {
     for (const char* bad :
          {"(x) can0 123#00", "(1) can0 12345#00", "(1) can0 123#0", "(1) can0 123#GG",
           "(1) can0 123#000102030405060708", "can0 123 [9] 00", "(1) can0", "  can0  123   [2]  01",
-          "<0x18eeff01 [8] 00", "$GPRMC,1,2,3*00", "(1) can0 123#00 trailing"}) {
+          "<0x18eeff01 [8] 00", "$GPRMC,1,2,3*00", "(1) can0 123#00 trailing",
+          "  can0  123   [4]  remote51 19"}) {
         const auto r = parse_line(bad);
         ASSERT_FALSE(r.has_value()) << bad;
         EXPECT_EQ(r.error(), Error::bad_frame) << bad;
