@@ -98,6 +98,43 @@ private:
     std::span<const std::uint8_t> p_;
 };
 
+/// What a decoder fills: the observation, and (when asked) the fields in canboat's names and
+/// units (radians, m/s, metres), for wake-decode.
+struct Out {
+    Observation& o;
+    std::vector<Field>* fields;
+    void put(std::string_view name, double v) const {
+        if (fields != nullptr) fields->push_back({name, v});
+    }
+    void put(std::string_view name, std::uint64_t v) const {
+        if (fields != nullptr) fields->push_back({name, v});
+    }
+    void put(std::string_view name, const std::optional<std::string>& v) const {
+        if (fields != nullptr && v) fields->push_back({name, *v});
+    }
+    void put_text(std::string_view name, std::string v) const {
+        if (fields != nullptr) fields->push_back({name, std::move(v)});
+    }
+    /// An unsigned / signed field at its resolution, when available.
+    void field_u(std::string_view name, const Bits& b, std::size_t offset, std::size_t n,
+                 double resolution) const {
+        if (fields == nullptr) return;
+        if (const auto v = b.u(offset, n)) put(name, static_cast<double>(*v) * resolution);
+    }
+    void field_s(std::string_view name, const Bits& b, std::size_t offset, std::size_t n,
+                 double resolution) const {
+        if (fields == nullptr) return;
+        if (const auto v = b.s(offset, n)) put(name, static_cast<double>(*v) * resolution);
+    }
+    /// DIRECTION_REFERENCE (2 bits): True, Magnetic, Error.
+    void reference(std::string_view name, const Bits& b, std::size_t offset) const {
+        if (fields == nullptr) return;
+        if (const auto v = b.u(offset, 2)) {
+            put_text(name, *v == 0 ? "True" : *v == 1 ? "Magnetic" : "Error");
+        }
+    }
+};
+
 double wrap_deg(double d) noexcept {
     d = std::fmod(d, 360.0);
     return d < 0.0 ? d + 360.0 : d;
@@ -160,7 +197,12 @@ bool any_state(const Observation& o) noexcept {
 // PGN 127250 Vessel Heading: sid 0/8, heading 8/16 (0.0001 rad), deviation 24/16 signed,
 // variation 40/16 signed, reference 56/2 (DIRECTION_REFERENCE: 0 true, 1 magnetic).
 // Magnetic heading = sensor + deviation; true = magnetic + variation (as NMEA 0183 HDG).
-Result<void> vessel_heading(const Bits& b, Observation& o) {
+Result<void> vessel_heading(const Bits& b, Out& out) {
+    Observation& o = out.o;
+    out.field_u("Heading", b, 8, 16, 1e-4);
+    out.field_s("Deviation", b, 24, 16, 1e-4);
+    out.field_s("Variation", b, 40, 16, 1e-4);
+    out.reference("Reference", b, 56);
     auto heading = bearing_deg(b, 8);
     if (!heading) return heading.error();
     auto deviation = signed_angle_deg(b, 24);
@@ -181,7 +223,9 @@ Result<void> vessel_heading(const Bits& b, Observation& o) {
 }
 
 // PGN 127251 Rate of Turn: sid 0/8, rate 8/32 signed (3.125e-08 rad/s).
-Result<void> rate_of_turn(const Bits& b, Observation& o) {
+Result<void> rate_of_turn(const Bits& b, Out& out) {
+    Observation& o = out.o;
+    out.field_s("Rate", b, 8, 32, 3.125e-08);
     const auto rate = b.s(8, 32);
     if (!rate) return {};
     o.rot_deg_per_min = static_cast<double>(*rate) * 3.125e-08 * deg_per_rad * 60.0;
@@ -190,7 +234,9 @@ Result<void> rate_of_turn(const Bits& b, Observation& o) {
 
 // PGN 127258 Magnetic Variation: sid 0/8, source 8/4, age of service 16/16 (days), variation
 // 32/16 signed (0.0001 rad).
-Result<void> magnetic_variation(const Bits& b, Observation& o) {
+Result<void> magnetic_variation(const Bits& b, Out& out) {
+    Observation& o = out.o;
+    out.field_s("Variation", b, 32, 16, 1e-4);
     auto variation = signed_angle_deg(b, 32);
     if (!variation) return variation.error();
     if (*variation) o.magnetic_variation_deg = **variation;
@@ -199,20 +245,30 @@ Result<void> magnetic_variation(const Bits& b, Observation& o) {
 
 // PGN 128259 Speed: sid 0/8, speed water referenced 8/16 (0.01 m/s), speed ground referenced
 // 24/16, water referenced type 40/8, speed direction 48/4.
-Result<void> speed(const Bits& b, Observation& o) {
+Result<void> speed(const Bits& b, Out& out) {
+    Observation& o = out.o;
+    out.field_u("Speed Water Referenced", b, 8, 16, 0.01);
+    out.field_u("Speed Ground Referenced", b, 24, 16, 0.01);
     o.stw_kn = speed_kn(b, 8);
     o.sog_kn = speed_kn(b, 24);
     return {};
 }
 
 // PGN 129025 Position, Rapid Update: latitude 0/32 signed (1e-07 deg), longitude 32/32.
-Result<void> position_rapid(const Bits& b, Observation& o) {
+Result<void> position_rapid(const Bits& b, Out& out) {
+    Observation& o = out.o;
+    out.field_s("Latitude", b, 0, 32, 1e-07);
+    out.field_s("Longitude", b, 32, 32, 1e-07);
     return position(b, 0, 32, 32, 1e-07, o);
 }
 
 // PGN 129026 COG & SOG, Rapid Update: sid 0/8, COG reference 8/2 (0 true, 1 magnetic), COG
 // 16/16 (0.0001 rad), SOG 32/16 (0.01 m/s). A magnetic COG is not kept (no field for it).
-Result<void> cog_sog_rapid(const Bits& b, Observation& o) {
+Result<void> cog_sog_rapid(const Bits& b, Out& out) {
+    Observation& o = out.o;
+    out.reference("COG Reference", b, 8);
+    out.field_u("COG", b, 16, 16, 1e-4);
+    out.field_u("SOG", b, 32, 16, 0.01);
     auto cog = bearing_deg(b, 16);
     if (!cog) return cog.error();
     if (*cog && b.u(8, 2) == std::optional<std::uint64_t>{0}) o.cog_true_deg = **cog;
@@ -223,7 +279,14 @@ Result<void> cog_sog_rapid(const Bits& b, Observation& o) {
 // PGN 129029 GNSS Position Data: sid 0/8, date 8/16 (days since 1970-01-01), time 24/32
 // (0.0001 s since midnight), latitude 56/64 signed (1e-16 deg), longitude 120/64, altitude
 // 184/64, GNSS type 248/4, method 252/4 (GNS_METHOD: 0 no GNSS), ...
-Result<void> gnss_position(const Bits& b, Observation& o) {
+Result<void> gnss_position(const Bits& b, Out& out) {
+    Observation& o = out.o;
+    if (b.has(0, 256)) {
+        out.field_s("Latitude", b, 56, 64, 1e-16);
+        out.field_s("Longitude", b, 120, 64, 1e-16);
+        out.field_s("Altitude", b, 184, 64, 1e-06);
+        if (const auto m = b.u(252, 4)) out.put("Method", *m);
+    }
     if (!b.has(0, 256)) return Error::payload_too_short;
     const auto method = b.u(252, 4);
     if (method && *method == 0) return Error::invalid_status;
@@ -239,11 +302,32 @@ Result<void> gnss_position(const Bits& b, Observation& o) {
         const std::int64_t m = mp < 10 ? mp + 3 : mp - 9;
         const std::int64_t y = yoe + era * 400 + (m <= 2 ? 1 : 0);
         o.utc_date_yyyymmdd = static_cast<std::int32_t>(y * 10000 + m * 100 + d);
+        if (out.fields != nullptr) {  // canboat's "2013.03.01"
+            std::string date = std::to_string(y) + ".";
+            date += (m < 10 ? "0" : "") + std::to_string(m) + "." + (d < 10 ? "0" : "") +
+                    std::to_string(d);
+            out.put_text("Date", std::move(date));
+        }
     }
     if (const auto time = b.u(24, 32)) {
         const double s = static_cast<double>(*time) * 1e-4;
         if (s >= 86401.0) return Error::out_of_range;
         o.utc_time_s_of_day = s;
+        if (out.fields != nullptr) {  // canboat's "19:28:16", with the fraction if any
+            const auto whole = static_cast<std::uint32_t>(*time / 10000U);
+            const auto frac = static_cast<std::uint32_t>(*time % 10000U);
+            const auto two = [](std::uint32_t v) {
+                return std::string(v < 10 ? "0" : "") + std::to_string(v);
+            };
+            std::string t =
+                two(whole / 3600U) + ":" + two(whole / 60U % 60U) + ":" + two(whole % 60U);
+            if (frac != 0) {
+                std::string f = std::to_string(frac + 10000U).substr(1);
+                while (f.back() == '0') f.pop_back();
+                t += "." + f;
+            }
+            out.put_text("Time", std::move(t));
+        }
     }
     return position(b, 56, 120, 64, 1e-16, o);
 }
@@ -253,7 +337,17 @@ Result<void> gnss_position(const Bits& b, Observation& o) {
 // RAIM 105/1, time stamp 106/6, COG 112/16 (0.0001 rad), SOG 128/16 (0.01 m/s), communication
 // state 144/19, transceiver 163/5, heading 168/16 (0.0001 rad); class A: rate of turn 184/16
 // signed (3.125e-05 rad/s), nav status 200/4.
-Result<void> ais_position(const Bits& b, bool class_a, Observation& o) {
+Result<void> ais_position(const Bits& b, bool class_a, Out& out) {
+    Observation& o = out.o;
+    if (b.has(0, class_a ? 200 : 184)) {
+        if (const auto id = b.u(8, 32)) out.put("User ID", *id);
+        out.field_s("Longitude", b, 40, 32, 1e-07);
+        out.field_s("Latitude", b, 72, 32, 1e-07);
+        out.field_u("COG", b, 112, 16, 1e-4);
+        out.field_u("SOG", b, 128, 16, 0.01);
+        out.field_u("Heading", b, 168, 16, 1e-4);
+        if (class_a) out.field_s("Rate of Turn", b, 184, 16, 3.125e-05);
+    }
     if (!b.has(0, class_a ? 200 : 184)) return Error::payload_too_short;
     auto mmsi = ais_mmsi(b);
     if (!mmsi) return mmsi.error();
@@ -302,7 +396,8 @@ void ais_ship_type(const Bits& b, std::size_t offset, Observation& o) {
 // 72/56 (7 bytes), name 128/160 (20 bytes), type of ship 288/8, length 296/16 (0.1 m), beam
 // 312/16, position reference from starboard 328/16, from bow 344/16, ETA date 360/16, ETA time
 // 376/32, draft 408/16 (0.01 m), destination 424/160.
-Result<void> ais_class_a_static(const Bits& b, Observation& o) {
+Result<void> ais_class_a_static(const Bits& b, Out& out) {
+    Observation& o = out.o;
     if (!b.has(0, 424)) return Error::payload_too_short;
     auto mmsi = ais_mmsi(b);
     if (!mmsi) return mmsi.error();
@@ -311,6 +406,15 @@ Result<void> ais_class_a_static(const Bits& b, Observation& o) {
     o.callsign = b.text(72, 7);
     o.name = b.text(128, 20);
     ais_ship_type(b, 288, o);
+    out.put("User ID", std::uint64_t{*mmsi});
+    out.put("Callsign", o.callsign);
+    out.put("Name", o.name);
+    out.put("Type of ship", b.raw(288, 8));
+    out.field_u("Length", b, 296, 16, 0.1);
+    out.field_u("Beam", b, 312, 16, 0.1);
+    out.field_u("Position reference from Starboard", b, 328, 16, 0.1);
+    out.field_u("Position reference from Bow", b, 344, 16, 0.1);
+    out.field_u("Draft", b, 408, 16, 0.01);
     ais_dimensions(b, 296, 312, 328, 344, o);
     if (const auto draft = b.u(408, 16); draft && *draft > 0) {
         o.draught_m = static_cast<double>(*draft) * 0.01;
@@ -319,20 +423,24 @@ Result<void> ais_class_a_static(const Bits& b, Observation& o) {
 }
 
 // PGN 129809 AIS Class B static data (msg 24 Part A): user id 8/32, name 40/160.
-Result<void> ais_class_b_static_a(const Bits& b, Observation& o) {
+Result<void> ais_class_b_static_a(const Bits& b, Out& out) {
+    Observation& o = out.o;
     if (!b.has(0, 200)) return Error::payload_too_short;
     auto mmsi = ais_mmsi(b);
     if (!mmsi) return mmsi.error();
     o.identity = Identity::mmsi;
     o.mmsi = *mmsi;
     o.name = b.text(40, 20);
+    out.put("User ID", std::uint64_t{*mmsi});
+    out.put("Name", o.name);
     return {};
 }
 
 // PGN 129810 AIS Class B static data (msg 24 Part B): user id 8/32, type of ship 40/8, vendor
 // id 48/56, callsign 104/56, length 160/16 (0.1 m), beam 176/16, position reference from
 // starboard 192/16, from bow 208/16, mothership user id 224/32.
-Result<void> ais_class_b_static_b(const Bits& b, Observation& o) {
+Result<void> ais_class_b_static_b(const Bits& b, Out& out) {
+    Observation& o = out.o;
     if (!b.has(0, 256)) return Error::payload_too_short;
     auto mmsi = ais_mmsi(b);
     if (!mmsi) return mmsi.error();
@@ -340,6 +448,14 @@ Result<void> ais_class_b_static_b(const Bits& b, Observation& o) {
     o.mmsi = *mmsi;
     ais_ship_type(b, 40, o);
     o.callsign = b.text(104, 7);
+    out.put("User ID", std::uint64_t{*mmsi});
+    out.put("Type of ship", b.raw(40, 8));
+    out.put("Callsign", o.callsign);
+    out.field_u("Length", b, 160, 16, 0.1);
+    out.field_u("Beam", b, 176, 16, 0.1);
+    out.field_u("Position reference from Starboard", b, 192, 16, 0.1);
+    out.field_u("Position reference from Bow", b, 208, 16, 0.1);
+    if (const auto m = b.u(224, 32)) out.put("Mothership User ID", *m);
     ais_dimensions(b, 160, 176, 192, 208, o);
     if (const auto mother = b.u(224, 32); mother && *mother >= 2000000U && *mother <= 999999999U) {
         o.mothership_mmsi = static_cast<std::uint32_t>(*mother);
@@ -371,6 +487,38 @@ std::uint32_t make_can_id(const CanId& id) noexcept {
     const std::uint32_t ps = pf < 240 ? id.destination : id.pgn & 0xFFU;
     return static_cast<std::uint32_t>(id.priority & 0x7U) << 26 | (id.pgn & 0x30000U) << 8 |
            pf << 16 | ps << 8 | id.source;
+}
+
+std::string_view pgn_description(std::uint32_t pgn) noexcept {
+    // canboat.json "Description".
+    switch (pgn) {
+        case pgn_vessel_heading:
+            return "Vessel Heading";
+        case pgn_rate_of_turn:
+            return "Rate of Turn";
+        case pgn_magnetic_variation:
+            return "Magnetic Variation";
+        case pgn_speed:
+            return "Speed";
+        case pgn_position_rapid:
+            return "Position, Rapid Update";
+        case pgn_cog_sog_rapid:
+            return "COG & SOG, Rapid Update";
+        case pgn_gnss_position:
+            return "GNSS Position Data";
+        case pgn_ais_class_a_position:
+            return "AIS Class A Position Report";
+        case pgn_ais_class_b_position:
+            return "AIS Class B Position Report";
+        case pgn_ais_class_a_static:
+            return "AIS Class A Static and Voyage Related Data";
+        case pgn_ais_class_b_static_a:
+            return "AIS Class B static data (msg 24 Part A)";
+        case pgn_ais_class_b_static_b:
+            return "AIS Class B static data (msg 24 Part B)";
+        default:
+            return {};
+    }
 }
 
 bool is_fast_packet(std::uint32_t pgn) noexcept {
@@ -483,9 +631,12 @@ Result<std::optional<std::span<const std::uint8_t>>> FastPacketAssembler::add(
     return Out{std::span<const std::uint8_t>{done_.data(), length}};
 }
 
-Result<Observation> decode_pgn(const CanId& id, std::span<const std::uint8_t> payload) {
+Result<Observation> decode_pgn(const CanId& id, std::span<const std::uint8_t> payload,
+                               std::vector<Field>* fields) {
     const Bits b{payload};
     Observation o;
+    Out out{o, fields};
+    if (fields != nullptr) fields->clear();
     o.talker = "N2K";
     o.sentence = std::to_string(id.pgn);
     o.can_source = id.source;
@@ -493,45 +644,45 @@ Result<Observation> decode_pgn(const CanId& id, std::span<const std::uint8_t> pa
     switch (id.pgn) {
         case pgn_vessel_heading:
             if (!b.has(0, 58)) return Error::payload_too_short;
-            r = vessel_heading(b, o);
+            r = vessel_heading(b, out);
             break;
         case pgn_rate_of_turn:
             if (!b.has(0, 40)) return Error::payload_too_short;
-            r = rate_of_turn(b, o);
+            r = rate_of_turn(b, out);
             break;
         case pgn_magnetic_variation:
             if (!b.has(0, 48)) return Error::payload_too_short;
-            r = magnetic_variation(b, o);
+            r = magnetic_variation(b, out);
             break;
         case pgn_speed:
             if (!b.has(0, 40)) return Error::payload_too_short;
-            r = speed(b, o);
+            r = speed(b, out);
             break;
         case pgn_position_rapid:
             if (!b.has(0, 64)) return Error::payload_too_short;
-            r = position_rapid(b, o);
+            r = position_rapid(b, out);
             break;
         case pgn_cog_sog_rapid:
             if (!b.has(0, 48)) return Error::payload_too_short;
-            r = cog_sog_rapid(b, o);
+            r = cog_sog_rapid(b, out);
             break;
         case pgn_gnss_position:
-            r = gnss_position(b, o);
+            r = gnss_position(b, out);
             break;
         case pgn_ais_class_a_position:
-            r = ais_position(b, true, o);
+            r = ais_position(b, true, out);
             break;
         case pgn_ais_class_b_position:
-            r = ais_position(b, false, o);
+            r = ais_position(b, false, out);
             break;
         case pgn_ais_class_a_static:
-            r = ais_class_a_static(b, o);
+            r = ais_class_a_static(b, out);
             break;
         case pgn_ais_class_b_static_a:
-            r = ais_class_b_static_a(b, o);
+            r = ais_class_b_static_a(b, out);
             break;
         case pgn_ais_class_b_static_b:
-            r = ais_class_b_static_b(b, o);
+            r = ais_class_b_static_b(b, out);
             break;
         default:
             return Error::unsupported_pgn;
@@ -542,21 +693,22 @@ Result<Observation> decode_pgn(const CanId& id, std::span<const std::uint8_t> pa
     return o;
 }
 
-Result<std::optional<Observation>> Decoder::decode_frame(const CanFrame& frame, double now_s) {
+Result<std::optional<Observation>> Decoder::decode_frame(const CanFrame& frame, double now_s,
+                                                         std::vector<Field>* fields) {
     if (frame.rtr || frame.error || frame.fd || !frame.extended) return Error::unsupported_pgn;
     if (frame.length > 8) return Error::bad_frame;
     const CanId id = parse_can_id(frame.id);
     if (!is_decoded(id.pgn)) return Error::unsupported_pgn;
     const std::span<const std::uint8_t> data{frame.data.data(), frame.length};
     if (!is_fast_packet(id.pgn)) {
-        auto o = decode_pgn(id, data);
+        auto o = decode_pgn(id, data, fields);
         if (!o) return o.error();
         return std::optional<Observation>{std::move(*o)};
     }
     auto whole = fast_.add(id, data, now_s);
     if (!whole) return whole.error();
     if (!*whole) return std::optional<Observation>{};
-    auto o = decode_pgn(id, **whole);
+    auto o = decode_pgn(id, **whole, fields);
     if (!o) return o.error();
     return std::optional<Observation>{std::move(*o)};
 }

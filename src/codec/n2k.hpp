@@ -13,6 +13,9 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include "codec/observation.hpp"
@@ -103,11 +106,22 @@ private:
     FastPacketStats stats_;
 };
 
+/// One field of a PGN as canboat names it ("Heading", "User ID") in canboat's units (radians,
+/// m/s, metres, degrees of latitude), for printing: a number, an identifier or a text.
+struct Field {
+    std::string_view name;
+    std::variant<double, std::uint64_t, std::string> value;
+};
+
+/// canboat's description of a decoded PGN ("Vessel Heading"), empty for others.
+[[nodiscard]] std::string_view pgn_description(std::uint32_t pgn) noexcept;
+
 /// A whole PGN's payload: the observation it carries; `empty_field` when every field of it is
 /// not available, `payload_too_short`, `out_of_range`, `invalid_status` (a GNSS fix of "no
 /// GNSS"), `unsupported_pgn`.
-[[nodiscard]] Result<Observation> decode_pgn(const CanId& id,
-                                             std::span<const std::uint8_t> payload);
+/// With `fields`, also every available field the decoder reads, in canboat's names and units.
+[[nodiscard]] Result<Observation> decode_pgn(const CanId& id, std::span<const std::uint8_t> payload,
+                                             std::vector<Field>* fields = nullptr);
 
 /// One sender's bus: frames in, observations out (fast packets put together first).
 class Decoder {
@@ -115,8 +129,8 @@ public:
     explicit Decoder(FastPacketOptions options = {}) : fast_(options) {}
 
     /// An empty optional while a fast packet waits for more frames.
-    [[nodiscard]] Result<std::optional<Observation>> decode_frame(const CanFrame& frame,
-                                                                  double now_s);
+    [[nodiscard]] Result<std::optional<Observation>> decode_frame(
+        const CanFrame& frame, double now_s, std::vector<Field>* fields = nullptr);
     [[nodiscard]] const FastPacketStats& fast_packet_stats() const noexcept {
         return fast_.stats();
     }

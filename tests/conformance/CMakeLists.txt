@@ -21,6 +21,8 @@ target_link_libraries(canboat_conformance_test PRIVATE wake::codec GTest::gtest 
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(canboat_conformance_test PRIVATE
     WAKE_CANBOATJS_ANALYZER="${WAKE_CANBOATJS_ANALYZER}"
+    WAKE_DECODE_BIN="$<TARGET_FILE:wake-decode>"
     WAKE_CANBOAT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpora/canboat")
 wake_target_defaults(canboat_conformance_test)
+add_dependencies(canboat_conformance_test wake-decode)
 gtest_discover_tests(canboat_conformance_test PROPERTIES LABELS conformance TIMEOUT 300)

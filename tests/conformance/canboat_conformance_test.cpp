@@ -329,6 +329,76 @@ TEST_P(CanboatConformance, EveryDecodedFieldAgreesWithCanboatjs) {
     EXPECT_EQ(problems.size(), 0U);
 }
 
+// wake-decode prints a candump log as analyzerjs does: the same objects in the same order for
+// the PGNs decoded here, each field it prints named as canboat names it and equal within the
+// field's resolution (canboat prints lookups as texts where wake-decode prints numbers, and
+// fields wake-decode does not read it does not print).
+TEST_P(CanboatConformance, WakeDecodePrintsCanboatsFieldsForTheDecodedPgns) {
+    ASSERT_TRUE(std::filesystem::exists(WAKE_CANBOATJS_ANALYZER)) << WAKE_CANBOATJS_ANALYZER;
+    const std::string path = std::string{WAKE_CANBOAT_CORPUS_DIR} + "/" + GetParam();
+    const std::vector<Json> theirs = decode_canboat(path);
+    std::vector<Json> ours;
+    {
+        FILE* p = ::popen((std::string{"'"} + WAKE_DECODE_BIN + "' '" + path + "'").c_str(), "r");
+        ASSERT_NE(p, nullptr);
+        std::string text;
+        std::array<char, 65536> buf{};
+        std::size_t n = 0;
+        while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) text.append(buf.data(), n);
+        ASSERT_EQ(::pclose(p), 0);
+        std::istringstream lines{text};
+        for (std::string line; std::getline(lines, line);) {
+            Json j = Json::parse(line, nullptr, false);
+            ASSERT_FALSE(j.is_discarded()) << line;
+            if (j.contains("pgn")) ours.push_back(std::move(j));
+        }
+    }
+    // Pair per PGN in order; wake-decode has no object where the codec refused the message.
+    std::map<std::uint32_t, std::vector<const Json*>> by_pgn;
+    for (const Json& j : ours) by_pgn[j["pgn"].get<std::uint32_t>()].push_back(&j);
+    std::map<std::uint32_t, std::size_t> next;
+    std::size_t compared = 0;
+    std::size_t fields = 0;
+    std::vector<std::string> problems;
+    for (const Json& t : theirs) {
+        const auto pgn = t["pgn"].get<std::uint32_t>();
+        const Json& tf = t["fields"];
+        std::size_t& k = next[pgn];
+        if (k == by_pgn[pgn].size()) continue;  // refused by the codec (checked above)
+        // A GNSS fix of "no GNSS" the codec refuses: canboat's only.
+        if (pgn == 129029 && tf.value("Method", "") == "no GNSS") continue;
+        const Json& o = *by_pgn[pgn][k++];
+        ++compared;
+        if (o["src"] != t["src"] || o["prio"] != t["prio"] || o["dst"] != t["dst"] ||
+            o["description"] != t["description"]) {
+            problems.push_back("PGN " + std::to_string(pgn) + ": header " + o.dump());
+        }
+        for (const auto& [name, value] : o["fields"].items()) {
+            ++fields;
+            if (!tf.contains(name)) {
+                problems.push_back("PGN " + std::to_string(pgn) + ": " + name + " not canboat's");
+                continue;
+            }
+            const Json& c = tf[name];
+            if (value.is_number() && c.is_number()) {
+                const double a = value.get<double>();
+                const double b = c.get<double>();
+                if (std::abs(a - b) > 1e-6 * std::max(1.0, std::abs(b))) {
+                    problems.push_back("PGN " + std::to_string(pgn) + ": " + name + " " +
+                                       value.dump() + " vs " + c.dump());
+                }
+            } else if (value.is_string() && c.is_string() && value != c) {
+                problems.push_back("PGN " + std::to_string(pgn) + ": " + name + " " + value.dump() +
+                                   " vs " + c.dump());
+            }
+        }
+    }
+    std::printf("%s: %zu objects, %zu fields compared\n", GetParam(), compared, fields);
+    EXPECT_GT(compared, 100U);
+    for (std::size_t i = 0; i < problems.size() && i < 20; ++i) ADD_FAILURE() << problems[i];
+    EXPECT_EQ(problems.size(), 0U);
+}
+
 INSTANTIATE_TEST_SUITE_P(Samples, CanboatConformance,
                          ::testing::Values("candumpSample1.txt", "candumpSample2.txt",
                                            "candumpSample3.txt"),

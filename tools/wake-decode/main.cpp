@@ -23,10 +23,14 @@
 #include <istream>
 #include <string>
 #include <string_view>
+#include <variant>
+#include <vector>
 
 #include "codec/ais.hpp"
+#include "codec/candump.hpp"
 #include "codec/framing.hpp"
 #include "codec/iec61162_450.hpp"
+#include "codec/n2k.hpp"
 #include "codec/nmea0183.hpp"
 #include "json_output.hpp"
 
@@ -55,13 +59,21 @@ std::string_view drop_log_suffix(std::string_view sentence) {
 
 /// Decodes every line of `in`; false when reading failed (not at a clean end of input).
 bool decode_stream(std::istream& in, const std::string& device,
-                   const codec::nmea::ParseOptions& options) {
+                   const codec::nmea::ParseOptions& options, std::vector<std::string> pending) {
     codec::ais::Decoder ais{codec::ais::AssemblerOptions{}, options};
     wake::decode::AisPrinter printer{device};
     const auto emit = [](const wake::decode::Json& j) { std::cout << j.dump() << '\n'; };
     std::string buffer;
     std::size_t number = 0;
-    while (std::getline(in, buffer)) {
+    // The lines already read first, then the rest.
+    const auto next = [&] {
+        if (number < pending.size()) {
+            buffer = std::move(pending[number]);
+            return true;
+        }
+        return static_cast<bool>(std::getline(in, buffer));
+    };
+    while (next()) {
         ++number;
         std::string_view line = trim_end(codec::iec450::strip_udpbc_header(buffer));
         if (line.empty() || line[0] == '#') continue;
@@ -95,6 +107,71 @@ bool decode_stream(std::istream& in, const std::string& device,
     return !in.bad();
 }
 
+/// Decodes a candump log (any of candump's forms): one object per decoded PGN, as canboat's
+/// analyzerjs prints it ({"pgn","prio","src","dst","description","fields"}), fields in
+/// canboat's names and units (radians, m/s, metres; "Type of ship" as its number), with the
+/// line's stamp as "timestamp" (seconds) when it has one; a rejected frame as an ERROR object,
+/// a PGN not decoded here too (unsupported_pgn). `pending` are lines already read.
+bool decode_candump(std::istream& in, std::vector<std::string> pending) {
+    codec::n2k::Decoder decoder;
+    std::vector<codec::n2k::Field> fields;
+    std::size_t number = 0;
+    double last_s = 0.0;
+    std::string buffer;
+    const auto one = [&](const std::string& text) {
+        ++number;
+        const auto line = codec::candump::parse_line(text);
+        if (line && !*line) return;
+        if (!line) {
+            std::cout << wake::decode::error_json(line.error(), number).dump() << '\n';
+            return;
+        }
+        if ((*line)->time_s) last_s = *(*line)->time_s;
+        const auto r = decoder.decode_frame((*line)->frame, last_s, &fields);
+        if (!r) {
+            std::cout << wake::decode::error_json(r.error(), number).dump() << '\n';
+            return;
+        }
+        if (!*r) return;  // a fast packet waiting for more frames
+        const codec::n2k::CanId id = codec::n2k::parse_can_id((*line)->frame.id);
+        wake::decode::Json j;
+        j["pgn"] = id.pgn;
+        j["prio"] = id.priority;
+        j["src"] = id.source;
+        j["dst"] = id.destination;
+        if ((*line)->time_s) j["timestamp"] = *(*line)->time_s;
+        j["description"] = std::string{codec::n2k::pgn_description(id.pgn)};
+        wake::decode::Json f = wake::decode::Json::object();
+        for (const auto& field : fields) {
+            std::visit([&](const auto& v) { f[std::string{field.name}] = v; }, field.value);
+        }
+        j["fields"] = std::move(f);
+        std::cout << j.dump() << '\n';
+    };
+    for (const std::string& text : pending) one(text);
+    while (std::getline(in, buffer)) one(buffer);
+    return !in.bad();
+}
+
+/// NMEA 0183/AIS or candump, by the first line that is neither blank nor a comment.
+bool decode_input(std::istream& in, const std::string& device,
+                  const codec::nmea::ParseOptions& options) {
+    std::vector<std::string> head;
+    std::string line;
+    while (std::getline(in, line)) {
+        head.push_back(line);
+        const std::string_view t = trim_end(line);
+        const auto first = t.find_first_not_of(" \t");
+        if (first == std::string_view::npos || t[first] == '#') continue;
+        const auto frame = codec::candump::parse_line(t);
+        if (frame && !*frame) continue;  // candump 4.0's `interface = …` header
+        if (frame) return decode_candump(in, std::move(head));
+        break;
+    }
+    // Not candump: what was read first, then the rest, as NMEA 0183 and AIS.
+    return decode_stream(in, device, options, std::move(head));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,9 +192,9 @@ int main(int argc, char** argv) {
     std::ios::sync_with_stdio(false);
     bool ok = false;
     if (input == "-") {
-        ok = decode_stream(std::cin, "stdin", options);
+        ok = decode_input(std::cin, "stdin", options);
     } else if (std::ifstream file{input}; file) {
-        ok = decode_stream(file, input, options);
+        ok = decode_input(file, input, options);
     }
     std::cout.flush();
     if (!ok) {
