@@ -74,7 +74,9 @@ std::optional<LogPlay> parse_log_uri(std::string_view text, std::string* error) 
 
 namespace {
 
-struct NoOptions final : SourceOptions {};
+struct LogOptions final : SourceOptions {
+    bool own_key_by_address = false;
+};
 
 class LogKind final : public SourceKind {
 public:
@@ -85,14 +87,22 @@ public:
         std::string why;
         return parse_log_uri(uri, &why) ? std::string{} : why;
     }
+    /// candump: `own_key_by_address` (default false): each sender on the bus its own ship,
+    /// OWN_KEY/ADDRESS, where one bus carries several (a simulator's, say). file: none.
     [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
-        config::TableReader* /*table: no keys of its own*/) const override {
-        return std::make_shared<NoOptions>();
+        config::TableReader* table) const override {
+        auto o = std::make_shared<LogOptions>();
+        if (table != nullptr && scheme_ == "candump") {
+            table->flag("own_key_by_address", o->own_key_by_address);
+        }
+        return o;
     }
-    [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions&,
+    [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
                                                SourceContext context) const override {
+        const auto* o = dynamic_cast<const LogOptions*>(&options);
         return std::make_unique<LogSource>(uri, std::move(context.executor),
-                                           std::move(context.sink), std::move(context.clock));
+                                           std::move(context.sink), std::move(context.clock),
+                                           o != nullptr && o->own_key_by_address);
     }
 
 private:
@@ -129,8 +139,9 @@ const SourceKind& file_source_kind() {
 }
 
 LogSource::LogSource(std::string uri, asio::any_io_executor executor, ObservationSink sink,
-                     Clock clock)
+                     Clock clock, bool own_key_by_address)
     : uri_(std::move(uri)),
+      own_key_by_address_(own_key_by_address),
       play_(parse_log_uri(uri_, nullptr).value_or(LogPlay{})),
       timer_(executor),
       sink_(std::move(sink)),
@@ -206,7 +217,13 @@ bool LogSource::prepare() {
             const codec::candump::Line& l = **parsed;
             p.stamp = l.time_s;
             if (l.time_s) last_stamp_ = *l.time_s;
-            p.results.push_back(n2k_.decode_frame(l.frame, last_stamp_));
+            auto r = n2k_.decode_frame(l.frame, last_stamp_);
+            // The sender's address names its own ship (the tracker's OWN_KEY/SOURCE).
+            if (own_key_by_address_ && r && *r && (*r)->identity == codec::Identity::own_ship &&
+                (*r)->can_source) {
+                (*r)->tag_source = std::to_string(*(*r)->can_source);
+            }
+            p.results.push_back(std::move(r));
         }
     } else {
         const std::string_view line = without_log_suffix(line_);

@@ -58,7 +58,9 @@ struct LogPlay {
 
 class LogSource final : public Source {
 public:
-    LogSource(std::string uri, asio::any_io_executor executor, ObservationSink sink, Clock clock);
+    /// `own_key_by_address`: a candump log's own-ship PGNs keyed by their sender's address.
+    LogSource(std::string uri, asio::any_io_executor executor, ObservationSink sink, Clock clock,
+              bool own_key_by_address = false);
     ~LogSource() override;
 
     /// Opens the file (an error if it cannot be read) and starts playing it.
@@ -95,6 +97,7 @@ private:
     void rewind();
 
     std::string uri_;
+    bool own_key_by_address_ = false;
     LogPlay play_;
     asio::steady_timer timer_;
     ObservationSink sink_;

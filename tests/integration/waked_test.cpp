@@ -1230,13 +1230,13 @@ struct LogWaked {
     }
 };
 
-std::unique_ptr<LogWaked> start_log(const std::string& uri) {
+std::unique_ptr<LogWaked> start_log(const std::string& uri, const std::string& extra_config = {}) {
     auto w = std::make_unique<LogWaked>();
     w->dir = fs::temp_directory_path() /
              ("waked-candump-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
     fs::create_directories(w->dir);
-    std::ofstream{w->dir / "waked.toml"}
-        << "log_interval_s = 0.5\n[origin]\nlat = 46.0\nlon = -1.3\n";
+    std::ofstream{w->dir / "waked.toml"} << "log_interval_s = 0.5\n"
+                                         << extra_config << "\n[origin]\nlat = 46.0\nlon = -1.3\n";
     w->proc = std::make_unique<Process>(
         std::vector<std::string>{waked_bin, "--config", (w->dir / "waked.toml").string(),
                                  "--source", uri, "--stream", "tcp://127.0.0.1:0", "--metrics",
@@ -1303,6 +1303,26 @@ TEST(WakedCandump, AnNmea2000LogGivesTheOwnShipAndTheAisFleet) {
     EXPECT_GT(metric(body, "wake_sentences_total{" + label + ",sentence=\"127250\"}"), 0.0);
     // The bus's other PGNs (ISO requests, proprietary, engine, ...) are counted, not decoded.
     EXPECT_GT(metric(body, "wake_rejects_total{" + label + ",reason=\"unsupported_pgn\"}"), 0.0);
+}
+
+TEST(WakedCandump, EachSenderIsAnOwnShipOfItsOwnWhenAsked) {
+    // canboat's bus: heading and rate of turn from address 204, position and course from 43,
+    // speed through water from 116 (0x74).
+    const std::string uri = "candump:" + canboat_sample3 + "?speed=20&loop=i";
+    const auto w = start_log(
+        uri, "sources = [\"" + uri + "\"]\n[source.\"" + uri + "\"]\nown_key_by_address = true\n");
+    ASSERT_NE(w->stream_port, 0);
+    Client client{w->stream_port};
+    const auto fleet = client.until(
+        [](const auto& fs) {
+            return find(fs, "own/204") != nullptr && find(fs, "own/43") != nullptr &&
+                   find(fs, "own/116") != nullptr && find(fs, "229569000") != nullptr;
+        },
+        10s);
+    ASSERT_TRUE(fleet.has_value());
+    EXPECT_EQ(find(*fleet, "own"), nullptr);
+    EXPECT_TRUE(find(*fleet, "own/43")->has_lat_deg());
+    EXPECT_NEAR(find(*fleet, "own/43")->lat_deg(), 46.0008433, 1e-3);
 }
 
 TEST(WakedCandump, TheEndOfTheLogStopsTheSourceAndNotTheDaemon) {
