@@ -154,13 +154,8 @@ Result<std::optional<Line>> parse_line(std::string_view text) {
     if (text.front() == '<') {  // the old form: <0x18eeff01> [8] 05 a0 ...
         const std::string_view id = word(rest);
         if (id.size() < 5 || id.substr(0, 3) != "<0x" || id.back() != '>') return Error::bad_frame;
-        const std::string_view digits = id.substr(3, id.size() - 4);
-        const auto v = hex_number(digits);
-        if (!v) return Error::bad_frame;
-        // Printed with 8 digits when extended, 3 when standard.
-        if (!set_id(digits.size() == 8 ? digits : digits.size() == 3 ? digits : "x", line.frame)) {
-            return Error::bad_frame;
-        }
+        // Printed with 8 digits when extended, 3 when standard, as the log form.
+        if (!set_id(id.substr(3, id.size() - 4), line.frame)) return Error::bad_frame;
         if (!spaced(rest, line.frame)) return Error::bad_frame;
         return std::optional<Line>{std::move(line)};
     }

@@ -97,4 +97,22 @@ private:
     return -1;
 }
 
+/// A logged line without what the log added after the sentence's `*hh`: trailing blanks and
+/// line ends, and whatever follows the checksum, such as the receiving station's metadata of
+/// USCG NAIS logs (`…,0*5D,s28089,d-103,T39.44,…`), which gpsd ignores too. What the sender
+/// sent is left for frame() to judge. (The last `*` of the line is the sentence's: NMEA 0183
+/// reserves it, and a tag block's comes before.)
+[[nodiscard]] constexpr std::string_view without_log_suffix(std::string_view line) noexcept {
+    while (!line.empty() && (line.back() == '\r' || line.back() == '\n' || line.back() == ' ' ||
+                             line.back() == '\t')) {
+        line.remove_suffix(1);
+    }
+    const std::size_t star = line.rfind('*');
+    if (star != std::string_view::npos && star + 3 < line.size() &&
+        hex_value(line[star + 1]) >= 0 && hex_value(line[star + 2]) >= 0) {
+        line = line.substr(0, star + 3);
+    }
+    return line;
+}
+
 }  // namespace wake::codec::nmea

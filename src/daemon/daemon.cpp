@@ -217,10 +217,7 @@ void Daemon::schedule_tick() {
         const double late_s = std::max(
             0.0,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - next_tick_).count());
-        delay_seconds_sum_ += late_s;
-        std::size_t b = 0;
-        while (b < tick_buckets_s.size() && late_s > tick_buckets_s[b]) ++b;
-        ++delay_histogram_[b];
+        delay_histogram_.add(late_s);
         tick();
         next_tick_ += period_;
         const auto now = std::chrono::steady_clock::now();
@@ -359,11 +356,7 @@ void Daemon::tick() {
     if (!taken_queued_at_.empty()) {
         const auto published = std::chrono::steady_clock::now();
         for (const auto queued : taken_queued_at_) {
-            const double s = std::chrono::duration<double>(published - queued).count();
-            latency_seconds_sum_ += s;
-            std::size_t b = 0;
-            while (b < latency_buckets_s.size() && s > latency_buckets_s[b]) ++b;
-            ++latency_histogram_[b];
+            latency_histogram_.add(std::chrono::duration<double>(published - queued).count());
         }
     }
     // The daemon's own view takes births every tick, and live sets when it starts or lost some.
@@ -412,11 +405,7 @@ void Daemon::tick() {
     phase_done(TickPhase::encode);
     const auto t1 = std::chrono::steady_clock::now();
     last_tick_work_ = t1 - work_t0;
-    const double seconds = std::chrono::duration<double>(t1 - t0).count();
-    tick_seconds_sum_ += seconds;
-    std::size_t b = 0;
-    while (b < tick_buckets_s.size() && seconds > tick_buckets_s[b]) ++b;
-    ++tick_histogram_[b];
+    tick_histogram_.add(std::chrono::duration<double>(t1 - t0).count());
 }
 
 void Daemon::log_summaries() {
@@ -424,7 +413,7 @@ void Daemon::log_summaries() {
     states_logged_.resize(sources_.size(), {ingest::SourceState::live, {}});
     for (std::size_t i = 0; i < sources_.size(); ++i) {
         std::pair<ingest::SourceState, std::string> now{sources_[i]->state(),
-                                                         sources_[i]->state_reason()};
+                                                        sources_[i]->state_reason()};
         if (now == states_logged_[i]) continue;
         const std::string why = now.second.empty() ? "" : ": " + now.second;
         if (now.first == ingest::SourceState::failed) {
@@ -654,8 +643,8 @@ std::string Daemon::metrics_text() const {
         }
     }
     const auto histogram = [&](const std::string& name, const char* help,
-                               std::span<const double> bounds,
-                               std::span<const std::uint64_t> counts, double sum) {
+                               std::span<const double> bounds, const auto& h) {
+        const std::span<const std::uint64_t> counts = h.counts;
         m.family(name, "histogram", help);
         std::uint64_t cumulative = 0;
         for (std::size_t b = 0; b < bounds.size(); ++b) {
@@ -667,18 +656,18 @@ std::string Daemon::metrics_text() const {
         }
         cumulative += counts.back();
         m.sample(name + "_bucket", static_cast<double>(cumulative), "le=\"+Inf\"");
-        m.sample(name + "_sum", sum);
+        m.sample(name + "_sum", h.sum);
         m.sample(name + "_count", static_cast<double>(cumulative));
     };
     histogram("wake_tick_duration_seconds", "Time spent in one simulation tick", tick_buckets_s,
-              tick_histogram_, tick_seconds_sum_);
+              tick_histogram_);
     histogram("wake_tick_start_delay_seconds",
               "How late each simulation tick began after its scheduled time", tick_buckets_s,
-              delay_histogram_, delay_seconds_sum_);
+              delay_histogram_);
     histogram("wake_observation_to_stream_seconds",
               "From an observation's arrival (received, decoded and queued by its source) to the "
               "FleetState of the tick that took it, handed to the stream",
-              latency_buckets_s, latency_histogram_, latency_seconds_sum_);
+              latency_buckets_s, latency_histogram_);
     m.family("wake_frames_built_total", "counter",
              "Full frames built for frames clients, each over one tick or more");
     m.sample("wake_frames_built_total", static_cast<double>(frames_built_));

@@ -20,8 +20,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <utility>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <asio/io_context.hpp>
@@ -55,6 +55,20 @@ inline constexpr std::array<double, 12> tick_buckets_s = {
 inline constexpr std::array<double, 17> latency_buckets_s = {
     0.001, 0.002, 0.004, 0.008, 0.012, 0.016, 0.017, 0.018, 0.019,
     0.020, 0.025, 0.033, 0.050, 0.100, 0.250, 1.0,   5.0};
+
+/// Counts by upper bound (`Bounds` in seconds, ascending), and their sum, for a metrics
+/// histogram: the last count is past the last bound (+Inf).
+template <const auto& Bounds>
+struct Histogram {
+    std::array<std::uint64_t, Bounds.size() + 1> counts{};
+    double sum = 0.0;
+    void add(double s) noexcept {
+        sum += s;
+        std::size_t b = 0;
+        while (b < Bounds.size() && s > Bounds[b]) ++b;
+        ++counts[b];
+    }
+};
 
 /// The parts of a tick, in order, timed for /metrics (wake_tick_phase_seconds_total).
 enum class TickPhase : std::uint8_t { ingest, fleet_state, emit, gather, encode };
@@ -120,7 +134,7 @@ private:
     std::vector<ingest::ObservationQueue*> queue_order_;  // queues_, for drain_in_order
     std::vector<std::unique_ptr<ingest::Source>> sources_;
     std::vector<track::SourceInfo> source_info_;
-    std::vector<std::uint64_t> rejects_logged_;      // per source, at the last summary
+    std::vector<std::uint64_t> rejects_logged_;  // per source, at the last summary
     std::vector<std::pair<ingest::SourceState, std::string>> states_logged_;  // likewise
     std::vector<std::uint64_t> queue_drops_logged_;  // per source, at the last summary
     // The simulation time for the receive threads' clocks (AIS reassembly timeouts), stored
@@ -149,16 +163,13 @@ private:
     std::uint64_t removed_seen_ = 0;  // fleet_.removed_vessels() at the last prune
     std::vector<const track::TrackedVessel*> tracked_;    // the tracker's entry per fleet vessel
     std::uint64_t tracked_revision_ = ~std::uint64_t{0};  // fleet_.roster_revision() then
-    std::array<std::uint64_t, tick_buckets_s.size() + 1> tick_histogram_{};
+    Histogram<tick_buckets_s> tick_histogram_;            // wake_tick_duration_seconds
     // How late each tick began after its time (wake_tick_start_delay_seconds).
-    std::array<std::uint64_t, tick_buckets_s.size() + 1> delay_histogram_{};
-    double delay_seconds_sum_ = 0.0;
+    Histogram<tick_buckets_s> delay_histogram_;
     // When each observation the tick took was queued, and how long each took from there to its
     // FleetState (wake_observation_to_stream_seconds).
     std::vector<std::chrono::steady_clock::time_point> taken_queued_at_;
-    std::array<std::uint64_t, latency_buckets_s.size() + 1> latency_histogram_{};
-    double latency_seconds_sum_ = 0.0;
-    double tick_seconds_sum_ = 0.0;
+    Histogram<latency_buckets_s> latency_histogram_;
     std::array<double, tick_phase_count> phase_seconds_{};
     std::uint64_t reloads_ = 0;
     bool stopping_ = false;

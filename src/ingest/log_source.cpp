@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <limits>
+#include <memory>
 
 #include <asio/post.hpp>
 
@@ -110,22 +111,6 @@ private:
     std::string_view form_;
 };
 
-/// The sentence without what a log appended after its checksum: trailing blanks, and the
-/// receiving station's metadata of USCG NAIS logs (`…,0*5D,s28089,d-103,T39.44,…`), which
-/// gpsd ignores too.
-std::string_view without_log_suffix(std::string_view line) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) {
-        line.remove_suffix(1);
-    }
-    const std::size_t star = line.rfind('*');
-    if (star != std::string_view::npos && star + 3 < line.size() &&
-        codec::nmea::hex_value(line[star + 1]) >= 0 &&
-        codec::nmea::hex_value(line[star + 2]) >= 0 && line[star + 3] == ',') {
-        line = line.substr(0, star + 3);
-    }
-    return line;
-}
-
 }  // namespace
 
 const SourceKind& candump_source_kind() {
@@ -145,8 +130,7 @@ LogSource::LogSource(std::string uri, asio::any_io_executor executor, Observatio
       play_(parse_log_uri(uri_, nullptr).value_or(LogPlay{})),
       timer_(executor),
       sink_(std::move(sink)),
-      clock_(std::move(clock)),
-      nmea_(std::make_unique<codec::Decoder>()) {}
+      clock_(std::move(clock)) {}
 
 LogSource::~LogSource() {
     stop();
@@ -206,44 +190,41 @@ void LogSource::rewind() {
 }
 
 bool LogSource::prepare() {
-    Pending p;
-    p.bytes = line_.size();
     if (play_.format == LogFormat::candump) {
         auto parsed = codec::candump::parse_line(line_);
         if (parsed && !*parsed) return false;  // blank, comment, header
         if (!parsed) {
-            p.results.emplace_back(parsed.error());
-        } else {
-            const codec::candump::Line& l = **parsed;
-            p.stamp = l.time_s;
-            if (l.time_s) last_stamp_ = *l.time_s;
-            auto r = n2k_.decode_frame(l.frame, last_stamp_);
-            // The sender's address names its own ship (the tracker's OWN_KEY/SOURCE).
-            if (own_key_by_address_ && r && *r && (*r)->identity == codec::Identity::own_ship &&
-                (*r)->can_source) {
-                (*r)->tag_source = std::to_string(*(*r)->can_source);
-            }
-            p.results.push_back(std::move(r));
+            pending_.emplace(Pending{std::nullopt, parsed.error(), line_.size()});
+            return true;
         }
-    } else {
-        const std::string_view line = without_log_suffix(line_);
-        const auto first = line.find_first_not_of(" \t");
-        if (first == std::string_view::npos || line[first] == '#') return false;
-        auto r = nmea_->decode_line(line.substr(first), last_stamp_);
-        if (play_.rate) {
-            p.stamp = static_cast<double>(lines_this_play_) / *play_.rate;
-        } else if (r && *r && (*r)->utc_time_s_of_day) {
-            // The time of day, unwrapped across midnight (a jump back of over 12 h).
-            const double t = *(*r)->utc_time_s_of_day;
-            if (last_day_s_ && t < *last_day_s_ - 43200.0) day_offset_s_ += 86400.0;
-            last_day_s_ = t;
-            p.stamp = t + day_offset_s_;
+        const codec::candump::Line& l = **parsed;
+        if (l.time_s) last_stamp_ = *l.time_s;
+        auto r = n2k_.decode_frame(l.frame, last_stamp_);
+        // The sender's address names its own ship (the tracker's OWN_KEY/SOURCE).
+        if (own_key_by_address_ && r && *r && (*r)->identity == codec::Identity::own_ship &&
+            (*r)->can_source) {
+            (*r)->tag_source = std::to_string(*(*r)->can_source);
         }
-        if (p.stamp) last_stamp_ = *p.stamp;
-        p.results.push_back(std::move(r));
-        counters_.set_ais(nmea_->ais_stats());
+        pending_.emplace(Pending{l.time_s, std::move(r), line_.size()});
+        return true;
     }
-    pending_ = std::move(p);
+    const std::string_view line = codec::nmea::without_log_suffix(line_);
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos || line[first] == '#') return false;
+    auto r = nmea_.decode_line(line.substr(first), last_stamp_);
+    counters_.set_ais(nmea_.ais_stats());
+    std::optional<double> stamp;
+    if (play_.rate) {
+        stamp = static_cast<double>(lines_this_play_) / *play_.rate;
+    } else if (r && *r && (*r)->utc_time_s_of_day) {
+        // The time of day, unwrapped across midnight (a jump back of over 12 h).
+        const double t = *(*r)->utc_time_s_of_day;
+        if (last_day_s_ && t < *last_day_s_ - 43200.0) day_offset_s_ += 86400.0;
+        last_day_s_ = t;
+        stamp = t + day_offset_s_;
+    }
+    if (stamp) last_stamp_ = *stamp;
+    pending_.emplace(Pending{stamp, std::move(r), line_.size()});
     return true;
 }
 
@@ -253,17 +234,15 @@ void LogSource::deliver() {
     ++lines_this_play_;
     const double now = clock_();
     counters_.add_datagram(p.bytes);
-    for (auto& r : p.results) {
-        if (!r) {
-            counters_.add_reject(r.error());
-        } else if (!*r) {
-            counters_.add_fragment();  // a fast packet or an AIS message waiting for more
-        } else {
-            counters_.add_observation((*r)->sentence);
-            sink_(std::move(**r), now);
-        }
-        counters_.add_line();
+    if (!p.result) {
+        counters_.add_reject(p.result.error());
+    } else if (!*p.result) {
+        counters_.add_fragment();  // a fast packet or an AIS message waiting for more
+    } else {
+        counters_.add_observation((*p.result)->sentence);
+        sink_(std::move(**p.result), now);
     }
+    counters_.add_line();
 }
 
 void LogSource::step() {
@@ -294,14 +273,14 @@ void LogSource::step() {
                 continue;
             }
             if (r == Read::too_long) {
-                ++lines_this_play_;
-                counters_.add_datagram(max_line_bytes);
-                counters_.add_reject(play_.format == LogFormat::candump ? codec::Error::bad_frame
-                                                                        : codec::Error::too_long);
-                counters_.add_line();
+                pending_.emplace(Pending{std::nullopt,
+                                         play_.format == LogFormat::candump
+                                             ? codec::Error::bad_frame
+                                             : codec::Error::too_long,
+                                         max_line_bytes});
+            } else if (!prepare()) {
                 continue;
             }
-            if (!prepare()) continue;
         }
         if (pending_->stamp && play_.speed) {
             const double t = *pending_->stamp;

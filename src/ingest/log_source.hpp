@@ -27,11 +27,9 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
-#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "codec/decoder.hpp"
 #include "codec/n2k.hpp"
@@ -84,8 +82,8 @@ private:
     /// One line's outcomes, decoded, with when the log says it came (seconds of the log's own
     /// clock), waiting for that time.
     struct Pending {
-        std::optional<double> stamp;
-        std::vector<codec::Result<std::optional<codec::Observation>>> results;
+        std::optional<double> stamp;  ///< none: at once
+        codec::Result<std::optional<codec::Observation>> result;
         std::size_t bytes = 0;
     };
     Read read_line();
@@ -104,7 +102,7 @@ private:
     Clock clock_;
     std::ifstream in_;
     codec::n2k::Decoder n2k_;
-    std::unique_ptr<codec::Decoder> nmea_;
+    codec::Decoder nmea_;
     std::atomic<SourceState> state_{SourceState::stopped};
     mutable std::mutex reason_mutex_;
     std::string reason_;

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "codec/candump.hpp"
@@ -79,17 +80,21 @@ std::vector<Ours> decode_ours(const std::string& path) {
     return out;
 }
 
-std::vector<Json> decode_canboat(const std::string& path) {
-    std::vector<Json> out;
-    const std::string command =
-        std::string{"'"} + WAKE_CANBOATJS_ANALYZER + "' < '" + path + "' 2>/dev/null";
+/// What `command` prints on stdout, and its exit status (-1 if it could not run).
+std::pair<std::string, int> run(const std::string& command) {
     FILE* p = ::popen(command.c_str(), "r");
-    if (p == nullptr) return out;
+    if (p == nullptr) return {{}, -1};
     std::string text;
     std::array<char, 65536> buf{};
     std::size_t n = 0;
     while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) text.append(buf.data(), n);
-    ::pclose(p);
+    return {std::move(text), ::pclose(p)};
+}
+
+std::vector<Json> decode_canboat(const std::string& path) {
+    std::vector<Json> out;
+    const std::string text =
+        run(std::string{"'"} + WAKE_CANBOATJS_ANALYZER + "' < '" + path + "' 2>/dev/null").first;
     std::istringstream lines{text};
     std::string line;
     while (std::getline(lines, line)) {
@@ -339,13 +344,8 @@ TEST_P(CanboatConformance, WakeDecodePrintsCanboatsFieldsForTheDecodedPgns) {
     const std::vector<Json> theirs = decode_canboat(path);
     std::vector<Json> ours;
     {
-        FILE* p = ::popen((std::string{"'"} + WAKE_DECODE_BIN + "' '" + path + "'").c_str(), "r");
-        ASSERT_NE(p, nullptr);
-        std::string text;
-        std::array<char, 65536> buf{};
-        std::size_t n = 0;
-        while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) text.append(buf.data(), n);
-        ASSERT_EQ(::pclose(p), 0);
+        const auto [text, status] = run(std::string{"'"} + WAKE_DECODE_BIN + "' '" + path + "'");
+        ASSERT_EQ(status, 0);
         std::istringstream lines{text};
         for (std::string line; std::getline(lines, line);) {
             Json j = Json::parse(line, nullptr, false);

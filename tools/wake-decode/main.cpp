@@ -46,17 +46,6 @@ std::string_view trim_end(std::string_view s) {
     return s;
 }
 
-/// The sentence up to its checksum, without what a log appended after it (see the top).
-std::string_view drop_log_suffix(std::string_view sentence) {
-    const std::size_t star = sentence.find('*');
-    if (star != std::string_view::npos && star + 3 < sentence.size() &&
-        codec::nmea::hex_value(sentence[star + 1]) >= 0 &&
-        codec::nmea::hex_value(sentence[star + 2]) >= 0) {
-        sentence = sentence.substr(0, star + 3);
-    }
-    return sentence;
-}
-
 /// Decodes every line of `in`; false when reading failed (not at a clean end of input).
 bool decode_stream(std::istream& in, const std::string& device,
                    const codec::nmea::ParseOptions& options, std::vector<std::string> pending) {
@@ -84,7 +73,7 @@ bool decode_stream(std::istream& in, const std::string& device,
             fail(tagged.error());
             continue;
         }
-        const std::string_view sentence = drop_log_suffix(tagged->sentence);
+        const std::string_view sentence = codec::nmea::without_log_suffix(tagged->sentence);
         if (!sentence.empty() && sentence[0] == '!') {
             const auto decoded = ais.push(sentence, 0.0);
             if (!decoded) {
