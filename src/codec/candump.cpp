@@ -88,6 +88,7 @@ bool compact(std::string_view w, n2k::CanFrame& f) noexcept {
         f.fd = true;
         max = 64;
         if (data.size() < 2 || hex(data[1]) < 0) return false;
+        f.fd_flags = static_cast<std::uint8_t>(hex(data[1]));
         data.remove_prefix(2);
     } else if (!data.empty() && (data.front() == 'R' || data.front() == 'r')) {
         f.rtr = true;
@@ -206,7 +207,10 @@ std::string format_log_line(double time_s, std::string_view interface, const n2k
         if (f.length > 0 && f.length <= 8) out.push_back(digits[f.length]);
         return out;
     }
-    if (f.fd) out += "#0";
+    if (f.fd) {
+        out.push_back('#');
+        out.push_back(digits[f.fd_flags & 0xFU]);
+    }
     for (std::size_t i = 0; i < f.length; ++i) {
         out.push_back(digits[f.data[i] >> 4]);
         out.push_back(digits[f.data[i] & 0xFU]);

@@ -2,6 +2,8 @@
 # I/O on receive threads of their own, decoding through wake::codec, counters, and the queues
 # that carry observations to the tick.
 add_library(wake_ingest
+    can_socket.cpp
+    can_source.cpp
     log_source.cpp
     observation_queue.cpp
     receive_thread.cpp

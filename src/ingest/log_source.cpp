@@ -200,11 +200,7 @@ bool LogSource::prepare() {
         const codec::candump::Line& l = **parsed;
         if (l.time_s) last_stamp_ = *l.time_s;
         auto r = n2k_.decode_frame(l.frame, last_stamp_);
-        // The sender's address names its own ship (the tracker's OWN_KEY/SOURCE).
-        if (own_key_by_address_ && r && *r && (*r)->identity == codec::Identity::own_ship &&
-            (*r)->can_source) {
-            (*r)->tag_source = std::to_string(*(*r)->can_source);
-        }
+        if (own_key_by_address_ && r && *r) key_own_ship_by_address(**r);
         pending_.emplace(Pending{l.time_s, std::move(r), line_.size()});
         return true;
     }

@@ -35,4 +35,10 @@ SourceStats SourceCounters::snapshot() const {
     return s;
 }
 
+void key_own_ship_by_address(codec::Observation& observation) {
+    if (observation.identity == codec::Identity::own_ship && observation.can_source) {
+        observation.tag_source = std::to_string(*observation.can_source);
+    }
+}
+
 }  // namespace wake::ingest

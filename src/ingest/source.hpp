@@ -130,6 +130,10 @@ private:
     std::map<std::string, Counter, std::less<>> by_sentence_;
 };
 
+/// An NMEA 2000 own-ship observation keyed by its sender's address (the tracker's
+/// OWN_KEY/SOURCE), for buses that carry several ships (`own_key_by_address`).
+void key_own_ship_by_address(codec::Observation& observation);
+
 /// Receives every decoded observation of a source with its arrival time, on the source's
 /// thread.
 using ObservationSink = std::function<void(codec::Observation&&, double time_s)>;

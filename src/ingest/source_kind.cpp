@@ -3,6 +3,7 @@
 
 #include <array>
 
+#include "ingest/can_source.hpp"
 #include "ingest/log_source.hpp"
 #include "ingest/udp_source.hpp"
 #include "uri/uri.hpp"
@@ -10,8 +11,8 @@
 namespace wake::ingest {
 
 std::span<const SourceKind* const> source_kinds() {
-    static const std::array<const SourceKind*, 3> kinds = {
-        &udp_source_kind(), &candump_source_kind(), &file_source_kind()};
+    static const std::array<const SourceKind*, 4> kinds = {
+        &udp_source_kind(), &can_source_kind(), &candump_source_kind(), &file_source_kind()};
     return kinds;
 }
 

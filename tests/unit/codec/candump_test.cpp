@@ -40,6 +40,7 @@ TEST(Candump, ReadsTheLogForm) {
     EXPECT_EQ(parsed("(0.5) vcan0 09F80101#").frame.length, 0);
     const Line fd = parsed("(0.5) vcan0 09F80101##1" + std::string(24, 'A'));
     EXPECT_TRUE(fd.frame.fd);
+    EXPECT_EQ(fd.frame.fd_flags, 1);  // bit rate switch
     EXPECT_EQ(fd.frame.length, 12);
     const Line err = parsed("(0.5) vcan0 20000080#0000000000000000");
     EXPECT_TRUE(err.frame.error);
@@ -88,7 +89,8 @@ TEST(Candump, SkipsCommentsAndHeadersAndRejectsWhatIsNotAFrame) {
 TEST(Candump, WritesWhatItReadsBack) {
     for (const char* text :
          {"(1502984866.421964) slcan0 09F112CC#FF725AFF7FFF7FFD", "(0000000001.000000) vcan0 123#R",
-          "(0000000002.500000) vcan0 7FF#", "(0000000003.000001) vcan0 20000080#0102"}) {
+          "(0000000002.500000) vcan0 7FF#", "(0000000003.000001) vcan0 20000080#0102",
+          "(0000000004.000000) vcan0 123##3" "00112233445566778899AABB"}) {
         const Line l = parsed(text);
         EXPECT_EQ(parse_line(format_log_line(*l.time_s, l.interface, l.frame))->value().frame.id,
                   l.frame.id);
