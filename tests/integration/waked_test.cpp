@@ -538,7 +538,7 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
          ":4: source.\"udp://127.0.0.1:0\".baud: unknown key\n"},
         {"sources = [\n  \"udp://127.0.0.1:0\",\n  \"serial:/dev/ttyUSB0\",\n]\n",
          ":3: sources: \"serial:/dev/ttyUSB0\": unsupported scheme 'serial' (sources are "
-         "udp://HOST:PORT, candump:PATH[?speed=X|max][&loop=N|i], "
+         "udp://HOST:PORT, can://IFNAME, candump:PATH[?speed=X|max][&loop=N|i], "
          "file:PATH[?speed=X|max][&rate=N][&loop=N|i])\n"},
         {"sources = [\"udp://127.0.0.1\"]\n",
          ":1: sources: \"udp://127.0.0.1\": missing :PORT after the host\n"},
@@ -563,7 +563,7 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
     const std::string text{std::istreambuf_iterator<char>{err}, {}};
     EXPECT_EQ(
         text,
-        "--source: can0: expected a URI (udp://HOST:PORT, "
+        "--source: can0: expected a URI (udp://HOST:PORT, can://IFNAME, "
         "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i])\n");
     fs::remove_all(dir);
 }

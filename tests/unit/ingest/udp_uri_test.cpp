@@ -67,12 +67,13 @@ TEST(SourceKinds, FindTheKindByItsSchemeAndCheckTheUri) {
     EXPECT_EQ(find_source_kind("tcp://127.0.0.1:1", &why), nullptr);
     EXPECT_EQ(
         why,
-        "unsupported scheme 'tcp' (sources are udp://HOST:PORT, "
+        "unsupported scheme 'tcp' (sources are udp://HOST:PORT, can://IFNAME, "
         "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i])");
     EXPECT_EQ(find_source_kind("127.0.0.1:10110", &why), nullptr);
-    EXPECT_EQ(why,
-              "expected a URI (udp://HOST:PORT, candump:PATH[?speed=X|max][&loop=N|i], "
-              "file:PATH[?speed=X|max][&rate=N][&loop=N|i])");
+    EXPECT_EQ(
+        why,
+        "expected a URI (udp://HOST:PORT, can://IFNAME, candump:PATH[?speed=X|max][&loop=N|i], "
+        "file:PATH[?speed=X|max][&rate=N][&loop=N|i])");
     // Its defaults, without a table.
     const auto options = udp->read_options(nullptr);
     ASSERT_NE(options, nullptr);
