@@ -63,6 +63,7 @@ add_subdirectory(tools/wake-snapshot)
 add_subdirectory(tools/wake-tap)
 add_subdirectory(tools/wake-bridge-sim)
 add_subdirectory(tools/wake-decode)
+add_subdirectory(tools/wake-replay)
 
 # The client libraries' promise, held at configure time once every target exists: nothing
 # they link, directly or through another target's link interface, is the server, the model or

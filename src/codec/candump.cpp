@@ -179,6 +179,12 @@ Result<std::optional<Line>> parse_line(std::string_view text) {
 }
 
 std::string format_log_line(double time_s, std::string_view interface, const n2k::CanFrame& f) {
+    return format_log_line_us(static_cast<std::uint64_t>(std::llround(std::max(time_s, 0.0) * 1e6)),
+                              interface, f);
+}
+
+std::string format_log_line_us(std::uint64_t micros, std::string_view interface,
+                               const n2k::CanFrame& f) {
     static constexpr char digits[] = "0123456789ABCDEF";
     const auto decimal = [](std::string& out, std::uint64_t v, int width) {
         char buf[24];
@@ -191,7 +197,6 @@ std::string format_log_line(double time_s, std::string_view interface, const n2k
         while (n > 0) out.push_back(buf[--n]);
     };
     // `(%010lu.%06lu)`, as candump -l writes its stamps.
-    const auto micros = static_cast<std::uint64_t>(std::llround(std::max(time_s, 0.0) * 1e6));
     std::string out = "(";
     decimal(out, micros / 1000000U, 10);
     out.push_back('.');

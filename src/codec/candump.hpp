@@ -12,6 +12,7 @@
 // lines, `#` comments and the `interface = …` header of the old form are skipped. Pure.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,6 +35,10 @@ struct Line {
 /// The line `candump -l` would write for `frame` (canplayer reads it back).
 [[nodiscard]] std::string format_log_line(double time_s, std::string_view interface,
                                           const n2k::CanFrame& frame);
+/// The same with the stamp in whole microseconds, as the kernel's receive stamp truncated to
+/// them is what candump prints (a double of today's Unix time is not exact to the microsecond).
+[[nodiscard]] std::string format_log_line_us(std::uint64_t micros, std::string_view interface,
+                                             const n2k::CanFrame& frame);
 
 /// Whether `text` (the start of a file) looks like candump output in any of its forms: its
 /// first line that is not blank or a comment parses as a frame.

@@ -4,6 +4,7 @@
 add_library(wake_ingest
     can_socket.cpp
     can_source.cpp
+    log_pacer.cpp
     log_source.cpp
     observation_queue.cpp
     receive_thread.cpp

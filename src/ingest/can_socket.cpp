@@ -169,6 +169,7 @@ std::error_code Socket::receive(Received& out) {
     }
     from_kernel(k, n == static_cast<ssize_t>(CANFD_MTU), out.frame);
     out.kernel_time_s = 0.0;
+    out.kernel_time_us = 0;
     out.dropped = 0;
     for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
         if (c->cmsg_level != SOL_SOCKET) continue;
@@ -177,6 +178,8 @@ std::error_code Socket::receive(Received& out) {
             std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
             out.kernel_time_s =
                 static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+            out.kernel_time_us = static_cast<std::uint64_t>(ts.tv_sec) * 1000000U +
+                                 static_cast<std::uint64_t>(ts.tv_nsec) / 1000U;
         } else if (c->cmsg_type == SO_RXQ_OVFL) {
             std::uint32_t count = 0;
             std::memcpy(&count, CMSG_DATA(c), sizeof count);

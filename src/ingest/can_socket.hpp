@@ -46,6 +46,8 @@ struct Received {
     codec::n2k::CanFrame frame;
     /// When the kernel took it in, seconds of CLOCK_REALTIME; 0 when it gave no stamp.
     double kernel_time_s = 0.0;
+    /// The same stamp in whole microseconds (as candump prints it); 0 without a stamp.
+    std::uint64_t kernel_time_us = 0;
     /// Frames the kernel dropped on this socket since the last one read (SO_RXQ_OVFL).
     std::uint32_t dropped = 0;
 };

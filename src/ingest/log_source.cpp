@@ -128,6 +128,8 @@ LogSource::LogSource(std::string uri, asio::any_io_executor executor, Observatio
     : uri_(std::move(uri)),
       own_key_by_address_(own_key_by_address),
       play_(parse_log_uri(uri_, nullptr).value_or(LogPlay{})),
+      // `rate` gives stamps in seconds already: speed=max still plays without waiting.
+      pacer_(play_.rate && play_.speed ? std::optional<double>{1.0} : play_.speed),
       timer_(executor),
       sink_(std::move(sink)),
       clock_(std::move(clock)) {}
@@ -183,9 +185,8 @@ LogSource::Read LogSource::read_line() {
 void LogSource::rewind() {
     in_.clear();
     in_.seekg(0);
-    first_stamp_.reset();
-    last_day_s_.reset();
-    day_offset_s_ = 0.0;
+    pacer_.restart();
+    day_.reset();
     lines_this_play_ = 0;
 }
 
@@ -213,11 +214,7 @@ bool LogSource::prepare() {
     if (play_.rate) {
         stamp = static_cast<double>(lines_this_play_) / *play_.rate;
     } else if (r && *r && (*r)->utc_time_s_of_day) {
-        // The time of day, unwrapped across midnight (a jump back of over 12 h).
-        const double t = *(*r)->utc_time_s_of_day;
-        if (last_day_s_ && t < *last_day_s_ - 43200.0) day_offset_s_ += 86400.0;
-        last_day_s_ = t;
-        stamp = t + day_offset_s_;
+        stamp = day_.unwrap(*(*r)->utc_time_s_of_day);
     }
     if (stamp) last_stamp_ = *stamp;
     pending_.emplace(Pending{stamp, std::move(r), line_.size()});
@@ -278,18 +275,9 @@ void LogSource::step() {
                 continue;
             }
         }
-        if (pending_->stamp && play_.speed) {
-            const double t = *pending_->stamp;
+        if (pending_->stamp && pacer_.paced()) {
             const auto now = std::chrono::steady_clock::now();
-            if (!first_stamp_) {
-                first_stamp_ = t;
-                first_played_ = now;
-            }
-            const double divisor = play_.rate ? 1.0 : *play_.speed;
-            const auto due =
-                first_played_ +
-                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                    std::chrono::duration<double>(std::max(0.0, t - *first_stamp_) / divisor));
+            const auto due = pacer_.due(*pending_->stamp, now);
             if (due > now) {
                 timer_.expires_at(due);
                 timer_.async_wait([this](const std::error_code& ec) {

@@ -33,6 +33,7 @@
 
 #include "codec/decoder.hpp"
 #include "codec/n2k.hpp"
+#include "ingest/log_pacer.hpp"
 #include "ingest/source.hpp"
 #include "ingest/source_kind.hpp"
 
@@ -97,6 +98,7 @@ private:
     std::string uri_;
     bool own_key_by_address_ = false;
     LogPlay play_;
+    LogPacer pacer_;
     asio::steady_timer timer_;
     ObservationSink sink_;
     Clock clock_;
@@ -109,13 +111,8 @@ private:
     SourceCounters counters_;
     std::uint64_t plays_done_ = 0;
     std::uint64_t lines_this_play_ = 0;  // lines with something on them
-    // This play's first stamp and when it was played; the last stamp, as the log's clock.
-    std::optional<double> first_stamp_;
-    std::chrono::steady_clock::time_point first_played_{};
-    double last_stamp_ = 0.0;
-    // file: the sentences' time of day, unwrapped across midnights.
-    std::optional<double> last_day_s_;
-    double day_offset_s_ = 0.0;
+    double last_stamp_ = 0.0;  // the last stamp, as the log's clock
+    DayUnwrapper day_;         // file: the sentences' time of day across midnights
     std::string line_;
     std::optional<Pending> pending_;
 };
