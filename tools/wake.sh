@@ -5,7 +5,9 @@
 #                         scenario from wake-bridge-sim, and write wake-tap's top view after
 #                         30 simulated seconds (and wake-snapshot's, from the model alone)
 #   tools/wake.sh test    install what is missing, build, run the whole CTest suite (which
-#                         replays every fuzz target's corpus and regressions: label `fuzz`)
+#                         replays every fuzz target's corpus and regressions: label `fuzz`;
+#                         the CAN tests, label `vcan`, in tools/vcan-vm where this kernel has
+#                         no CAN)
 #   tools/wake.sh fuzz [SECONDS]
 #                         install clang if missing, build the `fuzz` preset into build/fuzz and
 #                         run each libFuzzer target for SECONDS (default 60); new corpus
@@ -37,6 +39,9 @@ packages=(
     # software GL (llvmpipe) for pictures without a display
     libglfw3-dev libepoxy-dev libglm-dev libimgui-dev xvfb xauth libgl1-mesa-dri
     xdotool  # keys pressed as a user would, in wake-view's test
+    # The CAN tests (label vcan): can-utils (candump, canplayer) as the peer tools; where this
+    # kernel has no CAN, tools/vcan-vm boots Debian's kernel under qemu with a busybox initramfs
+    qemu-system-x86 busybox-static can-utils
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.
@@ -151,6 +156,13 @@ demo() {
 
 run_tests() {
     build
+    # The CAN tests need vcan0: in a network namespace of their own where this kernel has CAN,
+    # otherwise in tools/vcan-vm's VM, whose kernel is fetched once here rather than inside a
+    # test's time (tests/vcan/run.sh chooses).
+    if ! { unshare -n true && unshare -n sh -c 'ip link add dev vcan0 type vcan'; } 2>/dev/null; then
+        log "no CAN in this kernel: the vcan tests run in tools/vcan-vm"
+        tools/vcan-vm --prepare
+    fi
     ctest --preset release -j "$(nproc)" --timeout 600
 }
 

@@ -130,10 +130,11 @@ struct WakedProcess {
     }
 };
 
-/// Starts `waked_bin` with the configuration `config` (written as given), one UDP source,
-/// stream and metrics on ephemeral loopback ports, and waits for its readiness line.
-inline WakedProcess start_waked_with_config(const std::string& waked_bin,
-                                            const std::string& config) {
+/// Starts `waked_bin` with the configuration `config` (written as given), one source (UDP on an
+/// ephemeral loopback port unless `source` says otherwise), stream and metrics on ephemeral
+/// loopback ports, and waits for its readiness line.
+inline WakedProcess start_waked_with_config(const std::string& waked_bin, const std::string& config,
+                                            const std::string& source = "udp://127.0.0.1:0") {
     using namespace std::chrono_literals;
     WakedProcess w;
     w.dir = std::filesystem::temp_directory_path() /
@@ -142,20 +143,25 @@ inline WakedProcess start_waked_with_config(const std::string& waked_bin,
     const auto cfg = w.dir / "waked.toml";
     std::ofstream{cfg} << config;
     w.proc = std::make_unique<Process>(
-        std::vector<std::string>{waked_bin, "--config", cfg.string(), "--source",
-                                 "udp://127.0.0.1:0", "--stream", "tcp://127.0.0.1:0", "--metrics",
+        std::vector<std::string>{waked_bin, "--config", cfg.string(), "--source", source,
+                                 "--stream", "tcp://127.0.0.1:0", "--metrics",
                                  "http://127.0.0.1:0"},
         (w.dir / "stderr.log").string());
-    const auto line = w.proc->read_line(10s);
+    // Slow machines (an emulated VM runs the CAN tests) take a while to start it.
+    const auto line = w.proc->read_line(30s);
     if (!line) return w;
-    const std::regex ready{
-        R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=udp://127\.0\.0\.1:(\d+) )"
-        R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
+    const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=(\S+) )"
+                           R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
+    const std::regex udp{R"(^udp://127\.0\.0\.1:(\d+)$)"};
     std::smatch m;
     if (std::regex_match(*line, m, ready)) {
         w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
-        w.source_port = static_cast<std::uint16_t>(std::stoi(m[2]));
         w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
+        const std::string sources = m[2];
+        std::smatch p;
+        if (std::regex_match(sources, p, udp)) {
+            w.source_port = static_cast<std::uint16_t>(std::stoi(p[1]));
+        }
     }
     return w;
 }

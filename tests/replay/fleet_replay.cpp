@@ -238,6 +238,31 @@ namespace {
 /// stopped by SIGTERM. False, and result.error said, if not.
 bool take_fleet(testing::WakedProcess& w, const std::string& log_hint, ReplayResult& result);
 
+/// waked with `config` and `uri` as its only source, stream and metrics on ephemeral loopback
+/// ports; false if it printed no readiness line. `log_hint` names its stderr for messages.
+bool start_with_source(const std::string& waked_bin, const std::string& config,
+                       const std::string& uri, testing::WakedProcess& w, std::string& log_hint) {
+    w.dir = fs::temp_directory_path() /
+            ("waked-replay-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
+    fs::create_directories(w.dir);
+    std::ofstream{w.dir / "waked.toml"} << config;
+    w.proc = std::make_unique<testing::Process>(
+        std::vector<std::string>{waked_bin, "--config", (w.dir / "waked.toml").string(), "--source",
+                                 uri, "--stream", "tcp://127.0.0.1:0", "--metrics",
+                                 "http://127.0.0.1:0"},
+        (w.dir / "stderr.log").string());
+    w.keep_dir = true;  // until it has all gone right
+    log_hint = " (waked's stderr: " + (w.dir / "stderr.log").string() + ")";
+    const auto line = w.proc->read_line(30s);
+    std::smatch m;
+    const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=\S+ )"
+                           R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
+    if (!line || !std::regex_match(*line, m, ready)) return false;
+    w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
+    w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[2]));
+    return true;
+}
+
 /// waked reading the log itself: `SCHEME:LOG?speed=max` as its only source.
 ReplayResult replay_through_log_source(const std::string& waked_bin, const ReplayReference& ref) {
     ReplayResult result;
@@ -248,27 +273,11 @@ ReplayResult replay_through_log_source(const std::string& waked_bin, const Repla
     const std::string scheme = ref.feed == ReplayReference::Feed::candump ? "candump" : "file";
     const std::string uri = scheme + ":" + ref.log.string() + "?speed=max";
     testing::WakedProcess w;
-    w.dir = fs::temp_directory_path() /
-            ("waked-replay-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
-    fs::create_directories(w.dir);
-    std::ofstream{w.dir / "waked.toml"} << config_text(ref);
-    w.proc = std::make_unique<testing::Process>(
-        std::vector<std::string>{waked_bin, "--config", (w.dir / "waked.toml").string(), "--source",
-                                 uri, "--stream", "tcp://127.0.0.1:0", "--metrics",
-                                 "http://127.0.0.1:0"},
-        (w.dir / "stderr.log").string());
-    w.keep_dir = true;  // until it has all gone right
-    const std::string log_hint = " (waked's stderr: " + (w.dir / "stderr.log").string() + ")";
-    const auto line = w.proc->read_line(10s);
-    std::smatch m;
-    const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=\S+ )"
-                           R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
-    if (!line || !std::regex_match(*line, m, ready)) {
+    std::string log_hint;
+    if (!start_with_source(waked_bin, config_text(ref), uri, w, log_hint)) {
         result.error = "waked printed no readiness line" + log_hint;
         return result;
     }
-    w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
-    w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[2]));
     // The source stops at the end of the file; what it queued is tracked once its queue is
     // empty (the tick takes a queue whole, in order, between scrapes).
     const auto deadline = Clock::now() + 30s;
@@ -298,6 +307,49 @@ ReplayResult replay_through_log_source(const std::string& waked_bin, const Repla
 }
 
 }  // namespace
+
+ReplayResult replay_through_live_source(const std::string& waked_bin, const ReplayReference& ref,
+                                        const LiveSource& source) {
+    ReplayResult result;
+    testing::WakedProcess w;
+    std::string log_hint;
+    // The source's table needs it among the configuration's sources.
+    const std::string config =
+        "sources = [\"" + source.uri + "\"]\n" + config_text(ref) + source.table;
+    if (!start_with_source(waked_bin, config, source.uri, w, log_hint)) {
+        std::ifstream err{w.dir / "stderr.log"};
+        result.error = "waked printed no readiness line; it said: " +
+                       std::string{std::istreambuf_iterator<char>{err}, {}};
+        return result;
+    }
+    if (std::string why = source.play(); !why.empty()) {
+        result.error = "the player failed: " + why;
+        return result;
+    }
+    const auto deadline = Clock::now() + source.deadline;
+    std::string body;
+    bool done = false;
+    while (!done && Clock::now() < deadline) {
+        if (const auto b = scrape(w.metrics_port)) {
+            body = *b;
+            done = metric_value(body, "wake_lines_total{").value_or(0.0) >=
+                       static_cast<double>(source.expected_lines) &&
+                   metric_value(body, "wake_source_queue_depth{") == std::optional<double>{0.0};
+        }
+    }
+    if (!done) {
+        result.error = "waked counted " +
+                       fixed(metric_value(body, "wake_lines_total{").value_or(0.0), 0) + " of " +
+                       std::to_string(source.expected_lines) + " lines" + log_hint;
+        return result;
+    }
+    result.lines_sent =
+        static_cast<std::size_t>(metric_value(body, "wake_lines_total{").value_or(0));
+    result.metrics = body;
+    if (!take_fleet(w, log_hint, result)) return result;
+    w.keep_dir = false;
+    return result;
+}
 
 ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayReference& ref) {
     if (ref.feed != ReplayReference::Feed::udp) return replay_through_log_source(waked_bin, ref);

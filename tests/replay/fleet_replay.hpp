@@ -12,8 +12,10 @@
 // wake_datagrams_total, so that the kernel drops none of them.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -52,6 +54,20 @@ struct ReplayResult {
 /// test harness skips them) one datagram each, waits until waked has counted them all, takes
 /// one FleetState with every vessel and the metrics, and stops waked by its PID.
 ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayReference& ref);
+
+/// A source that waked receives live while something else plays the log onto it: `uri`
+/// (`can://vcan0`) with `table` (TOML appended to the configuration, e.g. its
+/// `[source."can://vcan0"]`), `play` run once waked is ready (an error message, or empty), then
+/// waked waited for until it has counted `expected_lines` lines and queued nothing more.
+struct LiveSource {
+    std::string uri;
+    std::string table;
+    std::function<std::string()> play;
+    std::size_t expected_lines = 0;
+    std::chrono::seconds deadline{60};
+};
+ReplayResult replay_through_live_source(const std::string& waked_bin, const ReplayReference& ref,
+                                        const LiveSource& source);
 
 /// The golden text of a replay: one JSON line per vessel sorted by key, then the source's
 /// counters (datagrams, kernel drops, lines, sentences, rejects, AIS reassembly drops) with its

@@ -269,8 +269,14 @@ int record(const std::string& interface, const std::string& out_path, double sec
         say("cannot write " + out_path);
         return 1;
     }
-    // The readiness line: frames sent from now on are recorded.
-    say("recording " + interface + " to " + out_path);
+    // The readiness line (on stdout unless the log goes there): frames sent from now on are
+    // recorded.
+    if (out != stdout) {
+        std::printf("wake-replay recording can://%s to %s\n", interface.c_str(), out_path.c_str());
+        std::fflush(stdout);
+    } else {
+        say("recording " + interface + " to standard output");
+    }
     const auto started = SteadyClock::now();
     const auto deadline = seconds > 0.0
                               ? started + std::chrono::duration_cast<SteadyClock::duration>(
