@@ -55,3 +55,14 @@ target_compile_definitions(gpsd_fleet_cross_check_test PRIVATE
 wake_target_defaults(gpsd_fleet_cross_check_test)
 add_dependencies(gpsd_fleet_cross_check_test waked)
 gtest_discover_tests(gpsd_fleet_cross_check_test PROPERTIES LABELS conformance TIMEOUT 60)
+
+# wake-replay: its parts, and the tool playing a log to waked over UDP (its CAN paths: tests/vcan).
+add_executable(wake_replay_test wake_replay_test.cpp)
+target_link_libraries(wake_replay_test PRIVATE wake_fleet_replay wake_replay_lib GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(wake_replay_test PRIVATE
+    WAKED_BIN="$<TARGET_FILE:waked>" WAKE_REPLAY_BIN="$<TARGET_FILE:wake-replay>"
+    WAKE_CORPORA_DIR="${replay_corpora_dir}" WAKE_REPLAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+wake_target_defaults(wake_replay_test)
+add_dependencies(wake_replay_test waked wake-replay)
+gtest_discover_tests(wake_replay_test PROPERTIES LABELS replay TIMEOUT 120)

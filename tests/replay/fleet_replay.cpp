@@ -241,7 +241,8 @@ bool take_fleet(testing::WakedProcess& w, const std::string& log_hint, ReplayRes
 /// waked with `config` and `uri` as its only source, stream and metrics on ephemeral loopback
 /// ports; false if it printed no readiness line. `log_hint` names its stderr for messages.
 bool start_with_source(const std::string& waked_bin, const std::string& config,
-                       const std::string& uri, testing::WakedProcess& w, std::string& log_hint) {
+                       const std::string& uri, testing::WakedProcess& w, std::string& log_hint,
+                       std::string* bound = nullptr) {
     w.dir = fs::temp_directory_path() /
             ("waked-replay-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
     fs::create_directories(w.dir);
@@ -255,11 +256,12 @@ bool start_with_source(const std::string& waked_bin, const std::string& config,
     log_hint = " (waked's stderr: " + (w.dir / "stderr.log").string() + ")";
     const auto line = w.proc->read_line(30s);
     std::smatch m;
-    const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=\S+ )"
+    const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=(\S+) )"
                            R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
     if (!line || !std::regex_match(*line, m, ready)) return false;
     w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
-    w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[2]));
+    w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
+    if (bound != nullptr) *bound = m[2];
     return true;
 }
 
@@ -316,13 +318,14 @@ ReplayResult replay_through_live_source(const std::string& waked_bin, const Repl
     // The source's table needs it among the configuration's sources.
     const std::string config =
         "sources = [\"" + source.uri + "\"]\n" + config_text(ref) + source.table;
-    if (!start_with_source(waked_bin, config, source.uri, w, log_hint)) {
+    std::string bound;
+    if (!start_with_source(waked_bin, config, source.uri, w, log_hint, &bound)) {
         std::ifstream err{w.dir / "stderr.log"};
         result.error = "waked printed no readiness line; it said: " +
                        std::string{std::istreambuf_iterator<char>{err}, {}};
         return result;
     }
-    if (std::string why = source.play(); !why.empty()) {
+    if (std::string why = source.play(bound); !why.empty()) {
         result.error = "the player failed: " + why;
         return result;
     }

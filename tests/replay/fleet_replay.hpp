@@ -57,12 +57,13 @@ ReplayResult replay_through_waked(const std::string& waked_bin, const ReplayRefe
 
 /// A source that waked receives live while something else plays the log onto it: `uri`
 /// (`can://vcan0`) with `table` (TOML appended to the configuration, e.g. its
-/// `[source."can://vcan0"]`), `play` run once waked is ready (an error message, or empty), then
-/// waked waited for until it has counted `expected_lines` lines and queued nothing more.
+/// `[source."can://vcan0"]`), `play` run once waked is ready with the source's URI as waked
+/// bound it (an ephemeral port filled in) and giving an error message or nothing, then waked
+/// waited for until it has counted `expected_lines` lines and queued nothing more.
 struct LiveSource {
     std::string uri;
     std::string table;
-    std::function<std::string()> play;
+    std::function<std::string(const std::string& bound_uri)> play;
     std::size_t expected_lines = 0;
     std::chrono::seconds deadline{60};
 };

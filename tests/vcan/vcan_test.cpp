@@ -293,7 +293,7 @@ TEST_F(Vcan, CanplayerAndWakeReplayGiveTheSameFleet) {
         // Every frame counted, so that waiting for all of them is exact.
         source.table = "\n[source.\"can://vcan0\"]\nkernel_filter = false\n";
         source.expected_lines = frames.size();
-        source.play = [&, player] {
+        source.play = [&, player](const std::string& /*bound*/) {
             return run(player, 120s, s.path("player.err")) == 0
                        ? std::string{}
                        : player.front() + " failed: " + read_file(s.path("player.err"));

@@ -1,0 +1,182 @@
+// wake-replay: its parts (reading lines, interface assignments, datagrams, the summary) and the
+// tool itself playing an NMEA log to waked over UDP. Its CAN paths are tested on a bus, in
+// tests/vcan.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fleet_replay.hpp"
+#include "process.hpp"
+#include "replay.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace rt = wake::replay_tool;
+using namespace std::chrono_literals;
+
+fs::path scratch_file(const std::string& name, const std::string& text) {
+    const fs::path p =
+        fs::temp_directory_path() / ("wake-replay-test-" + std::to_string(::getpid()) + "-" + name);
+    std::ofstream{p, std::ios::binary} << text;
+    return p;
+}
+
+TEST(ReplayLineReader, ReadsLfAndCrlfLinesALastLineWithoutNewlineAndLongLines) {
+    const std::string long_line(3'000'000, 'x');  // longer than one block
+    const fs::path p = scratch_file("lines", "a\r\nbb\n\n" + long_line + "\nlast");
+    rt::LineReader in{p.string()};
+    ASSERT_TRUE(in.ok());
+    EXPECT_EQ(in.size(), fs::file_size(p));
+    std::vector<std::string> got;
+    std::string_view line;
+    while (in.next(line)) got.emplace_back(line);
+    EXPECT_FALSE(in.error());
+    EXPECT_EQ(got, (std::vector<std::string>{"a", "bb", "", long_line, "last"}));
+    EXPECT_EQ(in.position(), in.size());
+    ASSERT_TRUE(in.rewind());
+    ASSERT_TRUE(in.next(line));
+    EXPECT_EQ(line, "a");
+    fs::remove(p);
+    EXPECT_FALSE(rt::LineReader{"/nonexistent/log"}.ok());
+}
+
+TEST(ReplayInterfaceMap, SendsAllToOneOrEachToItsOwnOrAsAssigned) {
+    rt::InterfaceMap all;
+    all.send_all_to("vcan0");
+    EXPECT_EQ(all.target("can1"), std::optional<std::string_view>{"vcan0"});
+    EXPECT_EQ(all.target(""), std::optional<std::string_view>{"vcan0"});
+
+    const rt::InterfaceMap own;  // the log's own interfaces, as canplayer without assignments
+    EXPECT_EQ(own.target("can1"), std::optional<std::string_view>{"can1"});
+    EXPECT_EQ(own.target(""), std::nullopt);  // candump's old form names none
+
+    rt::InterfaceMap assigned;
+    std::string why;
+    ASSERT_TRUE(assigned.add_assignment("vcan0=can0", why)) << why;
+    ASSERT_TRUE(assigned.add_assignment("vcan1=can1", why)) << why;
+    EXPECT_EQ(assigned.target("can0"), std::optional<std::string_view>{"vcan0"});
+    EXPECT_EQ(assigned.target("can1"), std::optional<std::string_view>{"vcan1"});
+    EXPECT_EQ(assigned.target("can2"), std::nullopt);  // not assigned: skipped
+    EXPECT_EQ(assigned.targets(), (std::vector<std::string>{"vcan0", "vcan1"}));
+    EXPECT_FALSE(assigned.add_assignment("vcan2=can0", why));
+    EXPECT_EQ(why, "interface can0 is assigned twice");
+    EXPECT_FALSE(assigned.add_assignment("vcan0", why));
+    EXPECT_EQ(why, "expected TARGET=SOURCE (vcan0=can0), got 'vcan0'");
+    EXPECT_FALSE(assigned.add_assignment("a/b=can3", why));
+    EXPECT_EQ(why, "'a/b' is not an interface name");
+}
+
+TEST(ReplayDatagrams, SentencesGoTogetherUpToTheLimitWithCrlfAfterEach) {
+    rt::DatagramBatcher b{40};
+    EXPECT_TRUE(b.empty());
+    b.add("$GPRMC,1*00");
+    ASSERT_TRUE(b.fits("$GPHDT,2*00"));
+    b.add("$GPHDT,2*00");
+    EXPECT_EQ(b.bytes(), "$GPRMC,1*00\r\n$GPHDT,2*00\r\n");
+    EXPECT_EQ(b.lines(), 2U);
+    EXPECT_FALSE(b.fits("$GPVTG,3333333*00"));  // 26 + 17 + 2 > 40
+    b.clear();
+    EXPECT_TRUE(b.fits(std::string(100, 'x')));  // an empty datagram takes any one line
+}
+
+TEST(ReplaySummary, SaysWhatWasSentAndWhatWasRejectedByReason) {
+    rt::Summary s;
+    s.frames = 10;
+    s.sent = 7;
+    s.seconds = 2.0;
+    s.reject(wake::codec::Error::bad_frame);
+    s.reject(wake::codec::Error::bad_frame);
+    s.reject(wake::codec::Error::unsupported_pgn);
+    EXPECT_EQ(rt::summary_line(s, "sent"),
+              "wake-replay: 10 frames in 2.00 s (5/s), 7 sent, 3 rejected (bad_frame 2, "
+              "unsupported_pgn 1)");
+    s.datagrams = 2;
+    s.skipped = 1;
+    EXPECT_EQ(rt::summary_line(s, "sent"),
+              "wake-replay: 10 frames in 2.00 s (5/s), 7 sent in 2 datagrams, 1 skipped "
+              "(interface not assigned), 3 rejected (bad_frame 2, unsupported_pgn 1)");
+    EXPECT_EQ(rt::progress_line(50, 200, 12, 3.4, 8), "[##......]  25%  12 frames  3/s");
+    EXPECT_EQ(rt::progress_line(50, 0, 12, 3.4, 8), "12 frames  3/s");
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in{p};
+    return {std::istreambuf_iterator<char>{in}, {}};
+}
+
+// gpsd's saab-r4 capture played by wake-replay over UDP, several sentences a datagram: waked
+// tracks the fleet of its golden (the same log sent a line a datagram by the fleet replay).
+TEST(WakeReplay, AnNmeaLogOverUdpGivesWakedTheFleetOfItsGolden) {
+    const std::string replay_dir = WAKE_REPLAY_DIR;
+    std::string error;
+    const auto ref = wake::replay::read_reference(replay_dir + "/gpsd-daemon/saab-r4.ref",
+                                                  WAKE_CORPORA_DIR, error);
+    ASSERT_TRUE(ref) << error;
+    const fs::path err = scratch_file("udp.err", "");
+    wake::replay::LiveSource source;
+    source.uri = "udp://127.0.0.1:0";
+    source.expected_lines = 122;  // the log's lines but its comments and a blank one
+    source.play = [&](const std::string& bound) {
+        wake::testing::Process p{
+            {WAKE_REPLAY_BIN, ref->log.string(), "--to", bound, "--speed", "max"}, err.string()};
+        const auto status = p.wait_exit(60s);
+        return status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0 ? std::string{}
+                                                                         : read_text(err);
+    };
+    const auto r = wake::replay::replay_through_live_source(WAKED_BIN, *ref, source);
+    ASSERT_EQ(r.error, "");
+    const auto vessels = [](const std::string& chk) {
+        std::vector<std::string> out;
+        std::istringstream in{chk};
+        for (std::string l; std::getline(in, l);) {
+            if (l.rfind("{\"key\"", 0) == 0) out.push_back(l);
+        }
+        return out;
+    };
+    EXPECT_EQ(vessels(wake::replay::fleet_chk(*ref, r)),
+              vessels(read_text(replay_dir + "/gpsd-daemon/saab-r4.log.chk")));
+    // Its summary: every line sent, in fewer datagrams than lines.
+    const std::string summary = read_text(err);
+    EXPECT_NE(summary.find("122 frames in "), std::string::npos) << summary;
+    EXPECT_NE(summary.find(", 122 sent in "), std::string::npos) << summary;
+    const auto in = summary.find(" sent in ");
+    ASSERT_NE(in, std::string::npos);
+    EXPECT_LT(std::stoi(summary.substr(in + 9)), 122) << summary;
+    fs::remove(err);
+}
+
+TEST(WakeReplay, ABadCommandLineIsRefusedWithItsReason) {
+    const fs::path err = scratch_file("cli.err", "");
+    const auto refused = [&](std::vector<std::string> args) {
+        args.insert(args.begin(), WAKE_REPLAY_BIN);
+        wake::testing::Process p{args, err.string()};
+        const auto status = p.wait_exit(10s);
+        EXPECT_TRUE(status && WIFEXITED(*status));
+        return std::pair{status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1, read_text(err)};
+    };
+    const std::string log = std::string{WAKE_CORPORA_DIR} + "/gpsd-daemon/saab-r4.log";
+    EXPECT_EQ(refused({log, "--to", "tcp://127.0.0.1:1"}),
+              std::pair(2, std::string{"wake-replay: --to: expected can://IF, can or "
+                                       "udp://HOST:PORT (see --help)\n"}));
+    EXPECT_EQ(refused({log, "--to", "udp://127.0.0.1:1", "--map", "vcan0=can0"}),
+              std::pair(2, std::string{"wake-replay: --map is for --to can (see --help)\n"}));
+    EXPECT_EQ(refused({log, "--to", "udp://127.0.0.1:1", "--loop", "0"}),
+              std::pair(2, std::string{"wake-replay: --loop: expected a count from 1, or i (see "
+                                       "--help)\n"}));
+    EXPECT_EQ(refused({log, "--to", "can://a/b"}).first, 2);
+    EXPECT_EQ(refused({"/nonexistent.log", "--to", "udp://127.0.0.1:1"}),
+              std::pair(1, std::string{"wake-replay: cannot read /nonexistent.log\n"}));
+    EXPECT_EQ(refused({"--record", "can://vcan0"}),
+              std::pair(2, std::string{"wake-replay: --record needs --out FILE (- for stdout) "
+                                       "(see --help)\n"}));
+    fs::remove(err);
+}
+
+}  // namespace
