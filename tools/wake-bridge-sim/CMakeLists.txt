@@ -1,22 +1,25 @@
 # wake-bridge-sim: a scenario played as a bridge simulator's NMEA 0183 / AIS / ShipState UDP
-# feed. The writers and the stepper live in a library so the unit tests use them without a
-# socket.
+# feed, and as an NMEA 2000 bus (SocketCAN, or a candump log). The writers and the stepper live
+# in a library so the unit tests use them without a socket.
 find_package(CLI11 REQUIRED)
 
 add_library(wake_bridge_sim_lib
     ais_writer.cpp
     bridge_sim.cpp
     faults.cpp
+    n2k_writer.cpp
     nmea_writer.cpp
     proto_writer.cpp
     udp_sender.cpp)
 target_include_directories(wake_bridge_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model
-                      PRIVATE wake::codec wake::common wake::proto)
+target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model wake::codec
+                      PRIVATE wake::common wake::proto)
 wake_target_defaults(wake_bridge_sim_lib)
 
 add_executable(wake-bridge-sim main.cpp)
-target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake::config CLI11::CLI11)
+# wake::ingest for its SocketCAN socket and can:// URI parsing (--can).
+target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake::config wake::ingest
+                      CLI11::CLI11)
 wake_target_defaults(wake-bridge-sim)
 
 if(WAKE_BUILD_TESTS)

@@ -1,6 +1,6 @@
-# Unit tests of tools/wake-bridge-sim: its writers read back by an independent reader, fault
-# injection, and one loopback UDP run. Added from tools/wake-bridge-sim/CMakeLists.txt, so it
-# exists exactly when the tool does.
+# Unit tests of tools/wake-bridge-sim: its writers read back by an independent reader (the
+# NMEA 2000 ones by the codec's decoder), fault injection, and one loopback UDP run. Added from
+# tools/wake-bridge-sim/CMakeLists.txt, so it exists exactly when the tool does.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -8,6 +8,7 @@ add_executable(bridge_sim_test
     ais_writer_test.cpp
     bridge_sim_test.cpp
     faults_test.cpp
+    n2k_writer_test.cpp
     nmea_writer_test.cpp)
 target_include_directories(bridge_sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bridge_sim_test PRIVATE wake_bridge_sim_lib wake::codec wake::config
