@@ -89,7 +89,9 @@ std::string_view format_name(Format f) noexcept {
 
 BridgeSim::BridgeSim(const model::Scenario& scenario,
                      const std::vector<model::VesselClass>& classes, BridgeSimOptions options)
-    : options_(std::move(options)), faults_(options_.faults, options_.seed) {
+    : options_(std::move(options)),
+      faults_(options_.faults, options_.seed),
+      n2k_(options_.can_addresses) {
     if (scenario.vessels.empty()) throw std::invalid_argument("the scenario has no vessels");
     bool found = options_.own_id.empty();
     for (std::size_t i = 0; i < scenario.vessels.size(); ++i) {
@@ -144,21 +146,37 @@ AisStatic BridgeSim::ais_static(std::size_t i) const {
     return s;
 }
 
-std::vector<std::string> BridgeSim::own_ship_sentences(const model::ScenarioPlayer& player) const {
+OwnShipFix BridgeSim::own_ship_fix(const model::ScenarioPlayer& player) const {
     const model::TruthState& t = player.truth(own_);
     const model::Geodetic g = player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
-    const double time = unix_time(player);
-    const double heading = heading_deg_of(t);
-    const double speed = speed_kn_of(t);
+    OwnShipFix f;
+    f.unix_time_s = unix_time(player);
+    f.lat_deg = g.lat_deg;
+    f.lon_deg = g.lon_deg;
+    f.heading_deg = heading_deg_of(t);
+    // No current or wind in a scenario: the ship goes where it heads, as fast through the
+    // water as over the ground.
+    f.cog_deg = f.heading_deg;
+    f.sog_kn = speed_kn_of(t);
+    f.stw_kn = f.sog_kn;
+    f.rate_deg_min = rate_deg_min_of(t);
+    f.satellites = gga_satellites;
+    f.hdop = gga_hdop;
+    f.altitude_m = gga_altitude_m;
+    return f;
+}
+
+std::vector<std::string> BridgeSim::own_ship_sentences(const model::ScenarioPlayer& player) const {
+    const OwnShipFix f = own_ship_fix(player);
     std::vector<std::string> out;
     out.reserve(6);
-    out.push_back(write_rmc(time, g.lat_deg, g.lon_deg, speed, heading, gnss_talker));
-    out.push_back(write_gga(time, g.lat_deg, g.lon_deg, gga_satellites, gga_hdop, gga_altitude_m,
+    out.push_back(write_rmc(f.unix_time_s, f.lat_deg, f.lon_deg, f.sog_kn, f.cog_deg, gnss_talker));
+    out.push_back(write_gga(f.unix_time_s, f.lat_deg, f.lon_deg, f.satellites, f.hdop, f.altitude_m,
                             gnss_talker));
-    out.push_back(write_vtg(heading, speed, gnss_talker));
-    out.push_back(write_hdt(heading, gyro_talker));
-    out.push_back(write_rot(rate_deg_min_of(t), rot_talker));
-    out.push_back(write_vhw(heading, speed, log_talker));
+    out.push_back(write_vtg(f.cog_deg, f.sog_kn, gnss_talker));
+    out.push_back(write_hdt(f.heading_deg, gyro_talker));
+    out.push_back(write_rot(f.rate_deg_min, rot_talker));
+    out.push_back(write_vhw(f.heading_deg, f.stw_kn, log_talker));
     return out;
 }
 
@@ -190,6 +208,26 @@ std::vector<std::string> BridgeSim::ais_sentences(const model::ScenarioPlayer& p
     return out;
 }
 
+std::vector<codec::n2k::CanFrame> BridgeSim::can_frames(const model::ScenarioPlayer& player) {
+    const bool with_static = static_due(player, next_can_static_s_);
+    const bool class_a = options_.ais_class == AisClass::a;
+    std::vector<codec::n2k::CanFrame> out;
+    n2k_.own_ship(own_ship_fix(player), out);
+    for (std::size_t i = 0; i < vessels_.size(); ++i) {
+        if (i == own_) continue;
+        n2k_.ais_position(ais_position(player, i), class_a, out);
+        if (with_static) n2k_.ais_static(ais_static(i), class_a, out);
+    }
+    n2k_.next_cycle();
+    return out;
+}
+
+bool BridgeSim::static_due(const model::ScenarioPlayer& player, double& next_s) const {
+    const bool due = player.time_s() + 1e-9 >= next_s;
+    if (due) next_s += options_.static_interval_s;
+    return due;
+}
+
 void BridgeSim::pack(const std::vector<std::string>& items, std::string_view header,
                      std::vector<std::string>& out) const {
     std::string datagram{header};
@@ -205,8 +243,7 @@ void BridgeSim::pack(const std::vector<std::string>& items, std::string_view hea
 }
 
 std::vector<std::string> BridgeSim::datagrams(const model::ScenarioPlayer& player) {
-    const bool with_static = player.time_s() + 1e-9 >= next_static_s_;
-    if (with_static) next_static_s_ += options_.static_interval_s;
+    const bool with_static = static_due(player, next_static_s_);
     std::vector<std::string> out;
 
     if (options_.format == Format::proto) {
@@ -258,7 +295,7 @@ std::vector<std::string> BridgeSim::datagrams(const model::ScenarioPlayer& playe
 }
 
 RunStats run_bridge_sim(model::ScenarioPlayer& player, BridgeSim& sim, const RunOptions& options,
-                        const DatagramSink& sink, const std::atomic<bool>& stop) {
+                        const RunSinks& sinks, const std::atomic<bool>& stop) {
     using clock = std::chrono::steady_clock;
     assert(options.rate_hz > 0.0);
     RunStats stats;
@@ -286,10 +323,19 @@ RunStats run_bridge_sim(model::ScenarioPlayer& player, BridgeSim& sim, const Run
             }
             if (stop.load(std::memory_order_relaxed)) break;
         }
-        for (const std::string& d : sim.datagrams(player)) {
-            ++stats.datagrams;
-            stats.bytes += d.size();
-            if (!sink(d)) ++stats.send_failures;
+        if (sinks.datagrams) {
+            for (const std::string& d : sim.datagrams(player)) {
+                ++stats.datagrams;
+                stats.bytes += d.size();
+                if (!sinks.datagrams(d)) ++stats.send_failures;
+            }
+        }
+        if (sinks.frames) {
+            const double unix_time_s = sim.unix_time(player);
+            for (const codec::n2k::CanFrame& f : sim.can_frames(player)) {
+                ++stats.can_frames;
+                if (!sinks.frames(unix_time_s, f)) ++stats.can_send_failures;
+            }
         }
         ++stats.steps;
         player.step(dt_s);

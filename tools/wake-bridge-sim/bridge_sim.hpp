@@ -1,8 +1,9 @@
 // A bridge simulator's network output for a scenario: what the own ship's sensors send as
-// NMEA 0183 and what its AIS receiver hears from every other vessel, step by step. BridgeSim
-// turns the scenario player's ground truth at one time into that step's datagrams without
-// touching a socket; run_bridge_sim() paces the steps and hands the datagrams to a sink (the
-// UDP sender, or a test's capture).
+// NMEA 0183 and what its AIS receiver hears from every other vessel, step by step, and the same
+// as an NMEA 2000 bus carries it. BridgeSim turns the scenario player's ground truth at one
+// time into that step's datagrams, or its CAN frames, without touching a socket;
+// run_bridge_sim() paces the steps and hands them to sinks (the UDP sender, the SocketCAN
+// sender, the candump writer, or a test's capture).
 #pragma once
 
 #include <atomic>
@@ -13,9 +14,11 @@
 #include <vector>
 
 #include "ais_writer.hpp"
+#include "codec/n2k.hpp"
 #include "faults.hpp"
 #include "model/scenario.hpp"
 #include "model/vessel_class.hpp"
+#include "n2k_writer.hpp"
 #include "nmea_writer.hpp"
 
 namespace wake::bridge_sim {
@@ -50,6 +53,8 @@ struct BridgeSimOptions {
     std::uint64_t seed = 1;
     /// IEC 61162-450 tag block `s:` source.
     std::string tag_source = "WAKESIM";
+    /// NMEA 2000 source addresses of the own ship's sensors and of the AIS receiver.
+    N2kAddresses can_addresses;
 };
 
 /// A scenario vessel with everything a report needs resolved once.
@@ -73,12 +78,21 @@ public:
     /// static-report schedule and the AIS sequence id, so call it once per step.
     [[nodiscard]] std::vector<std::string> datagrams(const model::ScenarioPlayer& player);
 
+    /// What the own ship's sensors measure at the player's time (NMEA 0183 and 2000 alike).
+    [[nodiscard]] OwnShipFix own_ship_fix(const model::ScenarioPlayer& player) const;
     /// The own ship's sentences at the player's time: RMC, GGA, VTG, HDT, ROT, VHW.
     [[nodiscard]] std::vector<std::string> own_ship_sentences(
         const model::ScenarioPlayer& player) const;
     /// Every other vessel's AIS sentences for this step; `with_static` adds the static reports.
     [[nodiscard]] std::vector<std::string> ais_sentences(const model::ScenarioPlayer& player,
                                                          bool with_static);
+
+    /// The step's NMEA 2000 frames: the own ship's 127250, 127251, 128259, 129025, 129026 and
+    /// 129029, every other vessel's 129038 (class A) or 129039 (class B), and on the static
+    /// schedule 129794 or 129809 and 129810. Faults are not applied (they are the UDP
+    /// sentences'). Advances the SID and a static schedule of its own that keeps time with the
+    /// datagrams', so call it once per step.
+    [[nodiscard]] std::vector<codec::n2k::CanFrame> can_frames(const model::ScenarioPlayer& player);
 
     [[nodiscard]] std::size_t own_index() const noexcept { return own_; }
     [[nodiscard]] const std::vector<SimVessel>& vessels() const noexcept { return vessels_; }
@@ -92,10 +106,15 @@ public:
     /// and C = D = beam / 2.
     [[nodiscard]] AisStatic ais_static(std::size_t i) const;
 
-private:
+    /// The simulated UTC of the player's time, Unix seconds.
     [[nodiscard]] double unix_time(const model::ScenarioPlayer& player) const noexcept {
         return options_.start_unix_s + player.time_s();
     }
+
+private:
+    /// Whether the static reports are due at the player's time on the schedule `next_s`, which
+    /// it then advances.
+    [[nodiscard]] bool static_due(const model::ScenarioPlayer& player, double& next_s) const;
     /// Packs items into datagrams of at most max_datagram_bytes, each starting with `header`.
     void pack(const std::vector<std::string>& items, std::string_view header,
               std::vector<std::string>& out) const;
@@ -105,6 +124,8 @@ private:
     std::size_t own_ = 0;
     FaultInjector faults_;
     double next_static_s_ = 0.0;
+    N2kWriter n2k_;
+    double next_can_static_s_ = 0.0;
     int sequence_id_ = 0;           ///< IEC 61162-1 sequential message identifier, 0-9
     std::uint64_t step_count_ = 0;  ///< alternates position reports between channels A and B
 };
@@ -120,14 +141,25 @@ struct RunStats {
     std::uint64_t datagrams = 0;
     std::uint64_t bytes = 0;
     std::uint64_t send_failures = 0;
+    std::uint64_t can_frames = 0;
+    std::uint64_t can_send_failures = 0;
 };
 
 /// Receives one datagram; false when it could not be sent (counted, the run goes on).
 using DatagramSink = std::function<bool(std::string_view)>;
+/// Receives one CAN frame with the simulated Unix time of its step; false when it could not be
+/// sent (counted, the run goes on).
+using FrameSink = std::function<bool(double unix_time_s, const codec::n2k::CanFrame&)>;
 
-/// Steps `player` by 1/rate, sending each step's datagrams to `sink`, paced by a monotonic
-/// clock at `speedup` times real time, until `seconds` of simulated time or `stop`.
+/// Where a run's output goes; an empty sink's output is not even made.
+struct RunSinks {
+    DatagramSink datagrams;
+    FrameSink frames;
+};
+
+/// Steps `player` by 1/rate, sending each step's datagrams and frames to `sinks`, paced by a
+/// monotonic clock at `speedup` times real time, until `seconds` of simulated time or `stop`.
 RunStats run_bridge_sim(model::ScenarioPlayer& player, BridgeSim& sim, const RunOptions& options,
-                        const DatagramSink& sink, const std::atomic<bool>& stop);
+                        const RunSinks& sinks, const std::atomic<bool>& stop);
 
 }  // namespace wake::bridge_sim

@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(bridge_sim_test
     ais_writer_test.cpp
+    bridge_sim_can_test.cpp
     bridge_sim_test.cpp
     faults_test.cpp
     n2k_writer_test.cpp

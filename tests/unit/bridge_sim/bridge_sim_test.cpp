@@ -249,9 +249,9 @@ TEST(BridgeSimLoopback, HarbourTwoSecondsOverUdp) {
     ASSERT_TRUE(sender) << error;
     rd::Harbour h{bs::BridgeSimOptions{}};
     const std::atomic<bool> stop{false};
-    const bs::RunStats stats = bs::run_bridge_sim(
-        h.player, h.sim, {10.0, 0.0, 2.0}, [&](std::string_view d) { return sender->send(d); },
-        stop);
+    bs::RunSinks sinks;
+    sinks.datagrams = [&](std::string_view d) { return sender->send(d); };
+    const bs::RunStats stats = bs::run_bridge_sim(h.player, h.sim, {10.0, 0.0, 2.0}, sinks, stop);
     EXPECT_EQ(stats.steps, 20U);
     EXPECT_EQ(stats.send_failures, 0U);
     EXPECT_NEAR(h.player.time_s(), 2.0, 1e-9);
