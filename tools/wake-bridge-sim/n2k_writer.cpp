@@ -62,6 +62,19 @@ constexpr std::uint64_t cs_communication_state = 0b1100000000000000110U;
 /// Vendor ID of message 24B (ais_writer's "WKS" manufacturer).
 constexpr std::string_view vendor_id = "WKS";
 
+/// AIS Transceiver information (AIS_TRANSCEIVER, 5 bits).
+void transceiver_field(N2kFields& f, int transceiver) {
+    f.raw(static_cast<std::uint64_t>(transceiver), 5);
+}
+
+/// How the static-data PGNs (129794, 129809, 129810) end: AIS Transceiver information /5,
+/// Reserved /3, Sequence ID /8.
+void ais_static_tail(N2kFields& f, int transceiver, std::uint8_t sid) {
+    transceiver_field(f, transceiver);
+    f.reserved(3);
+    f.raw(sid, 8);
+}
+
 /// The three fields every AIS PGN starts with: Message ID 0/6, Repeat Indicator 6/2, User ID
 /// 8/32 (the MMSI).
 void ais_header(N2kFields& f, std::uint64_t message_id, std::uint32_t mmsi) {
@@ -84,7 +97,7 @@ void ais_position_fields(N2kFields& f, const AisPosition& p, std::uint64_t commu
     f.number(bearing_rad(p.cog_deg), angle_resolution_rad, 16);
     f.number(mps_of(p.sog_kn), speed_resolution_mps, 16);
     f.raw(communication_state, 19);
-    f.raw(static_cast<std::uint64_t>(transceiver), 5);
+    transceiver_field(f, transceiver);
     f.number(bearing_rad(p.heading_deg), angle_resolution_rad, 16);
 }
 
@@ -358,9 +371,7 @@ std::vector<std::uint8_t> encode_ais_class_a_static(const AisStatic& s, int tran
     f.raw(position_fix_device_gps, 4);
     f.raw(ais_available, 1);
     f.reserved(1);
-    f.raw(static_cast<std::uint64_t>(transceiver), 5);
-    f.reserved(3);
-    f.raw(sid, 8);
+    ais_static_tail(f, transceiver, sid);
     return finish(f, 76);
 }
 
@@ -371,9 +382,7 @@ std::vector<std::uint8_t> encode_ais_class_b_static_a(const AisStatic& s, int tr
     N2kFields f;
     ais_header(f, 24, s.mmsi);
     f.text(s.name, 20);
-    f.raw(static_cast<std::uint64_t>(transceiver), 5);
-    f.reserved(3);
-    f.raw(sid, 8);
+    ais_static_tail(f, transceiver, sid);
     return finish(f, 27);
 }
 
@@ -394,9 +403,7 @@ std::vector<std::uint8_t> encode_ais_class_b_static_b(const AisStatic& s, int tr
     f.reserved(2);
     f.spare(2);
     f.raw(position_fix_device_gps, 4);
-    f.raw(static_cast<std::uint64_t>(transceiver), 5);
-    f.reserved(3);
-    f.raw(sid, 8);
+    ais_static_tail(f, transceiver, sid);
     return finish(f, 35);
 }
 

@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <optional>
 #include <set>
 #include <string>
@@ -61,13 +60,12 @@ TEST(BridgeSimCan, OneStepCarriesTheTruth) {
     bs::BridgeSimOptions o;
     o.own_id = "ferry";  // the one that turns
     rd::Harbour h{o};
-    for (int k = 0; k < 100; ++k) h.player.step(0.1);  // t = 10 s: mid-turn (3 °/s from 8 s)
+    h.advance(100);  // t = 10 s: mid-turn (3 °/s from 8 s)
 
     n2k::Decoder decoder;
     const std::vector<Decoded> messages = decode_all(decoder, h.sim.can_frames(h.player), 0.0);
-    const wake::model::TruthState& t = h.player.truth(1);
-    const wake::model::Geodetic g = h.player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
-    const double heading_deg = t.heading_rad * 180.0 / std::numbers::pi;
+    const wake::model::Geodetic g = h.position(1);
+    const double heading_deg = h.heading_deg(1);
     std::set<std::uint32_t> own_pgns;
     std::set<std::uint32_t> ais_mmsis;
     for (const Decoded& d : messages) {

@@ -59,6 +59,10 @@ Check text(std::string name, std::string value) {
     return {std::move(name), std::move(value), 0.0, false};
 }
 
+void append(std::vector<Check>& to, const std::vector<Check>& more) {
+    to.insert(to.end(), more.begin(), more.end());
+}
+
 /// canboat.json's SHIP_TYPE texts for the harbour's classes.
 std::string ship_type_text(int type) {
     switch (type) {
@@ -146,38 +150,36 @@ std::string transceiver_text(int channel) {
 void ais_position(std::vector<Meant>& out, const bs::AisPosition& p, bool class_a, int channel,
                   std::uint8_t sid, std::uint8_t source) {
     std::vector<Check> c = ais_header(class_a ? 1 : 18, p.mmsi);
-    const std::vector<Check> common = {
-        number("Longitude", p.lon_deg, 0.6e-7),
-        number("Latitude", p.lat_deg, 0.6e-7),
-        text("Position Accuracy", p.high_accuracy ? "High" : "Low"),
-        text("RAIM", "not in use"),
-        text("Time Stamp", std::to_string(p.utc_second)),
-        number("COG", p.cog_deg * rad_per_deg, 0.6e-4),
-        number("SOG", p.sog_kn * mps_per_kn, 0.006),
-        number("Communication State", class_a ? 0 : 0b1100000000000000110, 0.0),
-        text("AIS Transceiver information", transceiver_text(channel)),
-        number("Heading", p.heading_deg * rad_per_deg, 0.6e-4),
-        sid_check(sid, true),
-    };
-    c.insert(c.end(), common.begin(), common.end());
+    append(c, {
+                  number("Longitude", p.lon_deg, 0.6e-7),
+                  number("Latitude", p.lat_deg, 0.6e-7),
+                  text("Position Accuracy", p.high_accuracy ? "High" : "Low"),
+                  text("RAIM", "not in use"),
+                  text("Time Stamp", std::to_string(p.utc_second)),
+                  number("COG", p.cog_deg * rad_per_deg, 0.6e-4),
+                  number("SOG", p.sog_kn * mps_per_kn, 0.006),
+                  number("Communication State", class_a ? 0 : 0b1100000000000000110, 0.0),
+                  text("AIS Transceiver information", transceiver_text(channel)),
+                  number("Heading", p.heading_deg * rad_per_deg, 0.6e-4),
+                  sid_check(sid, true),
+              });
     if (class_a) {
         c.push_back(number("Rate of Turn", p.rate_deg_min / 60.0 * rad_per_deg, 2e-5));
         c.push_back(text("Nav Status", "Under way using engine"));
         c.push_back(text("Special Maneuver Indicator", "Not available"));
         c.push_back({"Spare", 0, 0.0, true});
     } else {
-        const std::vector<Check> flags = {
-            number("Regional Application", 0, 0.0),
-            number("Regional Application B", 0, 0.0),
-            text("Unit type", "CS"),
-            text("Integrated Display", "No"),
-            text("DSC", "No"),
-            text("Band", "Entire marine band"),
-            text("Can handle Msg 22", "Yes"),
-            text("AIS mode", "Autonomous"),
-            text("AIS communication state", "ITDMA"),
-        };
-        c.insert(c.end(), flags.begin(), flags.end());
+        append(c, {
+                      number("Regional Application", 0, 0.0),
+                      number("Regional Application B", 0, 0.0),
+                      text("Unit type", "CS"),
+                      text("Integrated Display", "No"),
+                      text("DSC", "No"),
+                      text("Band", "Entire marine band"),
+                      text("Can handle Msg 22", "Yes"),
+                      text("AIS mode", "Autonomous"),
+                      text("AIS communication state", "ITDMA"),
+                  });
     }
     out.push_back({class_a ? bs::pgn_ais_class_a_position : bs::pgn_ais_class_b_position, source,
                    std::move(c)});
@@ -194,19 +196,17 @@ void ais_static(std::vector<Meant>& out, const bs::AisStatic& s, bool class_a, i
                 std::uint8_t sid, std::uint8_t source) {
     if (class_a) {
         std::vector<Check> c = ais_header(5, s.mmsi);
-        const std::vector<Check> rest = {
-            text("Callsign", s.callsign),
-            text("Name", s.name),
-            text("Type of ship", ship_type_text(s.ship_type)),
-            text("AIS version indicator", "ITU-R M.1371-5"),
-            text("GNSS type", "GPS"),
-            text("DTE", "Available"),
-            text("AIS Transceiver information", transceiver_text(channel)),
-            sid_check(sid, true),
-        };
-        c.insert(c.end(), rest.begin(), rest.end());
-        const std::vector<Check> d = dimensions(s);
-        c.insert(c.end(), d.begin(), d.end());
+        append(c, dimensions(s));
+        append(c, {
+                      text("Callsign", s.callsign),
+                      text("Name", s.name),
+                      text("Type of ship", ship_type_text(s.ship_type)),
+                      text("AIS version indicator", "ITU-R M.1371-5"),
+                      text("GNSS type", "GPS"),
+                      text("DTE", "Available"),
+                      text("AIS Transceiver information", transceiver_text(channel)),
+                      sid_check(sid, true),
+                  });
         out.push_back({bs::pgn_ais_class_a_static, source, std::move(c)});
         return;
     }
@@ -216,18 +216,16 @@ void ais_static(std::vector<Meant>& out, const bs::AisStatic& s, bool class_a, i
     a.push_back(sid_check(sid, true));
     out.push_back({bs::pgn_ais_class_b_static_a, source, std::move(a)});
     std::vector<Check> b = ais_header(24, s.mmsi);
-    const std::vector<Check> rest = {
-        text("Type of ship", ship_type_text(s.ship_type)),
-        text("Vendor ID", "WKS"),
-        text("Callsign", s.callsign),
-        {"Spare", 0, 0.0, true},
-        text("GNSS type", "GPS"),
-        text("AIS Transceiver information", transceiver_text(channel)),
-        sid_check(sid, true),
-    };
-    b.insert(b.end(), rest.begin(), rest.end());
-    const std::vector<Check> d = dimensions(s);
-    b.insert(b.end(), d.begin(), d.end());
+    append(b, dimensions(s));
+    append(b, {
+                  text("Type of ship", ship_type_text(s.ship_type)),
+                  text("Vendor ID", "WKS"),
+                  text("Callsign", s.callsign),
+                  {"Spare", 0, 0.0, true},
+                  text("GNSS type", "GPS"),
+                  text("AIS Transceiver information", transceiver_text(channel)),
+                  sid_check(sid, true),
+              });
     out.push_back({bs::pgn_ais_class_b_static_b, source, std::move(b)});
 }
 
@@ -304,7 +302,7 @@ TEST(BridgeSimCanboat, CanboatjsDecodesEveryPgnAsMeant) {
         o.own_id = c.own_id;
         o.static_interval_s = 60.0;  // once, at the first step taken
         rd::Harbour h{o};
-        for (int k = 0; k < 90; ++k) h.player.step(0.1);  // from t = 9 s: the ferry turns
+        h.advance(90);  // from t = 9 s: the ferry turns
         const bool class_a = c.ais_class == bs::AisClass::a;
         const bs::N2kAddresses& a = o.can_addresses;
 

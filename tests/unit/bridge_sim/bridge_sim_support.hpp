@@ -2,6 +2,7 @@
 // functions that take a step's datagrams apart into sentences, for the bridge simulator tests.
 #pragma once
 
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,20 @@ struct Harbour {
         : scenario(load_harbour()),
           player(scenario),
           sim(scenario, model::builtin_vessel_classes(), options) {}
+
+    /// Steps the player `steps` times by 0.1 s, the default rate's step.
+    void advance(int steps) {
+        for (int k = 0; k < steps; ++k) player.step(0.1);
+    }
+    /// Vessel `i`'s position at the player's time.
+    [[nodiscard]] model::Geodetic position(std::size_t i) const {
+        const model::TruthState& t = player.truth(i);
+        return player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
+    }
+    /// Vessel `i`'s heading at the player's time, degrees.
+    [[nodiscard]] double heading_deg(std::size_t i) const {
+        return player.truth(i).heading_rad * 180.0 / std::numbers::pi;
+    }
 
     model::Scenario scenario;
     model::ScenarioPlayer player;

@@ -11,7 +11,6 @@
 #include <atomic>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -50,11 +49,10 @@ TEST(BridgeSimStep, OwnShipSentencesFollowTheTruth) {
     o.own_id = "ferry";  // the one that turns
     rd::Harbour h{o};
     ASSERT_EQ(h.sim.own_index(), 1U);
-    for (int k = 0; k < 100; ++k) h.player.step(0.1);  // t = 10 s: mid-turn (3 °/s from 8 s)
+    h.advance(100);  // t = 10 s: mid-turn (3 °/s from 8 s)
 
-    const wake::model::TruthState& t = h.player.truth(1);
-    const wake::model::Geodetic g = h.player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
-    const double heading_deg = t.heading_rad * 180.0 / std::numbers::pi;
+    const wake::model::Geodetic g = h.position(1);
+    const double heading_deg = h.heading_deg(1);
     for (const std::string& s : h.sim.own_ship_sentences(h.player)) {
         const std::vector<std::string> f = rd::fields_of(s);
         SCOPED_TRACE(f.at(0));
@@ -83,7 +81,7 @@ TEST(BridgeSimStep, AisCarriesEveryOtherVessel) {
     bs::BridgeSimOptions o;
     o.own_id = "container";
     rd::Harbour h{o};
-    for (int k = 0; k < 100; ++k) h.player.step(0.1);  // t = 10 s
+    h.advance(100);  // t = 10 s
     std::map<std::uint64_t, rd::Payload> by_mmsi;
     for (const std::string& s : h.sim.ais_sentences(h.player, false)) {
         EXPECT_TRUE(rd::checksum_ok(s));
@@ -94,8 +92,7 @@ TEST(BridgeSimStep, AisCarriesEveryOtherVessel) {
     ASSERT_EQ(by_mmsi.size(), 2U);
     ASSERT_EQ(by_mmsi.count(244123000U), 0U);  // the own ship is not in AIS
     const rd::Payload& ferry = by_mmsi.at(244456000U);
-    const wake::model::TruthState& t = h.player.truth(1);
-    const wake::model::Geodetic g = h.player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
+    const wake::model::Geodetic g = h.position(1);
     EXPECT_NEAR(static_cast<double>(ferry.s(89, 27)) / 600000.0, g.lat_deg, 1e-6);
     EXPECT_NEAR(static_cast<double>(ferry.s(61, 28)) / 600000.0, g.lon_deg, 1e-6);
     EXPECT_EQ(ferry.s(42, 8), bs::ais_rot(180.0));
@@ -152,7 +149,7 @@ TEST(BridgeSimStep, Iec61162FramingAndTagBlocks) {
     bs::BridgeSimOptions o;
     o.format = bs::Format::iec61162_450;
     rd::Harbour h{o};
-    for (int k = 0; k < 15; ++k) h.player.step(0.1);  // t = 1.5 s
+    h.advance(15);  // t = 1.5 s
     const std::vector<std::string> datagrams = h.sim.datagrams(h.player);
     ASSERT_FALSE(datagrams.empty());
     for (const std::string& d : datagrams) {

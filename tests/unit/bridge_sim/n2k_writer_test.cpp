@@ -273,49 +273,42 @@ TEST(BridgeSimN2k, AisStaticDataRoundTrip) {
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
         std::string callsign = c.s.callsign;
-        for (char& ch : callsign)
+        for (char& ch : callsign) {
             ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-        const auto hull = [&](const codec::Observation& o) {
-            ASSERT_TRUE(o.to_bow_m && o.to_stern_m && o.to_port_m && o.to_starboard_m);
-            EXPECT_DOUBLE_EQ(*o.to_bow_m, c.s.to_bow_m);
-            EXPECT_DOUBLE_EQ(*o.to_stern_m, c.s.to_stern_m);
-            EXPECT_DOUBLE_EQ(*o.to_port_m, c.s.to_port_m);
-            EXPECT_DOUBLE_EQ(*o.to_starboard_m, c.s.to_starboard_m);
+        }
+        // What each PGN carries: 129794 all of it, 129809 the name, 129810 the rest.
+        struct Pgn {
+            std::uint32_t pgn;
+            std::vector<std::uint8_t> payload;
+            std::size_t length;  // canboat.json "Length"
+            bool name;
+            bool callsign_type_hull;
         };
-        {
-            SCOPED_TRACE("129794");
-            const std::vector<std::uint8_t> payload = bs::encode_ais_class_a_static(c.s, 0, 4);
-            EXPECT_EQ(payload.size(), 76U);
-            const auto o = decode(bs::pgn_ais_class_a_static, payload);
+        const Pgn pgns[] = {
+            {bs::pgn_ais_class_a_static, bs::encode_ais_class_a_static(c.s, 0, 4), 76, true, true},
+            {bs::pgn_ais_class_b_static_a, bs::encode_ais_class_b_static_a(c.s, 0, 4), 27, true,
+             false},
+            {bs::pgn_ais_class_b_static_b, bs::encode_ais_class_b_static_b(c.s, 0, 4), 35, false,
+             true},
+        };
+        for (const Pgn& p : pgns) {
+            SCOPED_TRACE(p.pgn);
+            EXPECT_EQ(p.payload.size(), p.length);
+            const auto o = decode(p.pgn, p.payload);
             ASSERT_TRUE(o) << codec::error_name(o.error());
+            EXPECT_EQ(o->identity, codec::Identity::mmsi);
             EXPECT_EQ(o->mmsi, c.s.mmsi);
-            EXPECT_EQ(o->name, std::optional<std::string>{c.expected_name});
+            EXPECT_EQ(o->name, p.name ? std::optional<std::string>{c.expected_name} : std::nullopt);
+            if (!p.callsign_type_hull) continue;
             EXPECT_EQ(o->callsign, std::optional<std::string>{callsign});
             EXPECT_EQ(o->ship_type,
                       std::optional<std::uint32_t>{static_cast<std::uint32_t>(c.s.ship_type)});
-            hull(*o);
-            EXPECT_FALSE(o->draught_m);  // not available, as message 5's
-        }
-        {
-            SCOPED_TRACE("129809");
-            const std::vector<std::uint8_t> payload = bs::encode_ais_class_b_static_a(c.s, 0, 4);
-            EXPECT_EQ(payload.size(), 27U);
-            const auto o = decode(bs::pgn_ais_class_b_static_a, payload);
-            ASSERT_TRUE(o) << codec::error_name(o.error());
-            EXPECT_EQ(o->mmsi, c.s.mmsi);
-            EXPECT_EQ(o->name, std::optional<std::string>{c.expected_name});
-        }
-        {
-            SCOPED_TRACE("129810");
-            const std::vector<std::uint8_t> payload = bs::encode_ais_class_b_static_b(c.s, 0, 4);
-            EXPECT_EQ(payload.size(), 35U);
-            const auto o = decode(bs::pgn_ais_class_b_static_b, payload);
-            ASSERT_TRUE(o) << codec::error_name(o.error());
-            EXPECT_EQ(o->mmsi, c.s.mmsi);
-            EXPECT_EQ(o->callsign, std::optional<std::string>{callsign});
-            EXPECT_EQ(o->ship_type,
-                      std::optional<std::uint32_t>{static_cast<std::uint32_t>(c.s.ship_type)});
-            hull(*o);
+            ASSERT_TRUE(o->to_bow_m && o->to_stern_m && o->to_port_m && o->to_starboard_m);
+            EXPECT_DOUBLE_EQ(*o->to_bow_m, c.s.to_bow_m);
+            EXPECT_DOUBLE_EQ(*o->to_stern_m, c.s.to_stern_m);
+            EXPECT_DOUBLE_EQ(*o->to_port_m, c.s.to_port_m);
+            EXPECT_DOUBLE_EQ(*o->to_starboard_m, c.s.to_starboard_m);
+            EXPECT_FALSE(o->draught_m);        // not available, as message 5's
             EXPECT_FALSE(o->mothership_mmsi);  // no auxiliary craft
         }
     }
