@@ -490,8 +490,11 @@ std::string Daemon::metrics_text() const {
     for (const track::SourceInfo& info : source_info_) {
         label.push_back("source=\"" + MetricsText::escape(info.name) + "\"");
     }
-    // One copy of each source's counters, so that the families agree with one another (a
-    // source counts on its own thread meanwhile; ingest/source.hpp).
+    // Each source's state, then one copy of its counters, so that the families agree with one
+    // another (a source counts on its own thread meanwhile; ingest/source.hpp): a source counts
+    // a reconnect before it goes live, so a state read first is never ahead of the counters.
+    std::vector<std::pair<ingest::SourceState, std::string>> states;
+    for (const auto& s : sources_) states.emplace_back(s->state(), s->state_reason());
     std::vector<ingest::SourceStats> stats;
     for (const auto& s : sources_) stats.push_back(s->stats());
     const auto per_source = [&](const std::string& name, const char* type, const char* help,
@@ -511,13 +514,12 @@ std::string Daemon::metrics_text() const {
                "Times a source came back after its device or socket went away",
                [&](std::size_t i) { return stats[i].reconnects; });
     per_source("wake_source_up", "gauge", "1 while a source is live, else 0",
-               [&](std::size_t i) { return sources_[i]->state() == ingest::SourceState::live; });
+               [&](std::size_t i) { return states[i].first == ingest::SourceState::live; });
     m.family("wake_source_state", "gauge",
              "A source's state (stopped, live, reconnecting, failed): 1 on the current one, "
              "with the reason when reconnecting or failed");
     for (std::size_t i = 0; i < sources_.size(); ++i) {
-        const ingest::SourceState now = sources_[i]->state();
-        const std::string reason = sources_[i]->state_reason();
+        const auto& [now, reason] = states[i];
         for (std::size_t k = 0; k < ingest::source_state_count; ++k) {
             const auto st = static_cast<ingest::SourceState>(k);
             std::string labels = label[i] + ",state=\"" + ingest::source_state_name(st) + "\"";

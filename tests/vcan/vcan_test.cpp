@@ -536,4 +536,55 @@ TEST_F(Vcan, AFastPacketInterleavedFromTwoSendersIsReassembledForBoth) {
     EXPECT_NEAR(one->lon_deg(), two->lon_deg(), 1e-9);
 }
 
+// wake-bridge-sim's harbour scenario as NMEA 2000 on vcan0: waked on can://vcan0 tracks the own
+// ship and both AIS vessels, with their names and sizes, exactly where its candump: source puts
+// them from the same run written as a log.
+TEST_F(Vcan, WakedTracksTheShipsTheBridgeSimulatorPutsOnTheBus) {
+    Scratch s;
+    const std::vector<std::string> sim{
+        WAKE_BRIDGE_SIM_BIN, "--scenario",
+        std::string{WAKE_SOURCE_DIR} + "/config/scenarios/harbour.toml", "--seconds", "5"};
+    std::vector<std::string> to_log = sim;
+    to_log.insert(to_log.end(), {"--candump", s.path("harbour.log")});
+    ASSERT_EQ(run(to_log, 60s, s.path("sim.err")), 0) << read_file(s.path("sim.err"));
+    const std::size_t frames = read_frames(s.path("harbour.log")).size();
+    ASSERT_GT(frames, 100U);
+
+    wake::replay::ReplayReference ref;
+    ref.feed = wake::replay::ReplayReference::Feed::candump;
+    ref.log = s.path("harbour.log");
+    ref.log_name = "harbour.log";
+    ref.origin_lat_deg = 51.95;
+    ref.origin_lon_deg = 4.05;
+    const auto from_log = wake::replay::replay_through_waked(WAKED_BIN, ref);
+    ASSERT_EQ(from_log.error, "");
+
+    wake::replay::LiveSource bus;
+    bus.uri = "can://vcan0";
+    bus.expected_lines = frames;
+    bus.play = [&](const std::string& /*bound*/) {
+        std::vector<std::string> to_bus = sim;
+        to_bus.insert(to_bus.end(), {"--can", "can://vcan0", "--speedup", "5"});
+        return run(to_bus, 120s, s.path("sim.err")) == 0 ? std::string{}
+                                                         : read_file(s.path("sim.err"));
+    };
+    const auto live = wake::replay::replay_through_live_source(WAKED_BIN, ref, bus);
+    ASSERT_EQ(live.error, "");
+    ASSERT_EQ(live.fleet.vessels_size(), 3);
+    const auto* own = wake::replay::find_vessel(live.fleet, "own");
+    const auto* ferry = wake::replay::find_vessel(live.fleet, "244456000");
+    ASSERT_NE(own, nullptr);
+    ASSERT_NE(ferry, nullptr);
+    EXPECT_EQ(ferry->name(), "MAASSLUIS");
+    const auto vessel_lines = [](const std::string& chk) {
+        std::vector<std::string> out;
+        for (const auto& l : lines_of(chk)) {
+            if (l.rfind("{\"key\"", 0) == 0) out.push_back(l);
+        }
+        return out;
+    };
+    EXPECT_EQ(vessel_lines(wake::replay::fleet_chk(ref, live)),
+              vessel_lines(wake::replay::fleet_chk(ref, from_log)));
+}
+
 }  // namespace
