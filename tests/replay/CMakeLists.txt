@@ -17,7 +17,8 @@ set(replay_references
     ${CMAKE_CURRENT_SOURCE_DIR}/gpsd-daemon/saab-r4-file.ref
     ${CMAKE_CURRENT_SOURCE_DIR}/canboat/candumpSample1.ref
     ${CMAKE_CURRENT_SOURCE_DIR}/canboat/candumpSample2.ref
-    ${CMAKE_CURRENT_SOURCE_DIR}/canboat/candumpSample3.ref)
+    ${CMAKE_CURRENT_SOURCE_DIR}/canboat/candumpSample3.ref
+    ${CMAKE_CURRENT_SOURCE_DIR}/nmea0183/bc-5.11-fleet.ref)
 
 add_library(wake_fleet_replay STATIC fleet_replay.cpp)
 target_include_directories(wake_fleet_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -196,7 +196,10 @@ std::optional<ReplayReference> read_reference(const fs::path& ref, const fs::pat
         const std::string value = trim(line.substr(eq + 1));
         if (key == "log") {
             r.log_name = value;
-            r.log = corpora_dir / value;
+            // `./NAME`: a log of this tree's own, beside the reference; otherwise a peer's, in
+            // the corpora folder.
+            r.log = value.rfind("./", 0) == 0 ? ref.parent_path() / value.substr(2)
+                                              : corpora_dir / value;
         } else if (key == "origin") {
             double lat = 0.0;
             double lon = 0.0;

@@ -24,7 +24,8 @@
 namespace wake::replay {
 
 /// A tests/replay/**/*.ref file: its header comment names the recording; `log = PATH` is the
-/// log, relative to the corpora folder (../shared/corpora); `origin = LAT, LON` the world
+/// log, relative to the corpora folder (../shared/corpora), or `./NAME` beside the reference for
+/// a log of this tree's own; `origin = LAT, LON` the world
 /// frame's origin (absent: the first position heard).
 struct ReplayReference {
     /// How the log reaches waked (`source = …`): its lines sent as UDP datagrams (the default),
