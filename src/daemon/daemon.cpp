@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/host_port.hpp"
+#include "common/json_string.hpp"
 #include "config/config_error.hpp"
 #include "daemon/protobuf_log.hpp"
 #include "stream/births_encoder.hpp"
@@ -55,13 +56,13 @@ Daemon::Daemon(asio::io_context& io, DaemonConfig config)
         queue_order_.push_back(queues_.back().get());
         // On the receive thread: the queue counts what does not fit, so the result is not
         // needed here.
-        sources_.push_back(
-            s.kind->make(s.uri, *s.options,
-                         {receive_threads_.back()->executor(),
-                          [queue = queues_.back().get()](codec::Observation&& obs, double) {
-                              (void)queue->push(std::move(obs));
-                          },
-                          [this] { return sim_time_s_.load(std::memory_order_relaxed); }}));
+        sources_.push_back(s.kind->make(
+            s.uri, *s.options,
+            {receive_threads_.back()->executor(),
+             [queue = queues_.back().get()](codec::Observation&& obs, double) {
+                 (void)queue->push(std::move(obs));
+             },
+             [this] { return sim_time_s_.load(std::memory_order_relaxed); }, config_.log_clock}));
     }
     rejects_logged_.assign(sources_.size(), 0);
     queue_drops_logged_.assign(sources_.size(), 0);
@@ -118,12 +119,25 @@ bool Daemon::start(std::string& error) {
         // only known now).
         source_info_[i].name = sources_[i]->bound_uri();
     }
+    if (config_.log_clock) {
+        for (const auto& src : sources_) {
+            if (!src->steppable()) {
+                error = "clock = \"log\": source " + src->name() +
+                        " is not a log (the log clock needs every source a candump: or file: log)";
+                return false;
+            }
+        }
+    }
     // Only once every socket is open: a start-up error leaves no thread to join but the
     // destructor's.
     for (const auto& t : receive_threads_) t->start();
     await_signal();
-    next_tick_ = std::chrono::steady_clock::now() + period_;
-    schedule_tick();
+    if (config_.log_clock) {
+        asio::post(io_, [this] { step_log_clock(); });
+    } else {
+        next_tick_ = std::chrono::steady_clock::now() + period_;
+        schedule_tick();
+    }
     log_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(config_.log_interval_s)));
     log_timer_.async_wait([this](const std::error_code& ec) {
@@ -232,6 +246,48 @@ void Daemon::schedule_tick() {
     });
 }
 
+void Daemon::step_log_clock() {
+    if (stopping_) return;
+    // This tick takes what the logs hold up to the time it steps to.
+    const double until = fleet_.time_s() + fleet_.clock().dt_s();
+    bool more = false;
+    for (const auto& src : sources_) more = src->advance_to(until) || more;
+    tick();
+    const std::uint64_t n = fleet_.tick_count();
+    if (!more) {
+        if (config_.report_every_ticks > 0) report_particles();
+        spdlog::info("log clock: every log played to its end at tick {} ({:.3f} s): stopping", n,
+                     fleet_.time_s());
+        log_summaries();
+        stop();
+        return;
+    }
+    if (config_.report_every_ticks > 0 && n % config_.report_every_ticks == 0) report_particles();
+    // The next tick after whatever else waits on this thread (the stream, the metrics).
+    asio::post(io_, [this] { step_log_clock(); });
+}
+
+void Daemon::report_particles() {
+    std::vector<const model::WakeVessel*> vessels;
+    for (const auto& wv : fleet_.vessels()) vessels.push_back(wv.get());
+    std::sort(vessels.begin(), vessels.end(),
+              [](const auto* a, const auto* b) { return a->vessel().key() < b->vessel().key(); });
+    std::string line = "{\"tick\":" + std::to_string(fleet_.tick_count()) + ",\"vessels\":[";
+    for (std::size_t i = 0; i < vessels.size(); ++i) {
+        line += i == 0 ? "{\"key\":" : ",{\"key\":";
+        common::append_json_string(line, vessels[i]->vessel().key());
+        for (int e = 0; e < model::emitter_count; ++e) {
+            const auto emitter = static_cast<model::Emitter>(e);
+            line += ",\"" + std::string{model::emitter_name(emitter)} +
+                    "\":" + std::to_string(vessels[i]->store(emitter).live());
+        }
+        line += "}";
+    }
+    line += "]}";
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+}
+
 void Daemon::take_observations() {
     // What was queued before this tick began, oldest first across sources, each stamped with
     // the simulation time the tracker would have seen when sources shared this thread (the
@@ -253,6 +309,8 @@ void Daemon::take_observations() {
             taken_queued_at_.push_back(q.queued_at);
         },
         [&] {
+            // The log clock takes everything: what a tick takes must not depend on the machine.
+            if (config_.log_clock) return false;
             if (std::chrono::steady_clock::now() - start < budget) return false;
             ++ingest_budget_spent_;
             return true;

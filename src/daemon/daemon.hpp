@@ -115,6 +115,10 @@ public:
 private:
     void await_signal();
     void schedule_tick();
+    /// The log clock: one tick with what the logs hold up to its time, then the next.
+    void step_log_clock();
+    /// Each vessel's live particles per emitter, one JSON line on stdout.
+    void report_particles();
     void tick();
     void take_observations();
     void stop_receiving() noexcept;

@@ -43,6 +43,10 @@ DaemonConfig load_daemon_config(const std::string& file) {
         top.number("threads", threads_number, 1.0, 64.0);
         if (top.has("threads")) c.threads = static_cast<unsigned>(threads_number);
     }
+    top.choice("clock", {"wall", "log"}, [&](std::size_t i) { c.log_clock = i == 1; });
+    double report_every_ticks = 0.0;
+    top.number("report_every_ticks", report_every_ticks, 0.0, 1e12);
+    c.report_every_ticks = static_cast<std::uint64_t>(report_every_ticks);
     top.number("tick_hz", c.tick_hz, 1.0, 1000.0)
         .number("seed", seed, 0.0, 4294967295.0)
         .number("particle_budget", particle_budget, 1024.0, 1e9)

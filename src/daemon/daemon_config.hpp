@@ -51,6 +51,14 @@ struct DaemonConfig {
     stream::StreamServerOptions stream_options{};
     MetricsServerOptions metrics_options{};
     double log_interval_s = 5.0;
+    /// `clock = "log"`: the simulation follows the logs it reads (every source a candump: or
+    /// file: log), a tick at a time as fast as it computes, each tick taking what the logs hold
+    /// up to its time, and waked stops once every log has ended: the same logs, seed and
+    /// configuration give the same fleet and particles at every tick, on any machine.
+    bool log_clock = false;
+    /// With the log clock: every this many ticks (and at the end), one JSON line on stdout with
+    /// each vessel's live particles per emitter. 0: none.
+    std::uint64_t report_every_ticks = 0;
     std::optional<model::Geodetic> origin;  ///< absent: the first position heard
     std::vector<SourceConfig> sources = {default_source("udp://127.0.0.1:10110", nullptr)};
     /// Decoded observations that may wait for the tick, per source (ingest/observation_queue.hpp);

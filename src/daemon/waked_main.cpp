@@ -65,6 +65,15 @@ int main(int argc, char** argv) {
     app.add_option("--stream", stream, "stream endpoint, tcp://HOST:PORT");
     app.add_option("--metrics", metrics, "metrics endpoint, http://HOST:PORT, or \"\" for none");
     app.add_option("--log-level", log_level, "debug, info, warn or error");
+    std::string clock;
+    std::uint64_t report_every_ticks = 0;
+    app.add_option("--clock", clock,
+                   "wall (default), or log: the simulation follows the logs it reads, as fast as "
+                   "it computes, and stops at their end")
+        ->check(CLI::IsMember({"wall", "log"}));
+    app.add_option("--report-every-ticks", report_every_ticks,
+                   "with --clock log: each vessel's live particles per emitter, one JSON line on "
+                   "stdout every N ticks and at the end");
     // The daemon's own view: the renderer of wake-view on the daemon's ticks, in-process.
     bool view = false;
     std::string view_screenshot;
@@ -114,7 +123,7 @@ int main(int argc, char** argv) {
     }
 #endif
 
-    // Logs go to stderr; stdout carries only the readiness line.
+    // Logs go to stderr; stdout carries only the readiness line (and the log clock's reports).
     auto logger = spdlog::stderr_color_mt("waked");
     spdlog::set_default_logger(logger);
     spdlog::set_level(spdlog::level::from_str(log_level));
@@ -135,6 +144,8 @@ int main(int argc, char** argv) {
         }
     }
     if (!stream.empty()) config.stream = stream;
+    if (!clock.empty()) config.log_clock = clock == "log";
+    if (app.count("--report-every-ticks") > 0) config.report_every_ticks = report_every_ticks;
     if (app.count("--metrics") > 0) config.metrics = metrics;
 
     asio::io_context io{1};

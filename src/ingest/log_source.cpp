@@ -103,7 +103,7 @@ public:
         const auto* o = dynamic_cast<const LogOptions*>(&options);
         return std::make_unique<LogSource>(uri, std::move(context.executor),
                                            std::move(context.sink), std::move(context.clock),
-                                           o != nullptr && o->own_key_by_address);
+                                           o != nullptr && o->own_key_by_address, context.stepped);
     }
 
 private:
@@ -124,9 +124,10 @@ const SourceKind& file_source_kind() {
 }
 
 LogSource::LogSource(std::string uri, asio::any_io_executor executor, ObservationSink sink,
-                     Clock clock, bool own_key_by_address)
+                     Clock clock, bool own_key_by_address, bool stepped)
     : uri_(std::move(uri)),
       own_key_by_address_(own_key_by_address),
+      stepped_(stepped),
       play_(parse_log_uri(uri_, nullptr).value_or(LogPlay{})),
       // `rate` gives stamps in seconds already: speed=max still plays without waiting.
       pacer_(play_.rate && play_.speed ? std::optional<double>{1.0} : play_.speed),
@@ -143,7 +144,8 @@ std::error_code LogSource::start() {
     in_.open(play_.path, std::ios::binary);
     if (!in_) return std::make_error_code(std::errc::no_such_file_or_directory);
     state_ = SourceState::live;
-    asio::post(timer_.get_executor(), [this] { step(); });
+    // Stepped, the daemon's clock pulls the lines (advance_to); otherwise they play by themselves.
+    if (!stepped_) asio::post(timer_.get_executor(), [this] { step(); });
     return {};
 }
 
@@ -185,6 +187,9 @@ LogSource::Read LogSource::read_line() {
 void LogSource::rewind() {
     in_.clear();
     in_.seekg(0);
+    // The log's clock (advance_to) goes on from the end of this play.
+    clock_offset_s_ = clock_last_;
+    clock_first_.reset();
     pacer_.restart();
     day_.reset();
     lines_this_play_ = 0;
@@ -238,43 +243,47 @@ void LogSource::deliver() {
     counters_.add_line();
 }
 
+bool LogSource::load_next() {
+    while (!pending_) {
+        const Read r = read_line();
+        if (r == Read::end) {
+            ++plays_done_;
+            if (in_.bad()) {
+                counters_.add_receive_error();
+                finish("read error in " + play_.path);
+                return false;
+            }
+            if (lines_this_play_ == 0) {
+                finish("nothing to play in " + play_.path);
+                return false;
+            }
+            if (play_.plays != 0 && plays_done_ >= play_.plays) {
+                finish("end of file (" + std::to_string(plays_done_) + " play" +
+                       (plays_done_ == 1 ? "" : "s") + ")");
+                return false;
+            }
+            rewind();
+            continue;
+        }
+        if (r == Read::too_long) {
+            pending_.emplace(Pending{std::nullopt,
+                                     play_.format == LogFormat::candump ? codec::Error::bad_frame
+                                                                        : codec::Error::too_long,
+                                     max_line_bytes});
+        } else {
+            (void)prepare();  // a line with nothing on it leaves pending_ empty
+        }
+    }
+    return true;
+}
+
 void LogSource::step() {
     if (state_ != SourceState::live) return;
     // A bounded number of lines per turn, so that stop() and whatever else shares the thread
     // get their turn even at speed=max.
     constexpr int max_per_turn = 256;
     for (int n = 0; n < max_per_turn; ++n) {
-        if (!pending_) {
-            const Read r = read_line();
-            if (r == Read::end) {
-                ++plays_done_;
-                if (in_.bad()) {
-                    counters_.add_receive_error();
-                    finish("read error in " + play_.path);
-                    return;
-                }
-                if (lines_this_play_ == 0) {
-                    finish("nothing to play in " + play_.path);
-                    return;
-                }
-                if (play_.plays != 0 && plays_done_ >= play_.plays) {
-                    finish("end of file (" + std::to_string(plays_done_) + " play" +
-                           (plays_done_ == 1 ? "" : "s") + ")");
-                    return;
-                }
-                rewind();
-                continue;
-            }
-            if (r == Read::too_long) {
-                pending_.emplace(Pending{std::nullopt,
-                                         play_.format == LogFormat::candump
-                                             ? codec::Error::bad_frame
-                                             : codec::Error::too_long,
-                                         max_line_bytes});
-            } else if (!prepare()) {
-                continue;
-            }
-        }
+        if (!load_next()) return;
         if (pending_->stamp && pacer_.paced()) {
             const auto now = std::chrono::steady_clock::now();
             const auto due = pacer_.due(*pending_->stamp, now);
@@ -289,6 +298,22 @@ void LogSource::step() {
         deliver();
     }
     asio::post(timer_.get_executor(), [this] { step(); });
+}
+
+bool LogSource::advance_to(double log_s) {
+    if (state_ != SourceState::live) return false;
+    for (;;) {
+        if (!load_next()) return false;
+        if (pending_->stamp) {
+            // The log's clock from its first stamp, each play continuing where the last ended.
+            const double t = *pending_->stamp;
+            if (!clock_first_) clock_first_ = t;
+            const double at = clock_offset_s_ + std::max(0.0, t - *clock_first_);
+            clock_last_ = std::max(clock_last_, at);
+            if (at > log_s) return true;
+        }
+        deliver();
+    }
 }
 
 }  // namespace wake::ingest

@@ -58,8 +58,9 @@ struct LogPlay {
 class LogSource final : public Source {
 public:
     /// `own_key_by_address`: a candump log's own-ship PGNs keyed by their sender's address.
+    /// `stepped`: it plays only as advance_to() pulls it (the daemon's log clock), not by itself.
     LogSource(std::string uri, asio::any_io_executor executor, ObservationSink sink, Clock clock,
-              bool own_key_by_address = false);
+              bool own_key_by_address = false, bool stepped = false);
     ~LogSource() override;
 
     /// Opens the file (an error if it cannot be read) and starts playing it.
@@ -76,6 +77,11 @@ public:
     [[nodiscard]] codec::ais::AssemblerStats ais_stats() const noexcept override {
         return counters_.ais();
     }
+    [[nodiscard]] bool steppable() const noexcept override { return true; }
+    /// Stepped: delivers, on the caller's thread, every line up to `log_s` seconds of the log's
+    /// own clock (from its first stamp; a later play goes on from the end of the one before;
+    /// unstamped lines go with the line before). False once the log has ended.
+    bool advance_to(double log_s) override;
 
 private:
     enum class Read : std::uint8_t { line, too_long, end };
@@ -88,6 +94,9 @@ private:
         std::size_t bytes = 0;
     };
     Read read_line();
+    /// Makes pending_ the next line's outcome; false at the end of the last play (finish() has
+    /// said why).
+    bool load_next();
     /// Decodes line_ into pending_; false for a line with nothing on it.
     bool prepare();
     void deliver();
@@ -97,6 +106,7 @@ private:
 
     std::string uri_;
     bool own_key_by_address_ = false;
+    bool stepped_ = false;
     LogPlay play_;
     LogPacer pacer_;
     asio::steady_timer timer_;
@@ -111,8 +121,12 @@ private:
     SourceCounters counters_;
     std::uint64_t plays_done_ = 0;
     std::uint64_t lines_this_play_ = 0;  // lines with something on them
-    double last_stamp_ = 0.0;  // the last stamp, as the log's clock
-    DayUnwrapper day_;         // file: the sentences' time of day across midnights
+    double last_stamp_ = 0.0;            // the last stamp, as the log's clock
+    // advance_to's clock: this play's first stamp, where this play starts, the latest reached.
+    std::optional<double> clock_first_;
+    double clock_offset_s_ = 0.0;
+    double clock_last_ = 0.0;
+    DayUnwrapper day_;  // file: the sentences' time of day across midnights
     std::string line_;
     std::optional<Pending> pending_;
 };

@@ -156,6 +156,11 @@ public:
     [[nodiscard]] virtual codec::ais::AssemblerStats ais_stats() const noexcept { return {}; }
     /// A copy of the counters, safe from any thread.
     [[nodiscard]] virtual SourceStats stats() const = 0;
+    /// Whether it can be stepped by the daemon's log clock (a log: candump:, file:), made with
+    /// SourceContext::stepped; advance_to() then delivers, on the caller's thread, what the log
+    /// holds up to `log_s` seconds of its own time, and is false once it has ended.
+    [[nodiscard]] virtual bool steppable() const noexcept { return false; }
+    virtual bool advance_to(double /*log_s*/) { return false; }
 };
 
 }  // namespace wake::ingest

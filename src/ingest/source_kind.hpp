@@ -34,6 +34,8 @@ struct SourceContext {
     asio::any_io_executor executor;
     ObservationSink sink;
     Clock clock;
+    /// Played by the daemon's log clock (Source::advance_to), where the kind can be.
+    bool stepped = false;
 };
 
 class SourceKind {

@@ -1429,3 +1429,71 @@ TEST(WakedFile, ANmeaLogPlaysAtItsSentencesTimesOrAsFastAsItReads) {
 }
 
 }  // namespace
+
+namespace {
+
+/// waked under its log clock over `uri` with `config`: the report lines it printed after its
+/// readiness line, and its exit status (-1 if it did not end by itself).
+std::pair<std::vector<std::string>, int> run_log_clock(const std::string& uri,
+                                                       const std::string& config,
+                                                       const std::string& every = "120") {
+    const fs::path dir = fs::temp_directory_path() / ("waked-clock-" + std::to_string(::getpid()) +
+                                                      "-" + std::to_string(std::rand()));
+    fs::create_directories(dir);
+    std::ofstream{dir / "waked.toml"} << config << "\n[origin]\nlat = 46.0\nlon = -1.3\n";
+    Process p{
+        {waked_bin, "--config", (dir / "waked.toml").string(), "--source", uri, "--clock", "log",
+         "--report-every-ticks", every, "--stream", "tcp://127.0.0.1:0", "--metrics", ""},
+        (dir / "stderr.log").string()};
+    std::vector<std::string> lines;
+    const auto ready = p.read_line(10s);
+    EXPECT_TRUE(ready && ready->rfind("waked ready ", 0) == 0);
+    while (const auto line = p.read_line(30s)) lines.push_back(*line);
+    const auto status = p.wait_exit(10s);
+    fs::remove_all(dir);
+    return {lines, status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1};
+}
+
+// The log clock: the simulation follows canboat's 17 s candump capture a tick at a time as fast
+// as it computes, and waked ends at the log's end. The particles at every reported tick are the
+// same on every run and with one worker thread or two (the model's own guarantee, through the
+// whole daemon), and they are there: the moving AIS vessel has a wake.
+TEST(WakedLogClock, TheSameLogGivesTheSameParticlesAtTheSameTicks) {
+    const auto [one, status_one] = run_log_clock("candump:" + canboat_sample3, "threads = 1");
+    const auto [two, status_two] = run_log_clock("candump:" + canboat_sample3, "threads = 2");
+    const auto [again, status_again] = run_log_clock("candump:" + canboat_sample3, "threads = 2");
+    EXPECT_EQ(status_one, 0);
+    EXPECT_EQ(status_two, 0);
+    ASSERT_EQ(one.size(), 9U);  // ticks 120 … 960, then the end at 1045
+    EXPECT_EQ(one.front().rfind("{\"tick\":120,\"vessels\":[", 0), 0U) << one.front();
+    EXPECT_EQ(one.back().rfind("{\"tick\":1045,", 0), 0U) << one.back();
+    EXPECT_EQ(one, two);
+    EXPECT_EQ(two, again);
+    // 305882000 makes 9.5 kn in the log: its ship waves are alive by tick 600.
+    const std::string& at600 = one[4];
+    ASSERT_EQ(at600.rfind("{\"tick\":600,", 0), 0U) << at600;
+    const std::string wave = "{\"key\":\"305882000\",\"ship_wave\":";
+    const auto at = at600.find(wave);
+    ASSERT_NE(at, std::string::npos) << at600;
+    EXPECT_GT(std::stoi(at600.substr(at + wave.size())), 1000) << at600;
+}
+
+TEST(WakedLogClock, NeedsEverySourceToBeALog) {
+    const fs::path err =
+        fs::temp_directory_path() / ("waked-clock-err-" + std::to_string(::getpid()));
+    Process p{{waked_bin, "--config", "/dev/null", "--source", "udp://127.0.0.1:0", "--clock",
+               "log", "--stream", "tcp://127.0.0.1:0", "--metrics", ""},
+              err.string()};
+    const auto status = p.wait_exit(10s);
+    ASSERT_TRUE(status && WIFEXITED(*status));
+    EXPECT_EQ(WEXITSTATUS(*status), 2);
+    std::ifstream in{err};
+    const std::string text{std::istreambuf_iterator<char>{in}, {}};
+    EXPECT_NE(text.find("cannot start: clock = \"log\": source udp://127.0.0.1:0 is not a log "
+                        "(the log clock needs every source a candump: or file: log)"),
+              std::string::npos)
+        << text;
+    fs::remove(err);
+}
+
+}  // namespace

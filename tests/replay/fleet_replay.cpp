@@ -307,6 +307,33 @@ ReplayResult replay_through_log_source(const std::string& waked_bin, const Repla
         static_cast<std::size_t>(metric_value(body, "wake_lines_total{").value_or(0));
     result.metrics = body;
     if (!take_fleet(w, log_hint, result)) return result;
+    // The particles, under the log clock: deterministic, so they can be a golden. The built-in
+    // classes (the fleet run's are made not to emit), and the run ends at the log's end.
+    std::ostringstream clock_config;
+    clock_config.precision(10);
+    clock_config << "log_interval_s = 60\n";
+    if (ref.origin_lat_deg && ref.origin_lon_deg) {
+        clock_config << "[origin]\nlat = " << *ref.origin_lat_deg
+                     << "\nlon = " << *ref.origin_lon_deg << "\n";
+    }
+    std::ofstream{w.dir / "clock.toml"} << clock_config.str();
+    testing::Process clock{{waked_bin, "--config", (w.dir / "clock.toml").string(), "--source", uri,
+                            "--clock", "log", "--report-every-ticks", std::to_string(report_ticks),
+                            "--stream", "tcp://127.0.0.1:0", "--metrics", ""},
+                           (w.dir / "clock.log").string()};
+    const std::string clock_hint = " (waked's stderr: " + (w.dir / "clock.log").string() + ")";
+    const auto ready = clock.read_line(30s);
+    if (!ready || ready->rfind("waked ready ", 0) != 0) {
+        result.error = "waked under the log clock printed no readiness line" + clock_hint;
+        return result;
+    }
+    while (const auto line = clock.read_line(60s)) result.particle_reports.push_back(*line);
+    const auto status = clock.wait_exit(10s);
+    if (!status || !WIFEXITED(*status) || WEXITSTATUS(*status) != 0 ||
+        result.particle_reports.empty()) {
+        result.error = "waked under the log clock did not run to the log's end" + clock_hint;
+        return result;
+    }
     w.keep_dir = false;
     return result;
 }
@@ -527,6 +554,12 @@ std::string fleet_chk(const ReplayReference& ref, const ReplayResult& result) {
         auto& s = samples[f];
         std::sort(s.begin(), s.end());
         for (const std::string& line : s) out << line << "\n";
+    }
+    if (!result.particle_reports.empty()) {
+        out << "# live particles per vessel and emitter under waked's log clock (--clock log, "
+               "built-in classes, seed 1), every "
+            << report_ticks << " ticks and at the log's end\n";
+        for (const std::string& line : result.particle_reports) out << line << "\n";
     }
     return out.str();
 }

@@ -18,6 +18,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "wake/v1/stream.pb.h"
 
@@ -49,7 +50,14 @@ struct ReplayResult {
     std::size_t lines_sent = 0;
     wake::v1::FleetState fleet;
     std::string metrics;  ///< the /metrics body once every datagram sent was counted
+    /// A log read by waked's own source: the particle reports of a second run under its log
+    /// clock (`--clock log`), with the built-in vessel classes and seed 1, one JSON line every
+    /// report_ticks ticks and at the end.
+    std::vector<std::string> particle_reports;
 };
+
+/// Ticks between two particle reports of the log clock (10 s at 60 Hz).
+inline constexpr int report_ticks = 600;
 
 /// Starts `waked_bin`, sends the log's lines (not `#` comments, not blank lines, as gpsd's
 /// test harness skips them) one datagram each, waits until waked has counted them all, takes
