@@ -65,6 +65,7 @@ Daemon::Daemon(asio::io_context& io, DaemonConfig config)
              [this] { return sim_time_s_.load(std::memory_order_relaxed); }, config_.log_clock}));
     }
     rejects_logged_.assign(sources_.size(), 0);
+    not_decoded_logged_.assign(sources_.size(), 0);
     queue_drops_logged_.assign(sources_.size(), 0);
 }
 
@@ -496,9 +497,21 @@ void Daemon::log_summaries() {
                        std::string{codec::error_name(static_cast<codec::Error>(r))} + "=" +
                        std::to_string(s.rejects[r]);
         }
-        spdlog::warn("{}: {} rejected since start ({} new): {}", source_info_[i].name, rejected,
-                     rejected - rejects_logged_[i], reasons);
+        // What a feed carries that waked does not decode (a bus's other PGNs, AIS types or
+        // sentences of no use to a wake) is traffic, not a fault: said at info. Anything else
+        // that is new is a warning.
+        const auto not_decoded = [](const ingest::SourceStats& st) {
+            return st.rejects[static_cast<std::size_t>(codec::Error::unsupported_pgn)] +
+                   st.rejects[static_cast<std::size_t>(codec::Error::unknown_sentence)] +
+                   st.rejects[static_cast<std::size_t>(codec::Error::unsupported_type)];
+        };
+        const bool only_traffic =
+            rejected - rejects_logged_[i] == not_decoded(s) - not_decoded_logged_[i];
+        spdlog::log(only_traffic ? spdlog::level::info : spdlog::level::warn,
+                    "{}: {} rejected since start ({} new): {}", source_info_[i].name, rejected,
+                    rejected - rejects_logged_[i], reasons);
         rejects_logged_[i] = rejected;
+        not_decoded_logged_[i] = not_decoded(s);
     }
     // Likewise for observations the tick could not take in time.
     for (std::size_t i = 0; i < queues_.size(); ++i) {

@@ -1348,6 +1348,32 @@ TEST(WakedCandump, TheEndOfTheLogStopsTheSourceAndNotTheDaemon) {
     EXPECT_GT(metric(later, "wake_tick_duration_seconds_count"), ticks + 5) << later;
 }
 
+// A bus's PGNs that waked does not decode are traffic, not faults: counted, and summarised at
+// info, not as a warning (the log's only rejects are unsupported_pgn).
+TEST(WakedCandump, PgnsNotDecodedAreSummarisedWithoutAWarning) {
+    const std::string uri = "candump:" + canboat_sample3 + "?speed=max";
+    const auto w = start_log(uri);
+    ASSERT_NE(w->metrics_port, 0);
+    (void)metrics_at_end(*w, uri, "1 play");
+    const auto read_log = [&] {
+        std::ifstream in{w->dir / "stderr.log"};
+        return std::string{std::istreambuf_iterator<char>{in}, {}};
+    };
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (read_log().find("1686 rejected since start") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+        (void)http_get(w->metrics_port, "/metrics");  // paces the loop; the summary is due in 0.5 s
+    }
+    const std::string text = read_log();
+    const auto at = text.find("1686 rejected since start");
+    ASSERT_NE(at, std::string::npos) << text;
+    const std::string line =
+        text.substr(text.rfind('\n', at) + 1, text.find('\n', at) - text.rfind('\n', at) - 1);
+    EXPECT_NE(line.find("[info]"), std::string::npos) << line;
+    EXPECT_NE(line.find("unsupported_pgn=1686"), std::string::npos) << line;
+    EXPECT_EQ(text.find("[warning]"), std::string::npos) << text;
+}
+
 TEST(WakedCandump, BadCandumpUrisAndMissingLogsStopItAtStart) {
     struct Case {
         std::string uri;
