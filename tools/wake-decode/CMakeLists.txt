@@ -1,7 +1,16 @@
-# wake-decode: NMEA 0183 / AIS log to JSON lines (AIS as gpsdecode -j prints it).
+# wake-decode: NMEA 0183 / AIS and candump logs to JSON lines (AIS as gpsdecode -j prints it,
+# NMEA 2000 as canboat's analyzerjs does).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(wake-decode main.cpp json_output.cpp)
-target_link_libraries(wake-decode PRIVATE wake::codec nlohmann_json::nlohmann_json CLI11::CLI11)
+# The log-to-JSON-lines decoder apart from the command line, for wake-decode and for any tool
+# that prints the same lines. nlohmann_json only for its double formatter (json_writer.cpp).
+add_library(wake_decode_json json_writer.cpp json_output.cpp log_decoder.cpp)
+add_library(wake::decode_json ALIAS wake_decode_json)
+target_include_directories(wake_decode_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wake_decode_json PUBLIC wake::codec PRIVATE nlohmann_json::nlohmann_json)
+wake_target_defaults(wake_decode_json)
+
+add_executable(wake-decode main.cpp)
+target_link_libraries(wake-decode PRIVATE wake::decode_json CLI11::CLI11)
 wake_target_defaults(wake-decode)

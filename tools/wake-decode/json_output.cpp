@@ -4,14 +4,17 @@
 #include "json_output.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <variant>
+
+#include "json_writer.hpp"
 
 namespace wake::decode {
 
 namespace ais = codec::ais;
 
 namespace {
+
+using json::ObjectWriter;
 
 /// Rounds to `decimals` places, as gpsd's printf formats ("%.1f", "%.6f") show the value.
 double rounded(double v, int decimals) {
@@ -27,133 +30,153 @@ double tenths(unsigned v) {
     return rounded(v / 10.0, 1);
 }
 
-Json header_json(const ais::Header& h, const std::string& device) {
-    return Json{{"class", "AIS"},     {"device", device}, {"type", h.type},
-                {"repeat", h.repeat}, {"mmsi", h.mmsi},   {"scaled", true}};
-}
-
-void put_dimensions(Json& j, const ais::Dimensions& d) {
-    j["to_bow"] = d.to_bow_m;
-    j["to_stern"] = d.to_stern_m;
-    j["to_port"] = d.to_port_m;
-    j["to_starboard"] = d.to_starboard_m;
-}
-
-void put_ship_type(Json& j, unsigned ship_type) {
-    j["shiptype"] = ship_type;
-    j["shiptype_text"] = ship_type_text(ship_type);
-}
-
-void put_epfd(Json& j, unsigned epfd) {
-    j["epfd"] = epfd;
-    j["epfd_text"] = epfd_text(epfd);
-}
-
-Json turn_json(std::int8_t rot) {
-    if (rot == ais::rot_not_available) return "nan";
-    if (rot == ais::rot_fast_left) return "fastleft";
-    if (rot == ais::rot_fast_right) return "fastright";
-    // gpsd prints "%.0f"; nearbyint rounds the same way (to even on ties).
-    return static_cast<int>(std::nearbyint(*ais::rot_deg_per_min(rot)));
-}
-
-Json position_report_a(const ais::PositionReportA& m, const std::string& device) {
-    Json j = header_json(m.header, device);
-    j["status"] = m.nav_status;
-    j["status_text"] = nav_status_text(m.nav_status);
-    j["turn"] = turn_json(m.rot_indicator);
-    // Only in types 1..3 does gpsd spell out the two special speeds.
-    if (m.sog_tenth_kn == ais::sog_not_available) {
-        j["speed"] = "nan";
-    } else if (m.sog_tenth_kn == ais::sog_fast) {
-        j["speed"] = "fast";
-    } else {
-        j["speed"] = tenths(m.sog_tenth_kn);
-    }
-    j["accuracy"] = m.position_accuracy;
-    j["lon"] = degrees(m.lon_ten_thousandth_min);
-    j["lat"] = degrees(m.lat_ten_thousandth_min);
-    j["course"] = tenths(m.cog_tenth_deg);
-    j["heading"] = m.heading_deg;
-    j["second"] = m.utc_second;
-    j["maneuver"] = m.maneuver;
-    j["raim"] = m.raim;
-    j["radio"] = m.radio_status;
+ObjectWriter header_json(std::string& out, const ais::Header& h, const std::string& device) {
+    ObjectWriter j{out};
+    j.field("class", "AIS")
+        .field("device", device)
+        .field("type", h.type)
+        .field("repeat", h.repeat)
+        .field("mmsi", h.mmsi)
+        .field("scaled", true);
     return j;
 }
 
-Json static_voyage_data(const ais::StaticVoyageData& m, const std::string& device) {
-    Json j = header_json(m.header, device);
-    j["imo"] = m.imo;
-    j["ais_version"] = m.ais_version;
-    j["callsign"] = m.callsign;
-    j["shipname"] = m.name;
+void put_dimensions(ObjectWriter& j, const ais::Dimensions& d) {
+    j.field("to_bow", d.to_bow_m)
+        .field("to_stern", d.to_stern_m)
+        .field("to_port", d.to_port_m)
+        .field("to_starboard", d.to_starboard_m);
+}
+
+void put_ship_type(ObjectWriter& j, unsigned ship_type) {
+    j.field("shiptype", ship_type).field("shiptype_text", ship_type_text(ship_type));
+}
+
+void put_epfd(ObjectWriter& j, unsigned epfd) {
+    j.field("epfd", epfd).field("epfd_text", epfd_text(epfd));
+}
+
+void put_turn(ObjectWriter& j, std::int8_t rot) {
+    if (rot == ais::rot_not_available) {
+        j.field("turn", "nan");
+    } else if (rot == ais::rot_fast_left) {
+        j.field("turn", "fastleft");
+    } else if (rot == ais::rot_fast_right) {
+        j.field("turn", "fastright");
+    } else {
+        // gpsd prints "%.0f"; nearbyint rounds the same way (to even on ties).
+        j.field("turn", static_cast<int>(std::nearbyint(*ais::rot_deg_per_min(rot))));
+    }
+}
+
+/// `v` as at least two decimal digits, as printf's "%02u".
+void two_digits(std::string& out, unsigned v) {
+    if (v < 10) out.push_back('0');
+    json::append(out, v);
+}
+
+void position_report_a(std::string& out, const ais::PositionReportA& m, const std::string& device) {
+    ObjectWriter j = header_json(out, m.header, device);
+    j.field("status", m.nav_status).field("status_text", nav_status_text(m.nav_status));
+    put_turn(j, m.rot_indicator);
+    // Only in types 1..3 does gpsd spell out the two special speeds.
+    if (m.sog_tenth_kn == ais::sog_not_available) {
+        j.field("speed", "nan");
+    } else if (m.sog_tenth_kn == ais::sog_fast) {
+        j.field("speed", "fast");
+    } else {
+        j.field("speed", tenths(m.sog_tenth_kn));
+    }
+    j.field("accuracy", m.position_accuracy)
+        .field("lon", degrees(m.lon_ten_thousandth_min))
+        .field("lat", degrees(m.lat_ten_thousandth_min))
+        .field("course", tenths(m.cog_tenth_deg))
+        .field("heading", m.heading_deg)
+        .field("second", m.utc_second)
+        .field("maneuver", m.maneuver)
+        .field("raim", m.raim)
+        .field("radio", m.radio_status);
+    j.close();
+}
+
+void static_voyage_data(std::string& out, const ais::StaticVoyageData& m,
+                        const std::string& device) {
+    ObjectWriter j = header_json(out, m.header, device);
+    j.field("imo", m.imo)
+        .field("ais_version", m.ais_version)
+        .field("callsign", m.callsign)
+        .field("shipname", m.name);
     put_ship_type(j, m.ship_type);
     put_dimensions(j, m.dimensions);
     put_epfd(j, m.epfd);
-    char eta[32];
-    std::snprintf(eta, sizeof eta, "%02u-%02uT%02u:%02uZ", unsigned{m.eta_month},
-                  unsigned{m.eta_day}, unsigned{m.eta_hour}, unsigned{m.eta_minute});
-    j["eta"] = eta;
-    j["draught"] = tenths(m.draught_tenth_m);
-    j["destination"] = m.destination;
-    j["dte"] = m.dte ? 1 : 0;
-    return j;
+    std::string eta;  // "%02u-%02uT%02u:%02uZ"
+    two_digits(eta, m.eta_month);
+    eta.push_back('-');
+    two_digits(eta, m.eta_day);
+    eta.push_back('T');
+    two_digits(eta, m.eta_hour);
+    eta.push_back(':');
+    two_digits(eta, m.eta_minute);
+    eta.push_back('Z');
+    j.field("eta", eta)
+        .field("draught", tenths(m.draught_tenth_m))
+        .field("destination", m.destination)
+        .field("dte", m.dte ? 1 : 0);
+    j.close();
 }
 
 template <class M>
-void class_b_position(Json& j, const M& m) {
-    j["reserved"] = m.reserved;
-    j["speed"] = tenths(m.sog_tenth_kn);
-    j["accuracy"] = m.position_accuracy;
-    j["lon"] = degrees(m.lon_ten_thousandth_min);
-    j["lat"] = degrees(m.lat_ten_thousandth_min);
-    j["course"] = tenths(m.cog_tenth_deg);
-    j["heading"] = m.heading_deg;
-    j["second"] = m.utc_second;
-    j["regional"] = m.regional;
+void class_b_position(ObjectWriter& j, const M& m) {
+    j.field("reserved", m.reserved)
+        .field("speed", tenths(m.sog_tenth_kn))
+        .field("accuracy", m.position_accuracy)
+        .field("lon", degrees(m.lon_ten_thousandth_min))
+        .field("lat", degrees(m.lat_ten_thousandth_min))
+        .field("course", tenths(m.cog_tenth_deg))
+        .field("heading", m.heading_deg)
+        .field("second", m.utc_second)
+        .field("regional", m.regional);
 }
 
-Json position_report_b(const ais::PositionReportB& m, const std::string& device) {
-    Json j = header_json(m.header, device);
+void position_report_b(std::string& out, const ais::PositionReportB& m, const std::string& device) {
+    ObjectWriter j = header_json(out, m.header, device);
     class_b_position(j, m);
-    j["cs"] = m.cs_unit;
-    j["display"] = m.display;
-    j["dsc"] = m.dsc;
-    j["band"] = m.band;
-    j["msg22"] = m.accepts_message_22;
-    j["raim"] = m.raim;  // gpsd 3.22 prints no "assigned" for type 18
-    j["radio"] = m.radio_status;
-    return j;
+    j.field("cs", m.cs_unit)
+        .field("display", m.display)
+        .field("dsc", m.dsc)
+        .field("band", m.band)
+        .field("msg22", m.accepts_message_22)
+        .field("raim", m.raim)  // gpsd 3.22 prints no "assigned" for type 18
+        .field("radio", m.radio_status);
+    j.close();
 }
 
-Json extended_report_b(const ais::ExtendedReportB& m, const std::string& device) {
-    Json j = header_json(m.header, device);
+void extended_report_b(std::string& out, const ais::ExtendedReportB& m, const std::string& device) {
+    ObjectWriter j = header_json(out, m.header, device);
     class_b_position(j, m);
-    j["shipname"] = m.name;
+    j.field("shipname", m.name);
     put_ship_type(j, m.ship_type);
     put_dimensions(j, m.dimensions);
     put_epfd(j, m.epfd);
-    j["raim"] = m.raim;
-    j["dte"] = m.dte ? 1 : 0;
-    j["assigned"] = m.assigned;
-    return j;
+    j.field("raim", m.raim).field("dte", m.dte ? 1 : 0).field("assigned", m.assigned);
+    j.close();
 }
 
-Json static_data(const ais::StaticDataB& m, const std::string& name, const std::string& device) {
-    Json j = header_json(m.header, device);
-    j["shipname"] = name;
+void static_data(std::string& out, const ais::StaticDataB& m, const std::string& name,
+                 const std::string& device) {
+    ObjectWriter j = header_json(out, m.header, device);
+    j.field("shipname", name);
     put_ship_type(j, m.ship_type);
-    j["vendorid"] = m.vendor_id;
-    j["model"] = m.unit_model;
-    j["serial"] = m.serial_number;
-    j["callsign"] = m.callsign;
+    j.field("vendorid", m.vendor_id)
+        .field("model", m.unit_model)
+        .field("serial", m.serial_number)
+        .field("callsign", m.callsign);
     if (m.mothership_mmsi) {
-        j["mothership_mmsi"] = *m.mothership_mmsi;
+        j.field("mothership_mmsi", *m.mothership_mmsi);
     } else {
         put_dimensions(j, m.dimensions);
     }
-    return j;
+    j.close();
 }
 
 template <class... F>
@@ -259,46 +282,53 @@ std::string_view epfd_text(unsigned epfd) noexcept {
     return epfd < 9 ? texts[epfd] : "INVALID EPFD";
 }
 
-std::optional<Json> AisPrinter::print(const ais::Decoded& decoded) {
+bool AisPrinter::print(const ais::Decoded& decoded, std::string& out) {
     ChannelNames& names = names_[decoded.channel == 'B' || decoded.channel == '2' ? 1 : 0];
     return std::visit(Overloaded{
-                          [&](const ais::PositionReportA& m) -> std::optional<Json> {
-                              return position_report_a(m, device_);
+                          [&](const ais::PositionReportA& m) {
+                              position_report_a(out, m, device_);
+                              return true;
                           },
-                          [&](const ais::StaticVoyageData& m) -> std::optional<Json> {
-                              return static_voyage_data(m, device_);
+                          [&](const ais::StaticVoyageData& m) {
+                              static_voyage_data(out, m, device_);
+                              return true;
                           },
-                          [&](const ais::PositionReportB& m) -> std::optional<Json> {
-                              return position_report_b(m, device_);
+                          [&](const ais::PositionReportB& m) {
+                              position_report_b(out, m, device_);
+                              return true;
                           },
-                          [&](const ais::ExtendedReportB& m) -> std::optional<Json> {
-                              return extended_report_b(m, device_);
+                          [&](const ais::ExtendedReportB& m) {
+                              extended_report_b(out, m, device_);
+                              return true;
                           },
-                          [&](const ais::StaticDataA& m) -> std::optional<Json> {
+                          [&](const ais::StaticDataA& m) {
                               names.slots[names.next] = {m.header.mmsi, m.name, true};
                               names.next = (names.next + 1) % names_per_channel;
-                              return std::nullopt;
+                              return false;
                           },
-                          [&](const ais::StaticDataB& m) -> std::optional<Json> {
+                          [&](const ais::StaticDataB& m) {
                               for (PendingName& slot : names.slots) {
                                   if (slot.used && slot.mmsi == m.header.mmsi) {
                                       slot.used = false;
-                                      return static_data(m, slot.name, device_);
+                                      static_data(out, m, slot.name, device_);
+                                      return true;
                                   }
                               }
-                              return std::nullopt;
+                              return false;
                           },
-                          [&](const ais::OtherMessage& m) -> std::optional<Json> {
-                              return header_json(m.header, device_);
+                          [&](const ais::OtherMessage& m) {
+                              header_json(out, m.header, device_).close();
+                              return true;
                           },
                       },
                       decoded.message);
 }
 
-Json nmea_json(const codec::Observation& o) {
-    Json j{{"class", "NMEA"}, {"talker", o.talker}, {"sentence", o.sentence}};
-    const auto put = [&j](const char* key, const auto& value) {
-        if (value) j[key] = *value;
+void append_nmea_json(std::string& out, const codec::Observation& o, std::string_view tag_source) {
+    ObjectWriter j{out};
+    j.field("class", "NMEA").field("talker", o.talker).field("sentence", o.sentence);
+    const auto put = [&j](std::string_view key, const auto& value) {
+        if (value) j.field(key, *value);
     };
     put("lat_deg", o.lat_deg);
     put("lon_deg", o.lon_deg);
@@ -311,12 +341,39 @@ Json nmea_json(const codec::Observation& o) {
     put("rot_deg_per_min", o.rot_deg_per_min);
     put("utc_time_s_of_day", o.utc_time_s_of_day);
     put("utc_date_yyyymmdd", o.utc_date_yyyymmdd);
-    put("tag_source", o.tag_source);
-    return j;
+    if (!tag_source.empty()) {
+        j.field("tag_source", tag_source);
+    } else {
+        put("tag_source", o.tag_source);
+    }
+    j.close();
 }
 
-Json error_json(codec::Error error, std::size_t line_number) {
-    return Json{{"class", "ERROR"}, {"reason", codec::error_name(error)}, {"line", line_number}};
+void append_n2k_json(std::string& out, const codec::n2k::CanId& id,
+                     std::optional<double> timestamp_s,
+                     const std::vector<codec::n2k::Field>& fields) {
+    ObjectWriter j{out};
+    j.field("pgn", id.pgn)
+        .field("prio", id.priority)
+        .field("src", id.source)
+        .field("dst", id.destination);
+    if (timestamp_s) j.field("timestamp", *timestamp_s);
+    j.field("description", codec::n2k::pgn_description(id.pgn));
+    // Each PGN's decoder names a field once, so they go out in its order as they come.
+    ObjectWriter f = j.object("fields");
+    for (const codec::n2k::Field& field : fields) {
+        std::visit([&](const auto& v) { f.field(field.name, v); }, field.value);
+    }
+    f.close();
+    j.close();
+}
+
+void append_error_json(std::string& out, codec::Error error, std::uint64_t line_number) {
+    ObjectWriter{out}
+        .field("class", "ERROR")
+        .field("reason", codec::error_name(error))
+        .field("line", line_number)
+        .close();
 }
 
 }  // namespace wake::decode

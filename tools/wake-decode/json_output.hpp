@@ -1,13 +1,13 @@
 // JSON objects for wake-decode: AIS messages exactly as `gpsdecode -j` (gpsd 3.22) prints them,
 // field names, order and scaling included, so the two can be compared field by field; NMEA 0183
-// observations with the codec's own field names; rejected lines with their reason.
+// observations with the codec's own field names; NMEA 2000 PGNs as canboat's analyzerjs prints
+// them; rejected lines with their reason. Each is appended to a string as one line of JSON
+// without its newline (json_writer.hpp says how values are printed).
 //
 // Where gpsd's output is a choice of gpsd's rather than a fact of the message, it is copied so
 // the comparison stays meaningful (the text tables, type 24 parts merged into one object), and
 // the one place wake-decode deliberately differs is noted at AisPrinter.
 #pragma once
-
-#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstddef>
@@ -16,14 +16,14 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "codec/ais.hpp"
 #include "codec/error.hpp"
+#include "codec/n2k.hpp"
 #include "codec/observation.hpp"
 
 namespace wake::decode {
-
-using Json = nlohmann::ordered_json;  // keeps gpsd's field order
 
 /// gpsd's texts for the navigational status, ship-and-cargo type and EPFD codes.
 [[nodiscard]] std::string_view nav_status_text(unsigned status) noexcept;
@@ -45,8 +45,9 @@ class AisPrinter {
 public:
     explicit AisPrinter(std::string device) : device_(std::move(device)) {}
 
-    /// The object for this message, or nothing (type 24 parts, see above).
-    [[nodiscard]] std::optional<Json> print(const codec::ais::Decoded& decoded);
+    /// Appends the object for this message to `out`; false when there is none to print
+    /// (type 24 parts, see above).
+    bool print(const codec::ais::Decoded& decoded, std::string& out);
 
 private:
     static constexpr std::size_t names_per_channel = 8;
@@ -64,10 +65,20 @@ private:
     std::array<ChannelNames, 2> names_{};  // channel A (and anything else), channel B
 };
 
-/// `{"class":"NMEA","talker":..,"sentence":..}` and every field the observation has.
-[[nodiscard]] Json nmea_json(const codec::Observation& observation);
+/// `{"class":"NMEA","talker":..,"sentence":..}` and every field the observation has; as
+/// "tag_source", `tag_source` (the line's tag block `s:`) when not empty, else the
+/// observation's own.
+void append_nmea_json(std::string& out, const codec::Observation& observation,
+                      std::string_view tag_source = {});
+
+/// One decoded PGN as canboat's analyzerjs prints it:
+/// `{"pgn","prio","src","dst"[,"timestamp"],"description","fields":{..}}`, the fields in
+/// canboat's names and units, "timestamp" (seconds) when the log line has a stamp.
+void append_n2k_json(std::string& out, const codec::n2k::CanId& id,
+                     std::optional<double> timestamp_s,
+                     const std::vector<codec::n2k::Field>& fields);
 
 /// `{"class":"ERROR","reason":"bad_checksum","line":N}`.
-[[nodiscard]] Json error_json(codec::Error error, std::size_t line_number);
+void append_error_json(std::string& out, codec::Error error, std::uint64_t line_number);
 
 }  // namespace wake::decode

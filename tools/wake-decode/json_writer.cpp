@@ -1,0 +1,120 @@
+// JSON strings and doubles for wake-decode; see json_writer.hpp.
+#include "json_writer.hpp"
+
+// nlohmann's own double formatter, the one its dump() uses: wake-decode's doubles were always
+// printed by it, and the goldens hold its digits (std::to_chars would print the shortest
+// form, which differs for about one double in 500 of those wake-decode prints).
+#include <nlohmann/detail/conversions/to_chars.hpp>
+
+#include <cmath>
+#include <cstdint>
+
+namespace wake::decode::json {
+
+namespace {
+
+/// Bytes that need more than a copy: control characters, `"`, `\`, and anything not ASCII.
+constexpr bool plain(unsigned char c) noexcept {
+    return c >= 0x20 && c != '"' && c != '\\' && c < 0x80;
+}
+
+bool continuation(unsigned char c) noexcept {
+    return (c & 0xC0U) == 0x80U;
+}
+
+/// The length of the well-formed UTF-8 sequence at the start of `s` (Unicode 15, table 3-7:
+/// no overlong forms, no surrogates, nothing above U+10FFFF), or 0 when there is none.
+std::size_t utf8_length(std::string_view s) noexcept {
+    const auto at = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+    const unsigned char c = at(0);
+    std::size_t n = 0;
+    unsigned char lo = 0x80;  // the range of the second byte
+    unsigned char hi = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) {
+        n = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+        n = 3;
+        if (c == 0xE0) lo = 0xA0;
+        if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+        n = 4;
+        if (c == 0xF0) lo = 0x90;
+        if (c == 0xF4) hi = 0x8F;
+    } else {
+        return 0;
+    }
+    if (s.size() < n || at(1) < lo || at(1) > hi) return 0;
+    for (std::size_t i = 2; i < n; ++i) {
+        if (!continuation(at(i))) return 0;
+    }
+    return n;
+}
+
+void escape(std::string& out, unsigned char c) {
+    static constexpr char hex[] = "0123456789abcdef";
+    switch (c) {
+        case '"':
+            out += "\\\"";
+            return;
+        case '\\':
+            out += "\\\\";
+            return;
+        case '\b':
+            out += "\\b";
+            return;
+        case '\t':
+            out += "\\t";
+            return;
+        case '\n':
+            out += "\\n";
+            return;
+        case '\f':
+            out += "\\f";
+            return;
+        case '\r':
+            out += "\\r";
+            return;
+        default:
+            out += "\\u00";
+            out.push_back(hex[c >> 4]);
+            out.push_back(hex[c & 0xFU]);
+    }
+}
+
+}  // namespace
+
+void append(std::string& out, std::string_view text) {
+    out.push_back('"');
+    std::size_t i = 0;
+    while (i < text.size()) {
+        std::size_t run = i;
+        while (run < text.size() && plain(static_cast<unsigned char>(text[run]))) ++run;
+        out.append(text.data() + i, run - i);
+        i = run;
+        if (i == text.size()) break;
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x80) {
+            escape(out, c);
+            ++i;
+        } else if (const std::size_t n = utf8_length(text.substr(i)); n > 0) {
+            out.append(text.data() + i, n);
+            i += n;
+        } else {
+            out += "\xEF\xBF\xBD";  // U+FFFD REPLACEMENT CHARACTER
+            ++i;
+        }
+    }
+    out.push_back('"');
+}
+
+void append(std::string& out, double v) {
+    if (!std::isfinite(v)) {
+        out += "null";
+        return;
+    }
+    char buf[64];  // what nlohmann's serializer gives it
+    const char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, static_cast<std::size_t>(end - buf));
+}
+
+}  // namespace wake::decode::json
