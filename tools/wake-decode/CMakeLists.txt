@@ -14,3 +14,10 @@ wake_target_defaults(wake_decode_json)
 add_executable(wake-decode main.cpp)
 target_link_libraries(wake-decode PRIVATE wake::decode_json CLI11::CLI11)
 wake_target_defaults(wake-decode)
+
+if(WAKE_BUILD_TESTS)
+    # The root enables testing only after the tools are added; without this the tests below
+    # would build but stay invisible to ctest.
+    enable_testing()
+    add_subdirectory(${PROJECT_SOURCE_DIR}/tests/unit/decode ${CMAKE_BINARY_DIR}/tests/unit/decode)
+endif()

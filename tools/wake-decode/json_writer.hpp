@@ -7,8 +7,8 @@
 // goldens and the tools that compare with gpsdecode and analyzerjs were written against:
 //   - integers in decimal, booleans as true/false;
 //   - doubles as nlohmann prints them (its Grisu2 digits: round-trip exact, not always the
-//     shortest, -3.3322600000000002 for -3.33226; fixed notation from 1e-4 to 1e15, with ".0"
-//     on whole numbers, and 1e-05 / 1e+16 outside), non-finite ones as null;
+//     shortest, -3.3322600000000002 for -3.33226; fixed notation from 1e-4 up to 1e15, with
+//     ".0" on whole numbers, and 1e-05 / 1e+15 outside), non-finite ones as null;
 //   - strings with `"`, `\` and the control characters below 0x20 escaped (\b \t \n \f \r,
 //     the others as \u00xx), everything else as it is. Where nlohmann threw on bytes that are
 //     not UTF-8 (and wake-decode died on them: a tag block's `s:` is any byte but `,*\`), each
