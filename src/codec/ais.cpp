@@ -35,29 +35,39 @@ Result<void> Bits::append(std::string_view armoured, unsigned fill_bits) noexcep
     for (const char c : armoured) {
         if (armour_value(c) < 0) return Error::bad_payload_character;
     }
-    std::size_t bit = size_;
+    // Six bits at a time, most significant first, gathered into whole bytes; the bits of the
+    // last byte past the end are kept as they were.
+    std::size_t at = size_ >> 3;
+    auto pending = static_cast<unsigned>(size_ & 7U);  // bits of bytes_[at] already written
+    std::uint32_t acc = pending == 0 ? 0U : bytes_[at] >> (8U - pending);
     for (const char c : armoured) {
-        const auto v = static_cast<unsigned>(armour_value(c));
-        for (unsigned k = 0; k < 6; ++k, ++bit) {
-            const auto mask = static_cast<std::uint8_t>(0x80U >> (bit & 7U));
-            if ((v >> (5 - k)) & 1U) {
-                bytes_[bit >> 3] = static_cast<std::uint8_t>(bytes_[bit >> 3] | mask);
-            } else {
-                bytes_[bit >> 3] = static_cast<std::uint8_t>(bytes_[bit >> 3] & ~mask);
-            }
+        acc = (acc << 6 | static_cast<std::uint32_t>(armour_value(c))) & 0x3FFFU;
+        pending += 6;
+        if (pending >= 8) {
+            pending -= 8;
+            bytes_[at++] = static_cast<std::uint8_t>(acc >> pending);
         }
+    }
+    if (pending > 0) {
+        const std::uint32_t keep = (1U << (8U - pending)) - 1U;
+        bytes_[at] =
+            static_cast<std::uint8_t>((acc << (8U - pending) & ~keep) | (bytes_[at] & keep));
     }
     size_ += added - fill_bits;
     return {};
 }
 
 std::uint32_t Bits::get(std::size_t start, std::size_t width) const noexcept {
-    std::uint32_t v = 0;
     const std::size_t end = std::min(start + width, size_);
-    for (std::size_t bit = start; bit < end; ++bit) {
-        v = (v << 1) | ((bytes_[bit >> 3] >> (7U - (bit & 7U))) & 1U);
-    }
-    return v;
+    if (end <= start) return 0;
+    // The (at most five) bytes that hold bits start..end-1, then the field shifted down.
+    const std::size_t first = start >> 3;
+    const std::size_t last = (end - 1) >> 3;
+    std::uint64_t window = 0;
+    for (std::size_t i = first; i <= last; ++i) window = window << 8 | bytes_[i];
+    const std::size_t n = end - start;
+    const std::uint64_t field = window >> ((last + 1) * 8 - end);
+    return static_cast<std::uint32_t>(field & ((std::uint64_t{1} << n) - 1U));
 }
 
 std::int32_t Bits::get_signed(std::size_t start, std::size_t width) const noexcept {

@@ -44,13 +44,20 @@ public:
     [[nodiscard]] bool has(std::size_t offset, std::size_t n) const noexcept {
         return offset + n <= p_.size() * 8;
     }
+    /// `n` (at most 64) bits from bit `offset`: the bytes that hold them, least significant
+    /// first, shifted down (a field of 64 bits at an odd offset spans nine bytes).
     [[nodiscard]] std::uint64_t raw(std::size_t offset, std::size_t n) const noexcept {
+        if (n == 0) return 0;
+        const std::size_t first = offset / 8;
+        const std::size_t bytes = (offset + n - 1) / 8 - first + 1;
+        const std::size_t shift = offset % 8;
         std::uint64_t v = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::size_t b = offset + i;
-            v |= static_cast<std::uint64_t>((p_[b / 8] >> (b % 8)) & 1U) << i;
+        for (std::size_t i = 0; i < bytes && i < 8; ++i) {
+            v |= static_cast<std::uint64_t>(p_[first + i]) << (8 * i);
         }
-        return v;
+        v >>= shift;
+        if (bytes == 9) v |= static_cast<std::uint64_t>(p_[first + 8]) << (64 - shift);
+        return n >= 64 ? v : v & ((std::uint64_t{1} << n) - 1U);
     }
     /// An unsigned field, or empty when it holds one of its reserved values (the top three of
     /// a field of 4 bits or more; the top one of a 2- or 3-bit field).
