@@ -6,17 +6,20 @@
 // form, which differs for about one double in 500 of those wake-decode prints).
 #include <nlohmann/detail/conversions/to_chars.hpp>
 
+#include <array>
 #include <cmath>
-#include <cstdint>
 
 namespace wake::decode::json {
 
 namespace {
 
 /// Bytes that need more than a copy: control characters, `"`, `\`, and anything not ASCII.
-constexpr bool plain(unsigned char c) noexcept {
-    return c >= 0x20 && c != '"' && c != '\\' && c < 0x80;
-}
+constexpr auto special = [] {
+    std::array<bool, 256> t{};
+    for (std::size_t c = 0; c < t.size(); ++c)
+        t[c] = c < 0x20 || c == '"' || c == '\\' || c >= 0x80;
+    return t;
+}();
 
 bool continuation(unsigned char c) noexcept {
     return (c & 0xC0U) == 0x80U;
@@ -83,12 +86,19 @@ void escape(std::string& out, unsigned char c) {
 
 }  // namespace
 
+bool needs_escape(std::string_view text) noexcept {
+    for (const char c : text) {
+        if (special[static_cast<unsigned char>(c)]) return true;
+    }
+    return false;
+}
+
 void append(std::string& out, std::string_view text) {
     out.push_back('"');
     std::size_t i = 0;
     while (i < text.size()) {
         std::size_t run = i;
-        while (run < text.size() && plain(static_cast<unsigned char>(text[run]))) ++run;
+        while (run < text.size() && !special[static_cast<unsigned char>(text[run])]) ++run;
         out.append(text.data() + i, run - i);
         i = run;
         if (i == text.size()) break;

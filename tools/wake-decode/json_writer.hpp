@@ -16,9 +16,11 @@
 //     valid JSON.
 #pragma once
 
+#include <cassert>
 #include <charconv>
 #include <concepts>
 #include <cstddef>
+#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -26,6 +28,8 @@ namespace wake::decode::json {
 
 /// `text` as a quoted JSON string.
 void append(std::string& out, std::string_view text);
+/// Whether `text` holds a byte that a JSON string cannot hold as it is.
+[[nodiscard]] bool needs_escape(std::string_view text) noexcept;
 inline void append(std::string& out, const char* text) {
     append(out, std::string_view{text});
 }
@@ -65,13 +69,27 @@ public:
     void close() { out_.push_back('}'); }
 
 private:
+    /// Keys are names this code chooses (gpsd's, canboat's, the codec's): ASCII that needs
+    /// no escaping, so they are copied as they are, with the comma and quotes in one append.
     void put_key(std::string_view key) {
-        if (!first_) out_.push_back(',');
+        assert(!needs_escape(key));
+        char buf[max_short_key + 4];
+        if (key.size() > max_short_key) {
+            out_.append(first_ ? "\"" : ",\"").append(key).append("\":");
+        } else {
+            std::size_t n = 0;
+            if (!first_) buf[n++] = ',';
+            buf[n++] = '"';
+            std::memcpy(buf + n, key.data(), key.size());
+            n += key.size();
+            buf[n++] = '"';
+            buf[n++] = ':';
+            out_.append(buf, n);
+        }
         first_ = false;
-        json::append(out_, key);
-        out_.push_back(':');
     }
 
+    static constexpr std::size_t max_short_key = 44;
     std::string& out_;
     bool first_ = true;
 };
