@@ -3,6 +3,7 @@
 #include "codec/ais.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <utility>
@@ -14,11 +15,20 @@ namespace wake::codec::ais {
 
 namespace {
 
-/// IEC 61162-1 6-bit armouring: '0'..'W' carry 0..39, '`'..'w' carry 40..63.
+/// IEC 61162-1 6-bit armouring: '0'..'W' carry 0..39, '`'..'w' carry 40..63; -1 for any
+/// other byte. A table: payloads are read a character at a time.
+constexpr auto armour_values = [] {
+    std::array<std::int8_t, 256> t{};
+    for (std::size_t c = 0; c < t.size(); ++c) {
+        t[c] = c >= '0' && c <= 'W'   ? static_cast<std::int8_t>(c - '0')
+               : c >= '`' && c <= 'w' ? static_cast<std::int8_t>(c - '`' + 40)
+                                      : std::int8_t{-1};
+    }
+    return t;
+}();
+
 constexpr int armour_value(char c) noexcept {
-    if (c >= '0' && c <= 'W') return c - '0';
-    if (c >= '`' && c <= 'w') return c - '`' + 40;
-    return -1;
+    return armour_values[static_cast<unsigned char>(c)];
 }
 
 /// ITU-R M.1371 6-bit ASCII: 0..31 are '@'..'_', 32..63 are ' '..'?'.

@@ -1,6 +1,8 @@
 // NMEA 0183 sentence framing: see framing.hpp.
 #include "codec/framing.hpp"
 
+#include <algorithm>
+
 namespace wake::codec::nmea {
 
 namespace {
@@ -17,10 +19,16 @@ Result<Frame> frame(std::string_view line, const ParseOptions& options) noexcept
     if (line[0] != '$' && line[0] != '!') return Error::no_start;
     // Length first, so nothing longer than the limit is ever scanned further.
     if (line.size() + 2 > options.max_sentence_length) return Error::too_long;
-    // NMEA 0183: printable ASCII only; this also keeps stray CRs inside a line out.
+    // NMEA 0183: printable ASCII only; this also keeps stray CRs inside a line out. The least
+    // and greatest byte, in a loop without an exit, which the compiler vectorises.
+    unsigned char least = 0xFF;
+    unsigned char greatest = 0;
     for (const char c : line) {
-        if (c < 0x20 || c > 0x7E) return Error::bad_character;
+        const auto u = static_cast<unsigned char>(c);
+        least = std::min(least, u);
+        greatest = std::max(greatest, u);
     }
+    if (least < 0x20 || greatest > 0x7E) return Error::bad_character;
 
     Frame f;
     f.start = line[0];
