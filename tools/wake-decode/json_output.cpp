@@ -3,10 +3,9 @@
 // code value).
 #include "json_output.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <variant>
-
-#include "json_writer.hpp"
 
 namespace wake::decode {
 
@@ -30,7 +29,7 @@ double tenths(unsigned v) {
     return rounded(v / 10.0, 1);
 }
 
-ObjectWriter header_json(std::string& out, const ais::Header& h, const std::string& device) {
+ObjectWriter header_json(json::Writer& out, const ais::Header& h, const std::string& device) {
     ObjectWriter j{out};
     j.field("class", "AIS")
         .field("device", device)
@@ -69,13 +68,15 @@ void put_turn(ObjectWriter& j, std::int8_t rot) {
     }
 }
 
-/// `v` as at least two decimal digits, as printf's "%02u".
-void two_digits(std::string& out, unsigned v) {
-    if (v < 10) out.push_back('0');
-    json::append(out, v);
+/// `v` as at least two decimal digits, as printf's "%02u" (up to three: codes are 8 bits);
+/// past its end.
+char* two_digits(char* p, unsigned v) {
+    if (v < 10) *p++ = '0';
+    return std::to_chars(p, p + 3, v).ptr;
 }
 
-void position_report_a(std::string& out, const ais::PositionReportA& m, const std::string& device) {
+void position_report_a(json::Writer& out, const ais::PositionReportA& m,
+                       const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     j.field("status", m.nav_status).field("status_text", nav_status_text(m.nav_status));
     put_turn(j, m.rot_indicator);
@@ -99,7 +100,7 @@ void position_report_a(std::string& out, const ais::PositionReportA& m, const st
     j.close();
 }
 
-void static_voyage_data(std::string& out, const ais::StaticVoyageData& m,
+void static_voyage_data(json::Writer& out, const ais::StaticVoyageData& m,
                         const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     j.field("imo", m.imo)
@@ -109,16 +110,16 @@ void static_voyage_data(std::string& out, const ais::StaticVoyageData& m,
     put_ship_type(j, m.ship_type);
     put_dimensions(j, m.dimensions);
     put_epfd(j, m.epfd);
-    std::string eta;  // "%02u-%02uT%02u:%02uZ"
-    two_digits(eta, m.eta_month);
-    eta.push_back('-');
-    two_digits(eta, m.eta_day);
-    eta.push_back('T');
-    two_digits(eta, m.eta_hour);
-    eta.push_back(':');
-    two_digits(eta, m.eta_minute);
-    eta.push_back('Z');
-    j.field("eta", eta)
+    char eta[20];  // "%02u-%02uT%02u:%02uZ"
+    char* p = two_digits(eta, m.eta_month);
+    *p++ = '-';
+    p = two_digits(p, m.eta_day);
+    *p++ = 'T';
+    p = two_digits(p, m.eta_hour);
+    *p++ = ':';
+    p = two_digits(p, m.eta_minute);
+    *p++ = 'Z';
+    j.field("eta", std::string_view{eta, static_cast<std::size_t>(p - eta)})
         .field("draught", tenths(m.draught_tenth_m))
         .field("destination", m.destination)
         .field("dte", m.dte ? 1 : 0);
@@ -138,7 +139,8 @@ void class_b_position(ObjectWriter& j, const M& m) {
         .field("regional", m.regional);
 }
 
-void position_report_b(std::string& out, const ais::PositionReportB& m, const std::string& device) {
+void position_report_b(json::Writer& out, const ais::PositionReportB& m,
+                       const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     class_b_position(j, m);
     j.field("cs", m.cs_unit)
@@ -151,7 +153,8 @@ void position_report_b(std::string& out, const ais::PositionReportB& m, const st
     j.close();
 }
 
-void extended_report_b(std::string& out, const ais::ExtendedReportB& m, const std::string& device) {
+void extended_report_b(json::Writer& out, const ais::ExtendedReportB& m,
+                       const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     class_b_position(j, m);
     j.field("shipname", m.name);
@@ -162,7 +165,7 @@ void extended_report_b(std::string& out, const ais::ExtendedReportB& m, const st
     j.close();
 }
 
-void static_data(std::string& out, const ais::StaticDataB& m, const std::string& name,
+void static_data(json::Writer& out, const ais::StaticDataB& m, const std::string& name,
                  const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     j.field("shipname", name);
@@ -282,7 +285,7 @@ std::string_view epfd_text(unsigned epfd) noexcept {
     return epfd < 9 ? texts[epfd] : "INVALID EPFD";
 }
 
-bool AisPrinter::print(const ais::Decoded& decoded, std::string& out) {
+bool AisPrinter::print(const ais::Decoded& decoded, json::Writer& out) {
     ChannelNames& names = names_[decoded.channel == 'B' || decoded.channel == '2' ? 1 : 0];
     return std::visit(Overloaded{
                           [&](const ais::PositionReportA& m) {
@@ -324,7 +327,7 @@ bool AisPrinter::print(const ais::Decoded& decoded, std::string& out) {
                       decoded.message);
 }
 
-void append_nmea_json(std::string& out, const codec::Observation& o, std::string_view tag_source) {
+void write_nmea_json(json::Writer& out, const codec::Observation& o, std::string_view tag_source) {
     ObjectWriter j{out};
     j.field("class", "NMEA").field("talker", o.talker).field("sentence", o.sentence);
     const auto put = [&j](std::string_view key, const auto& value) {
@@ -349,9 +352,9 @@ void append_nmea_json(std::string& out, const codec::Observation& o, std::string
     j.close();
 }
 
-void append_n2k_json(std::string& out, const codec::n2k::CanId& id,
-                     std::optional<double> timestamp_s,
-                     const std::vector<codec::n2k::Field>& fields) {
+void write_n2k_json(json::Writer& out, const codec::n2k::CanId& id,
+                    std::optional<double> timestamp_s,
+                    const std::vector<codec::n2k::Field>& fields) {
     ObjectWriter j{out};
     j.field("pgn", id.pgn)
         .field("prio", id.priority)
@@ -368,7 +371,7 @@ void append_n2k_json(std::string& out, const codec::n2k::CanId& id,
     j.close();
 }
 
-void append_error_json(std::string& out, codec::Error error, std::uint64_t line_number) {
+void write_error_json(json::Writer& out, codec::Error error, std::uint64_t line_number) {
     ObjectWriter{out}
         .field("class", "ERROR")
         .field("reason", codec::error_name(error))

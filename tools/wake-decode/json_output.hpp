@@ -1,8 +1,8 @@
 // JSON objects for wake-decode: AIS messages exactly as `gpsdecode -j` (gpsd 3.22) prints them,
 // field names, order and scaling included, so the two can be compared field by field; NMEA 0183
 // observations with the codec's own field names; NMEA 2000 PGNs as canboat's analyzerjs prints
-// them; rejected lines with their reason. Each is appended to a string as one line of JSON
-// without its newline (json_writer.hpp says how values are printed).
+// them; rejected lines with their reason. Each is written as one line of JSON without its
+// newline (json_writer.hpp says how values are printed).
 //
 // Where gpsd's output is a choice of gpsd's rather than a fact of the message, it is copied so
 // the comparison stays meaningful (the text tables, type 24 parts merged into one object), and
@@ -22,6 +22,7 @@
 #include "codec/error.hpp"
 #include "codec/n2k.hpp"
 #include "codec/observation.hpp"
+#include "json_writer.hpp"
 
 namespace wake::decode {
 
@@ -45,9 +46,9 @@ class AisPrinter {
 public:
     explicit AisPrinter(std::string device) : device_(std::move(device)) {}
 
-    /// Appends the object for this message to `out`; false when there is none to print
-    /// (type 24 parts, see above).
-    bool print(const codec::ais::Decoded& decoded, std::string& out);
+    /// Writes the object for this message; false when there is none to print (type 24
+    /// parts, see above).
+    bool print(const codec::ais::Decoded& decoded, json::Writer& out);
 
 private:
     static constexpr std::size_t names_per_channel = 8;
@@ -68,17 +69,17 @@ private:
 /// `{"class":"NMEA","talker":..,"sentence":..}` and every field the observation has; as
 /// "tag_source", `tag_source` (the line's tag block `s:`) when not empty, else the
 /// observation's own.
-void append_nmea_json(std::string& out, const codec::Observation& observation,
-                      std::string_view tag_source = {});
+void write_nmea_json(json::Writer& out, const codec::Observation& observation,
+                     std::string_view tag_source = {});
 
 /// One decoded PGN as canboat's analyzerjs prints it:
 /// `{"pgn","prio","src","dst"[,"timestamp"],"description","fields":{..}}`, the fields in
 /// canboat's names and units, "timestamp" (seconds) when the log line has a stamp.
-void append_n2k_json(std::string& out, const codec::n2k::CanId& id,
-                     std::optional<double> timestamp_s,
-                     const std::vector<codec::n2k::Field>& fields);
+void write_n2k_json(json::Writer& out, const codec::n2k::CanId& id,
+                    std::optional<double> timestamp_s,
+                    const std::vector<codec::n2k::Field>& fields);
 
 /// `{"class":"ERROR","reason":"bad_checksum","line":N}`.
-void append_error_json(std::string& out, codec::Error error, std::uint64_t line_number);
+void write_error_json(json::Writer& out, codec::Error error, std::uint64_t line_number);
 
 }  // namespace wake::decode

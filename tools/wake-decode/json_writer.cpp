@@ -53,34 +53,34 @@ std::size_t utf8_length(std::string_view s) noexcept {
     return n;
 }
 
-void escape(std::string& out, unsigned char c) {
+void escape(Writer& w, unsigned char c) {
     static constexpr char hex[] = "0123456789abcdef";
     switch (c) {
         case '"':
-            out += "\\\"";
+            w.put("\\\"");
             return;
         case '\\':
-            out += "\\\\";
+            w.put("\\\\");
             return;
         case '\b':
-            out += "\\b";
+            w.put("\\b");
             return;
         case '\t':
-            out += "\\t";
+            w.put("\\t");
             return;
         case '\n':
-            out += "\\n";
+            w.put("\\n");
             return;
         case '\f':
-            out += "\\f";
+            w.put("\\f");
             return;
         case '\r':
-            out += "\\r";
+            w.put("\\r");
             return;
-        default:
-            out += "\\u00";
-            out.push_back(hex[c >> 4]);
-            out.push_back(hex[c & 0xFU]);
+        default: {
+            const char u[] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 0xFU]};
+            w.put(std::string_view{u, sizeof u});
+        }
     }
 }
 
@@ -93,38 +93,39 @@ bool needs_escape(std::string_view text) noexcept {
     return false;
 }
 
-void append(std::string& out, std::string_view text) {
-    out.push_back('"');
+void write(Writer& w, std::string_view text) {
+    w.put('"');
     std::size_t i = 0;
     while (i < text.size()) {
         std::size_t run = i;
         while (run < text.size() && !special[static_cast<unsigned char>(text[run])]) ++run;
-        out.append(text.data() + i, run - i);
+        w.put(text.substr(i, run - i));
         i = run;
         if (i == text.size()) break;
         const auto c = static_cast<unsigned char>(text[i]);
         if (c < 0x80) {
-            escape(out, c);
+            escape(w, c);
             ++i;
         } else if (const std::size_t n = utf8_length(text.substr(i)); n > 0) {
-            out.append(text.data() + i, n);
+            w.put(text.substr(i, n));
             i += n;
         } else {
-            out += "\xEF\xBF\xBD";  // U+FFFD REPLACEMENT CHARACTER
+            w.put("\xEF\xBF\xBD");  // U+FFFD REPLACEMENT CHARACTER
             ++i;
         }
     }
-    out.push_back('"');
+    w.put('"');
 }
 
-void append(std::string& out, double v) {
+void write(Writer& w, double v) {
     if (!std::isfinite(v)) {
-        out += "null";
+        w.put("null");
         return;
     }
-    char buf[64];  // what nlohmann's serializer gives it
-    const char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, static_cast<std::size_t>(end - buf));
+    constexpr std::size_t room = 64;  // what nlohmann's serializer gives it
+    char* p = w.room(room);
+    const char* end = nlohmann::detail::to_chars(p, p + room, v);
+    w.commit(static_cast<std::size_t>(end - p));
 }
 
 }  // namespace wake::decode::json

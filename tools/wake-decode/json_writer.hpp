@@ -1,7 +1,7 @@
-// A small JSON writer for wake-decode's lines: values appended to a std::string, so printing a
-// decoded message costs a few appends into a buffer that is written out in big chunks, instead
-// of a tree of nlohmann::json nodes and an iostream per line (85-90 % of wake-decode's time
-// when it printed that way; docs/performance.md).
+// A small JSON writer for wake-decode's lines: values written through a buffer of the writer's
+// own into a std::string, so printing a decoded message costs a few stores per field and one
+// append into the caller's string, instead of a tree of nlohmann::json nodes and an iostream
+// per line (85-90 % of wake-decode's time when it printed that way; docs/performance.md).
 //
 // The output is byte for byte what nlohmann::ordered_json::dump() printed before, which the
 // goldens and the tools that compare with gpsdecode and analyzerjs were written against:
@@ -26,71 +26,126 @@
 
 namespace wake::decode::json {
 
-/// `text` as a quoted JSON string.
-void append(std::string& out, std::string_view text);
+/// Text for a std::string, gathered in a buffer of its own: a value costs a few stores rather
+/// than a call into std::string. The buffer goes into the string in one append when it is full
+/// and at flush() (the destructor flushes too).
+class Writer {
+public:
+    static constexpr std::size_t capacity = 2048;
+
+    explicit Writer(std::string& out) noexcept : out_(out) {}
+    Writer(const Writer&) = delete;
+    Writer& operator=(const Writer&) = delete;
+    ~Writer() { flush(); }
+
+    void put(char c) {
+        if (used_ == capacity) flush();
+        buf_[used_++] = c;
+    }
+    void put(std::string_view text) {
+        if (text.size() > capacity - used_) {
+            flush();
+            if (text.size() > capacity) {
+                out_.append(text);
+                return;
+            }
+        }
+        std::memcpy(buf_ + used_, text.data(), text.size());
+        used_ += text.size();
+    }
+    /// Room for `n` (at most `capacity`) bytes: write up to `n` at the pointer, then commit()
+    /// as many as were written.
+    [[nodiscard]] char* room(std::size_t n) {
+        assert(n <= capacity);
+        if (n > capacity - used_) flush();
+        return buf_ + used_;
+    }
+    void commit(std::size_t n) noexcept { used_ += n; }
+    void flush() {
+        out_.append(buf_, used_);
+        used_ = 0;
+    }
+
+private:
+    std::string& out_;
+    std::size_t used_ = 0;
+    char buf_[capacity];
+};
+
 /// Whether `text` holds a byte that a JSON string cannot hold as it is.
 [[nodiscard]] bool needs_escape(std::string_view text) noexcept;
-inline void append(std::string& out, const char* text) {
-    append(out, std::string_view{text});
+
+/// `text` as a quoted JSON string.
+void write(Writer& w, std::string_view text);
+inline void write(Writer& w, const char* text) {
+    write(w, std::string_view{text});
 }
-inline void append(std::string& out, const std::string& text) {
-    append(out, std::string_view{text});
+inline void write(Writer& w, const std::string& text) {
+    write(w, std::string_view{text});
 }
 /// A number as nlohmann::json prints a double (see above).
-void append(std::string& out, double v);
-inline void append(std::string& out, bool v) {
-    out += v ? std::string_view{"true"} : std::string_view{"false"};
+void write(Writer& w, double v);
+inline void write(Writer& w, bool v) {
+    w.put(v ? std::string_view{"true"} : std::string_view{"false"});
 }
 template <std::integral T>
-requires(!std::same_as<T, bool>) void append(std::string& out, T v) {
-    char buf[24];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, static_cast<std::size_t>(r.ptr - buf));
+requires(!std::same_as<T, bool>) void write(Writer& w, T v) {
+    constexpr std::size_t digits = 24;  // 20 for 2^64, a sign
+    char* p = w.room(digits);
+    const auto r = std::to_chars(p, p + digits, v);
+    w.commit(static_cast<std::size_t>(r.ptr - p));
 }
 
-/// One object being written into `out`: fields in the order they are given, then close().
-/// Values are typed as nlohmann types them: a bool is true/false, any other integer a number.
+/// One value alone, as a string (for tests and the odd caller).
+template <class T>
+[[nodiscard]] std::string to_json(const T& value) {
+    std::string out;
+    {
+        Writer w{out};
+        write(w, value);
+    }
+    return out;
+}
+
+/// One object being written: fields in the order they are given, then close(). Values are
+/// typed as nlohmann types them: a bool is true/false, any other integer a number.
 class ObjectWriter {
 public:
-    explicit ObjectWriter(std::string& out) : out_(out) { out_.push_back('{'); }
+    explicit ObjectWriter(Writer& w) : w_(w) { w_.put('{'); }
 
     template <class T>
     ObjectWriter& field(std::string_view key, const T& value) {
         put_key(key);
-        json::append(out_, value);
+        json::write(w_, value);
         return *this;
     }
     /// Begins an object under `key`: write its fields through the returned writer, close it,
     /// then go on with this one.
     [[nodiscard]] ObjectWriter object(std::string_view key) {
         put_key(key);
-        return ObjectWriter{out_};
+        return ObjectWriter{w_};
     }
-    void close() { out_.push_back('}'); }
+    void close() { w_.put('}'); }
 
 private:
-    /// Keys are names this code chooses (gpsd's, canboat's, the codec's): ASCII that needs
-    /// no escaping, so they are copied as they are, with the comma and quotes in one append.
+    /// Keys are names this code chooses (gpsd's, canboat's, the codec's): short ASCII that
+    /// needs no escaping, copied as it is with its comma and quotes.
     void put_key(std::string_view key) {
-        assert(!needs_escape(key));
-        char buf[max_short_key + 4];
-        if (key.size() > max_short_key) {
-            out_.append(first_ ? "\"" : ",\"").append(key).append("\":");
-        } else {
-            std::size_t n = 0;
-            if (!first_) buf[n++] = ',';
-            buf[n++] = '"';
-            std::memcpy(buf + n, key.data(), key.size());
-            n += key.size();
-            buf[n++] = '"';
-            buf[n++] = ':';
-            out_.append(buf, n);
-        }
+        assert(!needs_escape(key) && key.size() <= max_key);
+        char* p = w_.room(max_key + 4);
+        std::size_t n = 0;
+        if (!first_) p[n++] = ',';
+        p[n++] = '"';
+        std::memcpy(p + n, key.data(), key.size());
+        n += key.size();
+        p[n++] = '"';
+        p[n++] = ':';
+        w_.commit(n);
         first_ = false;
     }
 
-    static constexpr std::size_t max_short_key = 44;
-    std::string& out_;
+    static constexpr std::size_t max_key = 128;
+    Writer& w_;
     bool first_ = true;
 };
 

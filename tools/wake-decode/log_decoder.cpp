@@ -37,7 +37,8 @@ LogDecoder::LogDecoder(LogDecoderOptions options)
       ais_(codec::ais::AssemblerOptions{}, options_.sentence),
       printer_(options_.device) {}
 
-void LogDecoder::line(std::string_view text, std::string& out) {
+void LogDecoder::line(std::string_view text, std::string& out_text) {
+    json::Writer out{out_text};
     const std::uint64_t number = ++lines_;
     switch (format_) {
         case LogFormat::nmea:
@@ -63,12 +64,13 @@ void LogDecoder::line(std::string_view text, std::string& out) {
     if (!nmea_skips(nmea_text(text))) held_.emplace_back(number, std::string{text});
 }
 
-void LogDecoder::finish(std::string& out) {
+void LogDecoder::finish(std::string& out_text) {
+    json::Writer out{out_text};
     // A log of nothing but comments and headers is read as NMEA 0183, as wake-decode did.
     if (format_ == LogFormat::automatic) decided(LogFormat::nmea, out);
 }
 
-void LogDecoder::decided(LogFormat format, std::string& out) {
+void LogDecoder::decided(LogFormat format, json::Writer& out) {
     format_ = format;
     if (format == LogFormat::nmea) {
         for (const auto& [number, text] : held_) nmea_line(text, number, out);
@@ -78,7 +80,7 @@ void LogDecoder::decided(LogFormat format, std::string& out) {
     held_.shrink_to_fit();
 }
 
-void LogDecoder::line_at(std::string_view text, std::uint64_t number, std::string& out) {
+void LogDecoder::line_at(std::string_view text, std::uint64_t number, json::Writer& out) {
     if (format_ == LogFormat::candump) {
         candump_line(text, number, out);
     } else {
@@ -86,14 +88,14 @@ void LogDecoder::line_at(std::string_view text, std::uint64_t number, std::strin
     }
 }
 
-void LogDecoder::reject(codec::Error reason, std::uint64_t number, std::string& out) {
+void LogDecoder::reject(codec::Error reason, std::uint64_t number, json::Writer& out) {
     ++rejected_total_;
     ++rejected_[static_cast<std::size_t>(reason)];
-    append_error_json(out, reason, number);
-    out.push_back('\n');
+    write_error_json(out, reason, number);
+    out.put('\n');
 }
 
-void LogDecoder::nmea_line(std::string_view text, std::uint64_t number, std::string& out) {
+void LogDecoder::nmea_line(std::string_view text, std::uint64_t number, json::Writer& out) {
     const std::string_view line = nmea_text(text);
     if (nmea_skips(line)) return;
     const codec::Result<codec::iec450::Tagged> tagged = codec::iec450::split_tag_block(line);
@@ -103,20 +105,20 @@ void LogDecoder::nmea_line(std::string_view text, std::uint64_t number, std::str
         const auto decoded = ais_.push(sentence, 0.0);
         if (!decoded) return reject(decoded.error(), number, out);
         if (decoded->has_value() && printer_.print(**decoded, out)) {
-            out.push_back('\n');
+            out.put('\n');
             ++decoded_;
         }
         return;
     }
     const auto observation = codec::nmea::parse(sentence, options_.sentence);
     if (!observation) return reject(observation.error(), number, out);
-    append_nmea_json(out, *observation,
-                     tagged->has_tag_block ? tagged->tags.source : std::string_view{});
-    out.push_back('\n');
+    write_nmea_json(out, *observation,
+                    tagged->has_tag_block ? tagged->tags.source : std::string_view{});
+    out.put('\n');
     ++decoded_;
 }
 
-void LogDecoder::candump_line(std::string_view text, std::uint64_t number, std::string& out) {
+void LogDecoder::candump_line(std::string_view text, std::uint64_t number, json::Writer& out) {
     const auto line = codec::candump::parse_line(text);
     if (!line) return reject(line.error(), number, out);
     if (!*line) return;  // blank, a comment, the header
@@ -125,8 +127,8 @@ void LogDecoder::candump_line(std::string_view text, std::uint64_t number, std::
     const auto r = n2k_.decode_frame(l.frame, last_stamp_s_, &fields_);
     if (!r) return reject(r.error(), number, out);
     if (!*r) return;  // a fast packet waiting for more frames
-    append_n2k_json(out, codec::n2k::parse_can_id(l.frame.id), l.time_s, fields_);
-    out.push_back('\n');
+    write_n2k_json(out, codec::n2k::parse_can_id(l.frame.id), l.time_s, fields_);
+    out.put('\n');
     ++decoded_;
 }
 

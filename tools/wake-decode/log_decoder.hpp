@@ -80,11 +80,11 @@ public:
     }
 
 private:
-    void line_at(std::string_view text, std::uint64_t number, std::string& out);
-    void nmea_line(std::string_view text, std::uint64_t number, std::string& out);
-    void candump_line(std::string_view text, std::uint64_t number, std::string& out);
-    void reject(codec::Error reason, std::uint64_t number, std::string& out);
-    void decided(LogFormat format, std::string& out);
+    void line_at(std::string_view text, std::uint64_t number, json::Writer& out);
+    void nmea_line(std::string_view text, std::uint64_t number, json::Writer& out);
+    void candump_line(std::string_view text, std::uint64_t number, json::Writer& out);
+    void reject(codec::Error reason, std::uint64_t number, json::Writer& out);
+    void decided(LogFormat format, json::Writer& out);
 
     LogDecoderOptions options_;
     LogFormat format_;

@@ -20,9 +20,10 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
-#include <vector>
+#include <utility>
 
 #include "log_decoder.hpp"
 
@@ -33,18 +34,25 @@ namespace codec = wake::codec;
 constexpr std::size_t block_bytes = std::size_t{1} << 20;
 
 /// Calls `on_line` with every line of `fd` (split at '\n', which is left off; a last line
-/// without one counts too). False when a read fails.
+/// without one counts too). False when a read fails. The buffer is left uninitialised, so a
+/// small log touches only the pages it fills (zeroing 1 MiB was half of start-up).
 template <class OnLine>
 bool for_each_line(int fd, OnLine&& on_line) {
-    std::vector<char> buf(block_bytes);
+    std::size_t capacity = block_bytes;
+    auto buf = std::make_unique_for_overwrite<char[]>(capacity);
     std::size_t have = 0;  // bytes in buf: the start of a line, then what was just read
     for (;;) {
-        if (have == buf.size()) buf.resize(buf.size() * 2);  // a line longer than the buffer
-        const ssize_t n = ::read(fd, buf.data() + have, buf.size() - have);
+        if (have == capacity) {  // a line longer than the buffer
+            auto bigger = std::make_unique_for_overwrite<char[]>(2 * capacity);
+            std::memcpy(bigger.get(), buf.get(), have);
+            buf = std::move(bigger);
+            capacity *= 2;
+        }
+        const ssize_t n = ::read(fd, buf.get() + have, capacity - have);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) return false;
         if (n == 0) break;
-        const char* data = buf.data();
+        const char* data = buf.get();
         std::size_t begin = 0;
         std::size_t scan = have;  // the bytes before it hold no '\n'
         have += static_cast<std::size_t>(n);
@@ -54,10 +62,10 @@ bool for_each_line(int fd, OnLine&& on_line) {
             on_line(std::string_view{data + begin, end - begin});
             begin = scan = end + 1;
         }
-        std::memmove(buf.data(), data + begin, have - begin);
+        std::memmove(buf.get(), data + begin, have - begin);
         have -= begin;
     }
-    if (have > 0) on_line(std::string_view{buf.data(), have});
+    if (have > 0) on_line(std::string_view{buf.get(), have});
     return true;
 }
 

@@ -17,9 +17,7 @@ namespace {
 
 template <class T>
 std::string printed(const T& v) {
-    std::string out;
-    append(out, v);
-    return out;
+    return to_json(v);
 }
 
 struct StringCase {
@@ -119,7 +117,8 @@ TEST(DecodeJsonWriter, PrintsEveryKindOfDecodedNumberAsNlohmannDoes) {
 
 TEST(DecodeJsonWriter, TypesValuesAsNlohmannDoes) {
     std::string out;
-    ObjectWriter j{out};
+    Writer w{out};
+    ObjectWriter j{w};
     j.field("text", "fast")  // a literal is a string, not a bool
         .field("flag", true)
         .field("small", std::uint8_t{200})
@@ -129,6 +128,7 @@ TEST(DecodeJsonWriter, TypesValuesAsNlohmannDoes) {
     ObjectWriter inner = j.object("fields");
     inner.close();
     j.close();
+    w.flush();
     nlohmann::ordered_json theirs;
     theirs["text"] = "fast";
     theirs["flag"] = true;
@@ -138,6 +138,24 @@ TEST(DecodeJsonWriter, TypesValuesAsNlohmannDoes) {
     theirs["real"] = 9.8;
     theirs["fields"] = nlohmann::ordered_json::object();
     EXPECT_EQ(out, theirs.dump());
+}
+
+TEST(DecodeJsonWriter, KeepsWhatIsLongerThanItsBuffer) {
+    // A device name (a path) or a string of escapes longer than the writer's own buffer.
+    const std::string long_text(3 * Writer::capacity + 7, 'x');
+    EXPECT_EQ(printed(long_text), '"' + long_text + '"');
+    const std::string controls(Writer::capacity, '\x01');
+    std::string expected = "\"";
+    for (std::size_t i = 0; i < controls.size(); ++i) expected += "\\u0001";
+    EXPECT_EQ(printed(controls), expected + '"');
+    std::string out = "kept ";
+    {
+        Writer w{out};
+        for (int i = 0; i < 1000; ++i) write(w, i);
+    }
+    std::string digits = "kept ";
+    for (int i = 0; i < 1000; ++i) digits += std::to_string(i);
+    EXPECT_EQ(out, digits);
 }
 
 }  // namespace
