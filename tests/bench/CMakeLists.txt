@@ -4,11 +4,15 @@ add_executable(wake-bench-model model_bench.cpp)
 target_link_libraries(wake-bench-model PRIVATE wake::model wake_daemon_core benchmark::benchmark)
 wake_target_defaults(wake-bench-model)
 
-# Decoders beside gpsd's gpsdecode (run as a child process; Debian's gpsd-clients).
+# Decoders beside gpsd's gpsdecode (Debian's gpsd-clients) and canboat's analyzerjs (installed
+# by tools/wake.sh into build/npm), each run as a child process.
 find_package(CLI11 REQUIRED)
+set(WAKE_CANBOATJS_ANALYZER ${PROJECT_SOURCE_DIR}/build/npm/node_modules/.bin/analyzerjs
+    CACHE FILEPATH "canboatjs's analyzerjs, the NMEA 2000 conformance oracle")
 add_executable(wake-bench-decode decode_bench.cpp)
 target_link_libraries(wake-bench-decode PRIVATE wake::codec CLI11::CLI11)
-target_compile_definitions(wake-bench-decode PRIVATE WAKE_DECODE_BIN="$<TARGET_FILE:wake-decode>")
+target_compile_definitions(wake-bench-decode PRIVATE WAKE_DECODE_BIN="$<TARGET_FILE:wake-decode>"
+                           WAKE_CANBOATJS_ANALYZER="${WAKE_CANBOATJS_ANALYZER}")
 add_dependencies(wake-bench-decode wake-decode)
 wake_target_defaults(wake-bench-decode)
 
