@@ -98,9 +98,17 @@ void LogDecoder::reject(codec::Error reason, std::uint64_t number, json::Writer&
 void LogDecoder::nmea_line(std::string_view text, std::uint64_t number, json::Writer& out) {
     const std::string_view line = nmea_text(text);
     if (nmea_skips(line)) return;
-    const codec::Result<codec::iec450::Tagged> tagged = codec::iec450::split_tag_block(line);
-    if (!tagged) return reject(tagged.error(), number, out);
-    const std::string_view sentence = codec::nmea::without_log_suffix(tagged->sentence);
+    // Most lines have no tag block: the splitter's result (a dozen fields) only for those that
+    // do.
+    std::string_view source;
+    std::string_view sentence = line;
+    if (line[0] == '\\') {
+        const codec::Result<codec::iec450::Tagged> tagged = codec::iec450::split_tag_block(line);
+        if (!tagged) return reject(tagged.error(), number, out);
+        source = tagged->tags.source;
+        sentence = tagged->sentence;
+    }
+    sentence = codec::nmea::without_log_suffix(sentence);
     if (!sentence.empty() && sentence[0] == '!') {
         const auto decoded = ais_.push(sentence, 0.0);
         if (!decoded) return reject(decoded.error(), number, out);
@@ -112,8 +120,7 @@ void LogDecoder::nmea_line(std::string_view text, std::uint64_t number, json::Wr
     }
     const auto observation = codec::nmea::parse(sentence, options_.sentence);
     if (!observation) return reject(observation.error(), number, out);
-    write_nmea_json(out, *observation,
-                    tagged->has_tag_block ? tagged->tags.source : std::string_view{});
+    write_nmea_json(out, *observation, source);
     out.put('\n');
     ++decoded_;
 }
