@@ -75,8 +75,7 @@ char* two_digits(char* p, unsigned v) {
     return std::to_chars(p, p + 3, v).ptr;
 }
 
-void position_report_a(json::Writer& out, const ais::PositionReportA& m,
-                       const std::string& device) {
+void message_json(json::Writer& out, const ais::PositionReportA& m, const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     j.field("status", m.nav_status).field("status_text", nav_status_text(m.nav_status));
     put_turn(j, m.rot_indicator);
@@ -100,8 +99,7 @@ void position_report_a(json::Writer& out, const ais::PositionReportA& m,
     j.close();
 }
 
-void static_voyage_data(json::Writer& out, const ais::StaticVoyageData& m,
-                        const std::string& device) {
+void message_json(json::Writer& out, const ais::StaticVoyageData& m, const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     j.field("imo", m.imo)
         .field("ais_version", m.ais_version)
@@ -139,8 +137,7 @@ void class_b_position(ObjectWriter& j, const M& m) {
         .field("regional", m.regional);
 }
 
-void position_report_b(json::Writer& out, const ais::PositionReportB& m,
-                       const std::string& device) {
+void message_json(json::Writer& out, const ais::PositionReportB& m, const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     class_b_position(j, m);
     j.field("cs", m.cs_unit)
@@ -153,8 +150,7 @@ void position_report_b(json::Writer& out, const ais::PositionReportB& m,
     j.close();
 }
 
-void extended_report_b(json::Writer& out, const ais::ExtendedReportB& m,
-                       const std::string& device) {
+void message_json(json::Writer& out, const ais::ExtendedReportB& m, const std::string& device) {
     ObjectWriter j = header_json(out, m.header, device);
     class_b_position(j, m);
     j.field("shipname", m.name);
@@ -288,20 +284,9 @@ std::string_view epfd_text(unsigned epfd) noexcept {
 bool AisPrinter::print(const ais::Decoded& decoded, json::Writer& out) {
     ChannelNames& names = names_[decoded.channel == 'B' || decoded.channel == '2' ? 1 : 0];
     return std::visit(Overloaded{
-                          [&](const ais::PositionReportA& m) {
-                              position_report_a(out, m, device_);
-                              return true;
-                          },
-                          [&](const ais::StaticVoyageData& m) {
-                              static_voyage_data(out, m, device_);
-                              return true;
-                          },
-                          [&](const ais::PositionReportB& m) {
-                              position_report_b(out, m, device_);
-                              return true;
-                          },
-                          [&](const ais::ExtendedReportB& m) {
-                              extended_report_b(out, m, device_);
+                          // Types 1-3, 5, 18, 19: one object each.
+                          [&](const auto& m) {
+                              message_json(out, m, device_);
                               return true;
                           },
                           [&](const ais::StaticDataA& m) {

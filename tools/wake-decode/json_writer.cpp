@@ -53,35 +53,19 @@ std::size_t utf8_length(std::string_view s) noexcept {
     return n;
 }
 
+/// A control character, `"` or `\`: JSON's two-character escapes where it has one (RFC 8259
+/// section 7), \u00xx (lower case, as nlohmann) for the other control characters.
 void escape(Writer& w, unsigned char c) {
+    static constexpr std::string_view escaped{"\"\\\b\t\n\f\r"};
+    static constexpr std::string_view letters{"\"\\btnfr"};
     static constexpr char hex[] = "0123456789abcdef";
-    switch (c) {
-        case '"':
-            w.put("\\\"");
-            return;
-        case '\\':
-            w.put("\\\\");
-            return;
-        case '\b':
-            w.put("\\b");
-            return;
-        case '\t':
-            w.put("\\t");
-            return;
-        case '\n':
-            w.put("\\n");
-            return;
-        case '\f':
-            w.put("\\f");
-            return;
-        case '\r':
-            w.put("\\r");
-            return;
-        default: {
-            const char u[] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 0xFU]};
-            w.put(std::string_view{u, sizeof u});
-        }
+    if (const std::size_t k = escaped.find(static_cast<char>(c)); k != std::string_view::npos) {
+        const char e[] = {'\\', letters[k]};
+        w.put(std::string_view{e, sizeof e});
+        return;
     }
+    const char u[] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 0xFU]};
+    w.put(std::string_view{u, sizeof u});
 }
 
 }  // namespace
