@@ -12,8 +12,9 @@ set(WAKE_CANBOATJS_ANALYZER ${PROJECT_SOURCE_DIR}/build/npm/node_modules/.bin/an
 add_executable(wake-bench-decode decode_bench.cpp)
 target_link_libraries(wake-bench-decode PRIVATE wake::codec CLI11::CLI11)
 target_compile_definitions(wake-bench-decode PRIVATE WAKE_DECODE_BIN="$<TARGET_FILE:wake-decode>"
+                           WAKE_REPLAY_BIN="$<TARGET_FILE:wake-replay>"
                            WAKE_CANBOATJS_ANALYZER="${WAKE_CANBOATJS_ANALYZER}")
-add_dependencies(wake-bench-decode wake-decode)
+add_dependencies(wake-bench-decode wake-decode wake-replay)
 wake_target_defaults(wake-bench-decode)
 
 # Datagram in to first particle frame out, through the real waked.

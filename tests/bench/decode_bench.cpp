@@ -33,7 +33,8 @@
 //   - candump, decoded PGNs: only the frames of those 12 PGNs, repeated likewise: both decode
 //     every frame (analyzerjs more fields of each: SIDs, reserved bits, enums by name).
 // End to end, the tools: wake-decode (JSON lines) beside `gpsdecode -j` and beside analyzerjs,
-// each a child process.
+// and on candump `wake-replay - --decode --speed max` (the same JSON through wake-replay's
+// player) beside analyzerjs, each a child process.
 //
 // gpsdecode -c prints AIS in a pipe-separated dump: it decodes every field, without JSON. Each
 // child's figure includes its start-up (exec, dynamic linking; node's start and canboat's PGN
@@ -449,7 +450,7 @@ struct CandumpInput {
     fs::path path;
     std::string text;
     std::vector<StampedFrame> frames;
-    Series observations, with_fields, parse_decode, wake_decode, analyzerjs;
+    Series observations, with_fields, parse_decode, wake_decode, wake_replay, analyzerjs;
 };
 
 /// The objects analyzerjs prints for `input`, for the record.
@@ -536,6 +537,8 @@ int main(int argc, char** argv) {
     const bool have_gpsdecode = ::access(gpsdecode_bin, X_OK) == 0;
     const std::string wake_decode_bin = WAKE_DECODE_BIN;
     const bool have_wake_decode = ::access(wake_decode_bin.c_str(), X_OK) == 0;
+    const std::string wake_replay_bin = WAKE_REPLAY_BIN;
+    const bool have_wake_replay = ::access(wake_replay_bin.c_str(), X_OK) == 0;
     const bool have_analyzerjs = ::access(analyzerjs.c_str(), X_OK) == 0;
 
     std::printf("inputs in %s (%zu AIS sentences taken from %s)\n", dir.c_str(), ais.size(),
@@ -611,6 +614,10 @@ int main(int argc, char** argv) {
             in.parse_decode.add(timed([&] { tally = parse_and_decode(in.text, frame_passes); }));
             sink += tally.sink;
             if (have_wake_decode) child(in.wake_decode, {wake_decode_bin, "-"}, in.path);
+            if (have_wake_replay) {
+                child(in.wake_replay, {wake_replay_bin, "-", "--decode", "--speed", "max", "-q"},
+                      in.path);
+            }
             if (have_analyzerjs) child(in.analyzerjs, {analyzerjs}, in.path);
         }
         if (have_gpsdecode) child(startup, {gpsdecode_bin, "-c"}, empty_file);
@@ -649,6 +656,7 @@ int main(int argc, char** argv) {
         row(l + "decode_frame with canboat's fields", in.with_fields, n * passes);
         row(l + "candump::parse_line + decode_frame", in.parse_decode, n * passes);
         row(l + "wake-decode (JSON)", in.wake_decode, n);
+        row(l + "wake-replay --decode --speed max (JSON)", in.wake_replay, n);
         row(l + "analyzerjs (node)", in.analyzerjs, n);
     }
     const auto startup_row = [](const char* name, const Series& s) {
@@ -721,6 +729,15 @@ int main(int argc, char** argv) {
                 "  %-24s %s  without either's start-up (medians above)\n", "",
                 ratios(in.analyzerjs, in.wake_decode, analyzerjs_startup, wake_decode_startup)
                     .c_str());
+        }
+    }
+    if (!candump.empty() && have_analyzerjs && have_wake_replay) {
+        std::printf(
+            "end to end to JSON, wake-replay --decode --speed max times faster than "
+            "analyzerjs:\n");
+        for (const CandumpInput& in : candump) {
+            std::printf("  %-24s %s  target >= 20x\n", in.label,
+                        ratios(in.analyzerjs, in.wake_replay).c_str());
         }
     }
     std::printf("(checksum of decoded values: %g)\n", sink);

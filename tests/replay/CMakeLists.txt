@@ -63,7 +63,8 @@ target_link_libraries(wake_replay_test PRIVATE wake_fleet_replay wake_replay_lib
                       GTest::gtest_main)
 target_compile_definitions(wake_replay_test PRIVATE
     WAKED_BIN="$<TARGET_FILE:waked>" WAKE_REPLAY_BIN="$<TARGET_FILE:wake-replay>"
+    WAKE_DECODE_BIN="$<TARGET_FILE:wake-decode>"
     WAKE_CORPORA_DIR="${replay_corpora_dir}" WAKE_REPLAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 wake_target_defaults(wake_replay_test)
-add_dependencies(wake_replay_test waked wake-replay)
+add_dependencies(wake_replay_test waked wake-replay wake-decode)
 gtest_discover_tests(wake_replay_test PROPERTIES LABELS replay TIMEOUT 120)

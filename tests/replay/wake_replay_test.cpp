@@ -152,6 +152,47 @@ TEST(WakeReplay, AnNmeaLogOverUdpGivesWakedTheFleetOfItsGolden) {
     fs::remove(err);
 }
 
+// --decode prints what wake-decode prints for the same log, whether at the log's own pace or
+// as fast as it reads, and sums it up.
+TEST(WakeReplay, DecodesALogAsWakeDecodeDoes) {
+    const std::string corpora = WAKE_CORPORA_DIR;
+    const auto output_of = [](std::vector<std::string> args, const fs::path& out) {
+        wake::testing::Process p{args, out.string() + ".err"};
+        std::string text;
+        while (const auto line = p.read_line(30s)) text += *line + "\n";
+        const auto status = p.wait_exit(30s);
+        EXPECT_TRUE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0) << args[1];
+        return text;
+    };
+    const fs::path out = scratch_file("decode", "");
+    for (const auto& [log, speed] : std::vector<std::pair<std::string, std::string>>{
+             {corpora + "/canboat/candumpSample3.txt", "max"},
+             {corpora + "/canboat/candump-fast.txt", "4"},  // stamped: paced, 0.3 s
+             {corpora + "/gpsd-daemon/saab-r4.log", "max"},
+             {corpora + "/gpsd/sample.aivdm", "max"}}) {
+        SCOPED_TRACE(log);
+        const std::string replayed =
+            output_of({WAKE_REPLAY_BIN, log, "--decode", "--speed", speed}, out);
+        EXPECT_FALSE(replayed.empty());
+        EXPECT_EQ(replayed, output_of({WAKE_DECODE_BIN, log}, out));
+    }
+    fs::remove(out);
+    fs::remove(out.string() + ".err");
+    // Its summary: canboat's sample, every frame decoded or refused, by reason.
+    wake::testing::Process p{
+        {WAKE_REPLAY_BIN, corpora + "/canboat/candumpSample3.txt", "--decode", "--speed", "max"},
+        out.string()};
+    while (p.read_line(30s)) {
+    }
+    ASSERT_TRUE(p.wait_exit(30s));
+    const std::string said = read_text(out);
+    EXPECT_NE(said.find("wake-replay: 2368 frames in "), std::string::npos) << said;
+    EXPECT_NE(said.find(", 629 printed, 629 decoded, 1686 rejected (unsupported_pgn 1686)"),
+              std::string::npos)
+        << said;
+    fs::remove(out);
+}
+
 TEST(WakeReplay, ABadCommandLineIsRefusedWithItsReason) {
     const fs::path err = scratch_file("cli.err", "");
     const auto refused = [&](std::vector<std::string> args) {

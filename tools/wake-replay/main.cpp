@@ -42,6 +42,7 @@
 #include "ingest/can_source.hpp"
 #include "ingest/log_pacer.hpp"
 #include "ingest/udp_source.hpp"
+#include "log_decoder.hpp"
 #include "replay.hpp"
 
 namespace {
@@ -254,6 +255,50 @@ int play_udp(rt::LineReader& in, const wake::ingest::UdpEndpoint& to, std::optio
     return in.error() ? 1 : 0;
 }
 
+int decode(rt::LineReader& in, const std::string& path, Player& player, rt::Summary& s) {
+    // The AIS objects' "device" as wake-decode (and gpsdecode) name it: the file, or stdin.
+    wake::decode::LogDecoderOptions options;
+    options.device = path == "-" ? "stdin" : path;
+    wake::decode::LogDecoder decoder{options};
+    std::string out;
+    const auto flush = [&] {
+        std::fwrite(out.data(), 1, out.size(), stdout);
+        out.clear();
+    };
+    do {
+        std::string_view text;
+        while (!stop_requested.load() && in.next(text)) {
+            const auto first = text.find_first_not_of(" \t");
+            if (first != std::string_view::npos && text[first] != '#') ++s.frames;
+            // Paced by candump stamps (an NMEA log plays as fast as it reads): what was decoded
+            // before goes out before the wait.
+            if (player.paced()) {
+                if (const auto parsed = codec::candump::parse_line(text);
+                    parsed && *parsed && (*parsed)->time_s) {
+                    flush();
+                    std::fflush(stdout);
+                    if (!player.wait_for(*(*parsed)->time_s, in, s)) break;
+                }
+            }
+            decoder.line(text, out);
+            if (out.size() > (std::size_t{1} << 20)) flush();
+            player.tick(in, s, SteadyClock::now());
+        }
+    } while (!in.error() && player.again(in));
+    decoder.finish(out);
+    flush();
+    if (std::fflush(stdout) != 0) {
+        say("cannot write the decoded log to standard output");
+        return 1;
+    }
+    s.decoded = decoder.decoded();
+    s.sent = decoder.decoded();
+    for (std::size_t i = 0; i < s.rejected.size(); ++i) {
+        s.rejected[i] = decoder.rejected(static_cast<codec::Error>(i));
+    }
+    return in.error() ? 1 : 0;
+}
+
 int record(const std::string& interface, const std::string& out_path, double seconds,
            std::uint64_t max_frames, rt::Summary& s) {
     can::Socket socket;
@@ -412,7 +457,11 @@ int main(int argc, char** argv) {
     int status = 0;
     std::string_view sent_word = "sent";
     if (decode_only) {
-        return usage("--decode is not built yet");
+        if (!assignments.empty() || rate > 0.0) return usage("--decode takes no --map or --rate");
+        Player player{speed, plays, progress};
+        status = decode(in, log_path, player, summary);
+        player.finish(summary);
+        sent_word = "printed";
     } else if (to.rfind("udp://", 0) == 0) {
         std::string why;
         const auto endpoint = wake::ingest::parse_udp_uri(to, &why);
