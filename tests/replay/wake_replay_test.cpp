@@ -28,8 +28,8 @@ fs::path scratch_file(const std::string& name, const std::string& text) {
     return p;
 }
 
-TEST(ReplayLineReader, ReadsLfAndCrlfLinesALastLineWithoutNewlineAndLongLines) {
-    const std::string long_line(3'000'000, 'x');  // longer than one block
+TEST(ReplayLineReader, ReadsLfAndCrlfLinesALastLineWithoutNewlineAndCutsEndlessOnes) {
+    const std::string long_line(3'000'000, 'x');  // longer than one block (1 MiB)
     const fs::path p = scratch_file("lines", "a\r\nbb\n\n" + long_line + "\nlast");
     rt::LineReader in{p.string()};
     ASSERT_TRUE(in.ok());
@@ -38,7 +38,8 @@ TEST(ReplayLineReader, ReadsLfAndCrlfLinesALastLineWithoutNewlineAndLongLines) {
     std::string_view line;
     while (in.next(line)) got.emplace_back(line);
     EXPECT_FALSE(in.error());
-    EXPECT_EQ(got, (std::vector<std::string>{"a", "bb", "", long_line, "last"}));
+    EXPECT_EQ(got,
+              (std::vector<std::string>{"a", "bb", "", long_line.substr(0, 1U << 20U), "last"}));
     EXPECT_EQ(in.position(), in.size());
     ASSERT_TRUE(in.rewind());
     ASSERT_TRUE(in.next(line));

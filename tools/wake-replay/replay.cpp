@@ -40,23 +40,33 @@ bool LineReader::next(std::string_view& line) {
     for (;;) {
         const char* start = buffer_.data() + begin_;
         const auto* nl = static_cast<const char*>(std::memchr(start, '\n', end_ - begin_));
-        if (nl != nullptr || (eof_ && begin_ < end_)) {
+        if (skipping_) {
+            // The rest of a line longer than the buffer: dropped up to its newline.
+            const std::size_t drop =
+                nl != nullptr ? static_cast<std::size_t>(nl - start) + 1 : end_ - begin_;
+            begin_ += drop;
+            position_ += drop;
+            if (nl != nullptr) skipping_ = false;
+            if (nl != nullptr) continue;
+        } else if (nl != nullptr || (eof_ && begin_ < end_) ||
+                   (begin_ == 0 && end_ == buffer_.size())) {
+            // A whole line, the last one without its newline, or the first block_bytes of a
+            // line that long (handed out as it is, for the caller to refuse; the rest skipped).
             const std::size_t n =
                 nl != nullptr ? static_cast<std::size_t>(nl - start) : end_ - begin_;
             line = std::string_view{start, n};
             if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
             const std::size_t taken = nl != nullptr ? n + 1 : n;
+            skipping_ = nl == nullptr && !eof_;
             begin_ += taken;
             position_ += taken;
             return true;
         }
         if (eof_) return false;
-        // Keep the partial line, make room and read more; a line longer than the buffer grows
-        // it (a log of one endless line costs its length once).
+        // Keep the partial line and read more after it.
         std::memmove(buffer_.data(), start, end_ - begin_);
         end_ -= begin_;
         begin_ = 0;
-        if (end_ == buffer_.size()) buffer_.resize(buffer_.size() * 2);
         const std::size_t got = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_);
         end_ += got;
         if (got == 0) {
@@ -75,6 +85,7 @@ bool LineReader::rewind() {
     std::clearerr(file_);
     begin_ = end_ = 0;
     eof_ = false;
+    skipping_ = false;
     position_ = 0;
     return true;
 }

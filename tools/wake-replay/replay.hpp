@@ -16,7 +16,9 @@
 
 namespace wake::replay_tool {
 
-/// Lines of a file (or stdin) read in large blocks: no stream per line.
+/// Lines of a file (or stdin) read in large blocks: no stream per line. A line longer than a
+/// block (1 MiB) is handed out cut to it, the rest skipped, so memory stays bounded whatever
+/// the file holds; no log line of candump or NMEA comes near it, and the cut one is refused.
 class LineReader {
 public:
     /// `path` "-" is stdin. ok() is false if it cannot be opened.
@@ -41,6 +43,7 @@ private:
     bool owned_ = false;
     bool error_ = false;
     bool eof_ = false;
+    bool skipping_ = false;  // the rest of a line cut to the buffer
     std::vector<char> buffer_;
     std::size_t begin_ = 0;
     std::size_t end_ = 0;
