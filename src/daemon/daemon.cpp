@@ -1,6 +1,9 @@
 // waked's wiring; see daemon.hpp.
 #include "daemon/daemon.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <csignal>
 
 #include <spdlog/spdlog.h>
@@ -233,6 +236,7 @@ void Daemon::schedule_tick() {
             0.0,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - next_tick_).count());
         delay_histogram_.add(late_s);
+        if (!scheduling_set_) set_scheduling();
         tick();
         next_tick_ += period_;
         const auto now = std::chrono::steady_clock::now();
@@ -245,6 +249,32 @@ void Daemon::schedule_tick() {
         }
         schedule_tick();
     });
+}
+
+void Daemon::set_scheduling() {
+    scheduling_set_ = true;
+    if (config_.realtime_priority <= 0) return;
+    // On the tick's own thread (the io_context's, which is not the main one under --view), then
+    // the workers and the receive threads. The full frames' thread keeps its nice 10 below them.
+    sched_param param{};
+    param.sched_priority = config_.realtime_priority;
+    std::vector<pthread_t> threads{pthread_self()};
+    for (const auto h : workers_.native_handles()) threads.push_back(h);
+    for (const auto& t : receive_threads_) threads.push_back(t->native_handle());
+    for (const pthread_t t : threads) {
+        if (const int e = pthread_setschedparam(t, SCHED_FIFO, &param); e != 0) {
+            spdlog::warn(
+                "realtime_priority = {}: SCHED_FIFO refused ({}): the tick runs at normal "
+                "priority (it needs root or CAP_SYS_NICE)",
+                config_.realtime_priority, std::error_code{e, std::system_category()}.message());
+            return;
+        }
+    }
+    spdlog::info(
+        "realtime_priority = {}: the tick, its {} workers and {} receive threads run "
+        "SCHED_FIFO",
+        config_.realtime_priority, threads.size() - 1 - receive_threads_.size(),
+        receive_threads_.size());
 }
 
 void Daemon::step_log_clock() {

@@ -115,6 +115,8 @@ public:
 private:
     void await_signal();
     void schedule_tick();
+    /// realtime_priority, once, from the tick's thread.
+    void set_scheduling();
     /// The log clock: one tick with what the logs hold up to its time, then the next.
     void step_log_clock();
     /// Each vessel's live particles per emitter, one JSON line on stdout.
@@ -178,6 +180,7 @@ private:
     std::array<double, tick_phase_count> phase_seconds_{};
     std::uint64_t reloads_ = 0;
     bool stopping_ = false;
+    bool scheduling_set_ = false;
 };
 
 }  // namespace wake::daemon

@@ -47,6 +47,9 @@ DaemonConfig load_daemon_config(const std::string& file) {
     double report_every_ticks = 0.0;
     top.number("report_every_ticks", report_every_ticks, 0.0, 1e12);
     c.report_every_ticks = static_cast<std::uint64_t>(report_every_ticks);
+    double realtime_priority = 0.0;
+    top.number("realtime_priority", realtime_priority, 0.0, 99.0);
+    c.realtime_priority = static_cast<int>(realtime_priority);
     top.number("tick_hz", c.tick_hz, 1.0, 1000.0)
         .number("seed", seed, 0.0, 4294967295.0)
         .number("particle_budget", particle_budget, 1024.0, 1e9)

@@ -36,6 +36,13 @@ public:
         return static_cast<unsigned>(workers_.size()) + 1U;
     }
 
+    /// The workers' threads (not the caller's), to set their scheduling.
+    [[nodiscard]] std::vector<std::thread::native_handle_type> native_handles() {
+        std::vector<std::thread::native_handle_type> out;
+        for (std::thread& t : workers_) out.push_back(t.native_handle());
+        return out;
+    }
+
     /// What `threads = "auto"` means on this machine.
     [[nodiscard]] static unsigned automatic() noexcept;
 

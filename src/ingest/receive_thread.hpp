@@ -36,6 +36,11 @@ public:
     /// sources' sockets may be closed from the calling thread. Idempotent.
     void stop() noexcept;
 
+    /// The thread, once started, to set its scheduling.
+    [[nodiscard]] std::thread::native_handle_type native_handle() {
+        return thread_.native_handle();
+    }
+
     /// Exceptions a handler let out (each is caught here and the loop resumed): bugs and
     /// allocation failures only, as sources count their faults themselves.
     [[nodiscard]] std::uint64_t handler_exceptions() const noexcept {

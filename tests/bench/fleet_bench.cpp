@@ -29,7 +29,8 @@
 // Each target of issue 8 is printed with its figure and "met" or "NOT met".
 //
 // Run: build/release/tests/bench/wake-bench-fleet [--vessels 1000] [--duration 60] [--warm 30]
-//      [--probe-hz 5] [--threads auto|N] [--budget N] [--births-budget N] [--no-clients]
+//      [--probe-hz 5] [--threads auto|N] [--budget N] [--births-budget N] [--realtime N]
+//      [--no-clients]
 //      [--waked PATH]
 #include <CLI/CLI.hpp>
 
@@ -293,6 +294,10 @@ int main(int argc, char** argv) {
     app.add_option("--budget", budget, "waked's particle_budget (0: its default)");
     app.add_option("--births-budget", births_budget,
                    "waked's births_budget_per_s (0: its default)");
+    int realtime = 0;
+    app.add_option("--realtime", realtime,
+                   "waked's realtime_priority (SCHED_FIFO for its tick; 0: its default, off)")
+        ->check(CLI::Range(0, 99));
     app.add_flag("--no-clients", no_clients, "no births or full-frame client (the probe stays)");
     app.add_option("--waked", waked, "the waked to run (another build's, to compare)");
     CLI11_PARSE(app, argc, argv);
@@ -300,6 +305,7 @@ int main(int argc, char** argv) {
     std::string config = "max_vessels = " + std::to_string(vessels + 16) + "\n";
     config += threads == "auto" ? "threads = \"auto\"\n" : "threads = " + threads + "\n";
     if (budget > 0) config += "particle_budget = " + std::to_string(budget) + "\n";
+    if (realtime > 0) config += "realtime_priority = " + std::to_string(realtime) + "\n";
     if (births_budget > 0.0) {
         config += "births_budget_per_s = " + std::to_string(births_budget) + "\n";
     }

@@ -1523,3 +1523,62 @@ TEST(WakedLogClock, NeedsEverySourceToBeALog) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The scheduling policy of each of a process's threads, by thread name (proc(5): the 41st
+/// field of /proc/PID/task/TID/stat; 0 SCHED_OTHER, 1 SCHED_FIFO).
+std::multimap<std::string, int> thread_policies(pid_t pid) {
+    std::multimap<std::string, int> out;
+    for (const auto& task : fs::directory_iterator{"/proc/" + std::to_string(pid) + "/task"}) {
+        std::ifstream stat{task.path() / "stat"};
+        const std::string text{std::istreambuf_iterator<char>{stat}, {}};
+        const auto open = text.find('(');
+        const auto close = text.rfind(')');
+        if (open == std::string::npos || close == std::string::npos) continue;
+        std::istringstream rest{text.substr(close + 2)};
+        std::string field;
+        // Fields from the 3rd (state) on; the policy is the 41st.
+        for (int i = 3; i <= 41 && rest >> field; ++i) {
+        }
+        out.emplace(text.substr(open + 1, close - open - 1), std::stoi(field));
+    }
+    return out;
+}
+
+// realtime_priority: the tick's thread, its worker and the receive thread run SCHED_FIFO where
+// the process may (this test runs as root in CI and here); the full frames' thread does not.
+// Without the right to, waked says so and runs on.
+TEST(WakedScheduling, RealtimePriorityPutsTheTickUnderSchedFifoWherePermitted) {
+    auto w = wake::testing::start_waked(waked_bin, "threads = 2\nrealtime_priority = 5\n");
+    ASSERT_NE(w.metrics_port, 0);
+    const auto read_log = [&] {
+        std::ifstream in{w.dir / "stderr.log"};
+        return std::string{std::istreambuf_iterator<char>{in}, {}};
+    };
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (read_log().find("realtime_priority = 5: ") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+        (void)http_get(w.metrics_port, "/metrics");  // paces the loop: the first tick says it
+    }
+    const std::string log = read_log();
+    if (::geteuid() != 0) {
+        EXPECT_NE(log.find("SCHED_FIFO refused"), std::string::npos) << log;
+        return;
+    }
+    EXPECT_NE(log.find("realtime_priority = 5: the tick, its 1 workers and 1 receive threads run "
+                       "SCHED_FIFO"),
+              std::string::npos)
+        << log;
+    const auto policies = thread_policies(w.proc->pid());
+    int fifo = 0;
+    for (const auto& [name, policy] : policies) {
+        if (name == "waked" || name == "waked-rx0") fifo += policy == 1 ? 1 : 0;
+        if (name == "wake-frames") {
+            EXPECT_EQ(policy, 0) << name;
+        }
+    }
+    EXPECT_EQ(fifo, 3);  // the tick's thread, its worker, the receive thread
+}
+
+}  // namespace
