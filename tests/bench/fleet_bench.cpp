@@ -30,9 +30,16 @@
 //
 // Run: build/release/tests/bench/wake-bench-fleet [--vessels 1000] [--duration 60] [--warm 30]
 //      [--probe-hz 5] [--threads auto|N] [--budget N] [--births-budget N] [--realtime N]
-//      [--no-clients]
+//      [--instrument-realtime true|false] [--no-clients]
+//
+// The instrument, the probe's reader and the sender that stamps each probe report, runs at
+// SCHED_FIFO 50 where permitted (root; --instrument-realtime false: not), so that the latency
+// measured is waked's and not this process's own wait for a core beside the load it makes.
 //      [--waked PATH]
 #include <CLI/CLI.hpp>
+
+#include <pthread.h>
+#include <sched.h>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -294,6 +301,10 @@ int main(int argc, char** argv) {
     app.add_option("--budget", budget, "waked's particle_budget (0: its default)");
     app.add_option("--births-budget", births_budget,
                    "waked's births_budget_per_s (0: its default)");
+    bool instrument_realtime = true;
+    app.add_option("--instrument-realtime", instrument_realtime,
+                   "the probe's reader and the sender at SCHED_FIFO 50 where permitted "
+                   "(default true)");
     int realtime = 0;
     app.add_option("--realtime", realtime,
                    "waked's realtime_priority (SCHED_FIFO for its tick; 0: its default, off)")
@@ -330,7 +341,20 @@ int main(int argc, char** argv) {
     std::uint64_t probe_missed = 0;  // a heading superseded before it was seen
 
     std::atomic<bool> stop{false};
+    std::atomic<bool> instrument_fifo{instrument_realtime};
+    // The instrument (the probe's reader and the sender, which stamps each probe report) above
+    // everything else where permitted, so that the latency measured is waked's, not the time
+    // this process waited for a core beside the load it makes itself.
+    const auto instrument = [&] {
+        if (!instrument_realtime) return;
+        sched_param param{};
+        param.sched_priority = 50;
+        if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) != 0) {
+            instrument_fifo.store(false);
+        }
+    };
     std::thread probe_thread{[&] {
+        instrument();
         asio::io_context io;
         wake::stream::StreamClient c{io};
         wake::v1::Subscribe sub;
@@ -383,6 +407,7 @@ int main(int argc, char** argv) {
     const wake::testing::UdpSender udp{w.source_port};
     std::atomic<std::uint64_t> sent{0};
     std::thread sender{[&] {
+        instrument();
         const auto t0 = Clock::now();
         const auto slot = std::chrono::duration<double>(1.0 / static_cast<double>(vessels));
         for (std::size_t i = 0; i < fleet.size(); ++i) {
@@ -434,6 +459,8 @@ int main(int argc, char** argv) {
         budget > 0 ? std::to_string(budget).c_str() : "default",
         births_budget > 0.0 ? std::to_string(births_budget).c_str() : "default", warm_s, duration_s,
         no_clients ? "the probe only" : "births, full frames at 2 Hz, the probe");
+    std::printf("instrument (probe reader, sender): %s; waked's realtime_priority %d\n",
+                instrument_fifo.load() ? "SCHED_FIFO 50" : "the normal scheduler", realtime);
     std::fflush(stdout);
     std::this_thread::sleep_for(std::chrono::duration<double>(warm_s));  // the wakes grow
 
