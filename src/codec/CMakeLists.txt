@@ -9,6 +9,7 @@ add_library(wake_codec
     decoder.cpp
     framing.cpp
     iec61162_450.cpp
+    modbus.cpp
     n2k.cpp
     nmea0183.cpp
     ship_state_datagram.cpp)
