@@ -1,6 +1,7 @@
 // Modbus register values; see modbus.hpp.
 #include "codec/modbus.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cctype>
@@ -163,6 +164,41 @@ std::optional<double> decode(std::span<const std::uint16_t> registers,
             return v;
     }
     return v;
+}
+
+std::vector<Range> plan_reads(std::span<const Range> needed) {
+    std::vector<Range> sorted;
+    for (const Range& r : needed) {
+        if (r.count > 0) sorted.push_back(r);
+    }
+    std::sort(sorted.begin(), sorted.end(), [](const Range& a, const Range& b) {
+        return a.table != b.table ? a.table < b.table : a.address < b.address;
+    });
+    std::vector<Range> out;
+    // Spans [begin, end) of one table, merged while they overlap or touch, then cut into
+    // requests of the most a request may ask for.
+    const auto emit = [&](Table table, std::uint32_t begin, std::uint32_t end) {
+        const std::uint32_t limit =
+            table == Table::coils ? max_coils_per_read : max_registers_per_read;
+        for (std::uint32_t a = begin; a < end; a += limit) {
+            out.push_back(Range{table, static_cast<std::uint16_t>(a),
+                                static_cast<std::uint16_t>(std::min(limit, end - a))});
+        }
+    };
+    std::size_t i = 0;
+    while (i < sorted.size()) {
+        const Table table = sorted[i].table;
+        const std::uint32_t begin = sorted[i].address;
+        std::uint32_t end = std::min<std::uint32_t>(begin + sorted[i].count, 65536U);
+        ++i;
+        while (i < sorted.size() && sorted[i].table == table && sorted[i].address <= end) {
+            end = std::max(end, std::min<std::uint32_t>(
+                                    std::uint32_t{sorted[i].address} + sorted[i].count, 65536U));
+            ++i;
+        }
+        emit(table, begin, end);
+    }
+    return out;
 }
 
 }  // namespace wake::codec::modbus

@@ -21,6 +21,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace wake::codec::modbus {
 
@@ -65,6 +66,29 @@ void disassemble(std::uint64_t bits, Type type, WordOrder order,
 /// The value the raw bits stand for (integers as themselves, signed ones two's complement,
 /// floats IEEE 754).
 [[nodiscard]] double raw_value(std::uint64_t bits, Type type) noexcept;
+
+/// The tables a map reads (Modbus Application Protocol v1.1b3 §4.3): holding registers
+/// (function 3), input registers (4), coils (1, validity flags).
+enum class Table : std::uint8_t { holding, input, coils };
+
+/// Registers (or coils) of one table a map needs: `count` from `address`.
+struct Range {
+    Table table = Table::holding;
+    std::uint16_t address = 0;
+    std::uint16_t count = 0;
+    friend bool operator==(const Range&, const Range&) = default;
+};
+
+/// Most a read request may ask for: 125 registers (function 3 or 4), 2,000 coils (function 1);
+/// v1.1b3 §6.1-6.4.
+inline constexpr std::uint16_t max_registers_per_read = 125;
+inline constexpr std::uint16_t max_coils_per_read = 2000;
+
+/// The read requests that cover `needed` in as few as possible: ranges of one table that overlap
+/// or touch are read together, never gaps between them (a device may refuse an address it does
+/// not have), and none asks for more than a request may. Sorted by table and address. A range
+/// past the last address (address + count > 65,536) is clipped there.
+[[nodiscard]] std::vector<Range> plan_reads(std::span<const Range> needed);
 
 /// One field of a register map: where the value is and how to read it.
 struct Field {

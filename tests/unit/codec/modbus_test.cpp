@@ -104,4 +104,30 @@ TEST(ModbusFields, ScaleOffsetAndUnitGiveTheObservationsUnits) {
     EXPECT_FALSE(decode(std::span<const std::uint16_t>{regs, 1}, f));
 }
 
+TEST(ModbusReads, FewestRequestsWithoutGapsOrOversizedReads) {
+    // Two vessel blocks of holding registers that touch, one overlapping field, an input
+    // register apart, a coil: three requests.
+    const Range needed[] = {{Table::holding, 10, 4}, {Table::holding, 0, 10},
+                            {Table::holding, 12, 2}, {Table::input, 5, 2},
+                            {Table::coils, 3, 1},    {Table::holding, 100, 0}};
+    EXPECT_EQ(
+        plan_reads(needed),
+        (std::vector<Range>{{Table::holding, 0, 14}, {Table::input, 5, 2}, {Table::coils, 3, 1}}));
+    // A gap is never read across.
+    const Range gap[] = {{Table::holding, 0, 2}, {Table::holding, 3, 2}};
+    EXPECT_EQ(plan_reads(gap),
+              (std::vector<Range>{{Table::holding, 0, 2}, {Table::holding, 3, 2}}));
+    // 300 contiguous registers: 125 + 125 + 50; 2,500 coils: 2,000 + 500.
+    const Range big[] = {{Table::input, 1000, 300}, {Table::coils, 0, 2500}};
+    EXPECT_EQ(plan_reads(big), (std::vector<Range>{{Table::input, 1000, 125},
+                                                   {Table::input, 1125, 125},
+                                                   {Table::input, 1250, 50},
+                                                   {Table::coils, 0, 2000},
+                                                   {Table::coils, 2000, 500}}));
+    // Past the last address: clipped.
+    const Range end[] = {{Table::holding, 65530, 10}};
+    EXPECT_EQ(plan_reads(end), (std::vector<Range>{{Table::holding, 65530, 6}}));
+    EXPECT_TRUE(plan_reads({}).empty());
+}
+
 }  // namespace
