@@ -27,9 +27,9 @@ namespace wake::codec::n2k {
 struct CanFrame {
     std::uint32_t id = 0;  ///< 11 or 29 bits
     bool extended = false;
-    bool rtr = false;    ///< a remote request: no data
-    bool error = false;  ///< an error frame (SocketCAN CAN_ERR_FLAG)
-    bool fd = false;     ///< CAN FD (`##` in candump): not NMEA 2000
+    bool rtr = false;           ///< a remote request: no data
+    bool error = false;         ///< an error frame (SocketCAN CAN_ERR_FLAG)
+    bool fd = false;            ///< CAN FD (`##` in candump): not NMEA 2000
     std::uint8_t fd_flags = 0;  ///< a CAN FD frame's flags (BRS 1, ESI 2: the digit after `##`)
     std::uint8_t length = 0;
     std::array<std::uint8_t, 64> data{};  ///< `length` bytes (up to 8, 64 for CAN FD)

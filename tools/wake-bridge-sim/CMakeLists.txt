@@ -18,7 +18,7 @@ wake_target_defaults(wake_bridge_sim_lib)
 
 add_executable(wake-bridge-sim main.cpp)
 # wake::ingest for its SocketCAN socket and can:// URI parsing (--can).
-target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake::config wake::ingest
+target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake::config wake::ingest wake::common
                       CLI11::CLI11)
 wake_target_defaults(wake-bridge-sim)
 

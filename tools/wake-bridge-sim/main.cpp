@@ -18,6 +18,7 @@
 
 #include "bridge_sim.hpp"
 #include "codec/candump.hpp"
+#include "common/stop_signal.hpp"
 #include "config/config_error.hpp"
 #include "config/loaders.hpp"
 #include "ingest/can_socket.hpp"
@@ -26,21 +27,6 @@
 #include "udp_sender.hpp"
 
 namespace {
-
-std::atomic<bool> stop_requested{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "a signal handler may only touch lock-free");
-
-extern "C" void on_signal(int /*signal*/) {
-    stop_requested.store(true);
-}
-
-void install_signal_handlers() {
-    struct sigaction action {};
-    action.sa_handler = on_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-}
 
 /// `now`, or UTC as `YYYY-MM-DDTHH:MM:SSZ`, to Unix seconds.
 std::optional<double> parse_start_time(const std::string& text) {
@@ -314,7 +300,7 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    install_signal_handlers();
+    wake::common::install_stop_handlers();
     std::cerr << "wake-bridge-sim sending to";
     if (!endpoint.empty()) std::cerr << " udp:" << endpoint;
     if (!can_uri.empty()) std::cerr << ' ' << can_uri;
@@ -336,7 +322,8 @@ int main(int argc, char** argv) {
             return ok;
         };
     }
-    const bs::RunStats stats = bs::run_bridge_sim(player, *sim, run, sinks, stop_requested);
+    const bs::RunStats stats =
+        bs::run_bridge_sim(player, *sim, run, sinks, wake::common::stop_requested());
     const bool candump_ok = candump_file.empty() || candump.close();
 
     const bs::FaultCounts& f = sim->fault_counts();

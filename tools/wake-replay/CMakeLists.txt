@@ -8,6 +8,6 @@ target_link_libraries(wake_replay_lib PUBLIC wake::codec PRIVATE wake::ingest)
 wake_target_defaults(wake_replay_lib)
 
 add_executable(wake-replay main.cpp)
-target_link_libraries(wake-replay PRIVATE wake_replay_lib wake::ingest wake::codec wake::decode_json
+target_link_libraries(wake-replay PRIVATE wake_replay_lib wake::ingest wake::codec wake::decode_json wake::common
                       CLI11::CLI11)
 wake_target_defaults(wake-replay)

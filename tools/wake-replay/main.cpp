@@ -38,6 +38,7 @@
 #include "codec/candump.hpp"
 #include "codec/decoder.hpp"
 #include "codec/framing.hpp"
+#include "common/stop_signal.hpp"
 #include "ingest/can_socket.hpp"
 #include "ingest/can_source.hpp"
 #include "ingest/log_pacer.hpp"
@@ -52,20 +53,7 @@ namespace can = wake::ingest::can;
 namespace rt = wake::replay_tool;
 using SteadyClock = std::chrono::steady_clock;
 
-std::atomic<bool> stop_requested{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "a signal handler may only touch lock-free");
-
-extern "C" void on_signal(int /*signal*/) {
-    stop_requested.store(true);
-}
-
-void install_signal_handlers() {
-    struct sigaction action {};
-    action.sa_handler = on_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-}
+using wake::common::stop_requested;
 
 void say(const std::string& text) {
     std::fprintf(stderr, "wake-replay: %s\n", text.c_str());
@@ -81,7 +69,7 @@ public:
     bool wait_for(double stamp_s, const rt::LineReader& in, const rt::Summary& s) {
         const auto due = pacer_.due(stamp_s, SteadyClock::now());
         for (;;) {
-            if (stop_requested.load()) return false;
+            if (stop_requested().load()) return false;
             const auto now = SteadyClock::now();
             tick(in, s, now);
             if (now >= due) return true;
@@ -101,7 +89,7 @@ public:
     /// After a play: whether to play again (rewinding the log).
     bool again(rt::LineReader& in) {
         ++plays_done_;
-        if (stop_requested.load() || (plays_ != 0 && plays_done_ >= plays_)) return false;
+        if (stop_requested().load() || (plays_ != 0 && plays_done_ >= plays_)) return false;
         if (!in.rewind()) return false;
         pacer_.restart();
         return true;
@@ -147,7 +135,7 @@ int play_can(rt::LineReader& in, const rt::InterfaceMap& map, Player& player, rt
     std::uint64_t errors_said = 0;
     do {
         std::string_view text;
-        while (!stop_requested.load() && in.next(text)) {
+        while (!stop_requested().load() && in.next(text)) {
             const auto parsed = codec::candump::parse_line(text);
             if (parsed && !*parsed) continue;
             ++s.frames;
@@ -223,7 +211,7 @@ int play_udp(rt::LineReader& in, const wake::ingest::UdpEndpoint& to, std::optio
         std::uint64_t index = 0;
         day.reset();
         std::string_view text;
-        while (!stop_requested.load() && in.next(text)) {
+        while (!stop_requested().load() && in.next(text)) {
             const std::string_view line = codec::nmea::without_log_suffix(text);
             const auto first = line.find_first_not_of(" \t");
             if (first == std::string_view::npos || line[first] == '#') continue;
@@ -267,7 +255,7 @@ int decode(rt::LineReader& in, const std::string& path, Player& player, rt::Summ
     };
     do {
         std::string_view text;
-        while (!stop_requested.load() && in.next(text)) {
+        while (!stop_requested().load() && in.next(text)) {
             const auto first = text.find_first_not_of(" \t");
             if (first != std::string_view::npos && text[first] != '#') ++s.frames;
             // Paced by candump stamps (an NMEA log plays as fast as it reads): what was decoded
@@ -330,7 +318,7 @@ int record(const std::string& interface, const std::string& out_path, double sec
     int status = 0;
     can::Received r;
     std::string text;
-    while (!stop_requested.load() && SteadyClock::now() < deadline &&
+    while (!stop_requested().load() && SteadyClock::now() < deadline &&
            (max_frames == 0 || s.frames < max_frames)) {
         pollfd p{socket.native_handle(), POLLIN, 0};
         const int ready = ::poll(&p, 1, 100);
@@ -404,7 +392,7 @@ int main(int argc, char** argv) {
         say(why + " (see --help)");
         return 2;
     };
-    install_signal_handlers();
+    wake::common::install_stop_handlers();
     rt::Summary summary;
 
     if (!record_uri.empty()) {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "common/stop_signal.hpp"
 #include "file_source.hpp"
 #include "render/camera.hpp"
 #include "render/hud.hpp"
@@ -19,14 +20,7 @@
 #include "stream/stream_uri.hpp"
 #include "stream_reader.hpp"
 
-namespace {
-
-std::atomic<bool> stop_requested{false};
-void on_signal(int) {
-    stop_requested = true;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"Draws the fleet and its wakes from a waked stream (births mode)"};
@@ -111,9 +105,9 @@ int main(int argc, char** argv) {
     options.no_hud = no_hud;
     options.plain = plain;
     options.max_particles = max_particles;
-    std::signal(SIGTERM, on_signal);
-    std::signal(SIGINT, on_signal);
-    if (recording) return wake::render::run_viewer(options, *recording, &stop_requested);
+    wake::common::install_stop_handlers();
+    if (recording)
+        return wake::render::run_viewer(options, *recording, &wake::common::stop_requested());
     wake::view::StreamReader reader{*parsed.uri, {resolution_m, 600}};
-    return wake::render::run_viewer(options, reader, &stop_requested);
+    return wake::render::run_viewer(options, reader, &wake::common::stop_requested());
 }

@@ -90,7 +90,8 @@ TEST(Candump, WritesWhatItReadsBack) {
     for (const char* text :
          {"(1502984866.421964) slcan0 09F112CC#FF725AFF7FFF7FFD", "(0000000001.000000) vcan0 123#R",
           "(0000000002.500000) vcan0 7FF#", "(0000000003.000001) vcan0 20000080#0102",
-          "(0000000004.000000) vcan0 123##3" "00112233445566778899AABB"}) {
+          "(0000000004.000000) vcan0 123##3"
+          "00112233445566778899AABB"}) {
         const Line l = parsed(text);
         EXPECT_EQ(parse_line(format_log_line(*l.time_s, l.interface, l.frame))->value().frame.id,
                   l.frame.id);
