@@ -42,6 +42,9 @@ packages=(
     # The CAN tests (label vcan): can-utils (candump, canplayer) as the peer tools; where this
     # kernel has no CAN, tools/vcan-vm boots Debian's kernel under qemu with a busybox initramfs
     qemu-system-x86 busybox-static can-utils
+    # The Modbus feed: libmodbus; its peers in the tests: pymodbus's server, mbpoll, and socat
+    # for the pseudo-terminal pair an RTU line runs over
+    libmodbus-dev python3-pymodbus python3-serial-asyncio mbpoll socat
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.

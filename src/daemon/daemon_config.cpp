@@ -15,8 +15,15 @@ DaemonConfig load_daemon_config(const std::string& file) {
     using config::TableReader;
     DaemonConfig c;
     c.file = file;
-    const toml::table doc = config::parse_file(file);
+    c.document.document = std::make_shared<const toml::table>(config::parse_file(file));
+    c.document.file = file;
+    const toml::table& doc = *c.document.document;
     TableReader top{doc, file, ""};
+    // What the source kinds keep outside their sources' tables (the Modbus maps).
+    for (const ingest::SourceKind* kind : ingest::source_kinds()) {
+        for (const std::string_view key : kind->sections()) top.known(key);
+        kind->check_sections(c.document);
+    }
     std::string classes_file;
     double max_vessels = static_cast<double>(c.tracker.max_vessels);
     auto source_queue_limit = static_cast<std::uint32_t>(c.source_queue_limit);
@@ -121,7 +128,12 @@ DaemonConfig load_daemon_config(const std::string& file) {
                                           "expected a string URI");
             }
             std::string why;
-            SourceConfig s = default_source(*uri, &why);
+            SourceConfig s;
+            try {
+                s = default_source(*uri, &why, &c.document);
+            } catch (const ingest::SettingError& err) {
+                why = err.what();  // what the URI refers to is not there (map=NAME)
+            }
             if (s.kind == nullptr) {
                 throw config::ConfigError(file, e.source().begin.line, "sources",
                                           "\"" + *uri + "\": " + why);
@@ -155,7 +167,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
             r.number("priority", prio, -1000.0, 1000.0)
                 .text("own_key", s->own_key)
                 .text("own_class", s->own_class);
-            s->options = s->kind->read_options(&r);
+            s->options = s->kind->read_options({s->uri, &r, &c.document});
             r.finish();
             s->priority = static_cast<int>(prio);
             if (s->own_key.empty()) r.fail("own_key", "must not be empty");
@@ -213,11 +225,12 @@ DaemonConfig load_daemon_config(const std::string& file) {
     return c;
 }
 
-SourceConfig default_source(const std::string& uri, std::string* error) {
+SourceConfig default_source(const std::string& uri, std::string* error,
+                            const ingest::ConfigDocument* config) {
     SourceConfig s;
     s.uri = uri;
     s.kind = ingest::find_source_kind(uri, error);
-    if (s.kind != nullptr) s.options = s.kind->read_options(nullptr);
+    if (s.kind != nullptr) s.options = s.kind->read_options({s.uri, nullptr, config});
     return s;
 }
 
@@ -225,7 +238,12 @@ std::string override_sources(DaemonConfig& config, const std::vector<std::string
     std::vector<SourceConfig> out;
     for (const std::string& uri : uris) {
         std::string why;
-        SourceConfig s = default_source(uri, &why);
+        SourceConfig s;
+        try {
+            s = default_source(uri, &why, &config.document);
+        } catch (const ingest::SettingError& err) {
+            why = err.what();
+        }
         if (s.kind == nullptr) return uri + ": " + why;
         for (const SourceConfig& known : config.sources) {
             if (known.uri == uri) s = known;

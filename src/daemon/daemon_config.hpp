@@ -29,12 +29,15 @@ struct SourceConfig {
     std::shared_ptr<const ingest::SourceOptions> options;
 };
 
-/// `uri` as a source with the daemon's defaults and its kind's; the kind's message in `error`
-/// and an empty kind if no kind takes it.
-[[nodiscard]] SourceConfig default_source(const std::string& uri, std::string* error);
+/// `uri` as a source with the daemon's defaults and its kind's (what it refers to looked up in
+/// `config`, where given); the kind's message in `error` and an empty kind if no kind takes it.
+[[nodiscard]] SourceConfig default_source(const std::string& uri, std::string* error,
+                                          const ingest::ConfigDocument* config = nullptr);
 
 struct DaemonConfig {
     std::string file;  ///< where it was read from ("" for the built-in defaults)
+    /// The whole file, for what sources given on the command line refer to (register maps).
+    ingest::ConfigDocument document;
     double tick_hz = 60.0;
     std::uint64_t seed = 1;
     /// Live particles of the whole fleet at most (model::Fleet's pool); the model thins the

@@ -43,7 +43,8 @@ public:
         return parse_can_uri(uri, &why) ? std::string{} : why;
     }
     [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
-        config::TableReader* table) const override {
+        const SourceSetting& setting) const override {
+        config::TableReader* table = setting.table;
         auto o = std::make_shared<CanKindOptions>();
         if (table != nullptr) {
             double rcvbuf = 0.0;

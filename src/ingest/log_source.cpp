@@ -91,7 +91,8 @@ public:
     /// candump: `own_key_by_address` (default false): each sender on the bus its own ship,
     /// OWN_KEY/ADDRESS, where one bus carries several (a simulator's, say). file: none.
     [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
-        config::TableReader* table) const override {
+        const SourceSetting& setting) const override {
+        config::TableReader* table = setting.table;
         auto o = std::make_shared<LogOptions>();
         if (table != nullptr && scheme_ == "candump") {
             table->flag("own_key_by_address", o->own_key_by_address);

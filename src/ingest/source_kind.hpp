@@ -10,9 +10,11 @@
 
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include <toml++/toml.h>
 #include <asio/any_io_executor.hpp>
 
 #include "ingest/source.hpp"
@@ -26,6 +28,28 @@ namespace wake::ingest {
 /// A kind's own options (what it read from `[source."URI"]`, or its defaults).
 struct SourceOptions {
     virtual ~SourceOptions() = default;
+};
+
+/// The whole configuration a source is read from, for what a kind keeps outside its sources'
+/// tables (the Modbus register maps, `[modbus.map.NAME]`); `document` is null when there is no
+/// configuration file.
+struct ConfigDocument {
+    std::shared_ptr<const toml::table> document;
+    std::string file;
+};
+
+/// A URI that refers to what the configuration does not have ("no register map \"bridge\"").
+class SettingError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// What a kind reads a source's options from: its URI, its `[source."URI"]` table (null when it
+/// has none) and the configuration around it.
+struct SourceSetting {
+    std::string_view uri;
+    config::TableReader* table = nullptr;
+    const ConfigDocument* config = nullptr;
 };
 
 /// What a source is made with: the executor of its receive thread (its callbacks run there),
@@ -47,11 +71,18 @@ public:
     [[nodiscard]] virtual std::string_view form() const noexcept = 0;
     /// Empty if `uri` (of this scheme) is one this kind can open, else the problem.
     [[nodiscard]] virtual std::string check_uri(std::string_view uri) const = 0;
-    /// Its keys of `[source."URI"]`, read through `table` (which rejects, with file:line:
-    /// key: problem, keys that nobody reads once the daemon has read its own), or its defaults
-    /// when `table` is null (a source given on the command line, or without a table).
+    /// Its keys of `[source."URI"]`, read through `setting.table` (which rejects, with
+    /// file:line: key: problem, keys that nobody reads once the daemon has read its own), or its
+    /// defaults when that is null (a source given on the command line, or without a table);
+    /// what the URI refers to elsewhere in the configuration (a register map) is looked up in
+    /// `setting.config`. Throws config::ConfigError for a problem in the table, SettingError for
+    /// a URI that refers to what is not there.
     [[nodiscard]] virtual std::shared_ptr<const SourceOptions> read_options(
-        config::TableReader* table) const = 0;
+        const SourceSetting& setting) const = 0;
+    /// Top-level keys of the configuration this kind owns ("modbus"), and their check: every
+    /// problem in them is a start-up error whether a source uses them or not.
+    [[nodiscard]] virtual std::span<const std::string_view> sections() const noexcept { return {}; }
+    virtual void check_sections(const ConfigDocument& /*config*/) const {}
     /// A stopped source for `uri`, with options this kind's read_options made.
     [[nodiscard]] virtual std::unique_ptr<Source> make(const std::string& uri,
                                                        const SourceOptions& options,

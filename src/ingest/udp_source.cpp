@@ -59,7 +59,8 @@ public:
         return parse_udp_uri(uri, &why) ? std::string{} : why;
     }
     [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
-        config::TableReader* table) const override {
+        const SourceSetting& setting) const override {
+        config::TableReader* table = setting.table;
         auto o = std::make_shared<UdpKindOptions>();
         if (table != nullptr) {
             double rcvbuf = 0.0;

@@ -75,7 +75,7 @@ TEST(SourceKinds, FindTheKindByItsSchemeAndCheckTheUri) {
         "expected a URI (udp://HOST:PORT, can://IFNAME, candump:PATH[?speed=X|max][&loop=N|i], "
         "file:PATH[?speed=X|max][&rate=N][&loop=N|i])");
     // Its defaults, without a table.
-    const auto options = udp->read_options(nullptr);
+    const auto options = udp->read_options(SourceSetting{"udp://127.0.0.1:10110"});
     ASSERT_NE(options, nullptr);
 }
 
