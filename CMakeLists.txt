@@ -31,6 +31,8 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# The Modbus feed's master (src/ingest) and wake-bridge-sim's slave.
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)
 
 # Debian's libgeographiclib-dev ships a Find module outside CMake's default path; a plain
 # library search is enough and works on both layouts.

@@ -67,7 +67,7 @@ std::optional<MapProblem> check_map(const Map& map) {
     for (std::size_t v = 0; v < map.vessels.size(); ++v) {
         const VesselBlock& b = map.vessels[v];
         const auto problem = [&](std::size_t f, std::string why) {
-            return MapProblem{v, f, std::move(why)};
+            return MapProblem{v, f, false, std::move(why)};
         };
         if (b.key.empty()) {
             if (own)
@@ -127,7 +127,7 @@ std::optional<MapProblem> check_map(const Map& map) {
         for (const Occupied& o : taken) {
             if (o.table == flag.table && flag.begin < o.end && o.begin < flag.end) {
                 return MapProblem{
-                    flag.vessel, flag.field,
+                    flag.vessel, flag.field, true,
                     "validity register " + std::to_string(flag.begin) + " is a register of " +
                         std::string{quantity_key(map.vessels[o.vessel].fields[o.field].quantity)}};
             }

@@ -85,6 +85,7 @@ struct MapProblem {
     static constexpr std::size_t npos = static_cast<std::size_t>(-1);
     std::size_t vessel = 0;
     std::size_t field = npos;
+    bool validity = false;  ///< about the block's or field's validity flag
     std::string problem;
 };
 

@@ -50,6 +50,11 @@ struct Observation {
     std::optional<std::string> tag_source;
     /// NMEA 2000: the sending device's source address on its bus (0..253).
     std::optional<std::uint8_t> can_source;
+
+    /// Not a report but news about the reporter: the device that reported this vessel stopped
+    /// answering (a Modbus slave that times out), so what was last heard of it is stale now.
+    /// Every other field is empty.
+    bool link_lost = false;
 };
 
 }  // namespace wake::codec

@@ -229,6 +229,7 @@ modbus::Map read_map(const std::string& name, const toml::table& t, const std::s
     map.name = name;
     const MapReader reader{file, d};
     std::vector<Place> block_places;
+    std::vector<Place> block_valid_places;
     std::vector<std::vector<Place>> field_places;
     const toml::node* vessels = t.get("vessel");
     const toml::array* blocks = vessels != nullptr ? vessels->as_array() : nullptr;
@@ -248,23 +249,33 @@ modbus::Map read_map(const std::string& name, const toml::table& t, const std::s
         if (br.has("key") && block.key.empty()) br.fail("key", "must not be empty");
         block.valid = reader.validity(br, bpath);
         std::vector<Place> places;
-        for (const auto& [k, v] : *bt) {
-            const auto q = modbus::parse_quantity(k.str());
+        // In the order they are written (the table's own is by key), so that of two fields
+        // that overlap the later is the one reported.
+        std::vector<std::pair<std::string_view, const toml::node*>> written;
+        for (const auto& [k, v] : *bt) written.emplace_back(k.str(), &v);
+        std::stable_sort(written.begin(), written.end(), [](const auto& a, const auto& b) {
+            return a.second->source().begin.line < b.second->source().begin.line;
+        });
+        for (const auto& [k, v] : written) {
+            const auto q = modbus::parse_quantity(k);
             if (!q) continue;
-            br.known(k.str());
-            const std::string fpath = bpath + "." + std::string{k.str()};
-            block.fields.push_back(reader.field(*q, v, fpath));
-            places.push_back({v.source().begin.line, fpath});
+            br.known(k);
+            const std::string fpath = bpath + "." + std::string{k};
+            block.fields.push_back(reader.field(*q, *v, fpath));
+            places.push_back({v->source().begin.line, fpath});
         }
         br.finish();
         block_places.push_back({bt->source().begin.line, bpath});
+        block_valid_places.push_back({br.line_of("valid"), bpath + ".valid"});
         field_places.push_back(std::move(places));
         map.vessels.push_back(std::move(block));
     }
     if (const auto p = modbus::check_map(map)) {
-        const Place& where = p->field == modbus::MapProblem::npos
-                                 ? block_places[p->vessel]
-                                 : field_places[p->vessel][p->field];
+        const bool block = p->field == modbus::MapProblem::npos;
+        Place where = block
+                          ? (p->validity ? block_valid_places[p->vessel] : block_places[p->vessel])
+                          : field_places[p->vessel][p->field];
+        if (!block && p->validity) where.path += ".valid";
         throw ConfigError(file, where.line, where.path, p->problem);
     }
     return map;

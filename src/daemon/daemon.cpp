@@ -180,7 +180,9 @@ void Daemon::stop() {
 }
 
 void Daemon::stop_receiving() noexcept {
-    // Each thread first (a datagram being decoded is finished), then its socket, from here.
+    // Each thread first (a datagram being decoded is finished; a blocking request is cut
+    // short), then its socket, from here.
+    for (const auto& s : sources_) s->interrupt();
     for (const auto& t : receive_threads_) t->stop();
     for (const auto& s : sources_) s->stop();
 }

@@ -1,4 +1,4 @@
-# wake::ingest: the daemon's sources (UDP now; SocketCAN, candump files and Modbus beside it):
+# wake::ingest: the daemon's sources (UDP, SocketCAN, candump and file logs, Modbus TCP and RTU):
 # I/O on receive threads of their own, decoding through wake::codec, counters, and the queues
 # that carry observations to the tick.
 add_library(wake_ingest
@@ -6,6 +6,8 @@ add_library(wake_ingest
     can_source.cpp
     log_pacer.cpp
     log_source.cpp
+    modbus_client.cpp
+    modbus_source.cpp
     observation_queue.cpp
     receive_thread.cpp
     source.cpp
@@ -15,5 +17,5 @@ add_library(wake::ingest ALIAS wake_ingest)
 wake_module_include_root(wake_ingest ingest)
 target_compile_definitions(wake_ingest PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
 target_link_libraries(wake_ingest PUBLIC wake::codec wake::config wake::uri Threads::Threads
-                      PRIVATE wake::common)
+                      PRIVATE wake::common PkgConfig::MODBUS)
 wake_target_defaults(wake_ingest)

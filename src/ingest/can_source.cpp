@@ -106,19 +106,6 @@ void CanSource::stop() noexcept {
     set_state(SourceState::stopped, {});
 }
 
-std::string CanSource::state_reason() const {
-    const std::lock_guard lock{reason_mutex_};
-    return reason_;
-}
-
-void CanSource::set_state(SourceState s, std::string reason) {
-    {
-        const std::lock_guard lock{reason_mutex_};
-        reason_ = std::move(reason);
-    }
-    state_.store(s, std::memory_order_release);
-}
-
 void CanSource::close_socket() noexcept {
     if (descriptor_.is_open()) {
         std::error_code ignored;

@@ -66,10 +66,8 @@ public:
     void stop() noexcept override;
     [[nodiscard]] const std::string& name() const noexcept override { return options_.uri; }
     [[nodiscard]] std::string bound_uri() const override { return options_.uri; }
-    [[nodiscard]] SourceState state() const noexcept override {
-        return state_.load(std::memory_order_acquire);
-    }
-    [[nodiscard]] std::string state_reason() const override;
+    [[nodiscard]] SourceState state() const noexcept override { return state_.state(); }
+    [[nodiscard]] std::string state_reason() const override { return state_.reason(); }
     [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
 
 private:
@@ -82,7 +80,7 @@ private:
     void lost(std::string reason);
     void retry_later();
     void close_socket() noexcept;
-    void set_state(SourceState s, std::string reason);
+    void set_state(SourceState s, std::string reason) { state_.set(s, std::move(reason)); }
 
     CanSourceOptions options_;
     std::string interface_;
@@ -92,9 +90,7 @@ private:
     Clock clock_;
     can::Socket socket_;
     codec::n2k::Decoder decoder_;
-    std::atomic<SourceState> state_{SourceState::stopped};
-    mutable std::mutex reason_mutex_;
-    std::string reason_;
+    StateCell state_;
     SourceCounters counters_;
     double backoff_s_ = 0.0;
     bool was_live_ = false;

@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -39,6 +40,22 @@ inline constexpr std::size_t source_state_count = 4;
 
 inline constexpr std::size_t codec_error_count = codec::error_count;
 
+/// What a Modbus master (modbus-tcp:, modbus-rtu:) asked and how each request ended.
+struct ModbusStats {
+    std::uint64_t polls = 0;      ///< rounds of the map's reads
+    std::uint64_t requests = 0;   ///< read requests sent, retries included
+    std::uint64_t responses = 0;  ///< answered with data
+    std::uint64_t timeouts = 0;
+    std::uint64_t crc_errors = 0;     ///< RTU answers with a wrong CRC
+    std::uint64_t bad_responses = 0;  ///< of the wrong length, function, unit or transaction
+    std::uint64_t link_errors = 0;    ///< the connection or line failed under a request
+    /// Exception answers by code (Modbus Application Protocol v1.1b3 §7): [1..11]; [0] any
+    /// other code.
+    std::array<std::uint64_t, 12> exceptions{};
+    /// Round trips of the requests answered with data, summed.
+    std::uint64_t response_ns_sum = 0;
+};
+
 struct SourceStats {
     std::uint64_t datagrams = 0;
     std::uint64_t bytes = 0;
@@ -55,6 +72,8 @@ struct SourceStats {
     std::uint64_t kernel_drops = 0;
     std::map<std::string, std::uint64_t, std::less<>> by_sentence;  ///< "RMC", "VDM:1", …
     std::array<std::uint64_t, codec_error_count> rejects{};         ///< by codec::Error
+    /// A Modbus master's; none for other sources.
+    std::optional<ModbusStats> modbus;
 
     [[nodiscard]] std::uint64_t rejected() const noexcept {
         std::uint64_t n = 0;
@@ -103,6 +122,32 @@ public:
         kernel_drops_.fetch_add(n, std::memory_order_relaxed);
     }
 
+    /// Receiving thread only: a Modbus master's requests (its stats then carry `modbus`).
+    enum class ModbusEvent : std::uint8_t {
+        poll,
+        request,
+        timeout,
+        crc_error,
+        bad_response,
+        link_error
+    };
+    void add_modbus(ModbusEvent e) noexcept {
+        has_modbus_.store(true, std::memory_order_relaxed);
+        modbus_[static_cast<std::size_t>(e)].fetch_add(1, std::memory_order_relaxed);
+    }
+    void add_modbus_response(std::uint64_t round_trip_ns) noexcept {
+        has_modbus_.store(true, std::memory_order_relaxed);
+        modbus_responses_.fetch_add(1, std::memory_order_relaxed);
+        modbus_response_ns_.fetch_add(round_trip_ns, std::memory_order_relaxed);
+    }
+    void add_modbus_exception(int code) noexcept {
+        has_modbus_.store(true, std::memory_order_relaxed);
+        const std::size_t i = code >= 1 && code <= 11 ? static_cast<std::size_t>(code) : 0;
+        modbus_exceptions_[i].fetch_add(1, std::memory_order_relaxed);
+    }
+    /// Marks the counters as a Modbus master's before anything happened.
+    void set_modbus() noexcept { has_modbus_.store(true, std::memory_order_relaxed); }
+
     /// Any thread.
     [[nodiscard]] SourceStats snapshot() const;
 
@@ -124,10 +169,40 @@ private:
     Counter ais_abandoned_{0};
     Counter kernel_drops_{0};
     std::array<Counter, codec_error_count> rejects_{};
+    std::atomic<bool> has_modbus_{false};
+    std::array<Counter, 6> modbus_{};
+    Counter modbus_responses_{0};
+    Counter modbus_response_ns_{0};
+    std::array<Counter, 12> modbus_exceptions_{};
     // The receiving thread looks kinds up without the lock (it is the only one that changes
     // the map) and takes it to add one; readers take it to walk the map.
     mutable std::mutex sentence_mutex_;
     std::map<std::string, Counter, std::less<>> by_sentence_;
+};
+
+/// A source's state and why, set by its own thread and read from any: the reason is stored
+/// before the state, so a reader that sees a state sees its reason or a later one.
+class StateCell {
+public:
+    void set(SourceState s, std::string reason) {
+        {
+            const std::lock_guard lock{mutex_};
+            reason_ = std::move(reason);
+        }
+        state_.store(s, std::memory_order_release);
+    }
+    [[nodiscard]] SourceState state() const noexcept {
+        return state_.load(std::memory_order_acquire);
+    }
+    [[nodiscard]] std::string reason() const {
+        const std::lock_guard lock{mutex_};
+        return reason_;
+    }
+
+private:
+    std::atomic<SourceState> state_{SourceState::stopped};
+    mutable std::mutex mutex_;
+    std::string reason_;
 };
 
 /// An NMEA 2000 own-ship observation keyed by its sender's address (the tracker's
@@ -146,6 +221,9 @@ public:
     /// Opens sockets. Failure here is a start-up error; later faults only change state().
     [[nodiscard]] virtual std::error_code start() = 0;
     virtual void stop() noexcept = 0;
+    /// Any thread, before the source's thread is stopped: a source that blocks in a call (a
+    /// Modbus request waiting for its answer) cuts the wait short and starts nothing new.
+    virtual void interrupt() noexcept {}
     /// The URI it was configured with, and where it actually listens (ephemeral ports).
     [[nodiscard]] virtual const std::string& name() const noexcept = 0;
     [[nodiscard]] virtual std::string bound_uri() const = 0;

@@ -5,14 +5,16 @@
 
 #include "ingest/can_source.hpp"
 #include "ingest/log_source.hpp"
+#include "ingest/modbus_source.hpp"
 #include "ingest/udp_source.hpp"
 #include "uri/uri.hpp"
 
 namespace wake::ingest {
 
 std::span<const SourceKind* const> source_kinds() {
-    static const std::array<const SourceKind*, 4> kinds = {
-        &udp_source_kind(), &can_source_kind(), &candump_source_kind(), &file_source_kind()};
+    static const std::array<const SourceKind*, 6> kinds = {
+        &udp_source_kind(),  &can_source_kind(),        &candump_source_kind(),
+        &file_source_kind(), &modbus_tcp_source_kind(), &modbus_rtu_source_kind()};
     return kinds;
 }
 

@@ -83,6 +83,7 @@ void Vessel::observe(const VesselObservation& obs) noexcept {
         ++hull_revision_;
     }
     if (obs.time_s > last_update_s_) last_update_s_ = obs.time_s;
+    marked_stale_ = false;
 }
 
 void Vessel::advance(double dt_s) noexcept {
@@ -96,7 +97,7 @@ void Vessel::advance(double dt_s) noexcept {
 VesselPhase Vessel::phase(double time_s) const noexcept {
     const double since = time_s - last_update_s_;
     if (since > class_->remove_after_s) return VesselPhase::removable;
-    if (since > class_->stale_after_s) return VesselPhase::stale;
+    if (since > class_->stale_after_s || marked_stale_) return VesselPhase::stale;
     return VesselPhase::live;
 }
 

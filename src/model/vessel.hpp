@@ -90,6 +90,9 @@ public:
     void advance(double dt_s) noexcept;
 
     [[nodiscard]] VesselPhase phase(double time_s) const noexcept;
+    /// Stale from now until the next observation (its source knows it has lost the vessel),
+    /// however recent the last one: it stops emitting; it is removed as it would have been.
+    void mark_stale() noexcept { marked_stale_ = true; }
     [[nodiscard]] bool emitting(double time_s) const noexcept;
     /// Everything emitting() needs but the speed: a wake already made may still be drawn.
     [[nodiscard]] bool can_emit(double time_s) const noexcept;
@@ -130,6 +133,7 @@ private:
     bool has_speed_ = false;
     bool size_observed_ = false;  // false: the size is the class's default
     bool emission_allowed_ = true;
+    bool marked_stale_ = false;
 };
 
 /// Wraps an angle into [0, 2π).

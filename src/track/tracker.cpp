@@ -241,6 +241,12 @@ void Tracker::apply_static(TrackedVessel& t, const codec::Observation& obs, int 
 
 std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const SourceInfo& source,
                                             double now_s) {
+    if (obs.link_lost) {
+        // Its reporter is gone: what the model has of it is stale, whatever its age. A vessel
+        // never heard of is not made for this.
+        if (model::WakeVessel* w = fleet_.find(key_of(obs, source))) w->vessel().mark_stale();
+        return std::nullopt;
+    }
     if (const auto reason = validate(obs)) {
         ++rejects_[static_cast<std::size_t>(*reason)];
         return reason;

@@ -539,7 +539,9 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
         {"sources = [\n  \"udp://127.0.0.1:0\",\n  \"serial:/dev/ttyUSB0\",\n]\n",
          ":3: sources: \"serial:/dev/ttyUSB0\": unsupported scheme 'serial' (sources are "
          "udp://HOST:PORT, can://IFNAME, candump:PATH[?speed=X|max][&loop=N|i], "
-         "file:PATH[?speed=X|max][&rate=N][&loop=N|i])\n"},
+         "file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
+         "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
+         "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])\n"},
         {"sources = [\"udp://127.0.0.1\"]\n",
          ":1: sources: \"udp://127.0.0.1\": missing :PORT after the host\n"},
     };
@@ -561,10 +563,11 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
     EXPECT_EQ(WEXITSTATUS(*status), 2);
     std::ifstream err{dir / "err.log"};
     const std::string text{std::istreambuf_iterator<char>{err}, {}};
-    EXPECT_EQ(
-        text,
-        "--source: can0: expected a URI (udp://HOST:PORT, can://IFNAME, "
-        "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i])\n");
+    EXPECT_EQ(text,
+              "--source: can0: expected a URI (udp://HOST:PORT, can://IFNAME, "
+              "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
+              "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
+              "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])\n");
     fs::remove_all(dir);
 }
 

@@ -65,15 +65,18 @@ TEST(SourceKinds, FindTheKindByItsSchemeAndCheckTheUri) {
     EXPECT_EQ(find_source_kind("udp://127.0.0.1", &why), nullptr);
     EXPECT_EQ(why, "missing :PORT after the host");
     EXPECT_EQ(find_source_kind("tcp://127.0.0.1:1", &why), nullptr);
-    EXPECT_EQ(
-        why,
-        "unsupported scheme 'tcp' (sources are udp://HOST:PORT, can://IFNAME, "
-        "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i])");
+    EXPECT_EQ(why,
+              "unsupported scheme 'tcp' (sources are udp://HOST:PORT, can://IFNAME, "
+              "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
+              "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
+              "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])");
     EXPECT_EQ(find_source_kind("127.0.0.1:10110", &why), nullptr);
     EXPECT_EQ(
         why,
         "expected a URI (udp://HOST:PORT, can://IFNAME, candump:PATH[?speed=X|max][&loop=N|i], "
-        "file:PATH[?speed=X|max][&rate=N][&loop=N|i])");
+        "file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
+        "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
+        "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])");
     // Its defaults, without a table.
     const auto options = udp->read_options(SourceSetting{"udp://127.0.0.1:10110"});
     ASSERT_NE(options, nullptr);

@@ -1,0 +1,138 @@
+// `modbus-tcp://HOST:PORT?…` and `modbus-rtu:DEVICE?…`: a bridge gateway's registers, polled.
+//
+// A Modbus master (libmodbus, modbus_client.hpp) that reads the registers and coils of a
+// register map (codec/modbus_map.hpp, `[modbus.map.NAME]`) every interval, in the fewest
+// requests the map allows, and hands the tracker one observation per vessel block each poll.
+//
+//   modbus-tcp://HOST[:PORT]?unit=ID&map=NAME&interval_ms=MS               (port 502)
+//   modbus-rtu:DEVICE?baud=B&parity=N|E|O&data=8&stop=1&unit=ID&map=NAME&interval_ms=MS
+//
+// unit: the slave id (default 1); map: default "default"; interval_ms: 100 by default
+// (10..60,000); baud 19,200, parity E, 8 data bits and 1 stop bit by default (Modbus over
+// Serial Line v1.02 §2.5.1: even parity is the default).
+//
+// Robustness. Each request waits at most response_timeout_ms (500) and a request that times
+// out, or whose answer is malformed or fails its CRC, is sent again up to `retries` (2) times;
+// an exception answer is counted by its code and not retried (the slave answered: the range is
+// left out of that poll and the rest is used). A range that gets no answer after its retries,
+// or a connection that fails, means the slave is lost: its vessels are marked stale at once
+// (they stop emitting), the source goes `reconnecting` with the reason, and connects again
+// after a backoff that doubles from reconnect_first_ms (200) to reconnect_max_ms (5,000), each
+// wait drawn between half and all of it (jitter, so that many pollers of one gateway do not
+// come back in step). Options of `[source."URI"]`: response_timeout_ms, retries,
+// reconnect_first_ms, reconnect_max_ms.
+//
+// Runs on the thread of the executor it is given, one the source has to itself: libmodbus
+// blocks, so a slow or hung slave delays this source alone, never a tick or another source.
+// name(), bound_uri(), state(), state_reason() and stats() may be called from any thread;
+// interrupt() too, to cut a wait short at stop.
+#pragma once
+
+#include <asio/any_io_executor.hpp>
+#include <asio/steady_timer.hpp>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "codec/modbus_map.hpp"
+#include "ingest/modbus_client.hpp"
+#include "ingest/source.hpp"
+#include "ingest/source_kind.hpp"
+
+namespace wake::ingest {
+
+/// The `modbus-tcp` and `modbus-rtu` kinds.
+[[nodiscard]] const SourceKind& modbus_tcp_source_kind();
+[[nodiscard]] const SourceKind& modbus_rtu_source_kind();
+
+/// What a Modbus URI says.
+struct ModbusUri {
+    modbus::Endpoint endpoint;
+    std::string map = "default";
+    double interval_s = 0.1;
+};
+/// `text` read as a modbus-tcp:// or modbus-rtu: URI, or the problem.
+[[nodiscard]] std::optional<ModbusUri> parse_modbus_uri(std::string_view text, std::string* error);
+
+/// Waits between attempts to reach a device: doubling from `first_s` to at most `max_s`, each
+/// drawn uniformly from half to all of the current step, so never above `max_s`.
+class Backoff {
+public:
+    Backoff(double first_s, double max_s, std::uint64_t seed) noexcept
+        : first_s_(first_s), max_s_(max_s), step_s_(first_s), rng_(seed) {}
+    /// The next wait, in seconds.
+    double next() noexcept {
+        const double step = step_s_;
+        step_s_ = std::min(step_s_ * 2.0, max_s_);
+        return std::uniform_real_distribution<double>{step / 2.0, step}(rng_);
+    }
+    /// After a success: the next wait starts from first_s again.
+    void reset() noexcept { step_s_ = first_s_; }
+
+private:
+    double first_s_, max_s_, step_s_;
+    std::mt19937_64 rng_;
+};
+
+struct ModbusSourceOptions {
+    std::string uri;
+    ModbusUri target;
+    std::shared_ptr<const codec::modbus::Map> map;
+    double response_timeout_s = 0.5;
+    int retries = 2;
+    double reconnect_first_s = 0.2;
+    double reconnect_max_s = 5.0;
+    /// The jitter's seed; 0: a random one.
+    std::uint64_t seed = 0;
+};
+
+class ModbusSource final : public Source {
+public:
+    ModbusSource(ModbusSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
+                 Clock clock);
+    ~ModbusSource() override;
+
+    /// Starts connecting (on the executor's thread); an error only for a map that reads
+    /// nothing.
+    [[nodiscard]] std::error_code start() override;
+    /// On the executor's thread, or once that thread has stopped.
+    void stop() noexcept override;
+    void interrupt() noexcept override;
+    [[nodiscard]] const std::string& name() const noexcept override { return options_.uri; }
+    [[nodiscard]] std::string bound_uri() const override { return options_.uri; }
+    [[nodiscard]] SourceState state() const noexcept override { return state_.state(); }
+    [[nodiscard]] std::string state_reason() const override { return state_.reason(); }
+    [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
+
+private:
+    void connect();
+    void poll();
+    /// Reads one range with its retries; false when the slave is lost (the reason in `why`).
+    bool read_range(const codec::modbus::Range& range, std::string& why);
+    void lost(std::string reason);
+    void schedule(std::chrono::steady_clock::time_point at, void (ModbusSource::*step)());
+    void set_state(SourceState s, std::string reason) { state_.set(s, std::move(reason)); }
+
+    ModbusSourceOptions options_;
+    std::vector<codec::modbus::Range> reads_;
+    asio::steady_timer timer_;
+    ObservationSink sink_;
+    Clock clock_;
+    modbus::Client client_;
+    Backoff backoff_;
+    codec::modbus::RegisterImage image_;
+    std::vector<std::uint16_t> values_;
+    std::vector<codec::Observation> decoded_;
+    std::chrono::steady_clock::time_point next_poll_{};
+    StateCell state_;
+    SourceCounters counters_;
+    bool was_live_ = false;
+    std::atomic<bool> stopping_{false};
+};
+
+}  // namespace wake::ingest
