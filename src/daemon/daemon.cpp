@@ -650,6 +650,45 @@ std::string Daemon::metrics_text() const {
     per_source("wake_source_thread_exceptions_total", "counter",
                "Exceptions that reached a receive thread's loop (a bug), per source",
                [&](std::size_t i) { return receive_threads_[i]->handler_exceptions(); });
+    // Modbus masters only: each family lists the sources that poll.
+    const auto per_modbus = [&](const std::string& name, const char* help, auto value) {
+        m.family(name, "counter", help);
+        for (std::size_t i = 0; i < sources_.size(); ++i) {
+            if (stats[i].modbus) {
+                m.sample(name, static_cast<double>(value(*stats[i].modbus)), label[i]);
+            }
+        }
+    };
+    using ingest::ModbusStats;
+    per_modbus("wake_modbus_polls_total", "Rounds of a register map's reads, per Modbus source",
+               [](const ModbusStats& s) { return s.polls; });
+    per_modbus("wake_modbus_requests_total", "Read requests sent, retries included",
+               [](const ModbusStats& s) { return s.requests; });
+    per_modbus("wake_modbus_responses_total", "Read requests answered with data",
+               [](const ModbusStats& s) { return s.responses; });
+    per_modbus("wake_modbus_timeouts_total", "Read requests unanswered within the timeout",
+               [](const ModbusStats& s) { return s.timeouts; });
+    per_modbus("wake_modbus_crc_errors_total", "RTU answers whose CRC was wrong",
+               [](const ModbusStats& s) { return s.crc_errors; });
+    per_modbus("wake_modbus_bad_responses_total",
+               "Answers of the wrong length, function, unit or transaction",
+               [](const ModbusStats& s) { return s.bad_responses; });
+    per_modbus("wake_modbus_link_errors_total", "Requests the connection or line failed under",
+               [](const ModbusStats& s) { return s.link_errors; });
+    per_modbus("wake_modbus_response_seconds_sum",
+               "Round trips of the answered requests, summed (seconds)",
+               [](const ModbusStats& s) { return static_cast<double>(s.response_ns_sum) / 1e9; });
+    m.family("wake_modbus_exceptions_total", "counter",
+             "Exception answers, per Modbus source and exception code (0: a code above 11)");
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        if (!stats[i].modbus) continue;
+        for (std::size_t c = 0; c < stats[i].modbus->exceptions.size(); ++c) {
+            if (stats[i].modbus->exceptions[c] == 0) continue;
+            m.sample("wake_modbus_exceptions_total",
+                     static_cast<double>(stats[i].modbus->exceptions[c]),
+                     label[i] + ",code=\"" + std::to_string(c) + "\"");
+        }
+    }
     m.family("wake_ais_reassembly_drops_total", "counter",
              "Multi-sentence AIS messages dropped unfinished, per source and reason");
     for (std::size_t i = 0; i < sources_.size(); ++i) {

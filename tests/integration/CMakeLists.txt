@@ -34,3 +34,14 @@ add_test(NAME Waked.JoinsAMulticastGroupInANetworkNamespace
                  $<TARGET_FILE:wake-bridge-sim> $<TARGET_FILE:wake-tap> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Waked.JoinsAMulticastGroupInANetworkNamespace PROPERTIES
                      LABELS integration TIMEOUT 60)
+
+# The Modbus feed against peers nobody here wrote (pymodbus's server; Debian python3-pymodbus).
+add_executable(waked_modbus_test modbus_test.cpp)
+target_link_libraries(waked_modbus_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
+                      wake::codec)
+target_compile_definitions(waked_modbus_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(waked_modbus_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+wake_target_defaults(waked_modbus_test)
+add_dependencies(waked_modbus_test waked)
+gtest_discover_tests(waked_modbus_test PROPERTIES LABELS integration TIMEOUT 120)

@@ -130,11 +130,12 @@ struct WakedProcess {
     }
 };
 
-/// Starts `waked_bin` with the configuration `config` (written as given), one source (UDP on an
-/// ephemeral loopback port unless `source` says otherwise), stream and metrics on ephemeral
+/// Starts `waked_bin` with the configuration `config` (written as given), `sources` on the
+/// command line (source_port is the first udp:// one's), stream and metrics on ephemeral
 /// loopback ports, and waits for its readiness line.
-inline WakedProcess start_waked_with_config(const std::string& waked_bin, const std::string& config,
-                                            const std::string& source = "udp://127.0.0.1:0") {
+inline WakedProcess start_waked_with_sources(const std::string& waked_bin,
+                                             const std::string& config,
+                                             const std::vector<std::string>& sources) {
     using namespace std::chrono_literals;
     WakedProcess w;
     w.dir = std::filesystem::temp_directory_path() /
@@ -142,28 +143,39 @@ inline WakedProcess start_waked_with_config(const std::string& waked_bin, const 
     std::filesystem::create_directories(w.dir);
     const auto cfg = w.dir / "waked.toml";
     std::ofstream{cfg} << config;
-    w.proc = std::make_unique<Process>(
-        std::vector<std::string>{waked_bin, "--config", cfg.string(), "--source", source,
-                                 "--stream", "tcp://127.0.0.1:0", "--metrics",
-                                 "http://127.0.0.1:0"},
-        (w.dir / "stderr.log").string());
+    std::vector<std::string> argv{waked_bin, "--config", cfg.string()};
+    for (const std::string& s : sources) {
+        argv.emplace_back("--source");
+        argv.push_back(s);
+    }
+    for (const char* a : {"--stream", "tcp://127.0.0.1:0", "--metrics", "http://127.0.0.1:0"}) {
+        argv.emplace_back(a);
+    }
+    w.proc = std::make_unique<Process>(argv, (w.dir / "stderr.log").string());
     // Slow machines (an emulated VM runs the CAN tests) take a while to start it.
     const auto line = w.proc->read_line(30s);
     if (!line) return w;
     const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=(\S+) )"
                            R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
-    const std::regex udp{R"(^udp://127\.0\.0\.1:(\d+)$)"};
+    const std::regex udp{R"((?:^|,)udp://127\.0\.0\.1:(\d+)(?:,|$))"};
     std::smatch m;
     if (std::regex_match(*line, m, ready)) {
         w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
         w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
-        const std::string sources = m[2];
+        const std::string bound = m[2];
         std::smatch p;
-        if (std::regex_match(sources, p, udp)) {
+        if (std::regex_search(bound, p, udp)) {
             w.source_port = static_cast<std::uint16_t>(std::stoi(p[1]));
         }
     }
     return w;
+}
+
+/// Starts `waked_bin` with the configuration `config` and one source (UDP on an ephemeral
+/// loopback port unless `source` says otherwise); see start_waked_with_sources.
+inline WakedProcess start_waked_with_config(const std::string& waked_bin, const std::string& config,
+                                            const std::string& source = "udp://127.0.0.1:0") {
+    return start_waked_with_sources(waked_bin, config, {source});
 }
 
 /// start_waked_with_config with `extra_config` and the origin at 51.95 N 4.05 E.

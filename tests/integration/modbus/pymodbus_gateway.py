@@ -24,6 +24,7 @@ import sys
 from pymodbus.datastore import (ModbusSequentialDataBlock, ModbusServerContext,
                                 ModbusSlaveContext)
 from pymodbus.server import StartAsyncTcpServer
+from pymodbus.server.async_io import ModbusBaseRequestHandler
 
 # The vessel, in the units a person would write.
 LAT_DEG = 51.9512345
@@ -88,12 +89,18 @@ def block(values, size):
     return ModbusSequentialDataBlock(0, data)
 
 
-class Hang:
-    """Counts requests; after `after` of them the server stops answering."""
+def hang_after(after):
+    """Makes the server read every request but answer only the first `after`: a slave that
+    has hung with its connection open."""
+    original = ModbusBaseRequestHandler.execute
+    count = [0]
 
-    def __init__(self, after):
-        self.after = after
-        self.count = 0
+    def execute(self, request, *addr):
+        count[0] += 1
+        if count[0] <= after:
+            original(self, request, *addr)
+
+    ModbusBaseRequestHandler.execute = execute
 
 
 async def main():
@@ -108,16 +115,7 @@ async def main():
     server = await StartAsyncTcpServer(
         context=context, address=("127.0.0.1", args.port), defer_start=True)
     if args.silent_after >= 0:
-        hang = Hang(args.silent_after)
-        original = slave.getValues
-
-        def get_values(fc, address, count=1):
-            hang.count += 1
-            if hang.count > hang.after:
-                raise asyncio.CancelledError  # the request dies unanswered
-            return original(fc, address, count)
-
-        slave.getValues = get_values
+        hang_after(args.silent_after)
     task = asyncio.create_task(server.serve_forever())
     await server.serving
     port = server.server.sockets[0].getsockname()[1]

@@ -1,0 +1,316 @@
+// waked's Modbus feed end to end: the real daemon polling a Modbus server it did not write
+// (pymodbus, tests/integration/modbus/pymodbus_gateway.py) over loopback TCP, through that
+// server's death, restart and silence; and the configuration's register maps refused with
+// file:line: key: problem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "fleet_watch.hpp"
+#include "process.hpp"
+#include "waked_harness.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using wake::testing::FleetWatch;
+using wake::testing::http_get;
+using wake::testing::metric;
+using wake::testing::Process;
+
+const std::string waked_bin = WAKED_BIN;
+const std::string source_dir = WAKE_SOURCE_DIR;
+const std::string python = "/usr/bin/python3";  // Debian's, where python3-pymodbus is
+const std::string gateway_script = source_dir + "/tests/integration/modbus/pymodbus_gateway.py";
+
+// The vessel pymodbus_gateway.py holds (keep in step with it).
+constexpr double gateway_lat = 51.9512345;
+constexpr double gateway_lon = 4.0498765;
+constexpr double gateway_heading = 123.4;
+constexpr double gateway_sog = 12.3;
+
+// The map "bridge" of pymodbus_gateway.py, as a gateway's manual would give it: input
+// registers numbered from 1, words swapped by default, angles in radians, speeds in m/s.
+const std::string bridge_map = R"(
+[modbus.map.bridge]
+table = "input"
+word_order = "CDAB"
+address_base = 1
+[[modbus.map.bridge.vessel]]
+key = "pymodbus-ship"
+valid = { table = "coils", address = 1 }
+latitude = { address = 1, type = "f64", word_order = "DCBA" }
+longitude = { address = 5, type = "f64", word_order = "DCBA" }
+heading_true = { address = 11, type = "f32", unit = "rad" }
+sog = { address = 13, type = "f32", word_order = "BADC", unit = "m/s" }
+rate_of_turn = { address = 15, type = "i16", word_order = "ABCD", scale = 0.0001, unit = "rad/s" }
+cog = { address = 16, type = "u32", scale = 0.0001 }
+length = { address = 18, scale = 0.1, unit = "m" }
+beam = { address = 19, scale = 0.1 }
+mmsi = { address = 20, type = "u32" }
+name = { address = 22, registers = 6, word_order = "BADC" }
+heading_magnetic = { address = 28, scale = 0.01, not_available = 0xFFFF }
+stw = { address = 29, scale = 0.01, valid = { table = "holding", address = 1 } }
+)";
+
+/// pymodbus_gateway.py running, and the port it listens on (0 if it did not start).
+struct Gateway {
+    std::unique_ptr<Process> proc;
+    std::uint16_t port = 0;
+};
+
+Gateway start_gateway(const fs::path& dir, std::uint16_t port = 0, int silent_after = -1) {
+    Gateway g;
+    g.proc = std::make_unique<Process>(
+        std::vector<std::string>{python, gateway_script, "--port", std::to_string(port),
+                                 "--silent-after", std::to_string(silent_after)},
+        (dir / "gateway.log").string());
+    const auto line = g.proc->read_line(30s);
+    std::smatch m;
+    static const std::regex ready{R"(^pymodbus-gateway ready port=(\d+)$)"};
+    if (line && std::regex_match(*line, m, ready)) {
+        g.port = static_cast<std::uint16_t>(std::stoi(m[1]));
+    }
+    return g;
+}
+
+fs::path make_dir(const std::string& tag) {
+    const fs::path d =
+        fs::temp_directory_path() / ("wake-modbus-" + tag + "-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+}
+
+std::string gateway_uri(std::uint16_t port, const std::string& query = "map=bridge") {
+    return "modbus-tcp://127.0.0.1:" + std::to_string(port) + "?" + query;
+}
+
+/// The metric `name` of source `uri` (NaN if absent).
+double source_metric(std::uint16_t metrics_port, const std::string& name, const std::string& uri,
+                     const std::string& more = {}) {
+    return metric(http_get(metrics_port, "/metrics"), name + "{source=\"" + uri + "\"" + more);
+}
+
+/// Reads /metrics until `pred(body)` or the deadline.
+template <class Pred>
+bool metrics_until(std::uint16_t metrics_port, Pred pred, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (pred(http_get(metrics_port, "/metrics"))) return true;
+    }
+    return false;
+}
+
+/// Metres between two nearby fixes (an equirectangular approximation, ample over metres).
+double metres_between(double lat1, double lon1, double lat2, double lon2) {
+    constexpr double m_per_deg = 111'320.0;
+    const double dn = (lat2 - lat1) * m_per_deg;
+    const double de = (lon2 - lon1) * m_per_deg * std::cos(lat1 * M_PI / 180.0);
+    return std::hypot(dn, de);
+}
+
+const std::string origin = "origin = { lat = 51.95, lon = 4.05 }\nlog_interval_s = 0.5\n";
+
+TEST(ModbusInterop, TracksAPymodbusGatewayInANonDefaultMap) {
+    const fs::path dir = make_dir("interop");
+    Gateway g = start_gateway(dir);
+    ASSERT_NE(g.port, 0) << "pymodbus_gateway.py did not start; see " << dir / "gateway.log";
+    const std::string uri = gateway_uri(g.port, "map=bridge&interval_ms=20");
+    auto w = wake::testing::start_waked_with_config(waked_bin, origin + bridge_map, uri);
+    ASSERT_NE(w.stream_port, 0) << "no readiness line";
+    FleetWatch watch{w.stream_port};
+    const auto fleet = watch.until(
+        [](const wake::v1::FleetState& f) {
+            const auto* v = wake::testing::find(f, "pymodbus-ship");
+            return v != nullptr && v->name() == "PYMODBUS" && v->has_lat_deg() && v->length_m() > 0;
+        },
+        20s);
+    ASSERT_TRUE(fleet) << "the gateway's vessel never came whole";
+    const auto* v = wake::testing::find(*fleet, "pymodbus-ship");
+    // The stream tells the fix moved by dead reckoning since the last poll (20 ms at 12.3 kn is
+    // 13 cm); a wrong word order, unit or offset would be off by kilometres or degrees.
+    EXPECT_LT(metres_between(v->lat_deg(), v->lon_deg(), gateway_lat, gateway_lon), 1.0);
+    EXPECT_NEAR(v->heading_deg(), gateway_heading, 0.1);
+    EXPECT_NEAR(v->speed_kn(), gateway_sog, 0.01);
+    EXPECT_EQ(v->mmsi(), 244123456U);
+    EXPECT_DOUBLE_EQ(v->length_m(), 85.0);
+    EXPECT_NEAR(v->beam_m(), 14.2, 1e-9);
+    EXPECT_FALSE(v->stale());
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    const std::string label = "{source=\"" + uri + "\"}";
+    EXPECT_GT(metric(body, "wake_modbus_responses_total" + label), 0.0);
+    EXPECT_EQ(metric(body, "wake_modbus_timeouts_total" + label), 0.0);
+    EXPECT_EQ(metric(body, "wake_modbus_bad_responses_total" + label), 0.0);
+    // Four requests a poll, none retried: input registers 0..7 and 10..28 (never across the gap
+    // at 8 and 9), coil 0 and holding register 0 (stw's flag). A poll is counted as it begins,
+    // so one may be under way.
+    const double polls = metric(body, "wake_modbus_polls_total" + label);
+    const double requests = metric(body, "wake_modbus_requests_total" + label);
+    EXPECT_GT(polls, 0.0);
+    EXPECT_LE(requests, 4.0 * polls);
+    EXPECT_GE(requests, 4.0 * (polls - 1.0));
+    EXPECT_EQ(metric(body, "wake_source_up" + label), 1.0);
+    fs::remove_all(dir);
+}
+
+TEST(ModbusFaults, AGatewayKilledAndRestartedIsPolledAgain) {
+    const fs::path dir = make_dir("restart");
+    Gateway g = start_gateway(dir);
+    ASSERT_NE(g.port, 0);
+    const std::uint16_t port = g.port;
+    const std::string uri = gateway_uri(port, "map=bridge&interval_ms=50");
+    // Top-level keys before the tables.
+    const std::string config = origin + "sources = [\"" + uri + "\"]\n" + bridge_map +
+                               "[source.\"" + uri +
+                               "\"]\nresponse_timeout_ms = 200\nretries = 1\n"
+                               "reconnect_first_ms = 100\nreconnect_max_ms = 400\n";
+    auto w = wake::testing::start_waked_with_config(waked_bin, config, uri);
+    ASSERT_NE(w.stream_port, 0);
+    FleetWatch watch{w.stream_port};
+    const auto live_vessel = [](const wake::v1::FleetState& f) {
+        const auto* v = wake::testing::find(f, "pymodbus-ship");
+        return v != nullptr && !v->stale();
+    };
+    ASSERT_TRUE(watch.until(live_vessel, 20s));
+
+    g.proc->signal(SIGKILL);
+    ASSERT_TRUE(g.proc->wait_exit(5s));
+    // The slave is gone: the source says so and its vessel is stale at once (not after the
+    // class's stale_after_s, 10 s, of dead reckoning).
+    EXPECT_TRUE(watch.until(
+        [](const wake::v1::FleetState& f) {
+            const auto* v = wake::testing::find(f, "pymodbus-ship");
+            return v != nullptr && v->stale();
+        },
+        5s));
+    EXPECT_TRUE(metrics_until(
+        w.metrics_port,
+        [&](const std::string& body) {
+            return metric(body,
+                          "wake_source_state{source=\"" + uri + "\",state=\"reconnecting\"") == 1.0;
+        },
+        5s));
+    const std::string state = http_get(w.metrics_port, "/metrics");
+    EXPECT_NE(state.find("state=\"reconnecting\",reason=\"modbus-tcp://127.0.0.1:" +
+                         std::to_string(port)),
+              std::string::npos);
+
+    // Back on the same port: polled again, live, a reconnect counted, the vessel fresh.
+    Gateway again = start_gateway(dir, port);
+    ASSERT_EQ(again.port, port) << "the gateway could not listen on its port again";
+    const auto restarted = std::chrono::steady_clock::now();
+    ASSERT_TRUE(metrics_until(
+        w.metrics_port,
+        [&](const std::string& body) {
+            return metric(body, "wake_source_reconnects_total{source=\"" + uri + "\"") >= 1.0 &&
+                   metric(body, "wake_source_up{source=\"" + uri + "\"") == 1.0;
+        },
+        20s));
+    // For the log (not asserted: the machine may be slow): the backoff's bound is 400 ms.
+    std::cout << "reconnected "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count()
+              << " s after the gateway was back\n";
+    EXPECT_TRUE(watch.until(live_vessel, 10s));
+    EXPECT_GT(source_metric(w.metrics_port, "wake_modbus_link_errors_total", uri) +
+                  source_metric(w.metrics_port, "wake_modbus_timeouts_total", uri),
+              0.0);
+    fs::remove_all(dir);
+}
+
+TEST(ModbusFaults, AHungSlaveIsCountedGoesStaleAndDelaysNoOtherSource) {
+    const fs::path dir = make_dir("hung");
+    // Answers 30 requests (10 polls), then reads requests and says nothing.
+    Gateway g = start_gateway(dir, 0, 30);
+    ASSERT_NE(g.port, 0);
+    const std::string uri = gateway_uri(g.port, "map=bridge&interval_ms=20");
+    const std::string config = origin + "sources = [\"" + uri + "\", \"udp://127.0.0.1:0\"]\n" +
+                               bridge_map + "[source.\"" + uri +
+                               "\"]\nresponse_timeout_ms = 300\nretries = 2\n";
+    auto w = wake::testing::start_waked_with_sources(waked_bin, config, {uri, "udp://127.0.0.1:0"});
+    ASSERT_NE(w.stream_port, 0);
+    ASSERT_NE(w.source_port, 0);
+    FleetWatch watch{w.stream_port};
+    ASSERT_TRUE(watch.until(
+        [](const wake::v1::FleetState& f) {
+            const auto* v = wake::testing::find(f, "pymodbus-ship");
+            return v != nullptr && !v->stale();
+        },
+        20s));
+    // Timeouts after the retries: reconnecting, and the vessel stale.
+    ASSERT_TRUE(metrics_until(
+        w.metrics_port,
+        [&](const std::string& body) {
+            return metric(body, "wake_modbus_timeouts_total{source=\"" + uri + "\"") >= 3.0 &&
+                   metric(body, "wake_source_up{source=\"" + uri + "\"") == 0.0;
+        },
+        20s));
+    EXPECT_NE(http_get(w.metrics_port, "/metrics").find("no answer to 3 requests"),
+              std::string::npos);
+    EXPECT_TRUE(watch.until(
+        [](const wake::v1::FleetState& f) {
+            const auto* v = wake::testing::find(f, "pymodbus-ship");
+            return v != nullptr && v->stale();
+        },
+        5s));
+    // Meanwhile the UDP source and the tick go on as ever: a heading sent now is in the fleet
+    // within two ticks of the first one that could have taken it, as with no Modbus at all.
+    wake::testing::UdpSender udp{w.source_port};
+    for (const double heading : {45.0, 200.0, 310.0}) {
+        (void)watch.drain();
+        ASSERT_TRUE(udp.send(wake::testing::own_ship_datagram(heading, 8.0)));
+        const std::uint64_t sent_before = watch.drain();
+        const auto f = watch.until(
+            [&](const wake::v1::FleetState& s) {
+                const auto* v = wake::testing::find(s, "own");
+                return v != nullptr && std::abs(v->heading_deg() - heading) < 0.01;
+            },
+            5s);
+        ASSERT_TRUE(f) << "heading " << heading << " never showed";
+        EXPECT_LE(f->tick(), sent_before + 2) << "heading " << heading;
+    }
+    fs::remove_all(dir);
+}
+
+TEST(ModbusConfig, AMapProblemStopsStartUpWithFileLineKey) {
+    const fs::path dir = make_dir("config");
+    struct Case {
+        std::string text;
+        std::string error;
+    };
+    const Case cases[] = {
+        {"[modbus.map.m]\n[[modbus.map.m.vessel]]\nsog = { address = 1 }\ncog = { address = 1 }\n",
+         ":4: modbus.map.m.vessel[0].cog: holding registers 1..1 overlap sog\n"},
+        {"[modbus.map.m]\n[[modbus.map.m.vessel]]\nsog = { address = 70000 }\n",
+         ":3: modbus.map.m.vessel[0].sog.address: address 70000 (register 70000 as sent) with 1 "
+         "register(s) runs past the last, 65535\n"},
+        {"[modbus.map.m]\n[[modbus.map.m.vessel]]\nsog = { address = 1, type = \"float\" }\n",
+         ":3: modbus.map.m.vessel[0].sog.type: \"float\" is not one of u16, i16, u32, i32, f32, "
+         "f64\n"},
+        // A map nobody uses is checked all the same; a URI naming one nobody wrote is refused.
+        {"sources = [\"modbus-tcp://127.0.0.1:1502?map=gw\"]\n",
+         ":1: sources: \"modbus-tcp://127.0.0.1:1502?map=gw\": no register map \"gw\" (maps: "
+         "default; write it as [modbus.map.gw])\n"},
+        {"sources = [\"modbus-tcp://127.0.0.1:1502\"]\n[source.\"modbus-tcp://127.0.0.1:1502\"]\n"
+         "retries = 11\n",
+         ":3: source.\"modbus-tcp://127.0.0.1:1502\".retries: value 11 outside [0, 10]\n"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.text);
+        std::ofstream{dir / "bad.toml"} << c.text;
+        Process p{{waked_bin, "--config", (dir / "bad.toml").string()}, (dir / "err.log").string()};
+        const auto status = p.wait_exit(5s);
+        ASSERT_TRUE(status.has_value());
+        EXPECT_EQ(WEXITSTATUS(*status), 2);
+        std::ifstream err{dir / "err.log"};
+        const std::string text{std::istreambuf_iterator<char>{err}, {}};
+        EXPECT_EQ(text, (dir / "bad.toml").string() + c.error);
+    }
+    fs::remove_all(dir);
+}
+
+}  // namespace
