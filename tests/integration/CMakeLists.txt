@@ -45,3 +45,19 @@ target_include_directories(waked_modbus_test PRIVATE ${PROJECT_SOURCE_DIR}/tests
 wake_target_defaults(waked_modbus_test)
 add_dependencies(waked_modbus_test waked)
 gtest_discover_tests(waked_modbus_test PROPERTIES LABELS integration TIMEOUT 120)
+
+# wake-bridge-sim as a Modbus gateway, read by mbpoll over loopback TCP and over a socat pty pair
+# (tools/wake.sh installs both; a missing one fails the test, it does not skip it).
+find_program(WAKE_MBPOLL mbpoll)
+find_program(WAKE_SOCAT socat)
+add_executable(bridge_sim_modbus_test bridge_sim_modbus_test.cpp)
+# wake_bridge_sim_lib for the fault injector alone: a seed's draws, to pick one (it links no
+# libmodbus).
+target_link_libraries(bridge_sim_modbus_test PRIVATE GTest::gtest GTest::gtest_main
+                      wake_bridge_sim_lib)
+target_compile_definitions(bridge_sim_modbus_test PRIVATE
+    WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_MBPOLL="${WAKE_MBPOLL}"
+    WAKE_SOCAT="${WAKE_SOCAT}")
+wake_target_defaults(bridge_sim_modbus_test)
+add_dependencies(bridge_sim_modbus_test wake-bridge-sim)
+gtest_discover_tests(bridge_sim_modbus_test PROPERTIES LABELS integration TIMEOUT 120)

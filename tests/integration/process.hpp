@@ -1,5 +1,5 @@
-// Starting the real binaries in tests: spawn with arguments, read stdout lines with a
-// deadline (the readiness line, never a sleep), send signals and reap by PID.
+// Starting the real binaries in tests: spawn with arguments, read stdout (or stderr) lines with
+// a deadline (the readiness line, never a sleep), send signals and reap by PID.
 #pragma once
 
 #include <fcntl.h>
@@ -18,19 +18,27 @@ extern char** environ;
 
 namespace wake::testing {
 
+/// Which output of a process read_line() reads: stdout (waked's readiness line), or stderr
+/// (the tools print theirs there, as socat does its pty names).
+enum class Read { stdout_lines, stderr_lines };
+
 class Process {
 public:
-    /// Starts `argv[0]` with `argv`; its stdout is readable with read_line(), its stderr goes
-    /// to `stderr_file` (or is inherited when empty).
-    explicit Process(const std::vector<std::string>& argv, const std::string& stderr_file = {}) {
+    /// Starts `argv[0]` with `argv`; its stdout (or with Read::stderr_lines its stderr) is
+    /// readable with read_line(), its other output goes to `other_file` (or is inherited when
+    /// empty).
+    explicit Process(const std::vector<std::string>& argv, const std::string& other_file = {},
+                     Read read = Read::stdout_lines) {
+        const int read_fd = read == Read::stdout_lines ? STDOUT_FILENO : STDERR_FILENO;
+        const int other_fd = read == Read::stdout_lines ? STDERR_FILENO : STDOUT_FILENO;
         int out[2];
         if (::pipe(out) != 0) return;
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+        posix_spawn_file_actions_adddup2(&actions, out[1], read_fd);
         posix_spawn_file_actions_addclose(&actions, out[0]);
-        if (!stderr_file.empty()) {
-            posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file.c_str(),
+        if (!other_file.empty()) {
+            posix_spawn_file_actions_addopen(&actions, other_fd, other_file.c_str(),
                                              O_WRONLY | O_CREAT | O_TRUNC, 0644);
         }
         std::vector<char*> args;
@@ -54,7 +62,7 @@ public:
     [[nodiscard]] pid_t pid() const noexcept { return pid_; }
     [[nodiscard]] bool running() const noexcept { return pid_ > 0 && !status_; }
 
-    /// The next stdout line, or nothing by the deadline (or at end of output).
+    /// The next line read, or nothing by the deadline (or at end of output).
     std::optional<std::string> read_line(std::chrono::milliseconds timeout) {
         const auto deadline = std::chrono::steady_clock::now() + timeout;
         for (;;) {

@@ -1,12 +1,17 @@
 # wake-bridge-sim: a scenario played as a bridge simulator's NMEA 0183 / AIS / ShipState UDP
-# feed, and as an NMEA 2000 bus (SocketCAN, or a candump log). The writers and the stepper live
-# in a library so the unit tests use them without a socket.
+# feed, as an NMEA 2000 bus (SocketCAN, or a candump log), and as a Modbus gateway's registers
+# (TCP, RTU). The writers, the stepper and the register image live in a library so the unit
+# tests use them without a socket; the Modbus server, the one part that links libmodbus, in a
+# library of its own that only the tool links.
 find_package(CLI11 REQUIRED)
 
 add_library(wake_bridge_sim_lib
     ais_writer.cpp
     bridge_sim.cpp
     faults.cpp
+    modbus_faults.cpp
+    modbus_image.cpp
+    modbus_rtu_frame.cpp
     n2k_writer.cpp
     nmea_writer.cpp
     proto_writer.cpp
@@ -16,10 +21,15 @@ target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model wake::codec
                       PRIVATE wake::common wake::proto)
 wake_target_defaults(wake_bridge_sim_lib)
 
+add_library(wake_bridge_sim_modbus modbus_server.cpp)
+target_link_libraries(wake_bridge_sim_modbus PUBLIC wake_bridge_sim_lib
+                      PRIVATE PkgConfig::MODBUS wake::uri wake::common)
+wake_target_defaults(wake_bridge_sim_modbus)
+
 add_executable(wake-bridge-sim main.cpp)
 # wake::ingest for its SocketCAN socket and can:// URI parsing (--can).
-target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake::config wake::ingest wake::common
-                      CLI11::CLI11)
+target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake_bridge_sim_modbus
+                      wake::config wake::ingest wake::common CLI11::CLI11)
 wake_target_defaults(wake-bridge-sim)
 
 if(WAKE_BUILD_TESTS)

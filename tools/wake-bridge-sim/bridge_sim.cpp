@@ -314,15 +314,22 @@ RunStats run_bridge_sim(model::ScenarioPlayer& player, BridgeSim& sim, const Run
             const auto due =
                 start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(
                             static_cast<double>(k) * dt_s / options.speedup));
-            // Sleep in short slices so a signal's stop request is seen within 100 ms.
-            while (!stop.load(std::memory_order_relaxed)) {
-                const clock::time_point now = clock::now();
-                if (now >= due) break;
-                std::this_thread::sleep_for(
-                    std::min<clock::duration>(due - now, std::chrono::milliseconds(100)));
+            if (sinks.wait) {
+                sinks.wait(due);
+            } else {
+                // Sleep in short slices so a signal's stop request is seen within 100 ms.
+                while (!stop.load(std::memory_order_relaxed)) {
+                    const clock::time_point now = clock::now();
+                    if (now >= due) break;
+                    std::this_thread::sleep_for(
+                        std::min<clock::duration>(due - now, std::chrono::milliseconds(100)));
+                }
             }
             if (stop.load(std::memory_order_relaxed)) break;
+        } else if (sinks.wait) {
+            sinks.wait(clock::now());
         }
+        if (sinks.state) sinks.state(player);
         if (sinks.datagrams) {
             for (const std::string& d : sim.datagrams(player)) {
                 ++stats.datagrams;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -151,10 +152,21 @@ using DatagramSink = std::function<bool(std::string_view)>;
 /// sent (counted, the run goes on).
 using FrameSink = std::function<bool(double unix_time_s, const codec::n2k::CanFrame&)>;
 
-/// Where a run's output goes; an empty sink's output is not even made.
+/// Receives the player at each step's time, for an output that keeps state rather than sending
+/// messages (the Modbus registers).
+using StateSink = std::function<void(const model::ScenarioPlayer&)>;
+/// Waits until `due` (or until a stop is requested), doing an output's own work meanwhile (a
+/// Modbus server answers requests); handed a time already past, it does what is ready without
+/// waiting.
+using WaitSink = std::function<void(std::chrono::steady_clock::time_point due)>;
+
+/// Where a run's output goes; an empty sink's output is not even made. With `wait` the run
+/// waits through it between steps (and calls it once a step even unpaced), else it sleeps.
 struct RunSinks {
     DatagramSink datagrams;
     FrameSink frames;
+    StateSink state;
+    WaitSink wait;
 };
 
 /// Steps `player` by 1/rate, sending each step's datagrams and frames to `sinks`, paced by a

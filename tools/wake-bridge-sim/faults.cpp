@@ -6,42 +6,64 @@
 
 namespace wake::bridge_sim {
 
-std::optional<FaultRates> parse_faults(std::string_view spec, std::string& error) {
-    FaultRates rates;
+std::optional<std::vector<std::pair<std::string_view, std::string_view>>> split_fault_spec(
+    std::string_view spec, std::string_view form, std::string& error) {
+    std::vector<std::pair<std::string_view, std::string_view>> items;
     while (!spec.empty()) {
         const std::size_t comma = spec.find(',');
         const std::string_view item = spec.substr(0, comma);
         spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
         const std::size_t eq = item.find('=');
         if (eq == std::string_view::npos) {
-            error = "expected NAME=P, got '" + std::string(item) + "'";
+            error = "expected " + std::string(form) + ", got '" + std::string(item) + "'";
             return std::nullopt;
         }
-        const std::string_view name = item.substr(0, eq);
-        const std::string_view value = item.substr(eq + 1);
-        // from_chars: locale-independent, and it reports where the number stopped.
-        double p = -1.0;
-        const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), p);
-        if (value.empty() || ec != std::errc{} || end != value.data() + value.size() ||
-            !std::isfinite(p) || p < 0.0 || p > 1.0) {
-            error = "'" + std::string(name) + "' needs a probability in [0, 1], got '" +
-                    std::string(value) + "'";
-            return std::nullopt;
-        }
+        items.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    }
+    return items;
+}
+
+std::optional<double> parse_probability(std::string_view name, std::string_view text,
+                                        std::string& error) {
+    // from_chars: locale-independent, and it reports where the number stopped.
+    double p = -1.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), p);
+    if (text.empty() || ec != std::errc{} || end != text.data() + text.size() ||
+        !std::isfinite(p) || p < 0.0 || p > 1.0) {
+        error = "'" + std::string(name) + "' needs a probability in [0, 1], got '" +
+                std::string(text) + "'";
+        return std::nullopt;
+    }
+    return p;
+}
+
+std::optional<FaultRates> parse_faults(std::string_view spec, std::string& error) {
+    const auto items = split_fault_spec(spec, "NAME=P", error);
+    if (!items) return std::nullopt;
+    FaultRates rates;
+    for (const auto& [name, value] : *items) {
+        const std::optional<double> p = parse_probability(name, value, error);
+        if (!p) return std::nullopt;
         if (name == "drop") {
-            rates.drop = p;
+            rates.drop = *p;
         } else if (name == "corrupt") {
-            rates.corrupt = p;
+            rates.corrupt = *p;
         } else if (name == "dup") {
-            rates.dup = p;
+            rates.dup = *p;
         } else if (name == "reorder") {
-            rates.reorder = p;
+            rates.reorder = *p;
         } else {
             error = "unknown fault '" + std::string(name) + "' (drop, corrupt, dup, reorder)";
             return std::nullopt;
         }
     }
     return rates;
+}
+
+bool chance(model::Rng& rng, double p) noexcept {
+    if (p <= 0.0) return false;  // no draw: a rate of 0 leaves the other faults' pattern alone
+    const double u = static_cast<double>(rng.next_u32()) * 0x1.0p-32;
+    return u < p;
 }
 
 void corrupt_item(std::string& item, std::uint32_t pick) noexcept {
@@ -56,12 +78,6 @@ void corrupt_item(std::string& item, std::uint32_t pick) noexcept {
     item[at] = static_cast<char>(item[at] ^ 0x01);
 }
 
-bool FaultInjector::chance(double p) noexcept {
-    if (p <= 0.0) return false;  // no draw: a rate of 0 leaves the other faults' pattern alone
-    const double u = static_cast<double>(rng_.next_u32()) * 0x1.0p-32;
-    return u < p;
-}
-
 std::vector<std::string> FaultInjector::apply(std::vector<std::string> items) {
     counts_.offered += items.size();
     if (!rates_.any()) {
@@ -71,15 +87,15 @@ std::vector<std::string> FaultInjector::apply(std::vector<std::string> items) {
     std::vector<std::string> out;
     out.reserve(items.size() * 2);
     for (std::string& item : items) {
-        if (chance(rates_.drop)) {
+        if (chance(rng_, rates_.drop)) {
             ++counts_.dropped;
             continue;
         }
-        if (chance(rates_.corrupt)) {
+        if (chance(rng_, rates_.corrupt)) {
             corrupt_item(item, rng_.next_u32());
             ++counts_.corrupted;
         }
-        const bool twice = chance(rates_.dup);
+        const bool twice = chance(rng_, rates_.dup);
         out.push_back(std::move(item));
         if (twice) {
             out.push_back(out.back());
@@ -88,7 +104,7 @@ std::vector<std::string> FaultInjector::apply(std::vector<std::string> items) {
     }
     // Swaps of neighbours, each item taking part in at most one, so a swap is never undone.
     for (std::size_t i = 0; i + 1 < out.size(); ++i) {
-        if (chance(rates_.reorder)) {
+        if (chance(rng_, rates_.reorder)) {
             std::swap(out[i], out[i + 1]);
             ++counts_.reordered;
             ++i;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "model/rng.hpp"
@@ -30,6 +31,22 @@ struct FaultRates {
 /// Parses `drop=P,corrupt=P,dup=P,reorder=P` (any subset, any order). On failure returns
 /// nothing and sets `error`.
 [[nodiscard]] std::optional<FaultRates> parse_faults(std::string_view spec, std::string& error);
+
+// The pieces of a fault spec, shared with the Modbus faults' parser (modbus_faults.hpp).
+
+/// The `NAME=VALUE` items of a comma-separated spec, in order. On an item without '=' returns
+/// nothing and sets `error` ("expected `form`, got '…'").
+[[nodiscard]] std::optional<std::vector<std::pair<std::string_view, std::string_view>>>
+split_fault_spec(std::string_view spec, std::string_view form, std::string& error);
+
+/// A probability in [0, 1] as a spec writes it ("0.25", "1"). On anything else returns nothing
+/// and sets `error` ("'`name`' needs a probability in [0, 1], got '…'").
+[[nodiscard]] std::optional<double> parse_probability(std::string_view name, std::string_view text,
+                                                      std::string& error);
+
+/// True with probability `p`: a draw in [0, 1) below p, so p = 1 always and p = 0 never. A
+/// rate of 0 draws nothing, so adding a fault at rate 0 leaves the other faults' pattern alone.
+[[nodiscard]] bool chance(model::Rng& rng, double p) noexcept;
 
 struct FaultCounts {
     std::uint64_t offered = 0;  ///< sentences (or records) handed in
@@ -57,9 +74,6 @@ public:
     [[nodiscard]] const FaultCounts& counts() const noexcept { return counts_; }
 
 private:
-    /// True with probability `p`: a draw in [0, 1) below p, so p = 1 always and p = 0 never.
-    bool chance(double p) noexcept;
-
     FaultRates rates_;
     model::Rng rng_;
     FaultCounts counts_;

@@ -2,9 +2,11 @@
 // daemon can be run and tested end to end without Bridge Command or a ship: the own ship as
 // NMEA 0183 sensor sentences, every other vessel as AIS, over UDP (unicast or multicast), at a
 // fixed simulated rate, optionally faster than real time and with injected faults; and the
-// same scenario as an NMEA 2000 bus, on a SocketCAN interface or written as a candump log.
+// same scenario as an NMEA 2000 bus, on a SocketCAN interface or written as a candump log, and
+// as a Modbus gateway's registers, over TCP or a serial line, with injected Modbus faults.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -21,8 +23,12 @@
 #include "common/stop_signal.hpp"
 #include "config/config_error.hpp"
 #include "config/loaders.hpp"
+#include "config/modbus_map.hpp"
+#include "config/toml_reader.hpp"
 #include "ingest/can_socket.hpp"
 #include "ingest/can_source.hpp"
+#include "modbus_image.hpp"
+#include "modbus_server.hpp"
 #include "proto_writer.hpp"
 #include "udp_sender.hpp"
 
@@ -100,6 +106,54 @@ private:
     std::ostream* out_ = nullptr;
 };
 
+/// The baud rates libmodbus 3.1 sets on Linux; it takes any other silently as 9600.
+std::string check_baud(const std::string& text) {
+    static constexpr long rates[] = {110,     300,     600,     1200,    2400,    4800,
+                                     9600,    19200,   38400,   57600,   115200,  230400,
+                                     460800,  500000,  576000,  921600,  1000000, 1152000,
+                                     1500000, 2500000, 3000000, 3500000, 4000000};
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    const bool number = end != text.c_str() && *end == '\0';
+    if (number && std::find(std::begin(rates), std::end(rates), v) != std::end(rates)) return {};
+    return "expected a standard rate (1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200, …)";
+}
+
+/// Toggled by SIGUSR1: while set, the Modbus outputs read requests and answer none, so a test
+/// (or a person) makes the gateway fall silent and come back at a moment of its choosing.
+std::atomic<bool>& modbus_silenced() noexcept {
+    static std::atomic<bool> flag{false};
+    return flag;
+}
+
+extern "C" void on_toggle_silence(int /*signal*/) {
+    // Only this handler writes the flag, so a load and a store are a toggle.
+    std::atomic<bool>& flag = modbus_silenced();
+    flag.store(!flag.load());
+}
+
+void install_silence_toggle() {
+    (void)modbus_silenced();
+    struct sigaction action {};
+    action.sa_handler = on_toggle_silence;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGUSR1, &action, nullptr);
+}
+
+/// `name=value` for each of a Modbus transport's counters, each name prefixed by `prefix`.
+void print_modbus_counts(std::ostream& out, std::string_view prefix,
+                         const wake::bridge_sim::ModbusCounts& c) {
+    const std::pair<std::string_view, std::uint64_t> counts[] = {
+        {"requests", c.requests}, {"replies", c.replies},
+        {"ignored", c.ignored},   {"bad_frames", c.bad_frames},
+        {"silent", c.silent},     {"exceptions", c.exceptions},
+        {"slow", c.slow},         {"dropped", c.dropped},
+        {"bad_crc", c.bad_crc},   {"clients", c.clients},
+        {"refused", c.refused},   {"errors", c.errors},
+    };
+    for (const auto& [name, value] : counts) out << ' ' << prefix << name << '=' << value;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,7 +161,8 @@ int main(int argc, char** argv) {
     namespace can = wake::ingest::can;
     CLI::App app{
         "Plays a wake scenario as a bridge simulator: own-ship NMEA 0183 and AIS over UDP, "
-        "and/or NMEA 2000 on a SocketCAN bus or into a candump log"};
+        "NMEA 2000 on a SocketCAN bus or into a candump log, and/or a Modbus gateway's "
+        "registers over TCP or RTU"};
     std::string scenario_file;
     std::string classes_file;
     std::string endpoint;
@@ -126,6 +181,16 @@ int main(int argc, char** argv) {
     std::string ais_class_text = "a";
     std::string start_time = "2026-01-01T00:00:00Z";
     double static_interval_s = 6.0;
+    std::string modbus_tcp;
+    std::string modbus_rtu;
+    int modbus_baud = 19200;
+    std::string modbus_parity = "E";
+    int modbus_data_bits = 8;
+    int modbus_stop_bits = 0;  // 0: as the parity has it
+    int modbus_unit = 0;
+    std::string modbus_map_name = "default";
+    std::string modbus_maps_file;
+    std::string modbus_faults_text;
     app.add_option("--scenario", scenario_file, "scenario TOML (config/scenarios/)")->required();
     app.add_option("--classes", classes_file, "vessel-class TOML overriding the built-in classes");
     app.add_option("--udp", endpoint,
@@ -143,9 +208,43 @@ int main(int argc, char** argv) {
     app.add_option("--can-ais-source-address", can_ais_source_address,
                    "NMEA 2000 source address of the AIS receiver (0..253)")
         ->check(check_source_address);
+    app.add_option("--modbus-tcp", modbus_tcp,
+                   "serve the vessels' registers as a Modbus TCP server on HOST:PORT (e.g. "
+                   "127.0.0.1:1502; port 0: a free one, printed in the readiness line)");
+    CLI::Option* rtu_option = app.add_option(
+        "--modbus-rtu", modbus_rtu,
+        "serve them as a Modbus RTU slave on a serial DEVICE (or one end of a pty pair)");
+    app.add_option("--modbus-baud", modbus_baud, "RTU bit rate (default 19200)")
+        ->check(check_baud)
+        ->needs(rtu_option);
+    app.add_option("--modbus-parity", modbus_parity, "RTU parity: N, E or O (default E)")
+        ->check(CLI::IsMember({"N", "E", "O"}))
+        ->needs(rtu_option);
+    app.add_option("--modbus-data-bits", modbus_data_bits, "RTU data bits: 8 (default) or 7")
+        ->check(CLI::IsMember({7, 8}))
+        ->needs(rtu_option);
+    app.add_option("--modbus-stop-bits", modbus_stop_bits,
+                   "RTU stop bits: 1 or 2 (default: 1 with parity, 2 without)")
+        ->check(CLI::IsMember({1, 2}))
+        ->needs(rtu_option);
+    CLI::Option* unit_option = app.add_option(
+        "--modbus-unit", modbus_unit,
+        "unit id answered: RTU 1..247 (default 1); TCP 0..255 (default every id, else the others "
+        "get exception 11)");
+    unit_option->check(CLI::Range(0, 255));
+    app.add_option("--modbus-map", modbus_map_name,
+                   "register map served (default: \"default\", config/modbus/default.toml)");
+    app.add_option("--modbus-maps", modbus_maps_file,
+                   "TOML file with [modbus.map.NAME] tables (a waked.toml, say) over the "
+                   "built-in maps");
+    app.add_option("--modbus-faults", modbus_faults_text,
+                   "per-request faults: silent=P,exception=P[:CODE],slow=MS[:P],drop=P (TCP),"
+                   "crc=P (RTU)");
     app.footer(
-        "At least one of --udp, --can and --candump; any together. --format and --faults "
-        "apply to --udp only; --ais-class and --static-interval to all outputs.");
+        "At least one of --udp, --can, --candump, --modbus-tcp and --modbus-rtu; any together. "
+        "--format and --faults apply to --udp only, --modbus-faults to the Modbus outputs; "
+        "--ais-class and --static-interval to all outputs. SIGUSR1 makes the Modbus outputs "
+        "fall silent (requests read, none answered) and, sent again, answer again.");
     app.add_option("--rate", rate_hz, "simulation steps per simulated second (Hz)")
         ->check(CLI::Range(0.1, 1000.0));
     CLI::Option* speedup_option =
@@ -181,8 +280,16 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
 
-    if (endpoint.empty() && can_uri.empty() && candump_file.empty()) {
-        std::cerr << "wake-bridge-sim: give at least one output: --udp, --can or --candump\n";
+    const bool modbus = !modbus_tcp.empty() || !modbus_rtu.empty();
+    if (endpoint.empty() && can_uri.empty() && candump_file.empty() && !modbus) {
+        std::cerr << "wake-bridge-sim: give at least one output: --udp, --can, --candump, "
+                     "--modbus-tcp or --modbus-rtu\n";
+        return 2;
+    }
+    if (!modbus && (unit_option->count() > 0 || !modbus_maps_file.empty() ||
+                    !modbus_faults_text.empty() || app.count("--modbus-map") > 0)) {
+        std::cerr << "wake-bridge-sim: --modbus-unit, --modbus-map, --modbus-maps and "
+                     "--modbus-faults need --modbus-tcp or --modbus-rtu\n";
         return 2;
     }
     if (can_source_address == can_ais_source_address) {
@@ -209,7 +316,13 @@ int main(int argc, char** argv) {
         return 2;
     }
     // A log alone waits for nobody: it is written as fast as it is computed, and so must end.
-    const bool log_only = endpoint.empty() && can_uri.empty();
+    // Modbus over serial line v1.02 §2.2: 0 is the broadcast address, 248..255 are reserved.
+    if (!modbus_rtu.empty() && unit_option->count() > 0 && (modbus_unit < 1 || modbus_unit > 247)) {
+        std::cerr << "wake-bridge-sim: --modbus-unit: an RTU slave address is 1..247, got "
+                  << modbus_unit << '\n';
+        return 2;
+    }
+    const bool log_only = endpoint.empty() && can_uri.empty() && !modbus;
     if (log_only && speedup_option->count() == 0) speedup = 0.0;
     if (log_only && seconds <= 0.0 && !(speedup > 0.0 && std::isfinite(speedup))) {
         std::cerr << "wake-bridge-sim: --candump alone runs as fast as it computes: give "
@@ -243,13 +356,44 @@ int main(int argc, char** argv) {
         return 2;
     }
     options.start_unix_s = *start;
+    bs::ModbusFaultRates modbus_faults;
+    if (!modbus_faults_text.empty()) {
+        std::string error;
+        const std::optional<bs::ModbusFaultRates> rates =
+            bs::parse_modbus_faults(modbus_faults_text, error);
+        if (!rates) {
+            std::cerr << "wake-bridge-sim: --modbus-faults: " << error << '\n';
+            return 2;
+        }
+        modbus_faults = *rates;
+    }
 
     std::vector<wake::model::VesselClass> classes;
     wake::model::Scenario scenario;
+    std::optional<wake::codec::modbus::Map> modbus_map;
     try {
         classes = classes_file.empty() ? wake::model::builtin_vessel_classes()
                                        : wake::config::load_vessel_classes(classes_file);
         scenario = wake::config::load_scenario(scenario_file, classes);
+        if (modbus) {
+            const std::vector<wake::codec::modbus::Map> maps =
+                modbus_maps_file.empty()
+                    ? wake::config::builtin_modbus_maps()
+                    : wake::config::load_modbus_maps(wake::config::parse_file(modbus_maps_file),
+                                                     modbus_maps_file);
+            const wake::codec::modbus::Map* m =
+                wake::config::find_modbus_map(maps, modbus_map_name);
+            if (m == nullptr) {
+                std::string names;
+                for (const wake::codec::modbus::Map& x : maps) {
+                    names += (names.empty() ? "" : ", ") + x.name;
+                }
+                std::cerr << "wake-bridge-sim: --modbus-map: no map '" << modbus_map_name
+                          << "' (there are: " << names << ")\n";
+                return 2;
+            }
+            modbus_map = *m;
+        }
     } catch (const wake::config::ConfigError& e) {
         std::cerr << e.what() << '\n';
         return 2;
@@ -294,23 +438,56 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
+    std::optional<bs::ModbusImage> modbus_image;
+    std::optional<bs::ModbusServer> modbus_server;
+    if (modbus) {
+        modbus_image.emplace(*modbus_map, *sim);
+        bs::ModbusServerOptions mo;
+        if (unit_option->count() > 0) mo.unit = static_cast<std::uint8_t>(modbus_unit);
+        mo.faults = modbus_faults;
+        mo.seed = seed;
+        mo.silenced = &modbus_silenced();
+        modbus_server.emplace(*modbus_image, mo);
+        if (!modbus_tcp.empty() && !modbus_server->listen_tcp(modbus_tcp, error)) {
+            std::cerr << "wake-bridge-sim: --modbus-tcp: " << error << '\n';
+            return 2;
+        }
+        bs::SerialSettings serial;
+        serial.baud = modbus_baud;
+        serial.parity = modbus_parity.front();
+        serial.data_bits = modbus_data_bits;
+        serial.stop_bits = modbus_stop_bits != 0 ? modbus_stop_bits : serial.parity == 'N' ? 2 : 1;
+        if (!modbus_rtu.empty() && !modbus_server->open_rtu(modbus_rtu, serial, error)) {
+            std::cerr << "wake-bridge-sim: --modbus-rtu: " << error << '\n';
+            return 2;
+        }
+    }
     CandumpWriter candump;
     if (!candump_file.empty() && !candump.open(candump_file, candump_interface, error)) {
         std::cerr << "wake-bridge-sim: --candump: " << error << '\n';
         return 2;
     }
 
+    wake::model::ScenarioPlayer player{scenario};
+    // The registers hold the first step before anyone can have read the readiness line.
+    if (modbus_image) modbus_image->update(*sim, player);
     wake::common::install_stop_handlers();
+    if (modbus) install_silence_toggle();
     std::cerr << "wake-bridge-sim sending to";
     if (!endpoint.empty()) std::cerr << " udp:" << endpoint;
     if (!can_uri.empty()) std::cerr << ' ' << can_uri;
     if (!candump_file.empty()) std::cerr << " candump:" << candump_file;
+    if (modbus_server) {
+        if (!modbus_tcp.empty()) std::cerr << ' ' << modbus_server->tcp_endpoint();
+        if (!modbus_rtu.empty()) std::cerr << ' ' << modbus_server->rtu_endpoint();
+        std::cerr << " modbus-map=" << modbus_image->map().name
+                  << " modbus-served=" << modbus_image->served();
+    }
     if (sender) std::cerr << " format=" << bs::format_name(options.format);
     std::cerr << " vessels=" << scenario.vessels.size()
               << " own=" << sim->vessels()[sim->own_index()].id << " ais-class=" << ais_class_text
               << " rate=" << rate_hz << " speedup=" << speedup << std::endl;
 
-    wake::model::ScenarioPlayer player{scenario};
     const bs::RunOptions run{rate_hz, speedup, seconds};
     bs::RunSinks sinks;
     if (sender) sinks.datagrams = [&](std::string_view d) { return sender->send(d); };
@@ -320,6 +497,12 @@ int main(int argc, char** argv) {
             if (can_socket.is_open()) ok = !can_socket.send(f);
             if (!candump_file.empty()) ok = candump.write(unix_time_s, f) && ok;
             return ok;
+        };
+    }
+    if (modbus_server) {
+        sinks.state = [&](const wake::model::ScenarioPlayer& p) { modbus_image->update(*sim, p); };
+        sinks.wait = [&](std::chrono::steady_clock::time_point due) {
+            modbus_server->serve_until(due, wake::common::stop_requested());
         };
     }
     const bs::RunStats stats =
@@ -333,7 +516,14 @@ int main(int argc, char** argv) {
               << " corrupted=" << f.corrupted << " duplicated=" << f.duplicated
               << " reordered=" << f.reordered << " send_errors=" << stats.send_failures
               << " can_frames=" << stats.can_frames
-              << " can_send_errors=" << stats.can_send_failures << '\n';
+              << " can_send_errors=" << stats.can_send_failures;
+    if (modbus_server && !modbus_tcp.empty()) {
+        print_modbus_counts(std::cerr, "modbus_tcp_", modbus_server->tcp_counts());
+    }
+    if (modbus_server && !modbus_rtu.empty()) {
+        print_modbus_counts(std::cerr, "modbus_rtu_", modbus_server->rtu_counts());
+    }
+    std::cerr << '\n';
     if (!candump_ok) {
         std::cerr << "wake-bridge-sim: --candump: " << candump_file << ": write failed\n";
         return 1;

@@ -1,5 +1,6 @@
 # Unit tests of tools/wake-bridge-sim: its writers read back by an independent reader (the
-# NMEA 2000 ones by the codec's decoder), fault injection, and one loopback UDP run. Added from
+# NMEA 2000 ones by the codec's decoder, the Modbus registers by the codec's map reader), fault
+# injection, the RTU replies it builds itself, and one loopback UDP run. Added from
 # tools/wake-bridge-sim/CMakeLists.txt, so it exists exactly when the tool does.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -9,6 +10,9 @@ add_executable(bridge_sim_test
     bridge_sim_can_test.cpp
     bridge_sim_test.cpp
     faults_test.cpp
+    modbus_faults_test.cpp
+    modbus_image_test.cpp
+    modbus_rtu_frame_test.cpp
     n2k_writer_test.cpp
     nmea_writer_test.cpp)
 target_include_directories(bridge_sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
