@@ -35,21 +35,24 @@ add_test(NAME Waked.JoinsAMulticastGroupInANetworkNamespace
 set_tests_properties(Waked.JoinsAMulticastGroupInANetworkNamespace PROPERTIES
                      LABELS integration TIMEOUT 60)
 
+# socat's pty pairs: the RTU tests' serial line.
+find_program(WAKE_SOCAT socat)
+
 # The Modbus feed against peers nobody here wrote (pymodbus's server; Debian python3-pymodbus).
 add_executable(waked_modbus_test modbus_test.cpp)
 target_link_libraries(waked_modbus_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
                       wake::codec)
 target_compile_definitions(waked_modbus_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_SOCAT="${WAKE_SOCAT}"
     WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(waked_modbus_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 wake_target_defaults(waked_modbus_test)
-add_dependencies(waked_modbus_test waked)
+add_dependencies(waked_modbus_test waked wake-bridge-sim)
 gtest_discover_tests(waked_modbus_test PROPERTIES LABELS integration TIMEOUT 120)
 
 # wake-bridge-sim as a Modbus gateway, read by mbpoll over loopback TCP and over a socat pty pair
 # (tools/wake.sh installs both; a missing one fails the test, it does not skip it).
 find_program(WAKE_MBPOLL mbpoll)
-find_program(WAKE_SOCAT socat)
 add_executable(bridge_sim_modbus_test bridge_sim_modbus_test.cpp)
 # wake_bridge_sim_lib for the fault injector alone: a seed's draws, to pick one (it links no
 # libmodbus).

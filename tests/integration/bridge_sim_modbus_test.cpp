@@ -26,6 +26,7 @@
 
 #include "modbus_faults.hpp"
 #include "process.hpp"
+#include "pty_pair.hpp"
 
 namespace {
 
@@ -578,36 +579,9 @@ TEST(BridgeSimModbus, AGivenUnitIdMakesTheOthersGatewayExceptions) {
     EXPECT_EQ(counter(summary, "modbus_tcp_ignored"), 1) << summary;
 }
 
-namespace {
-
-/// A socat pty pair (`socat -d -d pty,raw,echo=0 pty,raw,echo=0`): the two ends' names, read
-/// from socat's notices once it is relaying between them.
-struct PtyPair {
-    std::unique_ptr<Process> socat;
-    std::string a, b;
-
-    PtyPair() {
-        socat = std::make_unique<Process>(
-            std::vector<std::string>{socat_bin, "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0"},
-            std::string{}, Read::stderr_lines);
-        const std::regex pty{R"( PTY is (\S+))"};
-        while (const auto line = socat->read_line(10s)) {
-            std::smatch m;
-            if (std::regex_search(*line, m, pty)) (a.empty() ? a : b) = m[1];
-            if (line->find("starting data transfer loop") != std::string::npos) break;
-        }
-    }
-    ~PtyPair() {
-        socat->signal(SIGTERM);
-        socat->wait_exit(5s);
-    }
-};
-
-}  // namespace
-
 TEST(BridgeSimModbus, ServesRtuOverAPtyPair) {
     expect_tools();
-    PtyPair pty;
+    wake::testing::PtyPair pty{socat_bin};
     ASSERT_FALSE(pty.b.empty()) << "socat gave no pty names";
     TempDir dir;
     Sim sim = start_sim(dir, {"--modbus-rtu", pty.a});
@@ -633,7 +607,7 @@ TEST(BridgeSimModbus, ServesRtuOverAPtyPair) {
 
 TEST(BridgeSimModbus, RtuRepliesWithABadCrcAreRejectedByTheMaster) {
     expect_tools();
-    PtyPair pty;
+    wake::testing::PtyPair pty{socat_bin};
     ASSERT_FALSE(pty.b.empty()) << "socat gave no pty names";
     TempDir dir;
     Sim sim =

@@ -1,7 +1,8 @@
 // waked's Modbus feed end to end: the real daemon polling a Modbus server it did not write
 // (pymodbus, tests/integration/modbus/pymodbus_gateway.py) over loopback TCP, through that
-// server's death, restart and silence; and the configuration's register maps refused with
-// file:line: key: problem.
+// server's death, restart and silence; polling wake-bridge-sim's gateway over TCP and over RTU
+// through a socat pty pair, tracking its scenario, and counting the faults it injects; and the
+// configuration's register maps refused with file:line: key: problem.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 
 #include "fleet_watch.hpp"
 #include "process.hpp"
+#include "pty_pair.hpp"
 #include "waked_harness.hpp"
 
 namespace {
@@ -27,6 +29,8 @@ const std::string waked_bin = WAKED_BIN;
 const std::string source_dir = WAKE_SOURCE_DIR;
 const std::string python = "/usr/bin/python3";  // Debian's, where python3-pymodbus is
 const std::string gateway_script = source_dir + "/tests/integration/modbus/pymodbus_gateway.py";
+const std::string bridge_sim_bin = WAKE_BRIDGE_SIM_BIN;
+const std::string socat_bin = WAKE_SOCAT;
 
 // The vessel pymodbus_gateway.py holds (keep in step with it).
 constexpr double gateway_lat = 51.9512345;
@@ -311,6 +315,191 @@ TEST(ModbusConfig, AMapProblemStopsStartUpWithFileLineKey) {
         EXPECT_EQ(text, (dir / "bad.toml").string() + c.error);
     }
     fs::remove_all(dir);
+}
+
+// wake-bridge-sim as the gateway: the harbour scenario played for two seconds, then frozen
+// (--modbus-hold) with what each block holds printed, so the truth is known while waked polls.
+struct Held {
+    std::string key;  ///< as waked keys it: "own" for the block without a key
+    double lat = 0, lon = 0, heading = 0, sog = 0;
+};
+
+struct SimGateway {
+    std::unique_ptr<Process> proc;
+    std::uint16_t port = 0;  ///< TCP
+    std::vector<Held> held;  ///< once holding
+    std::string ready;
+};
+
+/// Starts the simulator with `args` (the output and faults) and, with `hold`, reads what it
+/// holds once frozen.
+SimGateway start_sim(const std::vector<std::string>& args, bool hold = true) {
+    SimGateway g;
+    std::vector<std::string> argv{bridge_sim_bin, "--scenario",
+                                  source_dir + "/config/scenarios/harbour.toml"};
+    if (hold) {
+        for (const char* a : {"--seconds", "2", "--modbus-hold"}) argv.emplace_back(a);
+    }
+    argv.insert(argv.end(), args.begin(), args.end());
+    g.proc = std::make_unique<Process>(argv, std::string{}, wake::testing::Read::stderr_lines);
+    const auto line = g.proc->read_line(30s);
+    if (!line) return g;
+    g.ready = *line;
+    static const std::regex tcp{R"( modbus-tcp://127\.0\.0\.1:(\d+) )"};
+    std::smatch m;
+    if (std::regex_search(g.ready, m, tcp)) g.port = static_cast<std::uint16_t>(std::stoi(m[1]));
+    if (!hold) return g;
+    static const std::regex holds{
+        R"(^wake-bridge-sim holds key=(\S+) lat=(\S+) lon=(\S+) heading=(\S+) sog=(\S+) )"};
+    while (const auto l = g.proc->read_line(30s)) {
+        if (l->rfind("wake-bridge-sim holding ", 0) == 0) break;
+        if (std::regex_search(*l, m, holds)) {
+            g.held.push_back({m[1] == "(own)" ? std::string{"own"} : std::string{m[1]},
+                              std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5])});
+        }
+    }
+    return g;
+}
+
+/// Every vessel the simulator holds, as waked streams it: within 1 m of its fix moved on by
+/// the speed and heading held for the vessel's age (waked's dead reckoning since its last
+/// poll), and within 0.1° of its heading.
+void expect_tracked(FleetWatch& watch, const std::vector<Held>& held) {
+    ASSERT_FALSE(held.empty());
+    const auto all_there = [&](const wake::v1::FleetState& f) {
+        for (const Held& h : held) {
+            const auto* v = wake::testing::find(f, h.key);
+            if (v == nullptr || !v->has_lat_deg() || v->stale()) return false;
+        }
+        return true;
+    };
+    const auto fleet = watch.until(all_there, 20s);
+    ASSERT_TRUE(fleet) << "not every vessel of the gateway was tracked";
+    for (const Held& h : held) {
+        SCOPED_TRACE(h.key);
+        const auto* v = wake::testing::find(*fleet, h.key);
+        const double run_m = h.sog * 1852.0 / 3600.0 * v->age_s();
+        const double north_m = run_m * std::cos(h.heading * M_PI / 180.0);
+        const double east_m = run_m * std::sin(h.heading * M_PI / 180.0);
+        const double lat = h.lat + north_m / 111'320.0;
+        const double lon = h.lon + east_m / (111'320.0 * std::cos(h.lat * M_PI / 180.0));
+        EXPECT_LT(metres_between(v->lat_deg(), v->lon_deg(), lat, lon), 1.0)
+            << "age " << v->age_s() << " s";
+        EXPECT_NEAR(v->heading_deg(), h.heading, 0.1);
+        EXPECT_NEAR(v->speed_kn(), h.sog, 0.01);
+    }
+}
+
+/// waked polling `uri` tracks what the gateway holds, answered every time and without a count
+/// of `fault`.
+void tracks_without_fault(const std::string& uri, const std::vector<Held>& held,
+                          const std::string& fault) {
+    auto w = wake::testing::start_waked_with_config(waked_bin, origin, uri);
+    ASSERT_NE(w.stream_port, 0);
+    FleetWatch watch{w.stream_port};
+    expect_tracked(watch, held);
+    const std::string label = "{source=\"" + uri + "\"}";
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    EXPECT_EQ(metric(body, fault + label), 0.0);
+    EXPECT_GT(metric(body, "wake_modbus_responses_total" + label), 0.0);
+}
+
+TEST(ModbusBridgeSim, WakedTracksTheScenarioOverTcp) {
+    SimGateway g = start_sim({"--modbus-tcp", "127.0.0.1:0"});
+    ASSERT_NE(g.port, 0) << g.ready;
+    ASSERT_EQ(g.held.size(), 3U);  // the harbour's three vessels, in the default map's blocks
+    const std::string uri = "modbus-tcp://127.0.0.1:" + std::to_string(g.port) + "?interval_ms=20";
+    tracks_without_fault(uri, g.held, "wake_modbus_timeouts_total");
+}
+
+TEST(ModbusBridgeSim, WakedTracksTheScenarioOverRtuThroughAPtyPair) {
+    wake::testing::PtyPair pty{socat_bin};
+    ASSERT_FALSE(pty.b.empty()) << "socat gave no pty names";
+    SimGateway g = start_sim({"--modbus-rtu", pty.a, "--modbus-baud", "115200", "--modbus-parity",
+                              "N", "--modbus-unit", "7"});
+    ASSERT_EQ(g.held.size(), 3U) << g.ready;
+    const std::string uri = "modbus-rtu:" + pty.b + "?baud=115200&parity=N&unit=7&interval_ms=20";
+    tracks_without_fault(uri, g.held, "wake_modbus_crc_errors_total");
+}
+
+TEST(ModbusBridgeSim, ExceptionsAreCountedByCodeAndTheSlaveIsNotLost) {
+    // Every answer an exception 2 (illegal data address): the slave is there and says no.
+    SimGateway g =
+        start_sim({"--modbus-tcp", "127.0.0.1:0", "--modbus-faults", "exception=1:2"}, false);
+    ASSERT_NE(g.port, 0) << g.ready;
+    const std::string uri = "modbus-tcp://127.0.0.1:" + std::to_string(g.port) + "?interval_ms=20";
+    auto w = wake::testing::start_waked_with_config(waked_bin, origin, uri);
+    ASSERT_NE(w.stream_port, 0);
+    const std::string label = "{source=\"" + uri + "\"";
+    ASSERT_TRUE(metrics_until(
+        w.metrics_port,
+        [&](const std::string& body) {
+            return metric(body, "wake_modbus_exceptions_total" + label + ",code=\"2\"") >= 10.0;
+        },
+        20s));
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    // Not retried: one request per exception; never a timeout; still live; nothing tracked.
+    EXPECT_EQ(metric(body, "wake_modbus_requests_total" + label + "}"),
+              metric(body, "wake_modbus_exceptions_total" + label + ",code=\"2\""));
+    EXPECT_EQ(metric(body, "wake_modbus_timeouts_total" + label + "}"), 0.0);
+    EXPECT_EQ(metric(body, "wake_source_up" + label + "}"), 1.0);
+    EXPECT_EQ(metric(body, "wake_source_reconnects_total" + label + "}"), 0.0);
+    EXPECT_EQ(metric(body, "wake_vessels"), 0.0);
+}
+
+TEST(ModbusBridgeSim, CrcErrorsAreCountedAndRetriedOverRtu) {
+    wake::testing::PtyPair pty{socat_bin};
+    ASSERT_FALSE(pty.b.empty()) << "socat gave no pty names";
+    // A third of the answers with a bad CRC: each is counted and asked again.
+    SimGateway g = start_sim({"--modbus-rtu", pty.a, "--modbus-faults", "crc=0.3"});
+    ASSERT_EQ(g.held.size(), 3U) << g.ready;
+    const std::string uri = "modbus-rtu:" + pty.b + "?interval_ms=20";
+    auto w = wake::testing::start_waked_with_config(
+        waked_bin, origin + "sources = [\"" + uri + "\"]\n[source.\"" + uri + "\"]\nretries = 4\n",
+        uri);
+    ASSERT_NE(w.stream_port, 0);
+    FleetWatch watch{w.stream_port};
+    expect_tracked(watch, g.held);
+    const std::string label = "{source=\"" + uri + "\"}";
+    ASSERT_TRUE(metrics_until(
+        w.metrics_port,
+        [&](const std::string& body) {
+            return metric(body, "wake_modbus_crc_errors_total" + label) >= 5.0;
+        },
+        20s));
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    // Every request is answered, well or badly: requests = responses + CRC errors (one may be
+    // under way).
+    const double requests = metric(body, "wake_modbus_requests_total" + label);
+    const double answered = metric(body, "wake_modbus_responses_total" + label) +
+                            metric(body, "wake_modbus_crc_errors_total" + label);
+    EXPECT_LE(requests - answered, 1.0);
+    EXPECT_GE(requests - answered, 0.0);
+    EXPECT_EQ(metric(body, "wake_modbus_timeouts_total" + label), 0.0);
+}
+
+TEST(ModbusBridgeSim, SlowAnswersTimeOutAndAreCounted) {
+    // Each answer 400 ms late, where waked waits 100 ms: every request times out.
+    SimGateway g = start_sim({"--modbus-tcp", "127.0.0.1:0", "--modbus-faults", "slow=400"}, false);
+    ASSERT_NE(g.port, 0) << g.ready;
+    const std::string uri = "modbus-tcp://127.0.0.1:" + std::to_string(g.port) + "?interval_ms=20";
+    auto w = wake::testing::start_waked_with_config(
+        waked_bin,
+        origin + "sources = [\"" + uri + "\"]\n[source.\"" + uri +
+            "\"]\nresponse_timeout_ms = 100\nretries = 1\n",
+        uri);
+    ASSERT_NE(w.stream_port, 0);
+    const std::string label = "{source=\"" + uri + "\"";
+    ASSERT_TRUE(metrics_until(
+        w.metrics_port,
+        [&](const std::string& body) {
+            return metric(body, "wake_modbus_timeouts_total" + label + "}") >= 4.0;
+        },
+        20s));
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    EXPECT_EQ(metric(body, "wake_source_up" + label + "}"), 0.0);
+    EXPECT_NE(body.find("no answer to 2 requests"), std::string::npos);
+    EXPECT_EQ(metric(body, "wake_modbus_responses_total" + label + "}"), 0.0);
 }
 
 }  // namespace

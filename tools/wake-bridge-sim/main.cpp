@@ -257,6 +257,10 @@ int main(int argc, char** argv) {
                            ? std::string{}
                            : std::string{"expected a number, 0 or more"};
             });
+    bool modbus_hold = false;
+    app.add_flag("--modbus-hold", modbus_hold,
+                 "after --seconds, go on serving the last step's registers until SIGINT/SIGTERM "
+                 "(a scenario frozen at a known time), printing what each block holds");
     app.add_option("--seconds", seconds, "simulated seconds to run; 0: until SIGINT/SIGTERM")
         ->check(CLI::Range(0.0, 31.0 * 86400.0));
     app.add_option("--format", format_text, "nmea | iec61162-450 | proto (--udp)")
@@ -284,6 +288,11 @@ int main(int argc, char** argv) {
     if (endpoint.empty() && can_uri.empty() && candump_file.empty() && !modbus) {
         std::cerr << "wake-bridge-sim: give at least one output: --udp, --can, --candump, "
                      "--modbus-tcp or --modbus-rtu\n";
+        return 2;
+    }
+    if (modbus_hold && (!modbus || seconds <= 0.0)) {
+        std::cerr << "wake-bridge-sim: --modbus-hold needs --modbus-tcp or --modbus-rtu and "
+                     "--seconds\n";
         return 2;
     }
     if (!modbus && (unit_option->count() > 0 || !modbus_maps_file.empty() ||
@@ -490,6 +499,9 @@ int main(int argc, char** argv) {
 
     const bs::RunOptions run{rate_hz, speedup, seconds};
     bs::RunSinks sinks;
+    // --modbus-hold: the last step served, block by block.
+    std::vector<std::pair<std::size_t, bs::ModbusVesselValues>> held;
+    double held_time_s = 0.0;
     if (sender) sinks.datagrams = [&](std::string_view d) { return sender->send(d); };
     if (can_socket.is_open() || !candump_file.empty()) {
         sinks.frames = [&](double unix_time_s, const wake::codec::n2k::CanFrame& f) {
@@ -500,13 +512,46 @@ int main(int argc, char** argv) {
         };
     }
     if (modbus_server) {
-        sinks.state = [&](const wake::model::ScenarioPlayer& p) { modbus_image->update(*sim, p); };
+        sinks.state = [&](const wake::model::ScenarioPlayer& p) {
+            modbus_image->update(*sim, p);
+            if (modbus_hold) {
+                held_time_s = p.time_s();
+                held.clear();
+                for (std::size_t b = 0; b < modbus_image->map().vessels.size(); ++b) {
+                    if (const auto i = modbus_image->vessel_of(b)) {
+                        held.emplace_back(b, bs::modbus_vessel_values(*sim, p, *i));
+                    }
+                }
+            }
+        };
         sinks.wait = [&](std::chrono::steady_clock::time_point due) {
             modbus_server->serve_until(due, wake::common::stop_requested());
         };
     }
     const bs::RunStats stats =
         bs::run_bridge_sim(player, *sim, run, sinks, wake::common::stop_requested());
+    if (modbus_server && modbus_hold && !wake::common::stop_requested().load()) {
+        // What each block holds, then the line that says so, so that a reader knows the truth
+        // before it polls.
+        namespace mb = wake::codec::modbus;
+        for (const auto& [b, v] : held) {
+            const std::string& key = modbus_image->map().vessels[b].key;
+            std::fprintf(
+                stderr,
+                "wake-bridge-sim holds key=%s lat=%.9f lon=%.9f heading=%.6f sog=%.6f "
+                "rot=%.6f\n",
+                key.empty() ? "(own)" : key.c_str(), v[mb::Quantity::latitude].value_or(NAN),
+                v[mb::Quantity::longitude].value_or(NAN),
+                v[mb::Quantity::heading_true].value_or(NAN), v[mb::Quantity::sog].value_or(NAN),
+                v[mb::Quantity::rate_of_turn].value_or(NAN));
+        }
+        std::fprintf(stderr, "wake-bridge-sim holding simulated_s=%.3f until stopped\n",
+                     held_time_s);
+        while (!wake::common::stop_requested().load()) {
+            modbus_server->serve_until(std::chrono::steady_clock::now() + std::chrono::seconds(1),
+                                       wake::common::stop_requested());
+        }
+    }
     const bool candump_ok = candump_file.empty() || candump.close();
 
     const bs::FaultCounts& f = sim->fault_counts();
