@@ -146,8 +146,10 @@ public:
         f.field.order = order(r, defaults_.order);
         if (q == modbus::Quantity::name) {
             std::uint32_t n = 0;
-            r.count("registers", n, 1, 125);
-            if (!r.has("registers")) r.fail("registers", "a name needs registers = N (1..125)");
+            // At most 64 characters, as every name waked takes (a name becomes a label clients
+            // are sent).
+            r.count("registers", n, 1, 32);
+            if (!r.has("registers")) r.fail("registers", "a name needs registers = N (1..32)");
             f.registers = static_cast<std::uint16_t>(n);
             std::string type = "string";
             r.text("type", type);

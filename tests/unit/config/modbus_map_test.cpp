@@ -187,7 +187,7 @@ TEST(ModbusMaps, EveryProblemIsReportedAtItsLineAndKey) {
            "test.toml:3: modbus.map.m.vessel[0].mmsi: an MMSI is an integer (u32, i32, u16)");
     expect(head + "name = { address = 1 }\n",
            "test.toml:3: modbus.map.m.vessel[0].name.registers: a name needs registers = N "
-           "(1..125)");
+           "(1..32)");
     expect(head + "sog = { address = 1 }\n[[modbus.map.m.vessel]]\ncog = { address = 2 }\n",
            "test.toml:4: modbus.map.m.vessel[1]: a second vessel without a key (only one may be "
            "the own ship): give it a key");
