@@ -48,6 +48,20 @@ target_compile_definitions(wake-bench-fleet PRIVATE WAKED_BIN="$<TARGET_FILE:wak
 add_dependencies(wake-bench-fleet waked)
 wake_target_defaults(wake-bench-fleet)
 
+# Modbus polling: the daemon's master against wake-bridge-sim over loopback TCP and over a socat
+# pty pair, and waked's tick with 16 pollers and with a hung slave. wake_bridge_sim_lib for its
+# headers' directory: modbus_server.hpp's client limit (the server itself is not linked).
+find_program(WAKE_SOCAT socat)
+add_executable(wake-bench-modbus modbus_bench.cpp)
+target_link_libraries(wake-bench-modbus PRIVATE wake::ingest wake::config wake_bridge_sim_lib
+                      CLI11::CLI11)
+target_include_directories(wake-bench-modbus PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+target_compile_definitions(wake-bench-modbus PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_SOCAT="${WAKE_SOCAT}"
+    WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(wake-bench-modbus waked wake-bridge-sim)
+wake_target_defaults(wake-bench-modbus)
+
 # The viewer's sprite pass beside a bare point draw (run under tests/render/xvfb.sh headless).
 if(TARGET wake_render)
     add_executable(wake-bench-view view_bench.cpp)

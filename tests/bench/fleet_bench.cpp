@@ -59,6 +59,7 @@
 
 #include "ais_flood.hpp"
 #include "ais_writer.hpp"
+#include "figures.hpp"
 #include "stream/stream_client.hpp"
 #include "wake/v1/stream.pb.h"
 #include "waked_harness.hpp"
@@ -69,6 +70,10 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 namespace bs = wake::bridge_sim;
+using wake::bench::bucket_delta;
+using wake::bench::bucket_quantile;
+using wake::bench::percentile;
+using wake::bench::tick_histogram;
 
 double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -187,30 +192,6 @@ ProcStatus proc_status(pid_t pid) {
         if (key == "VmHWM:" && in >> kib) s.hwm_mib = kib / 1024.0;
     }
     return s;
-}
-
-/// A histogram's cumulative counts (le="…" samples, +Inf last): the tick's duration by default.
-std::vector<std::pair<double, double>> tick_histogram(
-    const std::string& body, const std::string& name = "wake_tick_duration_seconds") {
-    std::vector<std::pair<double, double>> out;
-    const std::string prefix = name + "_bucket{le=\"";
-    std::size_t at = 0;
-    while ((at = body.find(prefix, at)) != std::string::npos) {
-        at += prefix.size();
-        const std::size_t quote = body.find('"', at);
-        const std::string le = body.substr(at, quote - at);
-        const std::size_t space = body.find(' ', quote);
-        const double bound = le == "+Inf" ? INFINITY : std::stod(le);
-        out.emplace_back(bound, std::stod(body.substr(space + 1, body.find('\n', space) - space)));
-    }
-    return out;
-}
-
-double percentile(std::vector<double> v, double q) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
-    return v[std::min(i, v.size() - 1)];
 }
 
 /// A client reading on its own thread until told to stop.
@@ -502,37 +483,24 @@ int main(int argc, char** argv) {
     const double skipped = delta("wake_ticks_skipped_total");
     const double overruns = delta("wake_tick_overruns_total");
     // p99 from the histogram: the upper bound of the bucket the 99th percentile falls in.
-    const auto h0 = tick_histogram(before);
-    const auto h1 = tick_histogram(after);
-    double p99_bound = INFINITY;
-    double p50_bound = INFINITY;
+    const auto tick_delta = bucket_delta(tick_histogram(before), tick_histogram(after));
+    const double p99_bound = bucket_quantile(tick_delta, 0.99);
+    const double p50_bound = bucket_quantile(tick_delta, 0.50);
     double within_8ms = 0.0;
-    for (std::size_t b = 0; b < h1.size() && b < h0.size(); ++b) {
-        const double n = h1[b].second - h0[b].second;
-        if (h1[b].first <= 0.008 + 1e-12) within_8ms = n;
-        if (n >= 0.99 * ticks && std::isinf(p99_bound)) p99_bound = h1[b].first;
-        if (n >= 0.50 * ticks && std::isinf(p50_bound)) p50_bound = h1[b].first;
+    for (const auto& [bound, n] : tick_delta) {
+        if (bound <= 0.008 + 1e-12) within_8ms = n;
     }
     // The same for how late the ticks began.
-    const auto d0 = tick_histogram(before, "wake_tick_start_delay_seconds");
     const auto d1 = tick_histogram(after, "wake_tick_start_delay_seconds");
-    double delay_p99_bound = INFINITY;
-    for (std::size_t b = 0; b < d1.size() && b < d0.size(); ++b) {
-        if (d1[b].second - d0[b].second >= 0.99 * ticks && std::isinf(delay_p99_bound)) {
-            delay_p99_bound = d1[b].first;
-        }
-    }
+    const double delay_p99_bound = bucket_quantile(
+        bucket_delta(tick_histogram(before, "wake_tick_start_delay_seconds"), d1), 0.99);
     // Waked's own figure for every observation: from its source's queue to the FleetState.
-    const auto l0 = tick_histogram(before, "wake_observation_to_stream_seconds");
     const auto l1 = tick_histogram(after, "wake_observation_to_stream_seconds");
+    const auto latency_delta =
+        bucket_delta(tick_histogram(before, "wake_observation_to_stream_seconds"), l1);
     const double observed = delta("wake_observation_to_stream_seconds_count");
-    double waked_p50_bound = INFINITY;
-    double waked_p99_bound = INFINITY;
-    for (std::size_t b = 0; b < l1.size() && b < l0.size(); ++b) {
-        const double n = l1[b].second - l0[b].second;
-        if (n >= 0.99 * observed && std::isinf(waked_p99_bound)) waked_p99_bound = l1[b].first;
-        if (n >= 0.50 * observed && std::isinf(waked_p50_bound)) waked_p50_bound = l1[b].first;
-    }
+    const double waked_p50_bound = bucket_quantile(latency_delta, 0.50);
+    const double waked_p99_bound = bucket_quantile(latency_delta, 0.99);
     const double live = now_value("wake_live_particles{emitter=\"ship_wave\"}") +
                         now_value("wake_live_particles{emitter=\"bow\"}") +
                         now_value("wake_live_particles{emitter=\"stern\"}");

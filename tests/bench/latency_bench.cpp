@@ -48,6 +48,7 @@
 #include <thread>
 #include <vector>
 
+#include "figures.hpp"
 #include "process.hpp"
 #include "stream/stream_client.hpp"
 #include "wake/v1/stream.pb.h"
@@ -58,6 +59,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
+using wake::bench::percentile;
 using wake::testing::Process;
 
 using wake::testing::own_ship_datagram;
@@ -128,14 +130,6 @@ struct Client {
         return std::nullopt;
     }
 };
-
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return std::nan("");
-    std::sort(v.begin(), v.end());
-    // Nearest rank: the smallest value with at least p of the samples at or below it.
-    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
-    return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
-}
 
 struct Sample {
     double latency_ms = 0.0;

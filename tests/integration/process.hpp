@@ -83,8 +83,9 @@ public:
         }
     }
 
+    /// Signals the child unless it has been reaped: its PID may be another process's by then.
     void signal(int signo) const {
-        if (pid_ > 0) ::kill(pid_, signo);
+        if (running()) ::kill(pid_, signo);
     }
 
     /// Exit status (as waitpid gives it) if the process ended by the deadline.

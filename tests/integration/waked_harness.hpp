@@ -81,6 +81,18 @@ inline double metric(const std::string& body, const std::string& match) {
     return std::nan("");
 }
 
+/// The sum of every sample in a /metrics body whose line begins with `prefix`
+/// ("wake_modbus_polls_total{": that family over all its sources); 0 if none.
+inline double metric_sum(const std::string& body, const std::string& prefix) {
+    std::istringstream in{body};
+    std::string line;
+    double sum = 0.0;
+    while (std::getline(in, line)) {
+        if (line.rfind(prefix, 0) == 0) sum += std::stod(line.substr(line.rfind(' ') + 1));
+    }
+    return sum;
+}
+
 /// Reads /metrics until waked has counted `datagrams` datagrams on its (first) source and its
 /// tick has taken every observation they carried: each source receives on a thread of its own
 /// and queues what it decodes for the next tick, so a datagram counted is tracked only once
