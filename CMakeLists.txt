@@ -44,6 +44,7 @@ set_target_properties(GeographicLib::GeographicLib PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES ${GEOGRAPHICLIB_INCLUDE_DIR})
 
 add_subdirectory(src/common)
+add_subdirectory(src/version)
 add_subdirectory(src/uri)
 add_subdirectory(src/model)
 add_subdirectory(src/config)
@@ -66,6 +67,8 @@ add_subdirectory(tools/wake-tap)
 add_subdirectory(tools/wake-bridge-sim)
 add_subdirectory(tools/wake-decode)
 add_subdirectory(tools/wake-replay)
+# Their man pages (help2man, from each one's --help and --version).
+add_subdirectory(docs/man)
 
 # The client libraries' promise, held at configure time once every target exists: nothing
 # they link, directly or through another target's link interface, is the server, the model or

@@ -45,6 +45,9 @@ packages=(
     # The Modbus feed: libmodbus; its peers in the tests: pymodbus's server, mbpoll, and socat
     # for the pseudo-terminal pair an RTU line runs over
     libmodbus-dev python3-pymodbus python3-serial-asyncio mbpoll socat
+    # The man pages: help2man makes each from its executable's --help and --version (docs/man);
+    # man-db's man -l and groff check them in the tests
+    help2man man-db groff-base
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.

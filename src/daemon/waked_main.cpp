@@ -15,6 +15,7 @@
 #include "config/config_error.hpp"
 #include "daemon/daemon.hpp"
 #include "daemon/protobuf_log.hpp"
+#include "version/version.hpp"
 #ifdef WAKE_HAVE_VIEW
 #include <asio/post.hpp>
 
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
     (void)mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
     (void)mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
     CLI::App app{"waked: live ship state in, ship wakes out"};
+    app.set_version_flag("--version", wake::version::line("waked"));
     std::string config_file = "config/waked.toml";
     std::vector<std::string> sources;
     std::string stream;

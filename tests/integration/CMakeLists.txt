@@ -64,3 +64,43 @@ target_compile_definitions(bridge_sim_modbus_test PRIVATE
 wake_target_defaults(bridge_sim_modbus_test)
 add_dependencies(bridge_sim_modbus_test wake-bridge-sim)
 gtest_discover_tests(bridge_sim_modbus_test PROPERTIES LABELS integration TIMEOUT 120)
+
+# Every executable's --version and --help (wake-view's where it is built).
+add_executable(version_option_test version_option_test.cpp)
+target_link_libraries(version_option_test PRIVATE GTest::gtest GTest::gtest_main wake::version)
+target_compile_definitions(version_option_test PRIVATE WAKE_PROJECT_VERSION="${PROJECT_VERSION}"
+    WAKED_BIN="$<TARGET_FILE:waked>" WAKE_TAP_BIN="$<TARGET_FILE:wake-tap>"
+    WAKE_DECODE_BIN="$<TARGET_FILE:wake-decode>" WAKE_REPLAY_BIN="$<TARGET_FILE:wake-replay>"
+    WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>"
+    WAKE_SNAPSHOT_BIN="$<TARGET_FILE:wake-snapshot>")
+add_dependencies(version_option_test waked wake-tap wake-decode wake-replay wake-bridge-sim
+                 wake-snapshot)
+if(TARGET wake-view)
+    target_compile_definitions(version_option_test PRIVATE WAKE_VIEW_BIN="$<TARGET_FILE:wake-view>")
+    add_dependencies(version_option_test wake-view)
+endif()
+wake_target_defaults(version_option_test)
+gtest_discover_tests(version_option_test PROPERTIES LABELS integration TIMEOUT 60)
+
+# The man pages help2man made (docs/man), where it was found: each one rendered by man -l and
+# groff without a warning, with the sections its .h2m adds.
+if(WAKE_HELP2MAN AND NOT CMAKE_CROSSCOMPILING)
+    # wake_man_page_test(<name> <section> [section=TITLE | text=TEXT]...)
+    function(wake_man_page_test name section)
+        add_test(NAME ManPage.${name}
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_page_test.sh
+                         ${PROJECT_BINARY_DIR}/man/${name}.${section} ${name} ${section}
+                         ${PROJECT_VERSION} ${ARGN})
+        set_tests_properties(ManPage.${name} PROPERTIES LABELS integration TIMEOUT 60)
+    endfunction()
+    wake_man_page_test(waked 8 section=FILES section=SIGNALS section=EXAMPLES "section=SEE ALSO"
+                       text=/etc/wake/waked.toml text=/etc/wake/vessel-classes.toml
+                       text=/etc/wake/modbus/default.toml text=SIGHUP text=SIGTERM)
+    set(_wake_tools wake-tap wake-decode wake-replay wake-bridge-sim wake-snapshot)
+    if(TARGET wake-view)
+        list(APPEND _wake_tools wake-view)
+    endif()
+    foreach(tool IN LISTS _wake_tools)
+        wake_man_page_test(${tool} 1 section=EXAMPLES "section=SEE ALSO" "text=waked(8)")
+    endforeach()
+endif()

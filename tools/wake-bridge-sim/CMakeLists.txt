@@ -29,7 +29,8 @@ wake_target_defaults(wake_bridge_sim_modbus)
 add_executable(wake-bridge-sim main.cpp)
 # wake::ingest for its SocketCAN socket and can:// URI parsing (--can).
 target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake_bridge_sim_modbus
-                      wake::config wake::ingest wake::common CLI11::CLI11)
+                      wake::config wake::ingest wake::common wake::version
+                      CLI11::CLI11)
 wake_target_defaults(wake-bridge-sim)
 
 if(WAKE_BUILD_TESTS)

@@ -31,6 +31,7 @@
 #include "modbus_server.hpp"
 #include "proto_writer.hpp"
 #include "udp_sender.hpp"
+#include "version/version.hpp"
 
 namespace {
 
@@ -163,6 +164,7 @@ int main(int argc, char** argv) {
         "Plays a wake scenario as a bridge simulator: own-ship NMEA 0183 and AIS over UDP, "
         "NMEA 2000 on a SocketCAN bus or into a candump log, and/or a Modbus gateway's "
         "registers over TCP or RTU"};
+    app.set_version_flag("--version", wake::version::line("wake-bridge-sim"));
     std::string scenario_file;
     std::string classes_file;
     std::string endpoint;

@@ -12,7 +12,7 @@ target_link_libraries(wake_decode_json PUBLIC wake::codec PRIVATE nlohmann_json:
 wake_target_defaults(wake_decode_json)
 
 add_executable(wake-decode main.cpp)
-target_link_libraries(wake-decode PRIVATE wake::decode_json CLI11::CLI11)
+target_link_libraries(wake-decode PRIVATE wake::decode_json wake::version CLI11::CLI11)
 wake_target_defaults(wake-decode)
 
 if(WAKE_BUILD_TESTS)

@@ -26,6 +26,7 @@
 #include <utility>
 
 #include "log_decoder.hpp"
+#include "version/version.hpp"
 
 namespace {
 
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
     CLI::App app{
         "Decodes NMEA 0183 and AIS lines to JSON, one object per message; AIS as "
         "gpsdecode -j prints it"};
+    app.set_version_flag("--version", wake::version::line("wake-decode"));
     std::string input = "-";
     codec::nmea::ParseOptions options;
     app.add_option("input", input, "log file, or - for stdin");

@@ -9,5 +9,5 @@ wake_target_defaults(wake_replay_lib)
 
 add_executable(wake-replay main.cpp)
 target_link_libraries(wake-replay PRIVATE wake_replay_lib wake::ingest wake::codec wake::decode_json wake::common
-                      CLI11::CLI11)
+                      wake::version CLI11::CLI11)
 wake_target_defaults(wake-replay)

@@ -45,6 +45,7 @@
 #include "ingest/udp_source.hpp"
 #include "log_decoder.hpp"
 #include "replay.hpp"
+#include "version/version.hpp"
 
 namespace {
 
@@ -356,6 +357,7 @@ int record(const std::string& interface, const std::string& out_path, double sec
 
 int main(int argc, char** argv) {
     CLI::App app{"Plays candump and NMEA logs onto a CAN bus or UDP, records a bus, decodes a log"};
+    app.set_version_flag("--version", wake::version::line("wake-replay"));
     std::string log_path;
     std::string to;
     std::vector<std::string> assignments;

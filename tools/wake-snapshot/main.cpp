@@ -11,10 +11,12 @@
 #include "config/loaders.hpp"
 #include "raster/views.hpp"
 #include "snapshot.hpp"
+#include "version/version.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{
         "Runs a wake scenario headless and writes pictures, a particle dump and a summary"};
+    app.set_version_flag("--version", wake::version::line("wake-snapshot"));
     std::string scenario_file;
     std::string classes_file;
     double seconds = 30.0;

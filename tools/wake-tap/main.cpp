@@ -19,6 +19,7 @@
 #include "stream/stream_uri.hpp"
 #include "stream/wire.hpp"
 #include "tap.hpp"
+#include "version/version.hpp"
 
 namespace {
 
@@ -46,6 +47,7 @@ bool write_png(const wake::tap::FramePairer& pairer, const std::string& path, in
 
 int main(int argc, char** argv) {
     CLI::App app{"Subscribes to a wake stream server and prints what it sends"};
+    app.set_version_flag("--version", wake::version::line("wake-tap"));
     std::string uri_text;
     bool json = false;
     std::uint64_t frames = 0;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "common/stop_signal.hpp"
 #include "file_source.hpp"
@@ -19,12 +20,38 @@
 #include "render/viewer.hpp"
 #include "stream/stream_uri.hpp"
 #include "stream_reader.hpp"
+#include "version/version.hpp"
 
-namespace {}  // namespace
+namespace {
+
+/// The HUD's key list as --help's footer, laid out as CLI11 lays out the options (indented two,
+/// the description from column 30), which help2man reads as a list too: wake-view(1) lists the
+/// keys as it lists the options, not as one run-on paragraph.
+std::string keys_footer() {
+    constexpr std::size_t key_width = 28;
+    std::string out = "Keys:";
+    std::string_view rest = wake::render::key_help;
+    while (!rest.empty()) {
+        const std::size_t end = rest.find('\n');
+        const std::string_view line = rest.substr(0, end);
+        rest = end == std::string_view::npos ? std::string_view{} : rest.substr(end + 1);
+        const std::size_t gap = line.find("  ");
+        const std::string_view key = line.substr(0, gap);
+        out += "\n  ";
+        out += key;
+        if (gap == std::string_view::npos) continue;
+        out.append(key.size() < key_width ? key_width - key.size() : 1, ' ');
+        out += line.substr(gap + 2);
+    }
+    return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"Draws the fleet and its wakes from a waked stream (births mode)"};
-    app.footer(std::string{"Keys:\n"} + wake::render::key_help);
+    app.set_version_flag("--version", wake::version::line("wake-view"));
+    app.footer(keys_footer());
     std::string uri_text = "tcp://127.0.0.1:7878";
     std::string screenshot;
     int after_frames = 30;
