@@ -84,6 +84,9 @@ wake_forbid_links(wake_stream_client wake_stream wake_model wake_daemon wake_dae
 wake_forbid_links(wake_track wake_ingest wake_stream wake_stream_client wake_client wake_daemon
                   wake_daemon_core)
 
+# cmake --install, cpack -G DEB (tools/wake.sh package).
+include(WakePackaging)
+
 if(WAKE_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

@@ -18,6 +18,10 @@
 #                         harbour scene for README.md; the turn scenario before and during its
 #                         turn in both crest modes for docs/model.md)
 #   tools/wake.sh build   install what is missing and build only
+#   tools/wake.sh package install what is missing, build, and make the Debian package
+#                         (build/release/wake_VERSION_ARCH.deb: `apt install ./wake_*.deb`,
+#                         then `systemctl enable --now waked`; docs/daemon.md, "Deployment"),
+#                         checked by lintian
 #
 # On Debian 12 each command installs the Debian packages it needs that are missing (one
 # `apt-get update` first, only when something is missing), then configures and builds with
@@ -39,6 +43,9 @@ packages=(
     # software GL (llvmpipe) for pictures without a display
     libglfw3-dev libepoxy-dev libglm-dev libimgui-dev xvfb xauth libgl1-mesa-dri
     xdotool  # keys pressed as a user would, in wake-view's test
+    # The Debian package (tools/wake.sh package and its test): dpkg-shlibdeps (dpkg-dev) for
+    # its Depends, lintian to check it
+    dpkg-dev lintian
     # The CAN tests (label vcan): can-utils (candump, canplayer) as the peer tools; where this
     # kernel has no CAN, tools/vcan-vm boots Debian's kernel under qemu with a busybox initramfs
     qemu-system-x86 busybox-static can-utils
@@ -245,12 +252,22 @@ pictures() {
     log "pictures written to $out"
 }
 
+package() {
+    build
+    (cd build/release && cpack -G DEB)
+    local deb
+    deb=$(ls -t build/release/wake_*.deb | head -n 1)
+    lintian --fail-on error "$deb"
+    log "package: $deb (install: apt install ./$deb)"
+}
+
 case "${1:-}" in
     demo) demo ;;
+    package) package ;;
     test) run_tests ;;
     fuzz) shift; fuzz "$@" ;;
     bench) shift; bench "$@" ;;
     build) build ;;
     pictures) pictures ;;
-    *) echo "usage: tools/wake.sh demo|test|bench|build|pictures|fuzz [SECONDS]" >&2; exit 2 ;;
+    *) echo "usage: tools/wake.sh demo|test|bench|build|package|pictures|fuzz [SECONDS]" >&2; exit 2 ;;
 esac

@@ -31,8 +31,14 @@ function(wake_man_page executable section description)
         DEPENDS ${executable} ${include}
         COMMENT "help2man: man/${executable}.${section}"
         VERBATIM)
-    install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man${section})
-    set(_wake_man_pages ${_wake_man_pages} ${page} PARENT_SCOPE)
+    # Installed compressed, as Debian policy §12.1 has it (gzip -9n: no name or time in the
+    # header, so the same page compresses to the same bytes).
+    add_custom_command(OUTPUT ${page}.gz
+        COMMAND gzip -9n -c ${page} > ${page}.gz
+        DEPENDS ${page}
+        VERBATIM)
+    install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man${section})
+    set(_wake_man_pages ${_wake_man_pages} ${page} ${page}.gz PARENT_SCOPE)
 endfunction()
 
 wake_man_page(waked 8 "the wake daemon: live ship state in, ship wakes out")

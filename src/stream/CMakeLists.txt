@@ -23,7 +23,7 @@ block(SCOPE_FOR VARIABLES)
                       IMPORT_DIRS ${wake_proto_dir}
                       PROTOC_OUT_DIR ${wake_proto_out})
 endblock()
-target_include_directories(wake_proto SYSTEM PUBLIC ${wake_proto_out})
+target_include_directories(wake_proto SYSTEM PUBLIC $<BUILD_INTERFACE:${wake_proto_out}>)
 target_link_libraries(wake_proto PUBLIC protobuf::libprotobuf)
 target_compile_features(wake_proto PUBLIC cxx_std_20)
 set_target_properties(wake_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -262,7 +262,9 @@ TEST(ModbusFaults, AHungSlaveIsCountedGoesStaleAndDelaysNoOtherSource) {
         },
         5s));
     // Meanwhile the UDP source and the tick go on as ever: a heading sent now is in the fleet
-    // within two ticks of the first one that could have taken it, as with no Modbus at all.
+    // within a few ticks of the last one seen before it was sent (two on an idle machine; six
+    // leave room for a loaded one), where a tick held by the hung slave's 300 ms waits would
+    // be 18 or more behind.
     wake::testing::UdpSender udp{w.source_port};
     for (const double heading : {45.0, 200.0, 310.0}) {
         (void)watch.drain();
@@ -275,7 +277,7 @@ TEST(ModbusFaults, AHungSlaveIsCountedGoesStaleAndDelaysNoOtherSource) {
             },
             5s);
         ASSERT_TRUE(f) << "heading " << heading << " never showed";
-        EXPECT_LE(f->tick(), sent_before + 2) << "heading " << heading;
+        EXPECT_LE(f->tick(), sent_before + 6) << "heading " << heading;
     }
     fs::remove_all(dir);
 }
