@@ -55,6 +55,9 @@ packages=(
     # The man pages: help2man makes each from its executable's --help and --version (docs/man);
     # man-db's man -l and groff check them in the tests
     help2man man-db groff-base
+    # waked under systemd: sd_notify and the journal's priorities (libsystemd); the unit's
+    # tests: systemd-analyze verify and security, strace for the system calls it makes
+    libsystemd-dev systemd strace
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.

@@ -12,6 +12,7 @@
 #include "common/json_string.hpp"
 #include "config/config_error.hpp"
 #include "daemon/protobuf_log.hpp"
+#include "daemon/service_notify.hpp"
 #include "stream/births_encoder.hpp"
 #include "stream/encoder.hpp"
 #include "stream/stream_uri.hpp"
@@ -167,6 +168,7 @@ std::string Daemon::ready_line() const {
 
 void Daemon::stop() {
     if (stopping_) return;
+    notify_stopping();
     // Handlers that had already completed when their timer or signal set was cancelled below
     // still run, with success: each checks stopping_ before it re-arms anything.
     stopping_ = true;
@@ -203,9 +205,16 @@ void Daemon::await_signal() {
 }
 
 void Daemon::reload() {
+    // RELOADING=1 … READY=1 whatever comes of it: a reload that fails keeps the running
+    // configuration, so the service is as ready after it as before.
+    notify_reloading();
+    notify_ready(ready_line() + "; SIGHUP: " + reload_configuration());
+}
+
+std::string Daemon::reload_configuration() {
     if (config_.file.empty()) {
         spdlog::warn("SIGHUP: no configuration file to reload");
-        return;
+        return "no configuration file to reload";
     }
     try {
         DaemonConfig fresh = load_daemon_config(config_.file);
@@ -223,8 +232,10 @@ void Daemon::reload() {
         ++reloads_;
         spdlog::info("SIGHUP: reloaded {} ({} classes, {} known vessels)", config_.file,
                      classes_.size(), fresh.tracker.known.size());
+        return "reloaded " + config_.file;
     } catch (const config::ConfigError& e) {
         spdlog::error("SIGHUP: {} (keeping the running configuration)", e.what());
+        return "reload failed, running configuration kept: " + std::string{e.what()};
     }
 }
 
@@ -267,8 +278,10 @@ void Daemon::set_scheduling() {
         if (const int e = pthread_setschedparam(t, SCHED_FIFO, &param); e != 0) {
             spdlog::warn(
                 "realtime_priority = {}: SCHED_FIFO refused ({}): the tick runs at normal "
-                "priority (it needs root or CAP_SYS_NICE)",
-                config_.realtime_priority, std::error_code{e, std::system_category()}.message());
+                "priority (it needs root, CAP_SYS_NICE or an RLIMIT_RTPRIO of at least {}; "
+                "under systemd, RestrictRealtime=no and LimitRTPRIO=)",
+                config_.realtime_priority, std::error_code{e, std::system_category()}.message(),
+                config_.realtime_priority);
             return;
         }
     }

@@ -102,9 +102,11 @@ public:
     [[nodiscard]] bool start(std::string& error);
     /// The readiness line: `waked ready stream=… sources=… metrics=…`.
     [[nodiscard]] std::string ready_line() const;
-    /// Stops timers and sockets and joins the receive threads; io.run() then returns.
+    /// Stops timers and sockets and joins the receive threads; io.run() then returns. Says
+    /// STOPPING=1 to the service manager first.
     void stop();
-    /// SIGHUP: re-reads the configuration file's vessels and emitter parameters.
+    /// SIGHUP: re-reads the configuration file's vessels and emitter parameters, between
+    /// RELOADING=1 and READY=1 to the service manager (service_notify.hpp).
     void reload();
 
     [[nodiscard]] std::string metrics_text() const;
@@ -114,6 +116,8 @@ public:
 
 private:
     void await_signal();
+    /// reload()'s work; what came of it, for the service manager's status line.
+    std::string reload_configuration();
     void schedule_tick();
     /// realtime_priority, once, from the tick's thread.
     void set_scheduling();

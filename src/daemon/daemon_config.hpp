@@ -49,8 +49,8 @@ struct DaemonConfig {
     /// hardware thread, at most 8.
     unsigned threads = 0;
     /// SCHED_FIFO at this priority (1-99) for the tick thread, its workers and the receive
-    /// threads, where the process may (root, or CAP_SYS_NICE); 0: the normal scheduler. The full
-    /// frames' thread stays below them (nice 10) either way.
+    /// threads, where the process may (root, CAP_SYS_NICE, or RLIMIT_RTPRIO at least this); 0:
+    /// the normal scheduler. The full frames' thread stays below them (nice 10) either way.
     int realtime_priority = 0;
     std::string stream = "tcp://127.0.0.1:7878";
     std::string metrics = "http://127.0.0.1:9187";  ///< empty: no metrics endpoint

@@ -1,5 +1,6 @@
 // waked: the wake daemon. Reads its configuration, opens its sources, stream and metrics
-// endpoints, prints one readiness line and runs until SIGINT or SIGTERM.
+// endpoints, prints one readiness line (and tells systemd it is ready, where systemd started
+// it) and runs until SIGINT or SIGTERM.
 #include <CLI/CLI.hpp>
 
 #include <malloc.h>
@@ -7,14 +8,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <asio/io_context.hpp>
 
 #include "config/config_error.hpp"
 #include "daemon/daemon.hpp"
+#include "daemon/journal_log.hpp"
 #include "daemon/protobuf_log.hpp"
+#include "daemon/service_notify.hpp"
 #include "version/version.hpp"
 #ifdef WAKE_HAVE_VIEW
 #include <asio/post.hpp>
@@ -93,10 +96,16 @@ int main(int argc, char** argv) {
     bool view_no_hud = false;
     app.add_flag("--view-no-hud", view_no_hud, "with --view: no labels or panels");
     CLI11_PARSE(app, argc, argv);
+    // Under systemd, stderr is the journal: the lines written here without the logger carry
+    // its error priority too (journal_log.hpp).
+    const bool journal = wake::daemon::stderr_is_journal();
+    const std::string_view error_prefix =
+        journal ? wake::daemon::journal_priority(spdlog::level::err) : std::string_view{};
     if (!view_screenshot.empty()) view = true;
 #ifndef WAKE_HAVE_VIEW
     if (view) {
-        std::cerr << "--view: this waked was built without the viewer (WAKE_BUILD_RENDER=OFF)\n";
+        std::cerr << error_prefix
+                  << "--view: this waked was built without the viewer (WAKE_BUILD_RENDER=OFF)\n";
         return 2;
     }
 #else
@@ -104,7 +113,8 @@ int main(int argc, char** argv) {
     if (view) {
         const auto camera = wake::render::parse_camera(view_camera);
         if (!camera) {
-            std::cerr << "--view-camera: expected top, orbit, follow or follow:KEY, got '"
+            std::cerr << error_prefix
+                      << "--view-camera: expected top, orbit, follow or follow:KEY, got '"
                       << view_camera << "'\n";
             return 2;
         }
@@ -112,7 +122,8 @@ int main(int argc, char** argv) {
                 2 ||
             view_options.width < 16 || view_options.height < 16 || view_options.width > 8192 ||
             view_options.height > 8192) {
-            std::cerr << "--view-size: expected WxH between 16x16 and 8192x8192, got '" << view_size
+            std::cerr << error_prefix
+                      << "--view-size: expected WxH between 16x16 and 8192x8192, got '" << view_size
                       << "'\n";
             return 2;
         }
@@ -126,7 +137,7 @@ int main(int argc, char** argv) {
 #endif
 
     // Logs go to stderr; stdout carries only the readiness line (and the log clock's reports).
-    auto logger = spdlog::stderr_color_mt("waked");
+    auto logger = wake::daemon::make_stderr_logger("waked", journal);
     spdlog::set_default_logger(logger);
     spdlog::set_level(spdlog::level::from_str(log_level));
     // Before anything parses: libprotobuf would otherwise write a line per bad string.
@@ -136,12 +147,12 @@ int main(int argc, char** argv) {
     try {
         config = wake::daemon::load_daemon_config(config_file);
     } catch (const wake::config::ConfigError& e) {
-        std::cerr << e.what() << '\n';
+        std::cerr << error_prefix << e.what() << '\n';
         return 2;
     }
     if (!sources.empty()) {
         if (const std::string why = wake::daemon::override_sources(config, sources); !why.empty()) {
-            std::cerr << "--source: " << why << '\n';
+            std::cerr << error_prefix << "--source: " << why << '\n';
             return 2;
         }
     }
@@ -164,7 +175,9 @@ int main(int argc, char** argv) {
         spdlog::error("cannot start: {}", error);
         return 2;
     }
+    // The line first, then READY=1: whoever waits on either finds every socket open.
     std::cout << daemon.ready_line() << std::endl;
+    wake::daemon::notify_ready(daemon.ready_line());
 #ifdef WAKE_HAVE_VIEW
     if (view) {
         // The view needs the main thread (GLFW's windows and events live there): the daemon

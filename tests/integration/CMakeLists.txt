@@ -104,3 +104,24 @@ if(WAKE_HELP2MAN AND NOT CMAKE_CROSSCOMPILING)
         wake_man_page_test(${tool} 1 section=EXAMPLES "section=SEE ALSO" "text=waked(8)")
     endforeach()
 endif()
+
+# waked under systemd without systemd: this test plays the service manager (NOTIFY_SOCKET, a
+# JOURNAL_STREAM naming the stderr it gives).
+add_executable(waked_service_test service_test.cpp)
+target_link_libraries(waked_service_test PRIVATE GTest::gtest GTest::gtest_main wake::codec)
+target_compile_definitions(waked_service_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
+wake_target_defaults(waked_service_test)
+add_dependencies(waked_service_test waked)
+gtest_discover_tests(waked_service_test PROPERTIES LABELS integration TIMEOUT 60)
+
+# packaging/systemd/waked.service checked offline by systemd-analyze: verify (nothing said),
+# security (exposure at most 2.0), and every system call waked makes under strace within its
+# SystemCallFilter=. Exit status 77: no systemd-analyze here, which is skipped.
+foreach(mode verify security syscalls)
+    add_test(NAME Systemd.Unit.${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh ${mode}
+                     ${PROJECT_SOURCE_DIR}/packaging/systemd/waked.service $<TARGET_FILE:waked>
+                     $<TARGET_FILE:wake-tap>)
+    set_tests_properties(Systemd.Unit.${mode} PROPERTIES LABELS integration TIMEOUT 60
+                         SKIP_RETURN_CODE 77)
+endforeach()

@@ -9,9 +9,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 extern char** environ;
@@ -26,9 +28,9 @@ class Process {
 public:
     /// Starts `argv[0]` with `argv`; its stdout (or with Read::stderr_lines its stderr) is
     /// readable with read_line(), its other output goes to `other_file` (or is inherited when
-    /// empty).
+    /// empty). Its environment is this process's with `env` ("NAME=VALUE" each) set on top.
     explicit Process(const std::vector<std::string>& argv, const std::string& other_file = {},
-                     Read read = Read::stdout_lines) {
+                     Read read = Read::stdout_lines, const std::vector<std::string>& env = {}) {
         const int read_fd = read == Read::stdout_lines ? STDOUT_FILENO : STDERR_FILENO;
         const int other_fd = read == Read::stdout_lines ? STDERR_FILENO : STDOUT_FILENO;
         int out[2];
@@ -44,7 +46,19 @@ public:
         std::vector<char*> args;
         for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
         args.push_back(nullptr);
-        if (posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ) != 0) pid_ = -1;
+        std::vector<char*> envp;
+        for (char** e = environ; *e != nullptr; ++e) {
+            const std::string_view inherited{*e};
+            const std::string_view name = inherited.substr(0, inherited.find('='));
+            bool replaced = false;
+            for (const auto& v : env) replaced = replaced || v.substr(0, v.find('=')) == name;
+            if (!replaced) envp.push_back(*e);
+        }
+        for (const auto& v : env) envp.push_back(const_cast<char*>(v.c_str()));
+        envp.push_back(nullptr);
+        if (posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), envp.data()) != 0) {
+            pid_ = -1;
+        }
         posix_spawn_file_actions_destroy(&actions);
         ::close(out[1]);
         fd_ = out[0];
@@ -62,7 +76,8 @@ public:
     [[nodiscard]] pid_t pid() const noexcept { return pid_; }
     [[nodiscard]] bool running() const noexcept { return pid_ > 0 && !status_; }
 
-    /// The next line read, or nothing by the deadline (or at end of output).
+    /// The next line read, or nothing by the deadline (or at end of output). A timeout of 0
+    /// takes only what was written already.
     std::optional<std::string> read_line(std::chrono::milliseconds timeout) {
         const auto deadline = std::chrono::steady_clock::now() + timeout;
         for (;;) {
@@ -73,9 +88,13 @@ public:
             }
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
                 deadline - std::chrono::steady_clock::now());
-            if (left.count() <= 0 || fd_ < 0) return std::nullopt;
+            if (fd_ < 0) return std::nullopt;
             pollfd p{fd_, POLLIN, 0};
-            if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
+            const auto wait_ms = std::max<std::chrono::milliseconds::rep>(0, left.count());
+            if (::poll(&p, 1, static_cast<int>(wait_ms)) <= 0) {
+                if (left.count() <= 0) return std::nullopt;
+                continue;
+            }
             char chunk[4096];
             const ssize_t n = ::read(fd_, chunk, sizeof chunk);
             if (n <= 0) return std::nullopt;

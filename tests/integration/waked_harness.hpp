@@ -18,6 +18,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <asio/io_context.hpp>
 #include <asio/ip/tcp.hpp>
@@ -142,17 +143,24 @@ struct WakedProcess {
     }
 };
 
-/// Starts `waked_bin` with the configuration `config` (written as given), `sources` on the
-/// command line (source_port is the first udp:// one's), stream and metrics on ephemeral
-/// loopback ports, and waits for its readiness line.
-inline WakedProcess start_waked_with_sources(const std::string& waked_bin,
-                                             const std::string& config,
-                                             const std::vector<std::string>& sources) {
-    using namespace std::chrono_literals;
+/// A fresh directory for one waked's configuration and stderr.log (WakedProcess::dir).
+inline std::filesystem::path make_waked_dir() {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("waked-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+/// Starts `waked_bin` in `dir` (make_waked_dir) with the configuration `config` (written there
+/// as given), `sources` on the command line (source_port is the first udp:// one's), stream and
+/// metrics on ephemeral loopback ports, and `env` ("NAME=VALUE" each) on top of this process's
+/// environment; read_ready() reads its readiness line.
+inline WakedProcess spawn_waked_in(const std::filesystem::path& dir, const std::string& waked_bin,
+                                   const std::string& config,
+                                   const std::vector<std::string>& sources,
+                                   const std::vector<std::string>& env = {}) {
     WakedProcess w;
-    w.dir = std::filesystem::temp_directory_path() /
-            ("waked-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
-    std::filesystem::create_directories(w.dir);
+    w.dir = dir;
     const auto cfg = w.dir / "waked.toml";
     std::ofstream{cfg} << config;
     std::vector<std::string> argv{waked_bin, "--config", cfg.string()};
@@ -163,24 +171,48 @@ inline WakedProcess start_waked_with_sources(const std::string& waked_bin,
     for (const char* a : {"--stream", "tcp://127.0.0.1:0", "--metrics", "http://127.0.0.1:0"}) {
         argv.emplace_back(a);
     }
-    w.proc = std::make_unique<Process>(argv, (w.dir / "stderr.log").string());
-    // Slow machines (an emulated VM runs the CAN tests) take a while to start it.
-    const auto line = w.proc->read_line(30s);
-    if (!line) return w;
+    w.proc =
+        std::make_unique<Process>(argv, (w.dir / "stderr.log").string(), Read::stdout_lines, env);
+    return w;
+}
+
+/// Reads the readiness line of a waked spawn_waked_in started, within `timeout`, into its
+/// ports; false (and the ports left 0) if none came or it was not one.
+inline bool read_ready(WakedProcess& w, std::chrono::milliseconds timeout) {
+    const auto line = w.proc->read_line(timeout);
+    if (!line) return false;
     const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=(\S+) )"
                            R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
     const std::regex udp{R"((?:^|,)udp://127\.0\.0\.1:(\d+)(?:,|$))"};
     std::smatch m;
-    if (std::regex_match(*line, m, ready)) {
-        w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
-        w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
-        const std::string bound = m[2];
-        std::smatch p;
-        if (std::regex_search(bound, p, udp)) {
-            w.source_port = static_cast<std::uint16_t>(std::stoi(p[1]));
-        }
+    if (!std::regex_match(*line, m, ready)) return false;
+    w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
+    w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
+    const std::string bound = m[2];
+    std::smatch p;
+    if (std::regex_search(bound, p, udp)) {
+        w.source_port = static_cast<std::uint16_t>(std::stoi(p[1]));
     }
+    return true;
+}
+
+/// spawn_waked_in, then its readiness line.
+inline WakedProcess start_waked_in(const std::filesystem::path& dir, const std::string& waked_bin,
+                                   const std::string& config,
+                                   const std::vector<std::string>& sources,
+                                   const std::vector<std::string>& env = {}) {
+    using namespace std::chrono_literals;
+    WakedProcess w = spawn_waked_in(dir, waked_bin, config, sources, env);
+    // Slow machines (an emulated VM runs the CAN tests) take a while to start it.
+    (void)read_ready(w, 30s);
     return w;
+}
+
+/// start_waked_in a directory of its own.
+inline WakedProcess start_waked_with_sources(const std::string& waked_bin,
+                                             const std::string& config,
+                                             const std::vector<std::string>& sources) {
+    return start_waked_in(make_waked_dir(), waked_bin, config, sources);
 }
 
 /// Starts `waked_bin` with the configuration `config` and one source (UDP on an ephemeral
