@@ -41,9 +41,7 @@ install(TARGETS ${_wake_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} CO
 install(FILES config/waked.toml config/vessel-classes.toml
         DESTINATION "/\${WAKE_ETC_DIR}/wake" COMPONENT wake)
 install(FILES config/modbus/default.toml DESTINATION "/\${WAKE_ETC_DIR}/wake/modbus" COMPONENT wake)
-if(EXISTS ${PROJECT_SOURCE_DIR}/packaging/systemd/waked.service)  # TODO until the unit lands
-    install(FILES packaging/systemd/waked.service DESTINATION "/\${WAKE_UNIT_DIR}" COMPONENT wake)
-endif()
+install(FILES packaging/systemd/waked.service DESTINATION "/\${WAKE_UNIT_DIR}" COMPONENT wake)
 
 install(DIRECTORY proto/wake DESTINATION ${CMAKE_INSTALL_DATADIR}/wake/proto COMPONENT wake
         FILES_MATCHING PATTERN "*.proto")

@@ -21,6 +21,7 @@ dpkg-deb -c "$deb" | awk '{print $6}' | sed 's|^\./|/|' >"$work/files"
 for f in /usr/sbin/waked /usr/bin/wake-tap /usr/bin/wake-decode /usr/bin/wake-replay \
          /usr/bin/wake-bridge-sim /usr/bin/wake-snapshot \
          /etc/wake/waked.toml /etc/wake/vessel-classes.toml /etc/wake/modbus/default.toml \
+         /lib/systemd/system/waked.service \
          /usr/share/wake/proto/wake/v1/stream.proto /usr/share/doc/wake/copyright \
          /usr/share/doc/wake/changelog.gz /usr/share/man/man8/waked.8.gz \
          /usr/share/man/man1/wake-tap.1.gz /usr/share/man/man1/wake-decode.1.gz \

@@ -24,7 +24,7 @@ p=$root$prefix
 
 for f in sbin/waked bin/wake-tap bin/wake-decode bin/wake-replay bin/wake-bridge-sim \
          bin/wake-snapshot etc/wake/waked.toml etc/wake/vessel-classes.toml \
-         etc/wake/modbus/default.toml \
+         etc/wake/modbus/default.toml lib/systemd/system/waked.service \
          share/wake/proto/wake/v1/stream.proto share/wake/proto/wake/v1/ship_state.proto \
          share/wake/scenarios/harbour.toml share/doc/wake/README.md \
          include/wake/stream/wire.hpp include/wake/wake/v1/stream.pb.h \
@@ -34,6 +34,7 @@ done
 # The installed configuration is the one in the source tree, byte for byte.
 cmp "$p/etc/wake/waked.toml" "$source/config/waked.toml" || fail "waked.toml differs"
 cmp "$p/etc/wake/modbus/default.toml" "$source/config/modbus/default.toml" || fail "default.toml differs"
+cmp "$p/lib/systemd/system/waked.service" "$source/packaging/systemd/waked.service" || fail "the unit differs"
 
 # The installed daemon with the installed configuration, on ephemeral loopback ports, until
 # its readiness line (read from a pipe, with a deadline; no sleeps), then stopped by PID.
