@@ -262,14 +262,16 @@ TEST(ModbusFaults, AHungSlaveIsCountedGoesStaleAndDelaysNoOtherSource) {
         },
         5s));
     // Meanwhile the UDP source and the tick go on as ever: a heading sent now is in the fleet
-    // within a few ticks of the last one seen before it was sent (two on an idle machine; six
+    // within a few ticks of the one waked had run when it was sent (two on an idle machine; six
     // leave room for a loaded one), where a tick held by the hung slave's 300 ms waits would
-    // be 18 or more behind.
+    // be 18 or more behind. The tick it had run is waked's own count, read from its metrics
+    // (served between ticks), not the last frame this client has read, which lags under load.
     wake::testing::UdpSender udp{w.source_port};
     for (const double heading : {45.0, 200.0, 310.0}) {
-        (void)watch.drain();
+        const double ticks_run =
+            metric(http_get(w.metrics_port, "/metrics"), "wake_tick_duration_seconds_count");
+        ASSERT_GT(ticks_run, 0.0);
         ASSERT_TRUE(udp.send(wake::testing::own_ship_datagram(heading, 8.0)));
-        const std::uint64_t sent_before = watch.drain();
         const auto f = watch.until(
             [&](const wake::v1::FleetState& s) {
                 const auto* v = wake::testing::find(s, "own");
@@ -277,7 +279,9 @@ TEST(ModbusFaults, AHungSlaveIsCountedGoesStaleAndDelaysNoOtherSource) {
             },
             5s);
         ASSERT_TRUE(f) << "heading " << heading << " never showed";
-        EXPECT_LE(f->tick(), sent_before + 6) << "heading " << heading;
+        // Not before it was sent either: the two counts are of the same ticks.
+        EXPECT_GT(static_cast<double>(f->tick()), ticks_run) << "heading " << heading;
+        EXPECT_LE(static_cast<double>(f->tick()), ticks_run + 6.0) << "heading " << heading;
     }
     fs::remove_all(dir);
 }
