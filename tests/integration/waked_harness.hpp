@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -220,6 +221,27 @@ inline WakedProcess start_waked_with_sources(const std::string& waked_bin,
 inline WakedProcess start_waked_with_config(const std::string& waked_bin, const std::string& config,
                                             const std::string& source = "udp://127.0.0.1:0") {
     return start_waked_with_sources(waked_bin, config, {source});
+}
+
+/// How waked ended on a configuration file: its exit status (none if it still ran after 5 s)
+/// and what it wrote on stderr.
+struct ConfigRun {
+    std::optional<int> status;
+    std::string stderr_text;
+};
+
+/// Runs `waked_bin --config DIR/bad.toml` with `text` as that file, until it exits (a bad
+/// configuration stops it before anything opens).
+inline ConfigRun run_waked_on_config(const std::string& waked_bin, const std::filesystem::path& dir,
+                                     const std::string& text) {
+    using namespace std::chrono_literals;
+    std::ofstream{dir / "bad.toml"} << text;
+    Process p{{waked_bin, "--config", (dir / "bad.toml").string()}, (dir / "err.log").string()};
+    ConfigRun r;
+    r.status = p.wait_exit(5s);
+    std::ifstream err{dir / "err.log"};
+    r.stderr_text.assign(std::istreambuf_iterator<char>{err}, {});
+    return r;
 }
 
 /// start_waked_with_config with `extra_config` and the origin at 51.95 N 4.05 E.

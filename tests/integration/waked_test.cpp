@@ -507,14 +507,11 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.text);
-        std::ofstream{dir / "bad.toml"} << c.text;
-        Process p{{waked_bin, "--config", (dir / "bad.toml").string()}, (dir / "err.log").string()};
-        const auto status = p.wait_exit(5s);
-        ASSERT_TRUE(status.has_value());
-        EXPECT_EQ(WEXITSTATUS(*status), 2);
-        std::ifstream err{dir / "err.log"};
-        const std::string text{std::istreambuf_iterator<char>{err}, {}};
-        EXPECT_EQ(text, (dir / "bad.toml").string() + c.error);
+        const wake::testing::ConfigRun r =
+            wake::testing::run_waked_on_config(waked_bin, dir, c.text);
+        ASSERT_TRUE(r.status.has_value());
+        EXPECT_EQ(WEXITSTATUS(*r.status), 2);
+        EXPECT_EQ(r.stderr_text, (dir / "bad.toml").string() + c.error);
     }
     // On the command line, likewise, without a file to name.
     Process p{{waked_bin, "--config", "/dev/null", "--source", "can0"}, (dir / "err.log").string()};
