@@ -2,10 +2,30 @@
 #include "config/toml_reader.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <sstream>
+#include <cstring>
+#include <fstream>
 
 namespace wake::config {
+
+namespace {
+
+/// A value as a person wrote it: whole numbers as integers (`1000000000`, not `1e+09`, which
+/// hides whether a bound was crossed by one), others in the fewest digits that read back the
+/// same (std::to_chars' shortest form).
+std::string plain(double v) {
+    if (std::isfinite(v) && v == std::trunc(v) && std::fabs(v) < 1e18) {
+        return std::to_string(static_cast<long long>(v));
+    }
+    std::array<char, 32> buf{};
+    const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+    return ec == std::errc{} ? std::string(buf.data(), end) : std::string{"?"};
+}
+
+}  // namespace
 
 TableReader::TableReader(const toml::table& table, std::string file, std::string path)
     : table_(table), file_(std::move(file)), path_(std::move(path)) {}
@@ -31,9 +51,7 @@ TableReader& TableReader::number(std::string_view key, double& out, double min, 
     std::optional<double> v = n->value<double>();  // integers convert too
     if (!n->is_number() || !v) fail(key, "expected a number");
     if (!std::isfinite(*v) || *v < min || *v > max) {
-        std::ostringstream os;
-        os << "value " << *v << " outside [" << min << ", " << max << "]";
-        fail(key, os.str());
+        fail(key, "value " + plain(*v) + " outside [" + plain(min) + ", " + plain(max) + "]");
     }
     out = *v * scale;
     return *this;
@@ -114,11 +132,18 @@ void TableReader::finish() const {
 }
 
 toml::table parse_file(const std::string& file) {
+    // Opened here first: toml++ says only "File could not be opened for reading", and a file
+    // that cannot be read is told apart from one that does not parse (the reload metrics).
+    if (std::ifstream probe{file}; !probe) {
+        throw ConfigError(file, 0, "(file)", "cannot be read: " + std::string{std::strerror(errno)},
+                          ConfigError::Kind::unreadable);
+    }
     try {
         return toml::parse_file(file);
     } catch (const toml::parse_error& e) {
         const std::string path = e.source().path ? *e.source().path : file;
-        throw ConfigError(path, e.source().begin.line, "(syntax)", std::string{e.description()});
+        throw ConfigError(path, e.source().begin.line, "(syntax)", std::string{e.description()},
+                          ConfigError::Kind::syntax);
     }
 }
 

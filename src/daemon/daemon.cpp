@@ -213,6 +213,7 @@ void Daemon::reload() {
 
 std::string Daemon::reload_configuration() {
     if (config_.file.empty()) {
+        ++reload_failures_[0];
         spdlog::warn("SIGHUP: no configuration file to reload");
         return "no configuration file to reload";
     }
@@ -234,6 +235,7 @@ std::string Daemon::reload_configuration() {
                      classes_.size(), fresh.tracker.known.size());
         return "reloaded " + config_.file;
     } catch (const config::ConfigError& e) {
+        ++reload_failures_[1 + static_cast<std::size_t>(e.kind())];
         spdlog::error("SIGHUP: {} (keeping the running configuration)", e.what());
         return "reload failed, running configuration kept: " + std::string{e.what()};
     }
@@ -411,8 +413,10 @@ void Daemon::tick() {
                 v.name.clear();
                 v.sources.clear();
                 v.labels_revision = 0;
+                v.position_is_antenna = false;
                 return;
             }
+            v.position_is_antenna = t->position_is_antenna;
             // Name and sources are copied only when they changed (each copy reads and writes
             // strings elsewhere in memory, for every vessel every tick otherwise).
             if (v.labels_revision != t->labels_revision) {
@@ -872,6 +876,16 @@ std::string Daemon::metrics_text() const {
         m.family("wake_stream_live_sets_total", "counter",
                  "Live-set snapshots queued for births clients (subscribing, or after lost ticks)");
         m.sample("wake_stream_live_sets_total", static_cast<double>(st.live_sets_sent));
+        m.family("wake_stream_resubscribes_total", "counter",
+                 "Subscribes on connections already subscribed, by outcome (births changes "
+                 "deferred to stream_resubscribe_interval_s)");
+        for (std::size_t o = 0; o < stream::resubscribe_outcome_count; ++o) {
+            m.sample(
+                "wake_stream_resubscribes_total", static_cast<double>(st.resubscribes[o]),
+                std::string{"outcome=\""} +
+                    stream::resubscribe_outcome_name(static_cast<stream::ResubscribeOutcome>(o)) +
+                    "\"");
+        }
         m.family("wake_stream_client_live_sets_total", "counter",
                  "Live-set snapshots queued, per births client");
         for (const stream::ClientStats& c : stream_->client_stats()) {
@@ -922,6 +936,16 @@ std::string Daemon::metrics_text() const {
     m.sample("wake_protobuf_log_suppressed_total", static_cast<double>(pl.suppressed));
     m.family("wake_config_reloads_total", "counter", "SIGHUP reloads");
     m.sample("wake_config_reloads_total", static_cast<double>(reloads_));
+    m.family("wake_config_reload_failures_total", "counter",
+             "SIGHUP reloads that failed, the running configuration kept, by reason");
+    constexpr std::array<const char*, 4> failure_reasons{
+        "no_file", config::kind_name(config::ConfigError::Kind::unreadable),
+        config::kind_name(config::ConfigError::Kind::syntax),
+        config::kind_name(config::ConfigError::Kind::invalid)};
+    for (std::size_t i = 0; i < failure_reasons.size(); ++i) {
+        m.sample("wake_config_reload_failures_total", static_cast<double>(reload_failures_[i]),
+                 std::string{"reason=\""} + failure_reasons[i] + "\"");
+    }
     return m.str();
 }
 

@@ -183,6 +183,9 @@ private:
     Histogram<latency_buckets_s> latency_histogram_;
     std::array<double, tick_phase_count> phase_seconds_{};
     std::uint64_t reloads_ = 0;
+    // Failed reloads by reason: no file to read, then ConfigError::Kind's (unreadable, syntax,
+    // invalid), in that order (wake_config_reload_failures_total).
+    std::array<std::uint64_t, 4> reload_failures_{};
     bool stopping_ = false;
     bool scheduling_set_ = false;
 };

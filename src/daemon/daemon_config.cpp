@@ -37,6 +37,8 @@ DaemonConfig load_daemon_config(const std::string& file) {
     auto stream_max_per_address = static_cast<double>(so.max_clients_per_address);
     double stream_subscribe_timeout_s = static_cast<double>(so.subscribe_timeout.count()) / 1e3;
     double stream_write_stall_timeout_s = static_cast<double>(so.write_stall_timeout.count()) / 1e3;
+    double stream_resubscribe_interval_s =
+        static_cast<double>(so.resubscribe_interval.count()) / 1e3;
     auto stream_max_queued_bytes = static_cast<double>(so.max_queued_bytes);
     auto stream_send_buffer_bytes = static_cast<double>(so.send_buffer_bytes);
     auto metrics_max_connections = static_cast<double>(c.metrics_options.max_connections);
@@ -73,6 +75,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
         .number("stream_max_clients_per_address", stream_max_per_address, 1.0, 10000.0)
         .number("stream_subscribe_timeout_s", stream_subscribe_timeout_s, 0.1, 3600.0)
         .number("stream_write_stall_timeout_s", stream_write_stall_timeout_s, 0.1, 3600.0)
+        .number("stream_resubscribe_interval_s", stream_resubscribe_interval_s, 0.0, 3600.0)
         .number("stream_max_queued_bytes", stream_max_queued_bytes, 0.0, 4294967296.0)
         .number("stream_send_buffer_bytes", stream_send_buffer_bytes, 0.0, 1073741824.0)
         .number("metrics_max_connections", metrics_max_connections, 1.0, 10000.0)
@@ -106,6 +109,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
     so.max_clients_per_address = static_cast<std::size_t>(stream_max_per_address);
     so.subscribe_timeout = ms(stream_subscribe_timeout_s);
     so.write_stall_timeout = ms(stream_write_stall_timeout_s);
+    so.resubscribe_interval = ms(stream_resubscribe_interval_s);
     so.max_queued_bytes = static_cast<std::size_t>(stream_max_queued_bytes);
     so.send_buffer_bytes = static_cast<int>(stream_send_buffer_bytes);
     c.metrics_options.max_connections = static_cast<std::size_t>(metrics_max_connections);
@@ -203,16 +207,16 @@ DaemonConfig load_daemon_config(const std::string& file) {
             if (t == nullptr)
                 throw config::ConfigError(file, e.source().begin.line, path, "expected a table");
             track::KnownVessel k;
-            double mmsi = 0.0;
             TableReader r{*t, file, path};
+            // An MMSI is nine digits (ITU-R M.585); 0 is what AIS sends for "none", never a
+            // vessel's, so it is refused as a value rather than read as "no mmsi given".
             r.text("key", k.key)
-                .number("mmsi", mmsi, 0.0, 999999999.0)
+                .count("mmsi", k.mmsi, 1, 999999999)
                 .text("name", k.name)
                 .number("length_m", k.length_m, 1.0, 500.0)
                 .number("beam_m", k.beam_m, 0.5, 100.0)
                 .text("class", k.vessel_class)
                 .finish();
-            k.mmsi = static_cast<std::uint32_t>(mmsi);
             if (k.key.empty() && k.mmsi == 0 && k.name.empty()) {
                 r.fail("mmsi", "a vessel needs a key, an mmsi or a name");
             }

@@ -87,6 +87,9 @@ void Vessel::observe(const VesselObservation& obs) noexcept {
 }
 
 void Vessel::advance(double dt_s) noexcept {
+    // No heading, no direction to move in: a vessel reported with a speed but neither heading
+    // nor course (AIS "not available") holds where it was reported.
+    if (!has_heading_) return;
     // Heading first, then position along the new heading: the midpoint would be more exact
     // but at 60 Hz and ≤ 10°/s the difference is under a millimetre per tick.
     pose_.heading_rad = wrap_two_pi(pose_.heading_rad + rot_radps_ * dt_s);

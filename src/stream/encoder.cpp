@@ -158,6 +158,7 @@ void encode_fleet_vessel(const SnapshotVessel& v, v1::FleetState_Vessel& w) {
     w.set_age_s(v.age_s);
     w.set_stale(v.stale);
     w.set_emitting(v.emitting);
+    w.set_position_is_antenna(v.position_is_antenna);
     for (const std::string& s : v.sources) w.add_sources(s);
 }
 

@@ -202,6 +202,7 @@ void fill_fleet_vessel(const model::Fleet& fleet, const model::GeoFrame* frame, 
         sv.name.clear();
         sv.sources.clear();
         sv.labels_revision = 0;
+        sv.position_is_antenna = false;
     }
     sv.xyz.clear();
     sv.runs.clear();

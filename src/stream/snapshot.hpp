@@ -81,6 +81,8 @@ struct SnapshotVessel {
     double age_s = 0.0;  ///< since the last observation
     bool stale = false;
     bool emitting = false;  ///< making a wake this tick
+    /// The position is the antenna's: offsets known, no heading or course to apply them with.
+    bool position_is_antenna = false;
     std::vector<std::string> sources;
     /// The annotator's own (VesselAnnotator): which of its copies name and sources hold, so
     /// that it writes them only when they changed. A fill without an annotator sets it to 0.

@@ -61,6 +61,18 @@ bool is_garbage(DisconnectReason r) {
 
 }  // namespace
 
+const char* resubscribe_outcome_name(ResubscribeOutcome o) noexcept {
+    switch (o) {
+        case ResubscribeOutcome::unchanged:
+            return "unchanged";
+        case ResubscribeOutcome::applied:
+            return "applied";
+        case ResubscribeOutcome::deferred:
+            return "deferred";
+    }
+    return "?";
+}
+
 const char* disconnect_reason_name(DisconnectReason r) noexcept {
     switch (r) {
         case DisconnectReason::peer_closed:
@@ -138,6 +150,16 @@ public:
     }
 
     [[nodiscard]] bool births() const noexcept { return births_; }
+    [[nodiscard]] bool has_waiting() const noexcept { return waiting_.has_value(); }
+    /// After a tick: a deferred births subscription whose time has come takes effect, so that
+    /// the next tick's snapshot is filled with its live set.
+    void apply_waiting(Clock::time_point now) {
+        if (closed_ || !waiting_ || !live_set_allowed(now)) return;
+        Subscription sub = std::move(*waiting_);
+        waiting_.reset();
+        apply(std::move(sub), std::move(waiting_key_), now);
+    }
+
     /// A births client that needs a live-set snapshot with its next frame.
     [[nodiscard]] bool needs_live_set() const noexcept {
         return !closed_ && stats_.subscribed && births_ && !synced_ && !writing_;
@@ -299,23 +321,67 @@ private:
             fail(DisconnectReason::bad_subscribe, checked.error);
             return false;
         }
-        Subscription& sub = *checked.subscription;
+        // Parsed and serialized again, equal requests are equal bytes whatever order the
+        // client wrote their fields in.
+        std::string key = s.SerializeAsString();
+        if (!stats_.subscribed) {
+            apply(std::move(*checked.subscription), std::move(key), Clock::now());
+            return true;
+        }
+        // A re-subscription (StreamServerOptions::resubscribe_interval says why it is bounded).
+        const auto outcome = [&](ResubscribeOutcome o) {
+            ++server_->stats_.resubscribes[static_cast<std::size_t>(o)];
+        };
+        if (key == (waiting_ ? waiting_key_ : applied_key_)) {
+            outcome(ResubscribeOutcome::unchanged);
+            return true;
+        }
+        if (key == applied_key_) {  // back to what is in force: the change waiting is dropped
+            waiting_.reset();
+            outcome(ResubscribeOutcome::unchanged);
+            return true;
+        }
+        const Clock::time_point now = Clock::now();
+        if (!checked.subscription->births || live_set_allowed(now)) {
+            waiting_.reset();
+            apply(std::move(*checked.subscription), std::move(key), now);
+            outcome(ResubscribeOutcome::applied);
+            return true;
+        }
+        waiting_ = std::move(checked.subscription);
+        waiting_key_ = std::move(key);
+        outcome(ResubscribeOutcome::deferred);
+        return true;
+    }
+
+    [[nodiscard]] bool live_set_allowed(Clock::time_point now) const noexcept {
+        return !births_applied_at_ ||
+               now - *births_applied_at_ >= server_->options_.resubscribe_interval;
+    }
+
+    void apply(Subscription sub, std::string key, Clock::time_point now) {
         const std::string description = describe(sub);
+        const bool first = !stats_.subscribed;
         filter_ = std::move(sub.filter);
         encoding_ = sub.encoding;
         particles_ = sub.particles;
+        // A rate limit's due time is kept across re-subscriptions, which would otherwise each
+        // let the next tick through whatever the rate: a new subscription starts with the
+        // next tick, a changed one when the interval under way is up (the new rate's after).
+        if (first) have_due_ = false;
         max_rate_hz_ = sub.max_rate_hz;
-        have_due_ = false;  // a new subscription starts with the next tick
         settle_awaiting();  // particles being made for the old one are not sent
         // A births subscription starts from a live set, also when it replaces another: what is
         // queued was encoded for the old one, and the client starts over at the new.
         births_ = sub.births;
         synced_ = false;
+        if (births_) births_applied_at_ = now;
+        applied_key_ = std::move(key);
         stats_.births = births_;
         stats_.subscribed = true;
-        server_->log_peer(LogLevel::info, "client " + std::to_string(stats_.id) + " (" +
-                                              stats_.peer + ") subscribed: " + description);
-        return true;
+        server_->log_peer(LogLevel::info,
+                          "client " + std::to_string(stats_.id) + " (" + stats_.peer + ") " +
+                              (first ? "subscribed: " : "re-subscribed: ") + description);
     }
 
     bool rate_due(double time_s) {
@@ -572,7 +638,12 @@ private:
     bool particles_ = false;
     double max_rate_hz_ = 0.0;
     bool births_ = false;
-    bool synced_ = false;  // births: what is queued builds on everything before it
+    bool synced_ = false;      // births: what is queued builds on everything before it
+    std::string applied_key_;  // the Subscribe in force, serialized
+    // A births re-subscription waiting for resubscribe_interval, and its Subscribe serialized.
+    std::optional<Subscription> waiting_;
+    std::string waiting_key_;
+    std::optional<Clock::time_point> births_applied_at_;  // the last births subscription's
     bool have_due_ = false;
     double next_due_s_ = 0.0;
 
@@ -813,6 +884,11 @@ SnapshotContent StreamServer::publish_fleet(const Snapshot& snap) {
 
 void StreamServer::publish_particles(const Snapshot& snap) {
     for (const auto& s : connections_) s->offer_wakes(snap, encoder_);
+    bool waiting = false;
+    for (const auto& s : connections_) waiting = waiting || s->has_waiting();
+    if (!waiting) return;
+    const Clock::time_point now = Clock::now();
+    for (const auto& s : connections_) s->apply_waiting(now);
 }
 
 void StreamServer::request_frame(FrameRequest request) {

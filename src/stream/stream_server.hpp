@@ -73,6 +73,16 @@ enum class DisconnectReason : std::uint8_t {
 inline constexpr std::size_t disconnect_reason_count = 13;
 [[nodiscard]] const char* disconnect_reason_name(DisconnectReason r) noexcept;
 
+/// What became of a Subscribe on a connection already subscribed.
+enum class ResubscribeOutcome : std::uint8_t {
+    unchanged,  ///< the same as the subscription in force (or the one waiting): nothing done
+    applied,    ///< in force at once
+    deferred,   ///< births: waits until resubscribe_interval has passed since the last one
+                ///< applied (its live set); it replaces any change that was waiting before it
+};
+inline constexpr std::size_t resubscribe_outcome_count = 3;
+[[nodiscard]] const char* resubscribe_outcome_name(ResubscribeOutcome o) noexcept;
+
 struct StreamServerOptions {
     /// Whole ticks waiting per client beyond the one being written. 4 ticks at 60 Hz is 67 ms
     /// of slack: more only delays what a slow client sees.
@@ -106,6 +116,15 @@ struct StreamServerOptions {
     /// closed (write_stalled). 10 s of nothing taken is a dead or stuck reader, not a slow
     /// one: a slow one still finishes a frame and gets the newest next.
     std::chrono::milliseconds write_stall_timeout{10000};
+    /// A births subscription starts from a live set (every live particle of its vessels, many
+    /// ticks' births in one frame), so a client re-subscribing with a change every few
+    /// milliseconds would be sent a live set every tick: fourteen clients at 5 ms once cost 8.3
+    /// times the bytes of subscribing once. A births client's change therefore takes effect at
+    /// most this often; one sooner waits, the latest replacing any before it, and the client
+    /// goes on receiving its subscription in force meanwhile. A Subscribe the same as the one
+    /// in force changes nothing at all. Frames clients' changes cost no more than the frames
+    /// they get, and take effect at once (a rate limit's due time is kept across them).
+    std::chrono::milliseconds resubscribe_interval{1000};
 };
 
 struct ClientStats {
@@ -137,9 +156,14 @@ struct StreamServerStats {
     std::uint64_t accept_errors = 0;
     std::uint64_t log_lines_suppressed = 0;  ///< peer-caused log lines left out (LogLimiter)
     std::array<std::uint64_t, disconnect_reason_count> disconnects{};
+    /// Subscribes after a connection's first, by outcome.
+    std::array<std::uint64_t, resubscribe_outcome_count> resubscribes{};
 
     [[nodiscard]] std::uint64_t disconnects_for(DisconnectReason r) const noexcept {
         return disconnects[static_cast<std::size_t>(r)];
+    }
+    [[nodiscard]] std::uint64_t resubscribes_for(ResubscribeOutcome o) const noexcept {
+        return resubscribes[static_cast<std::size_t>(o)];
     }
 };
 

@@ -216,7 +216,7 @@ void Tracker::apply_static(TrackedVessel& t, const codec::Observation& obs, int 
             size.length_m = length;
             size.beam_m = beam;
             model::WakeVessel* wv = fleet_.find(t.key);
-            if (t.has_position && wv != nullptr) {
+            if (t.has_position && !t.position_is_antenna && wv != nullptr) {
                 // Static data after the last fix (AIS sends type 5 every 6 minutes, positions
                 // far more often, but in any order): the hull centre moves by the change of
                 // the antenna's offsets now, not at the next fix.
@@ -325,6 +325,19 @@ std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const
         m.rate_of_turn_radps = *obs.rot_deg_per_min / 60.0 * model::deg_to_rad;
         mark(t.rot, prio, now_s);
     }
+    // The model's position is the hull centre; AIS reports give where the antenna sits, and
+    // the offsets from there are along and across the hull: without a heading or a course
+    // there is no direction to apply them in, so the antenna's place stands until one is heard.
+    const std::optional<double> psi =
+        m.heading_rad
+            ? m.heading_rad
+            : (vessel.has_heading() ? std::optional{vessel.pose().heading_rad} : std::nullopt);
+    const auto hull_centre = [&](double east_m, double north_m, double heading_rad) {
+        const double fe = std::sin(heading_rad);
+        const double fn = std::cos(heading_rad);
+        m.east_m = east_m - t.antenna_forward_m * fe - t.antenna_starboard_m * fn;
+        m.north_m = north_m - t.antenna_forward_m * fn + t.antenna_starboard_m * fe;
+    };
     if (take_position) {
         t.lat_deg = *obs.lat_deg;
         t.lon_deg = *obs.lon_deg;
@@ -332,14 +345,20 @@ std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const
         t.fix_east_m = fix.east_m;
         t.fix_north_m = fix.north_m;
         mark(t.position, prio, now_s);
-        // The model's position is the hull centre; AIS reports give where the antenna sits.
-        const double psi = m.heading_rad ? *m.heading_rad : vessel.pose().heading_rad;
-        const double fe = std::sin(psi);
-        const double fn = std::cos(psi);
-        m.east_m = fix.east_m - t.antenna_forward_m * fe - t.antenna_starboard_m * fn;
-        m.north_m = fix.north_m - t.antenna_forward_m * fn + t.antenna_starboard_m * fe;
+        if (psi) {
+            hull_centre(fix.east_m, fix.north_m, *psi);
+        } else {
+            m.east_m = fix.east_m;
+            m.north_m = fix.north_m;
+        }
+        t.position_is_antenna = !psi;
         t.beyond_radius = std::hypot(fix.east_m, fix.north_m) > config_.world_radius_m;
         vessel.allow_emission(!t.beyond_radius);
+    } else if (t.position_is_antenna && m.heading_rad) {
+        // The first heading or course after a fix that had none: the hull centre from where
+        // the antenna still stands (a vessel with no heading is not dead-reckoned).
+        hull_centre(vessel.pose().east_m, vessel.pose().north_m, *m.heading_rad);
+        t.position_is_antenna = false;
     }
     vessel.observe(m);
     ++accepted_;

@@ -67,7 +67,9 @@ struct KnownVessel {
 };
 
 struct TrackerConfig {
-    std::size_t max_vessels = 512;
+    /// Twice the fleet the end-to-end benchmark holds (1,000 moving vessels, 124 MiB), so that a
+    /// busy port's AIS picture fits with room; the particle budget bounds what they cost.
+    std::size_t max_vessels = 2048;
     double field_hold_s = 5.0;
     /// Vessels farther from the origin are tracked and streamed but emit nothing.
     double world_radius_m = 100'000.0;
@@ -117,6 +119,10 @@ struct TrackedVessel {
     // GNSS antenna offsets from AIS static data (forward and to starboard of the hull centre).
     double antenna_forward_m = 0.0;
     double antenna_starboard_m = 0.0;
+    /// The model's position is the fix itself, the antenna's place: no heading or course was
+    /// known to turn the offsets above into east and north (an AIS report with both "not
+    /// available"). The hull centre is placed from it as soon as either is heard.
+    bool position_is_antenna = false;
     double length_m = 0.0;
     double beam_m = 0.0;
 };

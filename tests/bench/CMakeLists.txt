@@ -44,7 +44,8 @@ add_executable(wake-bench-fleet fleet_bench.cpp)
 target_link_libraries(wake-bench-fleet PRIVATE wake::stream wake::codec wake_bridge_sim_lib
                       CLI11::CLI11)
 target_include_directories(wake-bench-fleet PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
-target_compile_definitions(wake-bench-fleet PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
+target_compile_definitions(wake-bench-fleet PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(wake-bench-fleet waked)
 wake_target_defaults(wake-bench-fleet)
 

@@ -292,9 +292,23 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 99));
     app.add_flag("--no-clients", no_clients, "no births or full-frame client (the probe stays)");
     app.add_option("--waked", waked, "the waked to run (another build's, to compare)");
+    bool shipped = false;
+    app.add_flag("--shipped-config", shipped,
+                 "config/waked.toml as shipped (its max_vessels) instead of max_vessels just "
+                 "above the fleet");
     CLI11_PARSE(app, argc, argv);
 
-    std::string config = "max_vessels = " + std::to_string(vessels + 16) + "\n";
+    std::string config;
+    if (shipped) {
+        std::ifstream in{std::string{WAKE_SOURCE_DIR} + "/config/waked.toml"};
+        config.assign(std::istreambuf_iterator<char>{in}, {});
+        if (config.empty()) {
+            std::fprintf(stderr, "wake-bench-fleet: cannot read config/waked.toml\n");
+            return 1;
+        }
+    } else {
+        config = "max_vessels = " + std::to_string(vessels + 16) + "\n";
+    }
     config += threads == "auto" ? "threads = \"auto\"\n" : "threads = " + threads + "\n";
     if (budget > 0) config += "particle_budget = " + std::to_string(budget) + "\n";
     if (realtime > 0) config += "realtime_priority = " + std::to_string(realtime) + "\n";
@@ -446,6 +460,18 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::duration<double>(warm_s));  // the wakes grow
 
     const std::string before = wake::testing::http_get(w.metrics_port, "/metrics");
+    // The start: every vessel first heard within the first second (its static report), then
+    // its first position within the next; the warm-up's ticks and evictions.
+    std::printf(
+        "start (the first %.0f s): %.0f ticks, skipped %.0f, overruns %.0f, longest tick "
+        "≤ %.1f ms (histogram bucket), %.0f vessels tracked, %.0f evictions\n",
+        warm_s, wake::testing::metric(before, "wake_tick_duration_seconds_count"),
+        wake::testing::metric(before, "wake_ticks_skipped_total"),
+        wake::testing::metric(before, "wake_tick_overruns_total"),
+        1e3 * bucket_quantile(tick_histogram(before), 1.0),
+        wake::testing::metric(before, "wake_vessels "),
+        wake::testing::metric(before, "wake_vessel_evictions_total"));
+    std::fflush(stdout);
     const auto births_before = births_counts.frames.load();
     const auto frames_before = frames_counts.frames.load();
     const auto births_bytes_before = births_counts.bytes.load();
@@ -600,6 +626,9 @@ int main(int argc, char** argv) {
     const auto verdict = [](bool met) { return met ? "met" : "NOT met"; };
     const double rss_limit = budget_mib + 256.0;
     std::printf("\ntargets:\n");
+    const double start_skipped = wake::testing::metric(before, "wake_ticks_skipped_total");
+    std::printf("  zero skipped ticks at the start       %6.0f          %s\n", start_skipped,
+                verdict(start_skipped == 0.0));
     std::printf("  zero skipped ticks                    %6.0f          %s\n", skipped,
                 verdict(skipped == 0.0));
     std::printf("  tick p99 <= 8 ms                      %6.1f ms       %s\n", 1e3 * p99_bound,

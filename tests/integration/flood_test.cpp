@@ -80,6 +80,9 @@ std::string metrics_when(std::uint16_t port, Pred pred, std::chrono::millisecond
     return body;
 }
 
+/// max_vessels as config/waked.toml and TrackerConfig set it: these tests run on the defaults.
+constexpr std::size_t default_max_vessels = 2048;
+
 TEST(WakedFlood, TheFleetFillsDuringAFloodAndALateShipIsTracked) {
     // Each newcomer past max_vessels costs the model a vessel (about a millisecond on the
     // development machine), so a deep queue of them takes seconds to clear once the flood
@@ -87,7 +90,7 @@ TEST(WakedFlood, TheFleetFillsDuringAFloodAndALateShipIsTracked) {
     wake::testing::WakedProcess w =
         wake::testing::start_waked(waked_bin, "source_queue_limit = 2048\n");
     ASSERT_NE(w.stream_port, 0) << "no readiness line";
-    constexpr std::size_t max_vessels = 512;  // the default
+    constexpr std::size_t max_vessels = default_max_vessels;
     constexpr std::size_t mmsis = 20'000;
 
     const auto t0 = Clock::now();
@@ -174,9 +177,10 @@ TEST(WakedFlood, StopsPromptlyOnASignalInTheMiddleOfAFlood) {
         Flood flood{w.source_port, 20'000};
         // In the thick of it: the fleet full and the queue busy.
         const std::string body = metrics_when(
-            w.metrics_port, [](const std::string& b) { return metric(b, "wake_vessels ") >= 512; },
+            w.metrics_port,
+            [](const std::string& b) { return metric(b, "wake_vessels ") >= default_max_vessels; },
             10s);
-        ASSERT_GE(metric(body, "wake_vessels "), 512.0) << body;
+        ASSERT_GE(metric(body, "wake_vessels "), static_cast<double>(default_max_vessels)) << body;
         const auto t0 = Clock::now();
         w.proc->signal(c.signo);
         const auto status = w.proc->wait_exit(5s);

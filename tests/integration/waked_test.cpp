@@ -230,6 +230,59 @@ TEST(Waked, SighupReloadsAndKeepsClients) {
     EXPECT_EQ(metric(body, "wake_stream_clients"), 1.0);
 }
 
+TEST(Waked, FailedSighupReloadsAreCountedByReasonAndKeepTheRunningConfiguration) {
+    Waked w = start_waked();
+    ASSERT_NE(w.metrics_port, 0);
+    const auto cfg = w.dir / "waked.toml";
+    const auto failures = [&](const std::string& body, const std::string& reason) {
+        return metric(body, "wake_config_reload_failures_total{reason=\"" + reason + "\"}");
+    };
+    // Each SIGHUP below is waited for through the metric it must move: the next one is only
+    // sent when the daemon has answered the last.
+    const auto reload = [&](const std::string& reason, double expected) {
+        w.proc->signal(SIGHUP);
+        std::string body;
+        const auto deadline = std::chrono::steady_clock::now() + 5s;
+        while (std::chrono::steady_clock::now() < deadline) {
+            body = http_get(w.metrics_port, "/metrics");
+            if (reason.empty() ? metric(body, "wake_config_reloads_total") >= expected
+                               : failures(body, reason) >= expected) {
+                break;
+            }
+        }
+        return body;
+    };
+    struct Case {
+        const char* legend;
+        const char* reason;
+        std::string text;  // the file's new contents; empty: the file removed
+    };
+    const Case cases[] = {
+        {"a value out of range", "invalid", "tick_hz = 0\n"},
+        {"not TOML", "syntax", "tick_hz = = 60\n"},
+        {"the file gone", "unreadable", ""},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        if (c.text.empty()) {
+            std::filesystem::remove(cfg);
+        } else {
+            std::ofstream{cfg} << c.text;
+        }
+        const std::string body = reload(c.reason, 1.0);
+        EXPECT_EQ(failures(body, c.reason), 1.0) << body;
+        EXPECT_EQ(metric(body, "wake_config_reloads_total"), 0.0) << body;
+        EXPECT_TRUE(w.proc->running());
+    }
+    std::ofstream{cfg} << "tick_hz = 60\n";
+    const std::string body = reload("", 1.0);
+    EXPECT_EQ(metric(body, "wake_config_reloads_total"), 1.0) << body;
+    for (const char* reason : {"invalid", "syntax", "unreadable"}) {
+        EXPECT_EQ(failures(body, reason), 1.0) << reason << "\n" << body;
+    }
+    EXPECT_EQ(failures(body, "no_file"), 0.0) << body;
+}
+
 TEST(Waked, TracksTheBridgeSimulatorsFleetWithinAMetreAndDrawsWakesBehindIt) {
     // The simulator sends its 100 datagrams at once (--speedup 0): more than the kernel's
     // default receive queue holds on loopback (about 46) if waked is slow to read, as a debug
@@ -551,6 +604,41 @@ TEST(Waked, ConfigErrorsExitTwoBeforeAnySocketOpens) {
     std::string text{std::istreambuf_iterator<char>{err}, {}};
     EXPECT_EQ(text,
               (dir / "bad.toml").string() + ":2: max_vessels: value -3 outside [1, 100000]\n");
+    fs::remove_all(dir);
+}
+
+// Refusals say what is wrong in the file's own terms: an MMSI of 0 is refused as a value (AIS's
+// "none", never a vessel's), and numbers print as they were written, with the real bounds.
+TEST(Waked, ConfigRefusalsPrintTheValueAndTheBoundsAsWritten) {
+    const fs::path dir = fs::temp_directory_path() / ("waked-msg-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    struct Case {
+        const char* legend;
+        const char* text;
+        const char* error;
+    };
+    const Case cases[] = {
+        {"mmsi 0", "[[vessel]]\nmmsi = 0\nlength_m = 20\n",
+         ":2: vessel[0].mmsi: value 0 outside [1, 999999999]\n"},
+        {"ten digits", "[[vessel]]\nmmsi = 1000000000\nlength_m = 20\n",
+         ":2: vessel[0].mmsi: value 1000000000 outside [1, 999999999]\n"},
+        {"not an integer", "[[vessel]]\nmmsi = 2.5e8\n",
+         ":2: vessel[0].mmsi: expected an integer\n"},
+        {"nothing to know it by", "tick_hz = 60\n[[vessel]]\nlength_m = 20\n",
+         ":2: vessel[0].mmsi: a vessel needs a key, an mmsi or a name\n"},
+        {"a large whole number", "world_radius_km = 30000000\n",
+         ":1: world_radius_km: value 30000000 outside [1, 20000]\n"},
+        {"a fraction", "log_interval_s = 0.0625\n",
+         ":1: log_interval_s: value 0.0625 outside [0.1, 3600]\n"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        const wake::testing::ConfigRun r =
+            wake::testing::run_waked_on_config(waked_bin, dir, c.text);
+        ASSERT_TRUE(r.status.has_value());
+        EXPECT_EQ(WEXITSTATUS(*r.status), 2);
+        EXPECT_EQ(r.stderr_text, (dir / "bad.toml").string() + c.error);
+    }
     fs::remove_all(dir);
 }
 

@@ -71,7 +71,8 @@ std::string json_line(const v1::FleetState& fleet, const v1::ParticleFrame& part
                     {"length_m", v.length_m()},
                     {"beam_m", v.beam_m()},
                     {"stale", v.stale()},
-                    {"emitting", v.emitting()}};
+                    {"emitting", v.emitting()},
+                    {"position_is_antenna", v.position_is_antenna()}};
         if (const auto* vp = find_particles(particles, v.key())) {
             std::array<std::uint64_t, 3> n{};
             for (const auto& run : vp->runs()) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -457,6 +458,112 @@ TEST(StreamBirths, AStalledBirthsClientLosesWholeTicksThenStartsAgainFromALiveSe
     }
     EXPECT_TRUE(pairer.live_set().in_step());
     EXPECT_EQ(st.out_of_step, 0U);
+}
+
+// A births client that re-subscribes over and over (the same Subscribe, or two in turn) costs
+// the server one live set per resubscribe_interval, not one per Subscribe: it goes on getting
+// the subscription in force, in step, and a change waits for its turn.
+TEST(StreamBirths, ReSubscribingCostsALiveSetAtMostOncePerInterval) {
+    const std::vector<model::VesselClass> classes = quick_classes();
+    model::Fleet fleet{classes, 9};
+    StreamServerOptions options;
+    options.resubscribe_interval = std::chrono::hours{1};  // nothing deferred comes due here
+    Server s{options};
+    const v1::Subscribe every = births_subscription(v1::ENCODING_INT16);
+    v1::Subscribe only_a = every;
+    only_a.add_vessel_keys("a");
+    auto c = s.subscribed(every);
+    client::FramePairer pairer;
+    Snapshot snap;
+    int k = 0;
+    const auto tick = [&] {
+        script(fleet, k++);
+        fleet.tick();
+        fill_snapshot(fleet, nullptr, snap, s.server.content_needed());
+        s.server.publish(snap);
+    };
+    const auto resubscribes = [&] {
+        std::uint64_t n = 0;
+        for (const std::uint64_t r : s.server.stats().resubscribes) n += r;
+        return n;
+    };
+    for (int i = 0; i < 10; ++i) {
+        tick();
+        ASSERT_TRUE(read_frame(*c, pairer, fleet.tick_count()));
+    }
+    // Three Subscribes a tick, as a client sending one every 5 ms at 60 Hz: the same one, then
+    // a change, then the one in force again.
+    for (int i = 0; i < 40; ++i) {
+        for (const v1::Subscribe* sub :
+             std::array<const v1::Subscribe*, 3>{&every, &only_a, &every}) {
+            const std::uint64_t before = resubscribes();
+            ASSERT_FALSE(c->subscribe(*sub, timeout));
+            ASSERT_TRUE(testing::run_until(s.io, [&] { return resubscribes() > before; }));
+        }
+        tick();
+        ASSERT_TRUE(read_frame(*c, pairer, fleet.tick_count()));
+        ASSERT_TRUE(same_frame(pairer.particles(), truth(fleet), 0.051F)) << "tick " << k;
+    }
+    const StreamServerStats st = s.server.stats();
+    EXPECT_EQ(st.resubscribes_for(ResubscribeOutcome::unchanged), 80U);
+    EXPECT_EQ(st.resubscribes_for(ResubscribeOutcome::deferred), 40U);
+    EXPECT_EQ(st.resubscribes_for(ResubscribeOutcome::applied), 0U);
+    EXPECT_EQ(st.live_sets_sent, 1U) << "only the first subscription's";
+    EXPECT_EQ(pairer.live_set().stats().resyncs, 1U);
+    EXPECT_EQ(pairer.live_set().stats().out_of_step, 0U);
+    // A change left waiting stays waiting within the interval: the client still gets every
+    // vessel.
+    ASSERT_FALSE(c->subscribe(only_a, timeout));
+    ASSERT_TRUE(testing::run_until(s.io, [&] { return resubscribes() == 121U; }));
+    tick();
+    ASSERT_TRUE(read_frame(*c, pairer, fleet.tick_count()));
+    EXPECT_EQ(pairer.particles().vessels_size(), truth(fleet).vessels_size());
+    EXPECT_GT(truth(fleet).vessels_size(), 1);
+}
+
+TEST(StreamBirths, AChangeLeftWaitingTakesEffectWhenItsIntervalIsUp) {
+    const std::vector<model::VesselClass> classes = quick_classes();
+    model::Fleet fleet{classes, 9};
+    StreamServerOptions options;
+    options.resubscribe_interval = std::chrono::milliseconds{200};
+    Server s{options};
+    v1::Subscribe only_a = births_subscription(v1::ENCODING_INT16);
+    only_a.add_vessel_keys("a");
+    auto c = s.subscribed(births_subscription(v1::ENCODING_INT16));
+    const auto subscribed_at = std::chrono::steady_clock::now();
+    client::FramePairer pairer;
+    Snapshot snap;
+    int k = 0;
+    const auto tick = [&] {
+        script(fleet, k++);
+        fleet.tick();
+        fill_snapshot(fleet, nullptr, snap, s.server.content_needed());
+        s.server.publish(snap);
+    };
+    tick();
+    ASSERT_TRUE(read_frame(*c, pairer, fleet.tick_count()));
+    ASSERT_FALSE(c->subscribe(only_a, timeout));
+    ASSERT_TRUE(testing::run_until(s.io, [&] {
+        return s.server.stats().resubscribes_for(ResubscribeOutcome::deferred) == 1U;
+    }));
+    // Ticks go on until the change is in force: the vessels the frames carry say which.
+    bool switched = false;
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!switched && std::chrono::steady_clock::now() < deadline) {
+        tick();
+        ASSERT_TRUE(read_frame(*c, pairer, fleet.tick_count()));
+        switched = pairer.particles().vessels_size() == 1;
+        if (!switched) {
+            EXPECT_GT(pairer.particles().vessels_size(), 1);
+        }
+    }
+    ASSERT_TRUE(switched);
+    EXPECT_GE(std::chrono::steady_clock::now() - subscribed_at, options.resubscribe_interval)
+        << "the change came before its interval was up";
+    EXPECT_EQ(pairer.particles().vessels(0).key(), "a");
+    EXPECT_EQ(s.server.stats().live_sets_sent, 2U);
+    EXPECT_EQ(pairer.live_set().stats().resyncs, 2U);
+    EXPECT_EQ(pairer.live_set().stats().out_of_step, 0U);
 }
 
 TEST(StreamBirths, TheByteBudgetBoundsWhatEachClientHasQueued) {

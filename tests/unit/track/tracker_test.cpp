@@ -220,6 +220,101 @@ TEST(Tracker, StaticDataAfterTheFixMovesTheHullCentreAtOnce) {
     EXPECT_GT(g.lat_deg, 51.95) << "the hull centre's lat/lon, 50 m north of the antenna";
 }
 
+// An AIS vessel whose static data puts the antenna 19 m from the bow and 5 m from starboard
+// of a 20 m × 18 m hull (9 m aft of the centre and 4 m to starboard of it: 9.8 m off), but
+// whose reports say
+// heading and course "not available": there is no direction to apply the offset in, so the
+// reported place stands (position_is_antenna) until a heading or course is heard, in whatever
+// order the three messages come.
+TEST(TrackerAntenna, NoHeadingNoCourseKeepsTheReportedPositionUntilOneIsHeard) {
+    Observation st = ais(244000002);
+    st.to_bow_m = 19.0;
+    st.to_stern_m = 1.0;
+    st.to_port_m = 13.0;
+    st.to_starboard_m = 5.0;
+    Observation pos = ais(244000002);
+    pos.lat_deg = 51.95;
+    pos.lon_deg = 4.05;  // the origin
+    pos.sog_kn = 6.0;    // moving, but which way?
+    Observation heading = ais(244000002);
+    heading.heading_true_deg = 90.0;  // east: the centre is 9 m east and 4 m north of it
+    Observation course = ais(244000002);
+    course.cog_true_deg = 90.0;
+    struct Case {
+        const char* legend;
+        std::vector<const Observation*> order;
+        bool heard_direction;  // the last one gave a heading or course
+    };
+    const Case cases[] = {
+        {"static, fix", {&st, &pos}, false},
+        {"fix, static", {&pos, &st}, false},
+        {"static, fix, heading", {&st, &pos, &heading}, true},
+        {"fix, static, heading", {&pos, &st, &heading}, true},
+        {"fix, heading, static", {&pos, &heading, &st}, true},
+        {"heading, fix, static", {&heading, &pos, &st}, true},
+        {"static, heading, fix", {&st, &heading, &pos}, true},
+        {"static, fix, course", {&st, &pos, &course}, true},
+        {"fix, static, course", {&pos, &st, &course}, true},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        Rig r;
+        double t = 0.0;
+        for (const Observation* o : c.order) {
+            ASSERT_FALSE(r.tracker.ingest(*o, r.gps, t).has_value());
+            r.fleet.tick();
+            t = r.fleet.time_s();
+        }
+        // Many ticks later: a vessel with no direction is not dead-reckoned either.
+        for (int k = 0; k < 60; ++k) r.fleet.tick();
+        const TrackedVessel& tv = *r.tracker.find("244000002");
+        const model::Vessel& v = r.fleet.find("244000002")->vessel();
+        EXPECT_EQ(tv.position_is_antenna, !c.heard_direction);
+        if (!c.heard_direction) {
+            EXPECT_FALSE(v.has_heading());
+            EXPECT_NEAR(v.pose().east_m, 0.0, 1e-9);
+            EXPECT_NEAR(v.pose().north_m, 0.0, 1e-9);
+            const GeoPose g = r.tracker.geodetic(tv, v.pose());
+            EXPECT_DOUBLE_EQ(g.lat_deg, 51.95) << "streamed where it reported";
+            EXPECT_DOUBLE_EQ(g.lon_deg, 4.05);
+        } else {
+            // Heading east at 6 kn for the ticks since the direction was heard, from 9 m east
+            // and 4 m north of the antenna.
+            EXPECT_NEAR(v.pose().north_m, 4.0, 1e-6);
+            EXPECT_GT(v.pose().east_m, 9.0);
+            EXPECT_LT(v.pose().east_m, 9.0 + 6.0 * model::knot_mps * r.fleet.time_s());
+        }
+    }
+}
+
+TEST(TrackerAntenna, TheOffsetIsAppliedExactlyOnceWhenTheCourseComesAfter) {
+    Rig r;
+    Observation st = ais(244000003);
+    st.to_bow_m = 19.0;
+    st.to_stern_m = 1.0;
+    st.to_port_m = 13.0;
+    st.to_starboard_m = 5.0;
+    Observation pos = ais(244000003);
+    pos.lat_deg = 51.95;
+    pos.lon_deg = 4.05;
+    r.tracker.ingest(pos, r.gps, 0.0);
+    r.tracker.ingest(st, r.gps, 0.1);
+    Observation course = ais(244000003);
+    course.cog_true_deg = 0.0;  // north: the centre 9 m north and 4 m west of the antenna
+    r.tracker.ingest(course, r.gps, 0.2);
+    r.tracker.ingest(course, r.gps, 0.3);  // again: nothing moves twice
+    const model::Vessel& v = r.fleet.find("244000003")->vessel();
+    EXPECT_NEAR(v.pose().north_m, 9.0, 1e-9);
+    EXPECT_NEAR(v.pose().east_m, -4.0, 1e-9);
+    // The next fix, with its course, places the centre from the new antenna position.
+    pos.lat_deg = 51.95 + 100.0 / 111250.0;
+    pos.cog_true_deg = 0.0;
+    r.tracker.ingest(pos, r.gps, 0.4);
+    EXPECT_FALSE(r.tracker.find("244000003")->position_is_antenna);
+    EXPECT_NEAR(v.pose().east_m, -4.0, 1e-3);
+    EXPECT_NEAR(v.pose().north_m, 109.0, 0.5);
+}
+
 TEST(Tracker, KnownVesselTableGivesSizeAndClass) {
     Rig r;
     TrackerConfig cfg;
