@@ -298,24 +298,28 @@ int main(int argc, char** argv) {
                  "above the fleet");
     CLI11_PARSE(app, argc, argv);
 
-    std::string config;
+    // The shipped file as it is (its keys may not be set twice, so --threads, --budget,
+    // --births-budget and --realtime do not apply), with the bench's origin.
+    std::string shipped_text;
     if (shipped) {
         std::ifstream in{std::string{WAKE_SOURCE_DIR} + "/config/waked.toml"};
-        config.assign(std::istreambuf_iterator<char>{in}, {});
-        if (config.empty()) {
+        shipped_text.assign(std::istreambuf_iterator<char>{in}, {});
+        if (shipped_text.empty()) {
             std::fprintf(stderr, "wake-bench-fleet: cannot read config/waked.toml\n");
             return 1;
         }
-    } else {
-        config = "max_vessels = " + std::to_string(vessels + 16) + "\n";
     }
+    std::string config = "max_vessels = " + std::to_string(vessels + 16) + "\n";
     config += threads == "auto" ? "threads = \"auto\"\n" : "threads = " + threads + "\n";
     if (budget > 0) config += "particle_budget = " + std::to_string(budget) + "\n";
     if (realtime > 0) config += "realtime_priority = " + std::to_string(realtime) + "\n";
     if (births_budget > 0.0) {
         config += "births_budget_per_s = " + std::to_string(births_budget) + "\n";
     }
-    wake::testing::WakedProcess w = wake::testing::start_waked(waked, config);
+    wake::testing::WakedProcess w =
+        shipped ? wake::testing::start_waked_with_config(
+                      waked, shipped_text + "\n[origin]\nlat = 51.95\nlon = 4.05\n")
+                : wake::testing::start_waked(waked, config);
     if (w.stream_port == 0) {
         w.keep_dir = true;
         std::fprintf(stderr, "wake-bench-fleet: waked gave no readiness line (%s)\n",
