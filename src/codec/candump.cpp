@@ -68,13 +68,25 @@ bool set_id(std::string_view text, n2k::CanFrame& f) noexcept {
     return false;
 }
 
-/// `(seconds.micros)`.
-std::optional<double> stamp(std::string_view w) noexcept {
-    if (w.size() < 3 || w.front() != '(' || w.back() != ')') return std::nullopt;
+/// `(seconds.micros)`: digits, then a dot and digits, as candump prints a struct timeval
+/// (`(%010lu.%06lu)`, lib.c) and canplayer reads it back (`(%llu.%llu)`); no sign, exponent,
+/// `inf` or `nan`, which from_chars would take. Beyond max_stamp_s it is out_of_range.
+Result<double> stamp(std::string_view w) noexcept {
+    if (w.size() < 3 || w.front() != '(' || w.back() != ')') return Error::bad_frame;
     w = w.substr(1, w.size() - 2);
+    const std::size_t dot = w.find('.');
+    const std::string_view whole = w.substr(0, dot);
+    const std::string_view fraction = dot == std::string_view::npos ? "0" : w.substr(dot + 1);
+    const auto digits = [](std::string_view d) {
+        return !d.empty() &&
+               std::all_of(d.begin(), d.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (!digits(whole) || !digits(fraction)) return Error::bad_frame;
     double t = 0.0;
     const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), t);
-    if (ec != std::errc{} || end != w.data() + w.size() || t < 0.0) return std::nullopt;
+    if (ec == std::errc::result_out_of_range) return Error::out_of_range;
+    if (ec != std::errc{} || end != w.data() + w.size()) return Error::bad_frame;
+    if (t >= max_stamp_s) return Error::out_of_range;
     return t;
 }
 
@@ -146,6 +158,7 @@ bool spaced(std::string_view rest, n2k::CanFrame& f) noexcept {
 }  // namespace
 
 Result<std::optional<Line>> parse_line(std::string_view text) {
+    if (text.size() > max_line_bytes) return Error::too_long;
     text = trim(text);
     if (text.empty() || text.front() == '#' || text.substr(0, 11) == "interface =") {
         return std::optional<Line>{};
@@ -162,8 +175,9 @@ Result<std::optional<Line>> parse_line(std::string_view text) {
     }
     std::string_view w = word(rest);
     if (w.front() == '(') {
-        line.time_s = stamp(w);
-        if (!line.time_s) return Error::bad_frame;
+        const Result<double> t = stamp(w);
+        if (!t) return t.error();
+        line.time_s = *t;
         w = word(rest);
     }
     if (w.empty()) return Error::bad_frame;

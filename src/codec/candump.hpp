@@ -12,6 +12,7 @@
 // lines, `#` comments and the `interface = …` header of the old form are skipped. Pure.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,8 +29,21 @@ struct Line {
     n2k::CanFrame frame;
 };
 
+/// The latest stamp a line may carry: 2^32 s, 2106-02-07, where unsigned 32-bit Unix time
+/// ends. candump stamps a frame with the kernel's receive time, seconds since 1970 (`-t a`, what
+/// `-l` writes) or since its first frame or the frame before (`-t z`, `-t d`): never later than
+/// the day it ran. A double still holds such a stamp to its microsecond (its spacing there is
+/// 0.95 µs). A later one, `(10000000000.0)` say, is out_of_range.
+inline constexpr double max_stamp_s = 4294967296.0;
+
+/// The longest line read: 1,024 bytes, three times the longest candump writes (a CAN FD frame
+/// of 64 bytes in the screen form with `-t a -a`: its stamp, interface and id, 192 characters
+/// of bytes and 66 of ASCII, about 310). A longer line is too_long, before anything is parsed.
+inline constexpr std::size_t max_line_bytes = 1024;
+
 /// One line (no line terminator needed): a frame, an empty optional for a line with nothing
-/// to read (blank, comment, header), or bad_frame.
+/// to read (blank, comment, header), or why not: too_long, out_of_range (a stamp beyond
+/// max_stamp_s), bad_frame (anything else, a stamp that is not `(seconds.micros)` included).
 [[nodiscard]] Result<std::optional<Line>> parse_line(std::string_view line);
 
 /// The line `candump -l` would write for `frame` (canplayer reads it back).

@@ -13,6 +13,7 @@
 #include "config/config_error.hpp"
 #include "daemon/protobuf_log.hpp"
 #include "daemon/service_notify.hpp"
+#include "ingest/log_pacer.hpp"
 #include "stream/births_encoder.hpp"
 #include "stream/encoder.hpp"
 #include "stream/stream_uri.hpp"
@@ -70,6 +71,7 @@ Daemon::Daemon(asio::io_context& io, DaemonConfig config)
     }
     rejects_logged_.assign(sources_.size(), 0);
     not_decoded_logged_.assign(sources_.size(), 0);
+    clock_jumps_logged_.assign(sources_.size(), 0);
     queue_drops_logged_.assign(sources_.size(), 0);
 }
 
@@ -558,6 +560,19 @@ void Daemon::log_summaries() {
         rejects_logged_[i] = rejected;
         not_decoded_logged_[i] = not_decoded(s);
     }
+    // A log whose stamps jumped (ingest/log_pacer.hpp) plays on as if no time had passed: its
+    // timing is not the recording's there, which is worth a warning, once per summary.
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        const auto c = sources_[i]->stats().log_clock;
+        if (!c || c->jumps_forward + c->jumps_backward == clock_jumps_logged_[i]) continue;
+        const std::uint64_t jumps = c->jumps_forward + c->jumps_backward;
+        spdlog::warn(
+            "{}: {} log clock jump{} since start ({} new; forward={}, backward={}): stamps more "
+            "than {:.0f} s from the one before, played as if no time had passed",
+            source_info_[i].name, jumps, jumps == 1 ? "" : "s", jumps - clock_jumps_logged_[i],
+            c->jumps_forward, c->jumps_backward, ingest::LogTimeline::max_jump_s);
+        clock_jumps_logged_[i] = jumps;
+    }
     // Likewise for observations the tick could not take in time.
     for (std::size_t i = 0; i < queues_.size(); ++i) {
         const std::uint64_t dropped = queues_[i]->drops();
@@ -701,6 +716,19 @@ std::string Daemon::metrics_text() const {
                      static_cast<double>(stats[i].modbus->exceptions[c]),
                      label[i] + ",code=\"" + std::to_string(c) + "\"");
         }
+    }
+    // Logs only (candump:, file:).
+    m.family("wake_log_clock_jumps_total", "counter",
+             "A log's stamps more than an hour from the one before, per log source and "
+             "direction (forward, backward): played as if no time had passed");
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        if (!stats[i].log_clock) continue;
+        m.sample("wake_log_clock_jumps_total",
+                 static_cast<double>(stats[i].log_clock->jumps_forward),
+                 label[i] + ",direction=\"forward\"");
+        m.sample("wake_log_clock_jumps_total",
+                 static_cast<double>(stats[i].log_clock->jumps_backward),
+                 label[i] + ",direction=\"backward\"");
     }
     m.family("wake_ais_reassembly_drops_total", "counter",
              "Multi-sentence AIS messages dropped unfinished, per source and reason");

@@ -146,6 +146,7 @@ private:
     std::vector<track::SourceInfo> source_info_;
     std::vector<std::uint64_t> rejects_logged_;      // per source, at the last summary
     std::vector<std::uint64_t> not_decoded_logged_;  // of those, not decoded here
+    std::vector<std::uint64_t> clock_jumps_logged_;  // a log's, per source
     std::vector<std::pair<ingest::SourceState, std::string>> states_logged_;  // likewise
     std::vector<std::uint64_t> queue_drops_logged_;  // per source, at the last summary
     // The simulation time for the receive threads' clocks (AIS reassembly timeouts), stored

@@ -134,7 +134,9 @@ LogSource::LogSource(std::string uri, asio::any_io_executor executor, Observatio
       pacer_(play_.rate && play_.speed ? std::optional<double>{1.0} : play_.speed),
       timer_(executor),
       sink_(std::move(sink)),
-      clock_(std::move(clock)) {}
+      clock_(std::move(clock)) {
+    counters_.set_log_clock_jumps(0, 0);  // the family lists every log from the start
+}
 
 LogSource::~LogSource() {
     stop();
@@ -188,12 +190,18 @@ LogSource::Read LogSource::read_line() {
 void LogSource::rewind() {
     in_.clear();
     in_.seekg(0);
-    // The log's clock (advance_to) goes on from the end of this play.
-    clock_offset_s_ = clock_last_;
-    clock_first_.reset();
+    // The log's clock goes on from the end of this play.
     pacer_.restart();
     day_.reset();
     lines_this_play_ = 0;
+}
+
+double LogSource::place(double stamp_s) {
+    const double at = pacer_.place(stamp_s);
+    const LogTimeline& t = pacer_.timeline();
+    counters_.set_log_clock_jumps(t.jumps(LogTimeline::Direction::forward),
+                                  t.jumps(LogTimeline::Direction::backward));
+    return at;
 }
 
 bool LogSource::prepare() {
@@ -208,7 +216,8 @@ bool LogSource::prepare() {
         if (l.time_s) last_stamp_ = *l.time_s;
         auto r = n2k_.decode_frame(l.frame, last_stamp_);
         if (own_key_by_address_ && r && *r) key_own_ship_by_address(**r);
-        pending_.emplace(Pending{l.time_s, std::move(r), line_.size()});
+        const std::optional<double> at = l.time_s ? std::optional{place(*l.time_s)} : std::nullopt;
+        pending_.emplace(Pending{at, std::move(r), line_.size()});
         return true;
     }
     const std::string_view line = codec::nmea::without_log_suffix(line_);
@@ -222,8 +231,12 @@ bool LogSource::prepare() {
     } else if (r && *r && (*r)->utc_time_s_of_day) {
         stamp = day_.unwrap(*(*r)->utc_time_s_of_day);
     }
-    if (stamp) last_stamp_ = *stamp;
-    pending_.emplace(Pending{stamp, std::move(r), line_.size()});
+    std::optional<double> at;
+    if (stamp) {
+        last_stamp_ = *stamp;
+        at = place(*stamp);
+    }
+    pending_.emplace(Pending{at, std::move(r), line_.size()});
     return true;
 }
 
@@ -267,10 +280,7 @@ bool LogSource::load_next() {
             continue;
         }
         if (r == Read::too_long) {
-            pending_.emplace(Pending{std::nullopt,
-                                     play_.format == LogFormat::candump ? codec::Error::bad_frame
-                                                                        : codec::Error::too_long,
-                                     max_line_bytes});
+            pending_.emplace(Pending{std::nullopt, codec::Error::too_long, max_line_bytes});
         } else {
             (void)prepare();  // a line with nothing on it leaves pending_ empty
         }
@@ -285,9 +295,9 @@ void LogSource::step() {
     constexpr int max_per_turn = 256;
     for (int n = 0; n < max_per_turn; ++n) {
         if (!load_next()) return;
-        if (pending_->stamp && pacer_.paced()) {
+        if (pending_->at_s && pacer_.paced()) {
             const auto now = std::chrono::steady_clock::now();
-            const auto due = pacer_.due(*pending_->stamp, now);
+            const auto due = pacer_.due_at(*pending_->at_s, now);
             if (due > now) {
                 timer_.expires_at(due);
                 timer_.async_wait([this](const std::error_code& ec) {
@@ -305,14 +315,8 @@ bool LogSource::advance_to(double log_s) {
     if (state_ != SourceState::live) return false;
     for (;;) {
         if (!load_next()) return false;
-        if (pending_->stamp) {
-            // The log's clock from its first stamp, each play continuing where the last ended.
-            const double t = *pending_->stamp;
-            if (!clock_first_) clock_first_ = t;
-            const double at = clock_offset_s_ + std::max(0.0, t - *clock_first_);
-            clock_last_ = std::max(clock_last_, at);
-            if (at > log_s) return true;
-        }
+        // The log's clock from its first stamp, each play continuing where the last ended.
+        if (pending_->at_s && *pending_->at_s > log_s) return true;
         deliver();
     }
 }

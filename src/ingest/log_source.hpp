@@ -14,8 +14,9 @@
 // `speed` divides the log's timing (default 1; `max`: no waiting); `loop=N` plays the file N
 // times (default 1, `i` without end), as canplayer's -l. At the end of the file the source
 // stops, state `stopped` with "end of file (N plays)" as its reason, and the daemon goes on.
-// Lines longer than 1,024 bytes are rejected whole (bad_frame, or too_long for NMEA) without
-// being held.
+// Lines longer than 1,024 bytes are rejected whole (too_long) without being held. A stamp
+// that jumps more than an hour from the one before, forward or back, is counted and played as
+// if no time had passed (LogTimeline, log_pacer.hpp), paced or under the daemon's log clock.
 //
 // Runs on the thread of the executor it is given, as UdpSource does: name(), bound_uri(),
 // state(), state_reason() and stats() may be called from any thread.
@@ -80,16 +81,17 @@ public:
     [[nodiscard]] bool steppable() const noexcept override { return true; }
     /// Stepped: delivers, on the caller's thread, every line up to `log_s` seconds of the log's
     /// own clock (from its first stamp; a later play goes on from the end of the one before;
-    /// unstamped lines go with the line before). False once the log has ended.
+    /// unstamped lines go with the line before; a jump costs no time, see LogTimeline). False
+    /// once the log has ended.
     bool advance_to(double log_s) override;
 
 private:
     enum class Read : std::uint8_t { line, too_long, end };
     static constexpr std::size_t max_line_bytes = 1024;
-    /// One line's outcomes, decoded, with when the log says it came (seconds of the log's own
-    /// clock), waiting for that time.
+    /// One line's outcomes, decoded, with when the log says it came (its place on the log's
+    /// own clock, LogTimeline), waiting for that time.
     struct Pending {
-        std::optional<double> stamp;  ///< none: at once
+        std::optional<double> at_s;  ///< none: with the line before
         codec::Result<std::optional<codec::Observation>> result;
         std::size_t bytes = 0;
     };
@@ -99,6 +101,8 @@ private:
     bool load_next();
     /// Decodes line_ into pending_; false for a line with nothing on it.
     bool prepare();
+    /// The place of a line stamped `stamp_s`, its jumps counted.
+    double place(double stamp_s);
     void deliver();
     void step();
     void finish(std::string reason);
@@ -121,12 +125,8 @@ private:
     SourceCounters counters_;
     std::uint64_t plays_done_ = 0;
     std::uint64_t lines_this_play_ = 0;  // lines with something on them
-    double last_stamp_ = 0.0;            // the last stamp, as the log's clock
-    // advance_to's clock: this play's first stamp, where this play starts, the latest reached.
-    std::optional<double> clock_first_;
-    double clock_offset_s_ = 0.0;
-    double clock_last_ = 0.0;
-    DayUnwrapper day_;  // file: the sentences' time of day across midnights
+    double last_stamp_ = 0.0;            // the last stamp, for the decoders' timeouts
+    DayUnwrapper day_;                   // file: the sentences' time of day across midnights
     std::string line_;
     std::optional<Pending> pending_;
 };

@@ -46,6 +46,10 @@ SourceStats SourceCounters::snapshot() const {
             m.exceptions[c] = modbus_exceptions_[c].load(std::memory_order_relaxed);
         }
     }
+    if (has_log_clock_.load(std::memory_order_relaxed)) {
+        s.log_clock = LogClockStats{clock_jumps_forward_.load(std::memory_order_relaxed),
+                                    clock_jumps_backward_.load(std::memory_order_relaxed)};
+    }
     const std::lock_guard lock{sentence_mutex_};
     for (const auto& [kind, n] : by_sentence_) {
         s.by_sentence.emplace(kind, n.load(std::memory_order_relaxed));

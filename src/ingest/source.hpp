@@ -56,6 +56,13 @@ struct ModbusStats {
     std::uint64_t response_ns_sum = 0;
 };
 
+/// A log's clock (candump:, file:): its stamps that jumped further than the bound, forward or
+/// back (ingest/log_pacer.hpp, LogTimeline).
+struct LogClockStats {
+    std::uint64_t jumps_forward = 0;
+    std::uint64_t jumps_backward = 0;
+};
+
 struct SourceStats {
     std::uint64_t datagrams = 0;
     std::uint64_t bytes = 0;
@@ -74,6 +81,8 @@ struct SourceStats {
     std::array<std::uint64_t, codec_error_count> rejects{};         ///< by codec::Error
     /// A Modbus master's; none for other sources.
     std::optional<ModbusStats> modbus;
+    /// A log's; none for other sources.
+    std::optional<LogClockStats> log_clock;
 
     [[nodiscard]] std::uint64_t rejected() const noexcept {
         std::uint64_t n = 0;
@@ -147,6 +156,12 @@ public:
     }
     /// Marks the counters as a Modbus master's before anything happened.
     void set_modbus() noexcept { has_modbus_.store(true, std::memory_order_relaxed); }
+    /// Receiving thread only: a log's clock jumps so far (its stats then carry `log_clock`).
+    void set_log_clock_jumps(std::uint64_t forward, std::uint64_t backward) noexcept {
+        clock_jumps_forward_.store(forward, std::memory_order_relaxed);
+        clock_jumps_backward_.store(backward, std::memory_order_relaxed);
+        has_log_clock_.store(true, std::memory_order_relaxed);
+    }
 
     /// Any thread.
     [[nodiscard]] SourceStats snapshot() const;
@@ -174,6 +189,9 @@ private:
     Counter modbus_responses_{0};
     Counter modbus_response_ns_{0};
     std::array<Counter, 12> modbus_exceptions_{};
+    std::atomic<bool> has_log_clock_{false};
+    Counter clock_jumps_forward_{0};
+    Counter clock_jumps_backward_{0};
     // The receiving thread looks kinds up without the lock (it is the only one that changes
     // the map) and takes it to add one; readers take it to walk the map.
     mutable std::mutex sentence_mutex_;

@@ -14,9 +14,11 @@
 //   wake-replay LOG --decode [--speed X|max]
 //       the JSON objects wake-decode prints, one per decoded PGN or message, paced like a play
 //
-// A progress bar goes to stderr when it is a terminal; a summary line (frames, sent or decoded,
-// rejected by reason, duration) to stderr at the end. Exit status 0, 1 when the log or the
-// interface cannot be used (or frames could not be sent), 2 for a bad command line.
+// A stamp more than an hour from the one before, forward or back, is played as if no time had
+// passed, as waked plays it (ingest/log_pacer.hpp). A progress bar goes to stderr when it is a
+// terminal; a summary line (frames, sent or decoded, rejected by reason, clock jumps, duration)
+// to stderr at the end. Exit status 0, 1 when the log or the interface cannot be used (or
+// frames could not be sent), 2 for a bad command line.
 #include <CLI/CLI.hpp>
 
 #include <arpa/inet.h>
@@ -99,6 +101,9 @@ public:
     void finish(rt::Summary& s) {
         if (progress_) std::fprintf(stderr, "\r\033[K");
         s.seconds = std::chrono::duration<double>(SteadyClock::now() - started_).count();
+        using Direction = wake::ingest::LogTimeline::Direction;
+        s.clock_jumps_forward = pacer_.timeline().jumps(Direction::forward);
+        s.clock_jumps_backward = pacer_.timeline().jumps(Direction::backward);
     }
 
 private:
@@ -260,14 +265,14 @@ int decode(rt::LineReader& in, const std::string& path, Player& player, rt::Summ
             const auto first = text.find_first_not_of(" \t");
             if (first != std::string_view::npos && text[first] != '#') ++s.frames;
             // Paced by candump stamps (an NMEA log plays as fast as it reads): what was decoded
-            // before goes out before the wait.
-            if (player.paced()) {
-                if (const auto parsed = codec::candump::parse_line(text);
-                    parsed && *parsed && (*parsed)->time_s) {
+            // before goes out before the wait. At any speed, so that jumps are counted.
+            if (const auto parsed = codec::candump::parse_line(text);
+                parsed && *parsed && (*parsed)->time_s) {
+                if (player.paced()) {
                     flush();
                     std::fflush(stdout);
-                    if (!player.wait_for(*(*parsed)->time_s, in, s)) break;
                 }
+                if (!player.wait_for(*(*parsed)->time_s, in, s)) break;
             }
             decoder.line(text, out);
             if (out.size() > (std::size_t{1} << 20)) flush();

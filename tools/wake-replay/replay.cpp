@@ -176,6 +176,11 @@ std::string summary_line(const Summary& s, std::string_view sent_word) {
                    std::to_string(s.rejected[i]);
     }
     if (!reasons.empty()) out += " (" + reasons + ")";
+    if (const std::uint64_t jumps = s.clock_jumps_forward + s.clock_jumps_backward; jumps > 0) {
+        out += ", " + std::to_string(jumps) + (jumps == 1 ? " clock jump" : " clock jumps") +
+               " (forward " + std::to_string(s.clock_jumps_forward) + ", backward " +
+               std::to_string(s.clock_jumps_backward) + ")";
+    }
     return out;
 }
 

@@ -104,6 +104,10 @@ struct Summary {
     std::uint64_t datagrams = 0;
     std::array<std::uint64_t, codec::error_count> rejected{};
     std::uint64_t send_errors = 0;
+    /// Stamps more than an hour from the one before, forward and back: played as if no time
+    /// had passed (ingest/log_pacer.hpp).
+    std::uint64_t clock_jumps_forward = 0;
+    std::uint64_t clock_jumps_backward = 0;
     double seconds = 0.0;
 
     void reject(codec::Error e) noexcept { ++rejected[static_cast<std::size_t>(e)]; }
@@ -111,7 +115,8 @@ struct Summary {
 };
 
 /// `wake-replay: 6026 frames in 0.42 s (14347/s), 6026 sent, 0 rejected` and the rejects by
-/// reason ("(unsupported_pgn 3900, bad_frame 2)"); the decode and UDP figures when they count.
+/// reason ("(unsupported_pgn 3900, bad_frame 2)"); the decode and UDP figures, and the clock's
+/// jumps ("2 clock jumps (forward 1, backward 1)"), when they count.
 [[nodiscard]] std::string summary_line(const Summary& s, std::string_view sent_word);
 
 /// The progress bar: `[#####.....]  43%  12345 frames  4567/s`, `width` characters of bar; the

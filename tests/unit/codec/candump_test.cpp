@@ -86,6 +86,56 @@ TEST(Candump, SkipsCommentsAndHeadersAndRejectsWhatIsNotAFrame) {
     }
 }
 
+struct StampCase {
+    const char* legend;
+    std::string line;
+    Error expected;
+};
+
+const StampCase stamp_cases[] = {
+    {"inf: from_chars reads it, candump never writes it", "(inf) can0 123#00", Error::bad_frame},
+    {"infinity", "(infinity) can0 123#00", Error::bad_frame},
+    {"nan", "(nan) can0 123#00", Error::bad_frame},
+    {"an exponent", "(1e5) can0 123#00", Error::bad_frame},
+    {"a sign", "(+1.0) can0 123#00", Error::bad_frame},
+    {"negative", "(-1.0) can0 123#00", Error::bad_frame},
+    {"hexadecimal", "(0x10) can0 123#00", Error::bad_frame},
+    {"no digits before the dot", "(.5) can0 123#00", Error::bad_frame},
+    {"no digits after the dot", "(1.) can0 123#00", Error::bad_frame},
+    {"two dots", "(1.2.3) can0 123#00", Error::bad_frame},
+    {"1e10 s, the year 2286", "(10000000000.0) can0 123#00", Error::out_of_range},
+    {"2^32 s, the first second beyond the bound", "(4294967296.000000) can0 123#00",
+     Error::out_of_range},
+    {"too many digits for a double", "(" + std::string(400, '9') + ".0) can0 123#00",
+     Error::out_of_range},
+    {"the screen form's stamp too", " (10000000000.000000)  can0  123   [1]  01",
+     Error::out_of_range},
+};
+
+TEST(Candump, AStampIsDigitsADotAndDigitsBefore2106) {
+    for (const StampCase& c : stamp_cases) {
+        SCOPED_TRACE(c.legend);
+        const auto r = parse_line(c.line);
+        ASSERT_FALSE(r.has_value());
+        EXPECT_EQ(r.error(), c.expected);
+    }
+    EXPECT_DOUBLE_EQ(*parsed("(4294967295.999999) can0 123#00").time_s, 4294967295.999999);
+    EXPECT_DOUBLE_EQ(*parsed("(7) can0 123#00").time_s, 7.0);  // as the tests' own logs write
+}
+
+TEST(Candump, ALineOverItsLimitIsTooLong) {
+    // candump writes about 310 bytes at most; 1,024 are read, padding included.
+    const std::string frame = "(1.0) can0 123#00";
+    const std::string at_limit = frame + std::string(max_line_bytes - frame.size(), ' ');
+    EXPECT_EQ(parsed(at_limit).frame.length, 1);
+    const auto over = parse_line(at_limit + " ");
+    ASSERT_FALSE(over.has_value());
+    EXPECT_EQ(over.error(), Error::too_long);
+    const auto comment = parse_line("#" + std::string(max_line_bytes, 'x'));
+    ASSERT_FALSE(comment.has_value());
+    EXPECT_EQ(comment.error(), Error::too_long);
+}
+
 TEST(Candump, WritesWhatItReadsBack) {
     for (const char* text :
          {"(1502984866.421964) slcan0 09F112CC#FF725AFF7FFF7FFD", "(0000000001.000000) vcan0 123#R",

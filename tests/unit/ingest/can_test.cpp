@@ -1,16 +1,13 @@
 // The SocketCAN parts that need no bus: can:// URIs, the kernel filters for the decoded PGNs,
-// interface names, and the log pacing shared by the log sources and wake-replay. (The socket
-// itself, the source and its reconnecting are tested on a bus: tests/vcan.)
+// interface names. (The socket itself, the source and its reconnecting are tested on a bus:
+// tests/vcan; the log pacing in log_pacer_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <linux/can.h>
 
-#include <chrono>
-
 #include "codec/n2k.hpp"
 #include "ingest/can_socket.hpp"
 #include "ingest/can_source.hpp"
-#include "ingest/log_pacer.hpp"
 #include "ingest/source_kind.hpp"
 
 namespace {
@@ -83,30 +80,6 @@ TEST(CanSocket, KernelFiltersPassTheDecodedPgnsFromAnySenderAndNothingElse) {
     const auto one = can::n2k_filters(std::vector<std::uint32_t>{pdu1});
     EXPECT_TRUE(passes(one, n2k::make_can_id(n2k::CanId{6, pdu1, 1, 40}) | CAN_EFF_FLAG));
     EXPECT_TRUE(passes(one, n2k::make_can_id(n2k::CanId{6, pdu1, 1, 255}) | CAN_EFF_FLAG));
-}
-
-TEST(LogPacer, PlaysEachStampItsDistanceFromTheFirstLaterOverTheSpeed) {
-    using std::chrono::milliseconds;
-    const auto t0 = LogPacer::TimePoint{} + std::chrono::hours(1);
-    LogPacer twice{2.0};
-    EXPECT_EQ(twice.due(100.0, t0), t0);
-    EXPECT_EQ(twice.due(101.0, t0 + milliseconds(3)), t0 + milliseconds(500));
-    EXPECT_EQ(twice.due(99.0, t0 + milliseconds(600)), t0);  // back in time: at once
-    twice.restart();
-    EXPECT_EQ(twice.due(5.0, t0 + milliseconds(700)), t0 + milliseconds(700));
-    LogPacer max{std::nullopt};
-    EXPECT_FALSE(max.paced());
-    EXPECT_EQ(max.due(1e9, t0), t0);
-}
-
-TEST(DayUnwrapper, CarriesTheClockAcrossMidnight) {
-    DayUnwrapper d;
-    EXPECT_EQ(d.unwrap(86390.0), 86390.0);
-    EXPECT_EQ(d.unwrap(86399.0), 86399.0);
-    EXPECT_EQ(d.unwrap(2.0), 86402.0);
-    EXPECT_EQ(d.unwrap(1.0), 86401.0);  // a step back within the day is not a new day
-    d.reset();
-    EXPECT_EQ(d.unwrap(2.0), 2.0);
 }
 
 }  // namespace
