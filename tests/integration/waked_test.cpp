@@ -1334,6 +1334,39 @@ TEST(WakedCandump, PgnsNotDecodedAreSummarisedWithoutAWarning) {
     EXPECT_EQ(text.find("[warning]"), std::string::npos) << text;
 }
 
+/// A candump log in the temporary folder: a 129025 position (46.0000241 N, 1.3214066 W) at each
+/// stamp, or the line as given where it does not start with a digit.
+fs::path candump_log(const std::string& name, const std::vector<std::string>& stamps) {
+    const fs::path p =
+        fs::temp_directory_path() / ("waked-" + name + "-" + std::to_string(::getpid()) + ".log");
+    std::ofstream out{p};
+    for (const std::string& s : stamps) out << "(" << s << ") can0 09F8012B#F12B6B1B8E5E36FF\n";
+    return p;
+}
+
+// A stamp 1.5e9 s after the one before once left the source live and silent half-way, for 47
+// years. The jump is counted and costs no time: the log plays to its end in its 1.6 s.
+TEST(WakedCandump, APacedLogWithAJumpPlaysToItsEndInItsOwnTime) {
+    const fs::path log = candump_log(
+        "jump", {"1000.0", "1000.4", "1000.8", "1500001000.8", "1500001001.2", "1500001001.6"});
+    const std::string uri = "candump:" + log.string();
+    const auto started = std::chrono::steady_clock::now();
+    const auto w = start_log(uri);
+    ASSERT_NE(w->metrics_port, 0);
+    const std::string label = "source=\"" + uri + "\"";
+    const std::string body = metrics_at_end(*w, uri, "1 play");
+    const double took_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    EXPECT_EQ(metric(body, "wake_lines_total{" + label + "}"), 6.0) << body;
+    EXPECT_EQ(metric(body, "wake_sentences_total{" + label + ",sentence=\"129025\"}"), 6.0);
+    EXPECT_EQ(metric(body, "wake_log_clock_jumps_total{" + label + ",direction=\"forward\"}"), 1.0)
+        << body;
+    EXPECT_EQ(metric(body, "wake_log_clock_jumps_total{" + label + ",direction=\"backward\"}"),
+              0.0);
+    EXPECT_GE(took_s, 1.5);  // paced, not played at once (the upper bound: metrics_at_end's)
+    fs::remove(log);
+}
+
 TEST(WakedCandump, BadCandumpUrisAndMissingLogsStopItAtStart) {
     struct Case {
         std::string uri;
@@ -1422,7 +1455,8 @@ namespace {
 /// readiness line, and its exit status (-1 if it did not end by itself).
 std::pair<std::vector<std::string>, int> run_log_clock(const std::string& uri,
                                                        const std::string& config,
-                                                       const std::string& every = "120") {
+                                                       const std::string& every = "120",
+                                                       std::string* stderr_text = nullptr) {
     const fs::path dir = fs::temp_directory_path() / ("waked-clock-" + std::to_string(::getpid()) +
                                                       "-" + std::to_string(std::rand()));
     fs::create_directories(dir);
@@ -1436,6 +1470,10 @@ std::pair<std::vector<std::string>, int> run_log_clock(const std::string& uri,
     EXPECT_TRUE(ready && ready->rfind("waked ready ", 0) == 0);
     while (const auto line = p.read_line(30s)) lines.push_back(*line);
     const auto status = p.wait_exit(10s);
+    if (stderr_text != nullptr) {
+        std::ifstream in{dir / "stderr.log"};
+        *stderr_text = std::string{std::istreambuf_iterator<char>{in}, {}};
+    }
     fs::remove_all(dir);
     return {lines, status && WIFEXITED(*status) ? WEXITSTATUS(*status) : -1};
 }
@@ -1462,6 +1500,47 @@ TEST(WakedLogClock, TheSameLogGivesTheSameParticlesAtTheSameTicks) {
     const auto at = at600.find(wave);
     ASSERT_NE(at, std::string::npos) << at600;
     EXPECT_GT(std::stoi(at600.substr(at + wave.size())), 1000) << at600;
+}
+
+/// The tick of a report line, `{"tick":61,…`.
+int report_tick(const std::string& line) {
+    return line.rfind("{\"tick\":", 0) == 0 ? std::stoi(line.substr(8)) : -1;
+}
+
+// `(inf)` once made the log clock tick without end (3.4 million ticks in 5 s at 100 % CPU), and
+// `(10000000000.0)` meant 1e10 s of ticks: both are bad lines, counted and skipped, and the
+// log's second of positions around them ends the run at about 60 ticks, its own ship tracked.
+TEST(WakedLogClock, StampsOfInfinityOrTheYear2286AreBadLinesAndTheClockEnds) {
+    const fs::path log =
+        candump_log("clock-bad", {"1502984866.0", "1502984866.25", "inf", "1502984866.5",
+                                  "10000000000.0", "1502984866.75", "1502984867.0"});
+    std::string said;
+    const auto [lines, status] = run_log_clock("candump:" + log.string(), "", "600", &said);
+    EXPECT_EQ(status, 0) << said;
+    ASSERT_EQ(lines.size(), 1U);  // the report at the end
+    EXPECT_LT(report_tick(lines.back()), 120) << lines.back();
+    EXPECT_NE(lines.back().find("{\"key\":\"own\""), std::string::npos) << lines.back();
+    EXPECT_NE(said.find("2 rejected since start (2 new): out_of_range=1, bad_frame=1"),
+              std::string::npos)
+        << said;
+    fs::remove(log);
+}
+
+// A log whose clock jumps 1.5e9 s forward, then 1e9 s back, under the log clock: each jump
+// counted and said, the log's 1.5 s of its own time ticked through, not 47 years.
+TEST(WakedLogClock, AJumpInTheLogsClockCostsNoTicks) {
+    const fs::path log = candump_log("clock-jump", {"1000.0", "1000.5", "1500001000.5",
+                                                    "1500001001.0", "500001001.0", "500001001.5"});
+    std::string said;
+    const auto [lines, status] = run_log_clock("candump:" + log.string(), "", "600", &said);
+    EXPECT_EQ(status, 0) << said;
+    ASSERT_EQ(lines.size(), 1U);
+    EXPECT_LT(report_tick(lines.back()), 120) << lines.back();
+    EXPECT_NE(lines.back().find("{\"key\":\"own\""), std::string::npos) << lines.back();
+    EXPECT_NE(said.find("2 log clock jumps since start (2 new; forward=1, backward=1)"),
+              std::string::npos)
+        << said;
+    fs::remove(log);
 }
 
 TEST(WakedLogClock, NeedsEverySourceToBeALog) {

@@ -103,6 +103,14 @@ TEST(ReplaySummary, SaysWhatWasSentAndWhatWasRejectedByReason) {
     EXPECT_EQ(rt::summary_line(s, "sent"),
               "wake-replay: 10 frames in 2.00 s (5/s), 7 sent in 2 datagrams, 1 skipped "
               "(interface not assigned), 3 rejected (bad_frame 2, unsupported_pgn 1)");
+    s.clock_jumps_forward = 1;
+    EXPECT_EQ(rt::summary_line(s, "sent"),
+              "wake-replay: 10 frames in 2.00 s (5/s), 7 sent in 2 datagrams, 1 skipped "
+              "(interface not assigned), 3 rejected (bad_frame 2, unsupported_pgn 1), 1 clock "
+              "jump (forward 1, backward 0)");
+    s.clock_jumps_backward = 2;
+    EXPECT_NE(rt::summary_line(s, "sent").find(", 3 clock jumps (forward 1, backward 2)"),
+              std::string::npos);
     EXPECT_EQ(rt::progress_line(50, 200, 12, 3.4, 8), "[##......]  25%  12 frames  3/s");
     EXPECT_EQ(rt::progress_line(50, 0, 12, 3.4, 8), "12 frames  3/s");
 }
@@ -192,6 +200,36 @@ TEST(WakeReplay, DecodesALogAsWakeDecodeDoes) {
               std::string::npos)
         << said;
     fs::remove(out);
+}
+
+// A candump log whose clock jumps 1.5e9 s half-way, played at its own pace: wake-replay waits
+// out the log's 1.6 s, not the jump's 47 years (nor plays it at once), and says the jump.
+TEST(WakeReplay, APacedLogWithAJumpPlaysToItsEndInItsOwnTime) {
+    std::string log;
+    for (const char* stamp :
+         {"1000.0", "1000.4", "1000.8", "1500001000.8", "1500001001.2", "1500001001.6"}) {
+        log += std::string{"("} + stamp + ") can0 09F8012B#F12B6B1B8E5E36FF\n";
+    }
+    const fs::path p = scratch_file("jump.log", log);
+    const fs::path err = scratch_file("jump.err", "");
+    const auto started = std::chrono::steady_clock::now();
+    wake::testing::Process replay{{WAKE_REPLAY_BIN, p.string(), "--decode", "--speed", "1"},
+                                  err.string()};
+    int printed = 0;
+    while (replay.read_line(30s)) ++printed;
+    const auto status = replay.wait_exit(30s);
+    const double took_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    ASSERT_TRUE(status && WIFEXITED(*status));
+    EXPECT_EQ(WEXITSTATUS(*status), 0);
+    EXPECT_EQ(printed, 6);
+    EXPECT_GE(took_s, 1.5);
+    const std::string said = read_text(err);
+    EXPECT_NE(said.find(", 6 printed, 6 decoded, 0 rejected, 1 clock jump (forward 1, backward 0)"),
+              std::string::npos)
+        << said;
+    fs::remove(p);
+    fs::remove(err);
 }
 
 TEST(WakeReplay, ABadCommandLineIsRefusedWithItsReason) {
