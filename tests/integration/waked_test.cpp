@@ -1502,45 +1502,38 @@ TEST(WakedLogClock, TheSameLogGivesTheSameParticlesAtTheSameTicks) {
     EXPECT_GT(std::stoi(at600.substr(at + wave.size())), 1000) << at600;
 }
 
-/// The tick of a report line, `{"tick":61,…`.
-int report_tick(const std::string& line) {
-    return line.rfind("{\"tick\":", 0) == 0 ? std::stoi(line.substr(8)) : -1;
+/// waked under its log clock over the candump log `log` (removed after): it ended by itself
+/// within 120 ticks (two seconds of the log's clock), reported its own ship at the end, and
+/// said `said_line` on stderr.
+void expect_log_clock_ends(const fs::path& log, const std::string& said_line) {
+    std::string said;
+    const auto [lines, status] = run_log_clock("candump:" + log.string(), "", "600", &said);
+    fs::remove(log);
+    EXPECT_EQ(status, 0) << said;
+    ASSERT_EQ(lines.size(), 1U);  // the report at the end
+    const std::string& end = lines.back();
+    ASSERT_EQ(end.rfind("{\"tick\":", 0), 0U) << end;
+    EXPECT_LT(std::stoi(end.substr(8)), 120) << end;
+    EXPECT_NE(end.find("{\"key\":\"own\""), std::string::npos) << end;
+    EXPECT_NE(said.find(said_line), std::string::npos) << said;
 }
 
 // `(inf)` once made the log clock tick without end (3.4 million ticks in 5 s at 100 % CPU), and
 // `(10000000000.0)` meant 1e10 s of ticks: both are bad lines, counted and skipped, and the
 // log's second of positions around them ends the run at about 60 ticks, its own ship tracked.
 TEST(WakedLogClock, StampsOfInfinityOrTheYear2286AreBadLinesAndTheClockEnds) {
-    const fs::path log =
+    expect_log_clock_ends(
         candump_log("clock-bad", {"1502984866.0", "1502984866.25", "inf", "1502984866.5",
-                                  "10000000000.0", "1502984866.75", "1502984867.0"});
-    std::string said;
-    const auto [lines, status] = run_log_clock("candump:" + log.string(), "", "600", &said);
-    EXPECT_EQ(status, 0) << said;
-    ASSERT_EQ(lines.size(), 1U);  // the report at the end
-    EXPECT_LT(report_tick(lines.back()), 120) << lines.back();
-    EXPECT_NE(lines.back().find("{\"key\":\"own\""), std::string::npos) << lines.back();
-    EXPECT_NE(said.find("2 rejected since start (2 new): out_of_range=1, bad_frame=1"),
-              std::string::npos)
-        << said;
-    fs::remove(log);
+                                  "10000000000.0", "1502984866.75", "1502984867.0"}),
+        "2 rejected since start (2 new): out_of_range=1, bad_frame=1");
 }
 
 // A log whose clock jumps 1.5e9 s forward, then 1e9 s back, under the log clock: each jump
 // counted and said, the log's 1.5 s of its own time ticked through, not 47 years.
 TEST(WakedLogClock, AJumpInTheLogsClockCostsNoTicks) {
-    const fs::path log = candump_log("clock-jump", {"1000.0", "1000.5", "1500001000.5",
-                                                    "1500001001.0", "500001001.0", "500001001.5"});
-    std::string said;
-    const auto [lines, status] = run_log_clock("candump:" + log.string(), "", "600", &said);
-    EXPECT_EQ(status, 0) << said;
-    ASSERT_EQ(lines.size(), 1U);
-    EXPECT_LT(report_tick(lines.back()), 120) << lines.back();
-    EXPECT_NE(lines.back().find("{\"key\":\"own\""), std::string::npos) << lines.back();
-    EXPECT_NE(said.find("2 log clock jumps since start (2 new; forward=1, backward=1)"),
-              std::string::npos)
-        << said;
-    fs::remove(log);
+    expect_log_clock_ends(candump_log("clock-jump", {"1000.0", "1000.5", "1500001000.5",
+                                                     "1500001001.0", "500001001.0", "500001001.5"}),
+                          "2 log clock jumps since start (2 new; forward=1, backward=1)");
 }
 
 TEST(WakedLogClock, NeedsEverySourceToBeALog) {
