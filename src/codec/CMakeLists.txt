@@ -10,6 +10,7 @@ add_library(wake_codec
     framing.cpp
     iec61162_450.cpp
     modbus.cpp
+    modbus_frame.cpp
     modbus_map.cpp
     n2k.cpp
     nmea0183.cpp

@@ -683,16 +683,26 @@ std::string Daemon::metrics_text() const {
                [](const ModbusStats& s) { return s.timeouts; });
     per_modbus("wake_modbus_crc_errors_total", "RTU answers whose CRC was wrong",
                [](const ModbusStats& s) { return s.crc_errors; });
-    per_modbus("wake_modbus_bad_responses_total",
-               "Answers of the wrong length, function, unit or transaction",
-               [](const ModbusStats& s) { return s.bad_responses; });
     per_modbus("wake_modbus_link_errors_total", "Requests the connection or line failed under",
                [](const ModbusStats& s) { return s.link_errors; });
     per_modbus("wake_modbus_response_seconds_sum",
                "Round trips of the answered requests, summed (seconds)",
                [](const ModbusStats& s) { return static_cast<double>(s.response_ns_sum) / 1e9; });
+    m.family("wake_modbus_bad_responses_total", "counter",
+             "Answers not to the request sent, never applied, per Modbus source and reason");
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        if (!stats[i].modbus) continue;
+        for (std::size_t r = 0; r < codec::modbus::mismatch_count; ++r) {
+            const auto why = static_cast<codec::modbus::Mismatch>(r);
+            m.sample(
+                "wake_modbus_bad_responses_total",
+                static_cast<double>(stats[i].modbus->bad_responses[r]),
+                label[i] + ",reason=\"" + std::string{codec::modbus::mismatch_name(why)} + "\"");
+        }
+    }
+    // Only the codes a slave sent: at most 256 labels a source, whatever it sends.
     m.family("wake_modbus_exceptions_total", "counter",
-             "Exception answers, per Modbus source and exception code (0: a code above 11)");
+             "Exception answers, per Modbus source and exception code as sent (0..255)");
     for (std::size_t i = 0; i < sources_.size(); ++i) {
         if (!stats[i].modbus) continue;
         for (std::size_t c = 0; c < stats[i].modbus->exceptions.size(); ++c) {

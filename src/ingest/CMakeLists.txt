@@ -17,5 +17,5 @@ add_library(wake::ingest ALIAS wake_ingest)
 wake_module_include_root(wake_ingest ingest)
 target_compile_definitions(wake_ingest PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
 target_link_libraries(wake_ingest PUBLIC wake::codec wake::config wake::uri Threads::Threads
-                      PRIVATE wake::common PkgConfig::MODBUS)
+                      PRIVATE wake::common)
 wake_target_defaults(wake_ingest)

@@ -210,6 +210,7 @@ ModbusSource::~ModbusSource() {
 std::error_code ModbusSource::start() {
     if (!options_.map || reads_.empty()) return std::make_error_code(std::errc::invalid_argument);
     stopping_.store(false, std::memory_order_release);
+    client_.rearm();
     set_state(SourceState::reconnecting, "connecting to " + options_.target.endpoint.describe());
     asio::post(timer_.get_executor(), [this] { connect(); });
     return {};
@@ -251,12 +252,17 @@ void ModbusSource::connect() {
         return;
     }
     // Live only once a poll has been answered: a TCP gateway may accept and then say nothing.
+    if (state() != SourceState::live) {
+        set_state(SourceState::reconnecting,
+                  "connected to " + e.describe() + ", waiting for the first poll's answers");
+    }
     next_poll_ = std::chrono::steady_clock::now();
     poll();
 }
 
 bool ModbusSource::read_range(const codec::modbus::Range& range, std::string& why) {
     using E = SourceCounters::ModbusEvent;
+    bool answered = false;  // the last attempt got an answer, if a wrong one
     for (int attempt = 0; attempt <= options_.retries; ++attempt) {
         if (stopping_.load(std::memory_order_acquire)) {
             why = "stopping";
@@ -265,6 +271,7 @@ bool ModbusSource::read_range(const codec::modbus::Range& range, std::string& wh
         counters_.add_modbus(E::request);
         const auto sent = std::chrono::steady_clock::now();
         const modbus::Outcome outcome = client_.read(range, values_);
+        answered = true;
         switch (outcome) {
             case modbus::Outcome::ok: {
                 const auto rtt = std::chrono::steady_clock::now() - sent;
@@ -280,12 +287,19 @@ bool ModbusSource::read_range(const codec::modbus::Range& range, std::string& wh
                 return true;
             case modbus::Outcome::timeout:
                 counters_.add_modbus(E::timeout);
+                answered = false;
                 break;
             case modbus::Outcome::crc_error:
                 counters_.add_modbus(E::crc_error);
                 break;
             case modbus::Outcome::bad_response:
-                counters_.add_modbus(E::bad_response);
+                // Never applied: another unit's or an earlier request's registers are not these.
+                counters_.add_modbus_bad_response(client_.mismatch());
+                if (!client_.connected()) {
+                    // Its framing lost (the client closed the connection): connect afresh.
+                    why = client_.error();
+                    return false;
+                }
                 break;
             case modbus::Outcome::link_error:
                 counters_.add_modbus(E::link_error);
@@ -296,7 +310,8 @@ bool ModbusSource::read_range(const codec::modbus::Range& range, std::string& wh
         client_.flush();
         why = client_.error();
     }
-    why = "no answer to " + std::to_string(options_.retries + 1) + " requests (" + why + ")";
+    why = std::string{answered ? "no right answer to " : "no answer to "} +
+          std::to_string(options_.retries + 1) + " requests (" + why + ")";
     return false;
 }
 

@@ -1,6 +1,6 @@
 // `modbus-tcp://HOST:PORT?…` and `modbus-rtu:DEVICE?…`: a bridge gateway's registers, polled.
 //
-// A Modbus master (libmodbus, modbus_client.hpp) that reads the registers and coils of a
+// A Modbus master (modbus_client.hpp) that reads the registers and coils of a
 // register map (codec/modbus_map.hpp, `[modbus.map.NAME]`) every interval, in the fewest
 // requests the map allows, and hands the tracker one observation per vessel block each poll.
 //
@@ -11,8 +11,13 @@
 // (10..60,000); baud 19,200, parity E, 8 data bits and 1 stop bit by default (Modbus over
 // Serial Line v1.02 §2.5.1: even parity is the default).
 //
-// Robustness. Each request waits at most response_timeout_ms (500) and a request that times
-// out, or whose answer is malformed or fails its CRC, is sent again up to `retries` (2) times;
+// Robustness. Each request has a deadline for its whole answer, response_timeout_ms (500; on
+// an RTU line plus the answer's own time on the wire, Client::request_deadline_s), however its
+// bytes trickle in. An answer is used only if it answers the request (transaction and unit id,
+// function, lengths, CRC: codec/modbus_frame.hpp); one that does not is counted by reason and
+// never applied. A request that times out, or whose answer is not its own or fails its CRC, is
+// sent again up to `retries` (2) times (over TCP an answer whose framing is lost ends the
+// connection instead);
 // an exception answer is counted by its code and not retried (the slave answered: the range is
 // left out of that poll and the rest is used). A range that gets no answer after its retries,
 // or a connection that fails, means the slave is lost: its vessels are marked stale at once
@@ -22,7 +27,7 @@
 // come back in step). Options of `[source."URI"]`: response_timeout_ms, retries,
 // reconnect_first_ms, reconnect_max_ms.
 //
-// Runs on the thread of the executor it is given, one the source has to itself: libmodbus
+// Runs on the thread of the executor it is given, one the source has to itself: the client
 // blocks, so a slow or hung slave delays this source alone, never a tick or another source.
 // name(), bound_uri(), state(), state_reason() and stats() may be called from any thread;
 // interrupt() too, to cut a wait short at stop.

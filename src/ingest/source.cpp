@@ -38,10 +38,12 @@ SourceStats SourceCounters::snapshot() const {
         m.requests = get(E::request);
         m.timeouts = get(E::timeout);
         m.crc_errors = get(E::crc_error);
-        m.bad_responses = get(E::bad_response);
         m.link_errors = get(E::link_error);
         m.responses = modbus_responses_.load(std::memory_order_relaxed);
         m.response_ns_sum = modbus_response_ns_.load(std::memory_order_relaxed);
+        for (std::size_t r = 0; r < m.bad_responses.size(); ++r) {
+            m.bad_responses[r] = modbus_bad_[r].load(std::memory_order_relaxed);
+        }
         for (std::size_t c = 0; c < m.exceptions.size(); ++c) {
             m.exceptions[c] = modbus_exceptions_[c].load(std::memory_order_relaxed);
         }

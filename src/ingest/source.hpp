@@ -24,6 +24,7 @@
 
 #include "codec/ais.hpp"
 #include "codec/error.hpp"
+#include "codec/modbus_frame.hpp"
 #include "codec/observation.hpp"
 
 namespace wake::ingest {
@@ -46,12 +47,13 @@ struct ModbusStats {
     std::uint64_t requests = 0;   ///< read requests sent, retries included
     std::uint64_t responses = 0;  ///< answered with data
     std::uint64_t timeouts = 0;
-    std::uint64_t crc_errors = 0;     ///< RTU answers with a wrong CRC
-    std::uint64_t bad_responses = 0;  ///< of the wrong length, function, unit or transaction
-    std::uint64_t link_errors = 0;    ///< the connection or line failed under a request
-    /// Exception answers by code (Modbus Application Protocol v1.1b3 §7): [1..11]; [0] any
-    /// other code.
-    std::array<std::uint64_t, 12> exceptions{};
+    std::uint64_t crc_errors = 0;   ///< RTU answers with a wrong CRC
+    std::uint64_t link_errors = 0;  ///< the connection or line failed under a request
+    /// Answers not to the request sent, by codec::modbus::Mismatch.
+    std::array<std::uint64_t, codec::modbus::mismatch_count> bad_responses{};
+    /// Exception answers by their code as sent, 0..255: v1.1b3 §7 defines 1..11, but a slave
+    /// may send any byte, and each is counted as what it is.
+    std::array<std::uint64_t, 256> exceptions{};
     /// Round trips of the requests answered with data, summed.
     std::uint64_t response_ns_sum = 0;
 };
@@ -123,14 +125,7 @@ public:
     }
 
     /// Receiving thread only: a Modbus master's requests (its stats then carry `modbus`).
-    enum class ModbusEvent : std::uint8_t {
-        poll,
-        request,
-        timeout,
-        crc_error,
-        bad_response,
-        link_error
-    };
+    enum class ModbusEvent : std::uint8_t { poll, request, timeout, crc_error, link_error };
     void add_modbus(ModbusEvent e) noexcept {
         has_modbus_.store(true, std::memory_order_relaxed);
         modbus_[static_cast<std::size_t>(e)].fetch_add(1, std::memory_order_relaxed);
@@ -142,8 +137,12 @@ public:
     }
     void add_modbus_exception(int code) noexcept {
         has_modbus_.store(true, std::memory_order_relaxed);
-        const std::size_t i = code >= 1 && code <= 11 ? static_cast<std::size_t>(code) : 0;
-        modbus_exceptions_[i].fetch_add(1, std::memory_order_relaxed);
+        modbus_exceptions_[static_cast<std::size_t>(code) & 0xFFU].fetch_add(
+            1, std::memory_order_relaxed);
+    }
+    void add_modbus_bad_response(codec::modbus::Mismatch why) noexcept {
+        has_modbus_.store(true, std::memory_order_relaxed);
+        modbus_bad_[static_cast<std::size_t>(why)].fetch_add(1, std::memory_order_relaxed);
     }
     /// Marks the counters as a Modbus master's before anything happened.
     void set_modbus() noexcept { has_modbus_.store(true, std::memory_order_relaxed); }
@@ -170,10 +169,11 @@ private:
     Counter kernel_drops_{0};
     std::array<Counter, codec_error_count> rejects_{};
     std::atomic<bool> has_modbus_{false};
-    std::array<Counter, 6> modbus_{};
+    std::array<Counter, 5> modbus_{};
     Counter modbus_responses_{0};
     Counter modbus_response_ns_{0};
-    std::array<Counter, 12> modbus_exceptions_{};
+    std::array<Counter, codec::modbus::mismatch_count> modbus_bad_{};
+    std::array<Counter, 256> modbus_exceptions_{};
     // The receiving thread looks kinds up without the lock (it is the only one that changes
     // the map) and takes it to add one; readers take it to walk the map.
     mutable std::mutex sentence_mutex_;

@@ -1,13 +1,16 @@
 // waked's Modbus feed end to end: the real daemon polling a Modbus server it did not write
 // (pymodbus, tests/integration/modbus/pymodbus_gateway.py) over loopback TCP, through that
 // server's death, restart and silence; polling wake-bridge-sim's gateway over TCP and over RTU
-// through a socat pty pair, tracking its scenario, and counting the faults it injects; and the
-// configuration's register maps refused with file:line: key: problem.
+// through a socat pty pair, tracking its scenario, and counting the faults it injects; polling a
+// hostile slave (tests/integration/modbus/hostile_slave.py) whose every answer is wrong in one
+// way, over TCP and RTU, believing none; and the configuration's register maps refused with
+// file:line: key: problem.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <string>
 
@@ -29,6 +32,7 @@ const std::string waked_bin = WAKED_BIN;
 const std::string source_dir = WAKE_SOURCE_DIR;
 const std::string python = "/usr/bin/python3";  // Debian's, where python3-pymodbus is
 const std::string gateway_script = source_dir + "/tests/integration/modbus/pymodbus_gateway.py";
+const std::string hostile_script = source_dir + "/tests/integration/modbus/hostile_slave.py";
 const std::string bridge_sim_bin = WAKE_BRIDGE_SIM_BIN;
 const std::string socat_bin = WAKE_SOCAT;
 
@@ -149,7 +153,9 @@ TEST(ModbusInterop, TracksAPymodbusGatewayInANonDefaultMap) {
     const std::string label = "{source=\"" + uri + "\"}";
     EXPECT_GT(metric(body, "wake_modbus_responses_total" + label), 0.0);
     EXPECT_EQ(metric(body, "wake_modbus_timeouts_total" + label), 0.0);
-    EXPECT_EQ(metric(body, "wake_modbus_bad_responses_total" + label), 0.0);
+    EXPECT_EQ(
+        wake::testing::metric_sum(body, "wake_modbus_bad_responses_total{source=\"" + uri + "\""),
+        0.0);
     // Four requests a poll, none retried: input registers 0..7 and 10..28 (never across the gap
     // at 8 and 9), coil 0 and holding register 0 (stw's flag). A poll is counted as it begins,
     // so one may be under way.
@@ -503,6 +509,261 @@ TEST(ModbusBridgeSim, SlowAnswersTimeOutAndAreCounted) {
     EXPECT_EQ(metric(body, "wake_source_up" + label + "}"), 0.0);
     EXPECT_NE(body.find("no answer to 2 requests"), std::string::npos);
     EXPECT_EQ(metric(body, "wake_modbus_responses_total" + label + "}"), 0.0);
+}
+
+// hostile_slave.py: a slave whose every answer is wrong in one way (its --mode), holding the
+// vessel the map "hostile" reads (keep in step with it). Its answers carry that vessel's
+// registers whatever else is wrong with them, so a master that believed one would track it;
+// mode "good" is the control that the map and the registers do track.
+constexpr double hostile_lat = 51.9612345;
+constexpr double hostile_lon = 4.0612345;
+const std::string hostile_map = R"(
+[modbus.map.hostile]
+table = "holding"
+[[modbus.map.hostile.vessel]]
+key = "hostile-ship"
+latitude = { address = 0, type = "i32", unit = "1e-7 deg" }
+longitude = { address = 2, type = "i32", unit = "1e-7 deg" }
+heading_true = { address = 4, scale = 0.1 }
+sog = { address = 5, scale = 0.1 }
+)";
+
+struct Hostile {
+    std::unique_ptr<Process> proc;
+    bool ready = false;
+    std::uint16_t port = 0;  ///< TCP
+};
+
+/// hostile_slave.py in `mode`, over TCP on an ephemeral port or, with `rtu`, on that pty.
+Hostile start_hostile(const fs::path& dir, const std::string& mode, const std::string& rtu = {}) {
+    std::vector<std::string> argv{python, hostile_script, "--mode", mode};
+    if (!rtu.empty()) {
+        argv.emplace_back("--rtu");
+        argv.push_back(rtu);
+    }
+    Hostile h;
+    h.proc = std::make_unique<Process>(argv, (dir / "hostile.log").string());
+    const auto line = h.proc->read_line(30s);
+    static const std::regex ready{R"(^hostile-slave ready (?:port=(\d+)|rtu=\S+)$)"};
+    std::smatch m;
+    if (line && std::regex_match(*line, m, ready)) {
+        h.ready = true;
+        if (m[1].matched) h.port = static_cast<std::uint16_t>(std::stoi(m[1]));
+    }
+    return h;
+}
+
+/// waked polling `uri` (the map "hostile") with one retry and a short backoff, so that a slave
+/// given up on is polled again soon.
+wake::testing::WakedProcess start_waked_on_hostile(const std::string& uri,
+                                                   int response_timeout_ms = 200) {
+    const std::string config = origin + "sources = [\"" + uri + "\"]\n" + hostile_map +
+                               "[source.\"" + uri +
+                               "\"]\nresponse_timeout_ms = " + std::to_string(response_timeout_ms) +
+                               "\nretries = 1\nreconnect_first_ms = 50\nreconnect_max_ms = 100\n";
+    return wake::testing::start_waked_with_config(waked_bin, config, uri);
+}
+
+std::string hostile_tcp_uri(std::uint16_t port) {
+    return gateway_uri(port, "map=hostile&interval_ms=20");
+}
+
+std::string hostile_rtu_uri(const std::string& pty) {
+    return "modbus-rtu:" + pty + "?baud=115200&parity=N&map=hostile&interval_ms=20";
+}
+
+TEST(ModbusHostileSlave, ItsRightAnswersAreTracked) {
+    const fs::path dir = make_dir("hostile-good");
+    Hostile h = start_hostile(dir, "good");
+    ASSERT_NE(h.port, 0) << "hostile_slave.py did not start; see " << dir / "hostile.log";
+    const std::string uri = hostile_tcp_uri(h.port);
+    auto w = start_waked_on_hostile(uri);
+    ASSERT_NE(w.stream_port, 0);
+    FleetWatch watch{w.stream_port};
+    const auto fleet = watch.until(
+        [](const wake::v1::FleetState& f) {
+            const auto* v = wake::testing::find(f, "hostile-ship");
+            return v != nullptr && v->has_lat_deg() && !v->stale();
+        },
+        20s);
+    ASSERT_TRUE(fleet) << "the control: the map \"hostile\" should track the slave's vessel";
+    const auto* v = wake::testing::find(*fleet, "hostile-ship");
+    EXPECT_LT(metres_between(v->lat_deg(), v->lon_deg(), hostile_lat, hostile_lon), 1.0);
+    EXPECT_NEAR(v->heading_deg(), 77.7, 0.01);
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    EXPECT_EQ(
+        wake::testing::metric_sum(body, "wake_modbus_bad_responses_total{source=\"" + uri + "\""),
+        0.0);
+    fs::remove_all(dir);
+}
+
+struct BadAnswerCase {
+    const char* legend;
+    const char* mode;    ///< hostile_slave.py's
+    const char* reason;  ///< the label of wake_modbus_bad_responses_total that counts it
+    const char* says;    ///< in the source's state reason once it has given up
+};
+
+/// waked polling `uri`, whose every answer is wrong by `c`: counted under its reason and no
+/// other, never applied (nothing tracked, nothing answered with data, never live), and polled
+/// again and again.
+void expect_every_answer_refused(const std::string& uri, const BadAnswerCase& c) {
+    auto w = start_waked_on_hostile(uri);
+    ASSERT_NE(w.stream_port, 0);
+    const std::string src = "{source=\"" + uri + "\"";
+    const std::string bad =
+        "wake_modbus_bad_responses_total" + src + ",reason=\"" + c.reason + "\"}";
+    // More wrong answers than one poll gets (two requests: retries = 1), or, where the answer
+    // leaves the stream unframed and the connection is closed, than one connection gets: waked
+    // went on polling after giving up on each.
+    ASSERT_TRUE(metrics_until(
+        w.metrics_port, [&](const std::string& body) { return metric(body, bad) >= 4.0; }, 20s))
+        << "see " << w.dir / "stderr.log";
+    EXPECT_TRUE(metrics_until(
+        w.metrics_port,
+        [&](const std::string& body) { return body.find(c.says) != std::string::npos; }, 10s))
+        << "no state reason with \"" << c.says << "\"";
+    const std::string body = http_get(w.metrics_port, "/metrics");
+    EXPECT_GE(metric(body, "wake_modbus_polls_total" + src + "}"), 2.0);
+    // Each request ended as one such answer (one may be under way), and no other reason moved.
+    EXPECT_LE(metric(body, "wake_modbus_requests_total" + src + "}") - metric(body, bad), 1.0);
+    EXPECT_EQ(wake::testing::metric_sum(body, "wake_modbus_bad_responses_total" + src),
+              metric(body, bad));
+    EXPECT_EQ(metric(body, "wake_modbus_responses_total" + src + "}"), 0.0);
+    EXPECT_EQ(metric(body, "wake_modbus_timeouts_total" + src + "}"), 0.0);
+    EXPECT_EQ(metric(body, "wake_datagrams_total" + src + "}"), 0.0);
+    EXPECT_EQ(metric(body, "wake_source_up" + src + "}"), 0.0);
+    EXPECT_EQ(metric(body, "wake_vessels"), 0.0) << "a vessel tracked from a wrong answer";
+}
+
+TEST(ModbusHostileSlave, WrongAnswersOverTcpAreCountedByReasonAndNeverApplied) {
+    const BadAnswerCase cases[] = {
+        {"unit id 7 to a poll of unit 1", "unit", "unit_id", "answer from unit 7, not 1"},
+        {"the transaction id one above the request's", "transaction", "transaction_id",
+         "answer to transaction "},
+        {"function 4 to a read of holding registers (3)", "function", "function",
+         "answer of function 4 to function 3"},
+        {"MBAP protocol id 1", "protocol", "protocol_id", "answer of protocol id 1, not 0"},
+        {"MBAP length 0", "length0", "length", "answer of MBAP length 0 (2..254)"},
+        {"MBAP length 65535", "length65535", "length", "answer of MBAP length 65535 (2..254)"},
+        {"a register short, MBAP length and byte count agreeing with it", "short", "length",
+         "not the 12 data bytes asked for"},
+    };
+    const fs::path dir = make_dir("hostile-tcp");
+    for (const BadAnswerCase& c : cases) {
+        SCOPED_TRACE(c.legend);
+        Hostile h = start_hostile(dir, c.mode);
+        ASSERT_NE(h.port, 0) << "hostile_slave.py did not start; see " << dir / "hostile.log";
+        expect_every_answer_refused(hostile_tcp_uri(h.port), c);
+    }
+    fs::remove_all(dir);
+}
+
+TEST(ModbusHostileSlave, WrongAnswersOverRtuAreCountedByReasonAndNeverApplied) {
+    const BadAnswerCase cases[] = {
+        {"slave address 7 to a poll of slave 1, its CRC right", "unit", "unit_id",
+         "answer from unit 7, not 1"},
+        {"function 4 to a read of holding registers (3)", "function", "function",
+         "answer of function 4 to function 3"},
+    };
+    const fs::path dir = make_dir("hostile-rtu");
+    for (const BadAnswerCase& c : cases) {
+        SCOPED_TRACE(c.legend);
+        wake::testing::PtyPair pty{socat_bin};
+        ASSERT_FALSE(pty.b.empty()) << "socat gave no pty names";
+        Hostile h = start_hostile(dir, c.mode, pty.a);
+        ASSERT_TRUE(h.ready) << "see " << dir / "hostile.log";
+        expect_every_answer_refused(hostile_rtu_uri(pty.b), c);
+    }
+    fs::remove_all(dir);
+}
+
+TEST(ModbusHostileSlave, EveryExceptionCodeIsCountedUnderItsCode) {
+    const fs::path dir = make_dir("hostile-exceptions");
+    // 0 and 12..255 are codes the protocol does not define (v1.1b3 §7 defines 1..11): a slave
+    // sends them all the same, and each is counted as what it is.
+    for (const int code : {0, 12, 255}) {
+        SCOPED_TRACE("exception code " + std::to_string(code));
+        Hostile h = start_hostile(dir, "exception:" + std::to_string(code));
+        ASSERT_NE(h.port, 0) << "see " << dir / "hostile.log";
+        const std::string uri = hostile_tcp_uri(h.port);
+        auto w = start_waked_on_hostile(uri);
+        ASSERT_NE(w.stream_port, 0);
+        const std::string src = "{source=\"" + uri + "\"";
+        const std::string exceptions =
+            "wake_modbus_exceptions_total" + src + ",code=\"" + std::to_string(code) + "\"}";
+        ASSERT_TRUE(metrics_until(
+            w.metrics_port,
+            [&](const std::string& body) { return metric(body, exceptions) >= 3.0; }, 20s));
+        const std::string body = http_get(w.metrics_port, "/metrics");
+        // Under that code alone, one request each (not retried); the slave is there: live, no
+        // link error, no reconnect; and an exception carries no registers.
+        EXPECT_EQ(wake::testing::metric_sum(body, "wake_modbus_exceptions_total" + src),
+                  metric(body, exceptions));
+        EXPECT_LE(metric(body, "wake_modbus_requests_total" + src + "}") - metric(body, exceptions),
+                  1.0);
+        EXPECT_EQ(metric(body, "wake_modbus_link_errors_total" + src + "}"), 0.0);
+        EXPECT_EQ(wake::testing::metric_sum(body, "wake_modbus_bad_responses_total" + src), 0.0);
+        EXPECT_EQ(metric(body, "wake_source_up" + src + "}"), 1.0);
+        EXPECT_EQ(metric(body, "wake_source_reconnects_total" + src + "}"), 0.0);
+        EXPECT_EQ(metric(body, "wake_vessels"), 0.0);
+    }
+    fs::remove_all(dir);
+}
+
+struct SlowAnswerCase {
+    const char* legend;
+    const char* mode;
+    bool rtu;
+};
+
+TEST(ModbusHostileSlave, ATrickleOrATruncatedAnswerEndsAtTheRequestsDeadline) {
+    // One byte every 0.4 s restarts a per-byte timeout for ever; the deadline is the whole
+    // answer's. 500 ms, as the field's gateway was polled.
+    const SlowAnswerCase cases[] = {
+        {"a right answer, one byte every 0.4 s, over TCP", "trickle", false},
+        {"the MBAP header and half the PDU, then nothing", "truncated", false},
+        {"a right answer, one byte every 0.4 s, over RTU", "trickle", true},
+    };
+    const fs::path dir = make_dir("hostile-slow");
+    for (const SlowAnswerCase& c : cases) {
+        SCOPED_TRACE(c.legend);
+        std::optional<wake::testing::PtyPair> pty;
+        if (c.rtu) {
+            pty.emplace(socat_bin);
+            ASSERT_FALSE(pty->b.empty()) << "socat gave no pty names";
+        }
+        Hostile h = start_hostile(dir, c.mode, c.rtu ? pty->a : std::string{});
+        ASSERT_TRUE(h.ready) << "see " << dir / "hostile.log";
+        const std::string uri = c.rtu ? hostile_rtu_uri(pty->b) : hostile_tcp_uri(h.port);
+        auto w = start_waked_on_hostile(uri, 500);
+        ASSERT_NE(w.stream_port, 0);
+        const std::string src = "{source=\"" + uri + "\"";
+        const std::string polls = "wake_modbus_polls_total" + src + "}";
+        // Three polls begun: the first two ended, however long the slave would go on.
+        ASSERT_TRUE(metrics_until(
+            w.metrics_port, [&](const std::string& body) { return metric(body, polls) >= 3.0; },
+            30s));
+        const std::string says = "no answer to 2 requests (response timeout: ";
+        EXPECT_TRUE(metrics_until(
+            w.metrics_port,
+            [&](const std::string& body) { return body.find(says) != std::string::npos; }, 10s))
+            << "no state reason with \"" << says << "\"";
+        const std::string body = http_get(w.metrics_port, "/metrics");
+        // Each poll ended after exactly its two requests' deadlines, each counted a timeout:
+        // the poll under way may have had none, one or both.
+        const double n = metric(body, polls);
+        const double timeouts = metric(body, "wake_modbus_timeouts_total" + src + "}");
+        EXPECT_GE(timeouts, 2.0 * (n - 1.0));
+        EXPECT_LE(timeouts, 2.0 * n);
+        EXPECT_LE(metric(body, "wake_modbus_requests_total" + src + "}") - timeouts, 1.0);
+        EXPECT_EQ(metric(body, "wake_modbus_responses_total" + src + "}"), 0.0);
+        EXPECT_EQ(wake::testing::metric_sum(body, "wake_modbus_bad_responses_total" + src), 0.0);
+        EXPECT_EQ(metric(body, "wake_vessels"), 0.0);
+        // Connected, not "connecting": the state never claims it is still reaching the slave.
+        EXPECT_EQ(body.find("reason=\"connecting to "), std::string::npos);
+    }
+    fs::remove_all(dir);
 }
 
 }  // namespace
