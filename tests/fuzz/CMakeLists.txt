@@ -36,6 +36,7 @@ wake_fuzz_target(codec_decoder SOURCES codec_decoder.cpp LIBS wake::codec
 wake_fuzz_target(can_decoder SOURCES can_decoder.cpp LIBS wake::codec
     EXTRA_CORPORA ${wake_shared_corpora}/canboat)
 wake_fuzz_target(ship_state_datagram SOURCES ship_state_datagram.cpp LIBS wake::codec wake::proto)
+wake_fuzz_target(modbus_answer SOURCES modbus_answer.cpp LIBS wake::codec)
 wake_fuzz_target(client_message SOURCES client_message.cpp LIBS wake::stream)
 wake_fuzz_target(server_message SOURCES server_message.cpp LIBS wake::stream)
 wake_fuzz_target(http_request SOURCES http_request.cpp LIBS wake::daemon)

@@ -6,8 +6,9 @@ wake_unit_test(codec_test
 
 wake_unit_test(codec_purity_test SOURCES purity_test.cpp LIBS wake::codec)
 
-# Modbus register values (the Modbus feed's decoding; fixtures from Python's struct).
-wake_unit_test(codec_modbus_test SOURCES modbus_test.cpp LIBS wake::codec)
+# Modbus register values (the Modbus feed's decoding; fixtures from Python's struct), and the
+# checks on every answer a master reads (modbus_frame_test.cpp).
+wake_unit_test(codec_modbus_test SOURCES modbus_test.cpp modbus_frame_test.cpp LIBS wake::codec)
 
 # CAN: candump lines and NMEA 2000.
 wake_unit_test(codec_can_test SOURCES n2k_test.cpp candump_test.cpp LIBS wake::codec)
