@@ -116,6 +116,7 @@ std::array<std::uint8_t, rtu_request_bytes> rtu_request(const Request& r) noexce
 }
 
 std::uint16_t crc16(std::span<const std::uint8_t> bytes) noexcept {
+    // Bit by bit as §6.2.2 describes it: a few hundred bytes a frame need no table.
     std::uint16_t crc = 0xFFFF;
     for (const std::uint8_t b : bytes) {
         crc ^= b;

@@ -2,21 +2,14 @@
 #include "modbus_rtu_frame.hpp"
 
 #include "codec/modbus.hpp"
+#include "codec/modbus_frame.hpp"
 
 namespace wake::bridge_sim {
 
 std::uint16_t modbus_crc16(std::span<const std::uint8_t> bytes) noexcept {
-    // Bit by bit as §6.2.2 describes it: a few hundred bytes a reply need no table.
-    std::uint16_t crc = 0xFFFF;
-    for (const std::uint8_t b : bytes) {
-        crc ^= b;
-        for (int bit = 0; bit < 8; ++bit) {
-            const bool lsb = (crc & 1U) != 0;
-            crc = static_cast<std::uint16_t>(crc >> 1U);
-            if (lsb) crc ^= 0xA001;
-        }
-    }
-    return crc;
+    // One CRC for waked's master and this slave (codec/modbus_frame.hpp); mbpoll's RTU reads in
+    // bridge_sim_modbus_test check it against a master nobody here wrote.
+    return codec::modbus::crc16(bytes);
 }
 
 std::optional<std::vector<std::uint8_t>> rtu_read_reply(std::span<const std::uint8_t> request,
