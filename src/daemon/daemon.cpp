@@ -342,14 +342,20 @@ void Daemon::take_observations() {
     // What was queued before this tick began, oldest first across sources, each stamped with
     // the simulation time the tracker would have seen when sources shared this thread (the
     // last tick's). Updating a known vessel costs the tracker a microsecond, but a newcomer
-    // past max_vessels costs the model a vessel made and one dropped, a millisecond or more
-    // when memory must be faulted in, so a flood of newcomers could make one tick last seconds
-    // and hold the model, the stream and SIGTERM back that long. A tick therefore takes
-    // observations for at most as long as the rest of the last tick took (the model and the
-    // stream), and at least one period: under a flood, ingest gets about half of this thread
-    // and ticks at most double. The rest waits in its queue, in order, for the next tick.
+    // costs the model a vessel made (70 us or so, a millisecond or more when memory must be
+    // faulted in, and one dropped past max_vessels), so a burst of newcomers (an AIS receiver
+    // passing on the thousand vessels it holds) could make one tick last seconds and hold the
+    // model, the stream and SIGTERM back that long. A tick therefore takes observations for
+    // half of what the last tick's work (the model and the stream) leaves of its period, so
+    // that it ends by the next tick's time and no tick is skipped for ingest: half, since the
+    // newcomers it takes add work to this very tick (their first emission, their stores and
+    // track fitted to their size: 30 us or so each), which the last tick's did not have. And
+    // for at least a quarter period, so that under a flood, or when the work alone fills the
+    // period, ingest still has a fifth of this thread or more. The rest waits in its queue, in
+    // order, for the next tick.
     const auto start = std::chrono::steady_clock::now();
-    const auto budget = std::max(period_, last_tick_work_);
+    const auto left = next_tick_ + period_ - start - last_tick_work_;
+    const auto deadline = start + std::max(left / 2, period_ / 4);
     const double now = fleet_.time_s();
     taken_queued_at_.clear();
     observations_taken_ += ingest::drain_in_order(
@@ -361,7 +367,7 @@ void Daemon::take_observations() {
         [&] {
             // The log clock takes everything: what a tick takes must not depend on the machine.
             if (config_.log_clock) return false;
-            if (std::chrono::steady_clock::now() - start < budget) return false;
+            if (std::chrono::steady_clock::now() < deadline) return false;
             ++ingest_budget_spent_;
             return true;
         });

@@ -296,6 +296,11 @@ int main(int argc, char** argv) {
     app.add_flag("--shipped-config", shipped,
                  "config/waked.toml as shipped (its max_vessels) instead of max_vessels just "
                  "above the fleet");
+    bool burst = false;
+    app.add_flag("--burst", burst,
+                 "every vessel's static report at once at the start, as fast as one socket "
+                 "sends (an AIS receiver passing on the picture it holds), instead of over a "
+                 "second");
     CLI11_PARSE(app, argc, argv);
 
     // The shipped file as it is (its keys may not be set twice, so --threads, --budget,
@@ -410,8 +415,10 @@ int main(int argc, char** argv) {
         const auto t0 = Clock::now();
         const auto slot = std::chrono::duration<double>(1.0 / static_cast<double>(vessels));
         for (std::size_t i = 0; i < fleet.size(); ++i) {
-            std::this_thread::sleep_until(t0 +
-                                          std::chrono::duration_cast<Clock::duration>(slot * i));
+            if (!burst) {
+                std::this_thread::sleep_until(
+                    t0 + std::chrono::duration_cast<Clock::duration>(slot * i));
+            }
             udp.send(static_report(fleet[i], static_cast<int>(i)));
         }
         const auto probe_period = std::chrono::duration<double>(1.0 / probe_hz);
@@ -468,13 +475,15 @@ int main(int argc, char** argv) {
     // its first position within the next; the warm-up's ticks and evictions.
     std::printf(
         "start (the first %.0f s): %.0f ticks, skipped %.0f, overruns %.0f, longest tick "
-        "≤ %.1f ms (histogram bucket), %.0f vessels tracked, %.0f evictions\n",
+        "≤ %.1f ms (histogram bucket), %.0f vessels tracked, %.0f evictions, %.0f datagrams "
+        "dropped by the kernel\n",
         warm_s, wake::testing::metric(before, "wake_tick_duration_seconds_count"),
         wake::testing::metric(before, "wake_ticks_skipped_total"),
         wake::testing::metric(before, "wake_tick_overruns_total"),
         1e3 * bucket_quantile(tick_histogram(before), 1.0),
         wake::testing::metric(before, "wake_vessels "),
-        wake::testing::metric(before, "wake_vessel_evictions_total"));
+        wake::testing::metric(before, "wake_vessel_evictions_total"),
+        wake::testing::metric_sum(before, "wake_source_kernel_drops_total{"));
     std::fflush(stdout);
     const auto births_before = births_counts.frames.load();
     const auto frames_before = frames_counts.frames.load();
