@@ -453,17 +453,30 @@ namespace {
 
 constexpr double ten_thousandth_min_per_deg = 600000.0;
 
+// A report's fields drop themselves when out of range: the report still says who the vessel
+// is and the rest of its motion. Only the not-available codes are silent.
 void set_position(Observation& o, std::int32_t lon, std::int32_t lat) {
-    // Out-of-range values other than the not-available codes are just as unusable.
-    if (std::abs(lon) > 180 * 600000 || std::abs(lat) > 90 * 600000) return;
+    if (lon == lon_not_available || lat == lat_not_available) return;
+    if (std::abs(lon) > 180 * 600000 || std::abs(lat) > 90 * 600000) {
+        o.dropped.add(DroppedField::position, DropReason::out_of_range);
+        return;
+    }
     o.lon_deg = lon / ten_thousandth_min_per_deg;
     o.lat_deg = lat / ten_thousandth_min_per_deg;
 }
 
 void set_motion(Observation& o, std::uint16_t sog, std::uint16_t cog, std::uint16_t heading) {
     if (sog != sog_not_available) o.sog_kn = sog / 10.0;  // 1022: "102.2 kn or more"
-    if (cog < cog_not_available) o.cog_true_deg = cog / 10.0;
-    if (heading < 360) o.heading_true_deg = heading;
+    if (cog < cog_not_available) {
+        o.cog_true_deg = cog / 10.0;
+    } else if (cog > cog_not_available) {  // 3601..4095: not a course
+        o.dropped.add(DroppedField::cog, DropReason::out_of_range);
+    }
+    if (heading < 360) {
+        o.heading_true_deg = heading;
+    } else if (heading != heading_not_available) {  // 360..510, 512..
+        o.dropped.add(DroppedField::heading_true, DropReason::out_of_range);
+    }
 }
 
 void set_text(std::optional<std::string>& out, const std::string& text) {

@@ -147,22 +147,34 @@ double wrap_deg(double d) noexcept {
     return d < 0.0 ? d + 360.0 : d;
 }
 
-/// An angle field of 0.0001 rad in 0..2π (headings, courses), in degrees; out_of_range past it.
-Result<std::optional<double>> bearing_deg(const Bits& b, std::size_t offset) {
+// Angles out of their range drop themselves (named in Observation::dropped); the PGN keeps its
+// other fields. Only a position that defines its PGN (129025, 129029) rejects it.
+
+/// An angle field of 0.0001 rad in 0..2π (headings, courses), in degrees; past 2π, dropped as
+/// `field`.
+std::optional<double> bearing_deg(const Bits& b, std::size_t offset, DroppedField field,
+                                  Observation& o) {
     const auto raw = b.u(offset, 16);
-    if (!raw) return std::optional<double>{};
+    if (!raw) return std::nullopt;
     const double rad = static_cast<double>(*raw) * 1e-4;
-    if (rad > 2.0 * std::numbers::pi + 1e-4) return Error::out_of_range;
-    return std::optional<double>{wrap_deg(rad * deg_per_rad)};
+    if (rad > 2.0 * std::numbers::pi + 1e-4) {
+        o.dropped.add(field, DropReason::out_of_range);
+        return std::nullopt;
+    }
+    return wrap_deg(rad * deg_per_rad);
 }
 
-/// A signed angle of 0.0001 rad in −π..π (deviation, variation), in degrees.
-Result<std::optional<double>> signed_angle_deg(const Bits& b, std::size_t offset) {
+/// A signed angle of 0.0001 rad in −π..π (deviation, variation), in degrees; dropped past it.
+std::optional<double> signed_angle_deg(const Bits& b, std::size_t offset, DroppedField field,
+                                       Observation& o) {
     const auto raw = b.s(offset, 16);
-    if (!raw) return std::optional<double>{};
+    if (!raw) return std::nullopt;
     const double rad = static_cast<double>(*raw) * 1e-4;
-    if (std::abs(rad) > std::numbers::pi + 1e-4) return Error::out_of_range;
-    return std::optional<double>{rad * deg_per_rad};
+    if (std::abs(rad) > std::numbers::pi + 1e-4) {
+        o.dropped.add(field, DropReason::out_of_range);
+        return std::nullopt;
+    }
+    return rad * deg_per_rad;
 }
 
 /// A speed of 0.01 m/s (u16), in knots.
@@ -172,16 +184,24 @@ std::optional<double> speed_kn(const Bits& b, std::size_t offset) {
     return static_cast<double>(*raw) * 0.01 * knots_per_mps;
 }
 
+/// Whether a position out of range rejects its PGN (it is what the PGN is for) or only drops
+/// itself (an AIS report, which still says who the vessel is and how it moves).
+enum class PositionRole : std::uint8_t { defining, droppable };
+
 /// Latitude and longitude at `lat_offset` / `lon_offset`, `n` bits each at `resolution`
 /// degrees; both or neither.
 Result<void> position(const Bits& b, std::size_t lat_offset, std::size_t lon_offset, std::size_t n,
-                      double resolution, Observation& o) {
+                      double resolution, Observation& o, PositionRole role) {
     const auto lat = b.s(lat_offset, n);
     const auto lon = b.s(lon_offset, n);
     if (!lat || !lon) return {};
     const double lat_deg = static_cast<double>(*lat) * resolution;
     const double lon_deg = static_cast<double>(*lon) * resolution;
-    if (std::abs(lat_deg) > 90.0 || std::abs(lon_deg) > 180.0) return Error::out_of_range;
+    if (std::abs(lat_deg) > 90.0 || std::abs(lon_deg) > 180.0) {
+        if (role == PositionRole::defining) return Error::out_of_range;
+        o.dropped.add(DroppedField::position, DropReason::out_of_range);
+        return {};
+    }
     o.lat_deg = lat_deg;
     o.lon_deg = lon_deg;
     return {};
@@ -210,21 +230,23 @@ Result<void> vessel_heading(const Bits& b, Out& out) {
     out.field_s("Deviation", b, 24, 16, 1e-4);
     out.field_s("Variation", b, 40, 16, 1e-4);
     out.reference("Reference", b, 56);
-    auto heading = bearing_deg(b, 8);
-    if (!heading) return heading.error();
-    auto deviation = signed_angle_deg(b, 24);
-    if (!deviation) return deviation.error();
-    auto variation = signed_angle_deg(b, 40);
-    if (!variation) return variation.error();
     const auto reference = b.u(56, 2);
-    if (*variation) o.magnetic_variation_deg = **variation;
-    if (!*heading || !reference) return {};
+    const auto heading =
+        bearing_deg(b, 8,
+                    reference == std::optional<std::uint64_t>{1} ? DroppedField::heading_magnetic
+                                                                 : DroppedField::heading_true,
+                    o);
+    // A dropped deviation counts as none given, as in NMEA 0183 HDG.
+    const auto deviation = signed_angle_deg(b, 24, DroppedField::magnetic_deviation, o);
+    const auto variation = signed_angle_deg(b, 40, DroppedField::magnetic_variation, o);
+    if (variation) o.magnetic_variation_deg = *variation;
+    if (!heading || !reference) return {};
     if (*reference == 0) {
-        o.heading_true_deg = **heading;
+        o.heading_true_deg = *heading;
     } else if (*reference == 1) {
-        const double magnetic = wrap_deg(**heading + deviation->value_or(0.0));
+        const double magnetic = wrap_deg(*heading + deviation.value_or(0.0));
         o.heading_magnetic_deg = magnetic;
-        if (*variation) o.heading_true_deg = wrap_deg(magnetic + **variation);
+        if (variation) o.heading_true_deg = wrap_deg(magnetic + *variation);
     }
     return {};
 }
@@ -244,9 +266,7 @@ Result<void> rate_of_turn(const Bits& b, Out& out) {
 Result<void> magnetic_variation(const Bits& b, Out& out) {
     Observation& o = out.o;
     out.field_s("Variation", b, 32, 16, 1e-4);
-    auto variation = signed_angle_deg(b, 32);
-    if (!variation) return variation.error();
-    if (*variation) o.magnetic_variation_deg = **variation;
+    o.magnetic_variation_deg = signed_angle_deg(b, 32, DroppedField::magnetic_variation, o);
     return {};
 }
 
@@ -266,7 +286,7 @@ Result<void> position_rapid(const Bits& b, Out& out) {
     Observation& o = out.o;
     out.field_s("Latitude", b, 0, 32, 1e-07);
     out.field_s("Longitude", b, 32, 32, 1e-07);
-    return position(b, 0, 32, 32, 1e-07, o);
+    return position(b, 0, 32, 32, 1e-07, o, PositionRole::defining);
 }
 
 // PGN 129026 COG & SOG, Rapid Update: sid 0/8, COG reference 8/2 (0 true, 1 magnetic), COG
@@ -276,9 +296,10 @@ Result<void> cog_sog_rapid(const Bits& b, Out& out) {
     out.reference("COG Reference", b, 8);
     out.field_u("COG", b, 16, 16, 1e-4);
     out.field_u("SOG", b, 32, 16, 0.01);
-    auto cog = bearing_deg(b, 16);
-    if (!cog) return cog.error();
-    if (*cog && b.u(8, 2) == std::optional<std::uint64_t>{0}) o.cog_true_deg = **cog;
+    // A magnetic course out of range drops nothing the observation would have kept.
+    if (b.u(8, 2) == std::optional<std::uint64_t>{0}) {
+        o.cog_true_deg = bearing_deg(b, 16, DroppedField::cog, o);
+    }
     o.sog_kn = speed_kn(b, 32);
     return {};
 }
@@ -318,8 +339,11 @@ Result<void> gnss_position(const Bits& b, Out& out) {
     }
     if (const auto time = b.u(24, 32)) {
         const double s = static_cast<double>(*time) * 1e-4;
-        if (s >= 86401.0) return Error::out_of_range;
-        o.utc_time_s_of_day = s;
+        if (s >= 86401.0) {  // a leap second at most
+            o.dropped.add(DroppedField::utc_time, DropReason::out_of_range);
+        } else {
+            o.utc_time_s_of_day = s;
+        }
         if (out.fields != nullptr) {  // canboat's "19:28:16", with the fraction if any
             const auto whole = static_cast<std::uint32_t>(*time / 10000U);
             const auto frac = static_cast<std::uint32_t>(*time % 10000U);
@@ -336,7 +360,7 @@ Result<void> gnss_position(const Bits& b, Out& out) {
             out.put_text("Time", std::move(t));
         }
     }
-    return position(b, 56, 120, 64, 1e-16, o);
+    return position(b, 56, 120, 64, 1e-16, o, PositionRole::defining);
 }
 
 // AIS position reports, PGN 129038 (class A) and 129039 (class B): message id 0/6, repeat 6/2,
@@ -360,14 +384,10 @@ Result<void> ais_position(const Bits& b, bool class_a, Out& out) {
     if (!mmsi) return mmsi.error();
     o.identity = Identity::mmsi;
     o.mmsi = *mmsi;
-    if (auto r = position(b, 72, 40, 32, 1e-07, o); !r) return r;
-    auto cog = bearing_deg(b, 112);
-    if (!cog) return cog.error();
-    if (*cog) o.cog_true_deg = **cog;
+    if (auto r = position(b, 72, 40, 32, 1e-07, o, PositionRole::droppable); !r) return r;
+    o.cog_true_deg = bearing_deg(b, 112, DroppedField::cog, o);
     o.sog_kn = speed_kn(b, 128);
-    auto heading = bearing_deg(b, 168);
-    if (!heading) return heading.error();
-    if (*heading) o.heading_true_deg = **heading;
+    o.heading_true_deg = bearing_deg(b, 168, DroppedField::heading_true, o);
     if (class_a) {
         if (const auto rot = b.s(184, 16)) {
             o.rot_deg_per_min = static_cast<double>(*rot) * 3.125e-05 * deg_per_rad * 60.0;
@@ -386,7 +406,10 @@ void ais_dimensions(const Bits& b, std::size_t length_offset, std::size_t beam_o
     const auto from_starboard = b.u(from_starboard_offset, 16);
     const auto from_bow = b.u(from_bow_offset, 16);
     if (!length || !beam || !from_starboard || !from_bow || *length == 0 || *beam == 0) return;
-    if (*from_bow > *length || *from_starboard > *beam) return;
+    if (*from_bow > *length || *from_starboard > *beam) {  // the antenna outside the hull
+        o.dropped.add(DroppedField::dimensions, DropReason::out_of_range);
+        return;
+    }
     o.to_bow_m = static_cast<double>(*from_bow) * 0.1;
     o.to_stern_m = static_cast<double>(*length - *from_bow) * 0.1;
     o.to_starboard_m = static_cast<double>(*from_starboard) * 0.1;
@@ -464,8 +487,12 @@ Result<void> ais_class_b_static_b(const Bits& b, Out& out) {
     out.field_u("Position reference from Bow", b, 208, 16, 0.1);
     if (const auto m = b.u(224, 32)) out.put("Mothership User ID", *m);
     ais_dimensions(b, 160, 176, 192, 208, o);
-    if (const auto mother = b.u(224, 32); mother && *mother >= 2000000U && *mother <= 999999999U) {
-        o.mothership_mmsi = static_cast<std::uint32_t>(*mother);
+    if (const auto mother = b.u(224, 32); mother && *mother != 0) {
+        if (*mother >= 2000000U && *mother <= 999999999U) {
+            o.mothership_mmsi = static_cast<std::uint32_t>(*mother);
+        } else {
+            o.dropped.add(DroppedField::mothership_mmsi, DropReason::out_of_range);
+        }
     }
     return {};
 }
@@ -550,11 +577,18 @@ std::size_t FastPacketAssembler::pending() const noexcept {
     return pending_.size();
 }
 
+void FastPacketAssembler::drop(std::vector<Packet>::iterator it, FastPacketDrop reason) {
+    ++stats_.dropped[static_cast<std::size_t>(reason)];
+    pending_.erase(it);
+}
+
 void FastPacketAssembler::expire(double now_s) {
+    // A clock that went back by more than the timeout (a log replayed again) ends them too.
     const auto old = std::remove_if(pending_.begin(), pending_.end(), [&](const Packet& p) {
         return now_s - p.last_s > options_.timeout_s || now_s < p.last_s - options_.timeout_s;
     });
-    stats_.lost += static_cast<std::uint64_t>(pending_.end() - old);
+    stats_.dropped[static_cast<std::size_t>(FastPacketDrop::timeout)] +=
+        static_cast<std::uint64_t>(pending_.end() - old);
     pending_.erase(old, pending_.end());
 }
 
@@ -571,14 +605,18 @@ Result<std::optional<std::span<const std::uint8_t>>> FastPacketAssembler::add(
         return p.source == id.source && p.pgn == id.pgn;
     });
     bool ended_one = false;
-    if (it != pending_.end() &&
-        (it->sequence != sequence || (frame == 0 && (it->received & 1U) != 0U))) {
-        // Another packet begun before this one was whole (another sequence counter, or a
-        // first frame again: senders count sequences 0..7 round): the old one is lost.
-        pending_.erase(it);
-        it = pending_.end();
-        ++stats_.lost;
-        ended_one = true;
+    if (it != pending_.end()) {
+        // Another packet begun before this one was whole: another sequence id, or a first
+        // frame again (senders count sequences 0..7 round). A frame counter the packet has
+        // already had means the frames are not of one packet (canboat's analyzer starts over
+        // then too). The old packet is lost; this frame begins the next.
+        const bool repeated = (it->received & (1U << frame)) != 0U;
+        if (it->sequence != sequence || repeated) {
+            drop(it, it->sequence != sequence || frame == 0 ? FastPacketDrop::new_message
+                                                            : FastPacketDrop::out_of_sequence);
+            it = pending_.end();
+            ended_one = true;
+        }
     }
     if (it == pending_.end()) {
         std::size_t of_source = 0;
@@ -589,23 +627,23 @@ Result<std::optional<std::span<const std::uint8_t>>> FastPacketAssembler::add(
                     return (a.source == id.source ? a.last_s : INFINITY) <
                            (b.source == id.source ? b.last_s : INFINITY);
                 });
-            pending_.erase(oldest);
-            ++stats_.lost;
+            drop(oldest, FastPacketDrop::evicted);
         }
         Packet p;
         p.pgn = id.pgn;
         p.source = id.source;
         p.sequence = sequence;
+        p.last_s = now_s;
         pending_.push_back(p);
         it = pending_.end() - 1;
     }
     Packet& p = *it;
+    p.longest_gap_s = std::max(p.longest_gap_s, now_s - p.last_s);
     p.last_s = now_s;
     if (frame == 0) {
         if (data.size() < 2) return Error::bad_frame;
         if (data[1] > max_fast_packet_bytes) {
-            pending_.erase(it);
-            ++stats_.too_long;
+            drop(it, FastPacketDrop::too_long);
             return Error::fast_packet_too_long;
         }
         p.length = data[1];
@@ -615,8 +653,7 @@ Result<std::optional<std::span<const std::uint8_t>>> FastPacketAssembler::add(
         const std::size_t at = 6 + (frame - 1) * 7;
         if (at >= max_fast_packet_bytes ||
             (p.length >= 0 && at >= static_cast<std::size_t>(p.length))) {
-            pending_.erase(it);
-            ++stats_.too_long;
+            drop(it, FastPacketDrop::too_long);
             return Error::fast_packet_too_long;
         }
         const std::size_t n =
@@ -633,8 +670,9 @@ Result<std::optional<std::span<const std::uint8_t>>> FastPacketAssembler::add(
         return ended_one ? Result<Out>{Error::fast_packet_lost} : Result<Out>{Out{}};
     }
     std::copy_n(p.bytes.begin(), length, done_.begin());
-    pending_.erase(it);
     ++stats_.completed;
+    if (p.longest_gap_s > options_.late_s) ++stats_.late;
+    pending_.erase(it);
     return Out{std::span<const std::uint8_t>{done_.data(), length}};
 }
 
@@ -695,8 +733,12 @@ Result<Observation> decode_pgn(const CanId& id, std::span<const std::uint8_t> pa
             return Error::unsupported_pgn;
     }
     if (!r) return r.error();
-    // An AIS report says at least whom it is about; anything else must say something.
-    if (o.identity != Identity::mmsi && !any_state(o)) return Error::empty_field;
+    // An AIS report says at least whom it is about; anything else must say something: a PGN
+    // whose every field was dropped is out_of_range, one with every field not available
+    // empty_field.
+    if (o.identity != Identity::mmsi && !any_state(o)) {
+        return o.dropped.empty() ? Error::empty_field : Error::out_of_range;
+    }
     return o;
 }
 

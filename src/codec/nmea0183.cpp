@@ -183,14 +183,53 @@ Result<std::optional<std::int32_t>> rmc_date(std::string_view s) noexcept {
     return Error::bad_field;
 }
 
+/// Whether a field is written all in nines ("999.9", "99.99", "-9999"): with a value out of
+/// the field's range, a receiver's "unknown" rather than a broken value.
+constexpr bool all_nines(std::string_view s) noexcept {
+    if (!s.empty() && s[0] == '-') s.remove_prefix(1);
+    int nines = 0;
+    for (const char c : s) {
+        if (c == '9') {
+            ++nines;
+        } else if (c != '.') {
+            return false;
+        }
+    }
+    return nines >= 2;
+}
+
+/// A field that only drops itself: out of range, it becomes unknown and is named in
+/// Observation::dropped, and the sentence keeps its other fields (gpsd keeps an RMC's fix
+/// when its variation is 999.9). Syntax errors still reject the sentence: a field that does
+/// not parse says the line is not what it claims to be.
+template <class T>
+Result<std::optional<T>> droppable(Result<std::optional<T>> value, std::string_view raw,
+                                   DroppedField field, Observation& o) noexcept {
+    if (value || value.error() != Error::out_of_range) return value;
+    o.dropped.add(field, all_nines(raw) ? DropReason::sentinel : DropReason::out_of_range);
+    return std::optional<T>{};
+}
+
+/// Why a sentence with nothing left to say is refused: out_of_range when its fields were
+/// there but dropped, empty_field when they were empty.
+Error nothing_left(const Observation& o) noexcept {
+    return o.dropped.empty() ? Error::empty_field : Error::out_of_range;
+}
+
 // One function per formatter. Each checks the sender's validity flags first (so a sentence
 // marked invalid is reported as such even when its other fields are empty), then the fields.
+// The fields that define a sentence (its status, an RMC's position, an HDT's heading) reject
+// it when out of range; the others are droppable() (docs/daemon.md, "Fields that drop
+// themselves").
 
 #define WAKE_TRY(var, expr) \
     auto var = (expr);      \
     if (!var) return var.error()
 #define WAKE_CHECK(expr) \
     if (const auto wake_check_ = (expr); !wake_check_) return wake_check_.error()
+#define WAKE_TRY_FIELD(var, expr, raw, field)                    \
+    auto var = droppable((expr), (raw), DroppedField::field, o); \
+    if (!var) return var.error()
 
 Result<void> hdt(Fields f, Observation& o) noexcept {
     WAKE_CHECK(letter(f[1], 'T'));
@@ -212,11 +251,13 @@ Result<void> ths(Fields f, Observation& o) noexcept {
 }
 
 /// HDG: magnetic sensor heading, deviation, variation. Magnetic heading = sensor + deviation;
-/// true heading = magnetic + variation, only when the sender gives the variation.
+/// true heading = magnetic + variation, only when the sender gives the variation. A dropped
+/// deviation counts as none given (the sensor heading is the magnetic heading), as an empty
+/// one does; a dropped variation gives no true heading.
 Result<void> hdg(Fields f, Observation& o) noexcept {
     WAKE_TRY(sensor, angle_deg(f[0]));
-    WAKE_TRY(deviation, east_west(f[1], f[2]));
-    WAKE_TRY(variation, east_west(f[3], f[4]));
+    WAKE_TRY_FIELD(deviation, east_west(f[1], f[2]), f[1], magnetic_deviation);
+    WAKE_TRY_FIELD(variation, east_west(f[3], f[4]), f[3], magnetic_variation);
     if (!*sensor) return Error::empty_field;
     const double magnetic = wrap_deg(**sensor + deviation->value_or(0.0));
     o.heading_magnetic_deg = magnetic;
@@ -233,11 +274,11 @@ Result<void> vhw(Fields f, Observation& o) noexcept {
     WAKE_CHECK(letter(f[3], 'M'));
     WAKE_CHECK(letter(f[5], 'N'));
     WAKE_CHECK(letter(f[7], 'K'));
-    WAKE_TRY(heading_true, angle_deg(f[0]));
-    WAKE_TRY(heading_magnetic, angle_deg(f[2]));
-    WAKE_TRY(knots, speed(f[4]));
-    WAKE_TRY(kmh, speed(f[6]));
-    if (!*heading_true && !*heading_magnetic && !*knots && !*kmh) return Error::empty_field;
+    WAKE_TRY_FIELD(heading_true, angle_deg(f[0]), f[0], heading_true);
+    WAKE_TRY_FIELD(heading_magnetic, angle_deg(f[2]), f[2], heading_magnetic);
+    WAKE_TRY_FIELD(knots, speed(f[4]), f[4], stw);
+    WAKE_TRY_FIELD(kmh, speed(f[6]), f[6], stw);
+    if (!*heading_true && !*heading_magnetic && !*knots && !*kmh) return nothing_left(o);
     o.heading_true_deg = *heading_true;
     o.heading_magnetic_deg = *heading_magnetic;
     if (*knots) {
@@ -255,11 +296,14 @@ Result<void> vtg(Fields f, Observation& o) noexcept {
     WAKE_CHECK(letter(f[3], 'M'));
     WAKE_CHECK(letter(f[5], 'N'));
     WAKE_CHECK(letter(f[7], 'K'));
-    WAKE_TRY(cog, angle_deg(f[0]));
-    WAKE_TRY(cog_magnetic, angle_deg(f[2]));
-    WAKE_TRY(knots, speed(f[4]));
-    WAKE_TRY(kmh, speed(f[6]));
-    if (!*cog && !*knots && !*kmh) return Error::empty_field;
+    WAKE_TRY_FIELD(cog, angle_deg(f[0]), f[0], cog);
+    // The magnetic course is checked (a field that does not parse rejects the line) but not
+    // kept, so one out of range drops nothing the observation would have had.
+    auto cog_magnetic = angle_deg(f[2]);
+    if (!cog_magnetic && cog_magnetic.error() != Error::out_of_range) return cog_magnetic.error();
+    WAKE_TRY_FIELD(knots, speed(f[4]), f[4], sog);
+    WAKE_TRY_FIELD(kmh, speed(f[6]), f[6], sog);
+    if (!*cog && !*knots && !*kmh) return nothing_left(o);
     o.cog_true_deg = *cog;
     if (*knots) {
         o.sog_kn = *knots;
@@ -303,13 +347,14 @@ Result<void> rmc(Fields f, Observation& o) noexcept {
     const bool shifted = rmc_mode_in_direction_field(f);
     if (shifted) WAKE_CHECK(mode(f[10]));
     if (f.size() > 11) WAKE_CHECK(mode(f[11]));
-    WAKE_TRY(time, utc_time(f[0]));
+    WAKE_TRY_FIELD(time, utc_time(f[0]), f[0], utc_time);
     WAKE_TRY(lat, coordinate(f[2], f[3], 90.0, 'N', 'S'));
     WAKE_TRY(lon, coordinate(f[4], f[5], 180.0, 'E', 'W'));
-    WAKE_TRY(sog, speed(f[6]));
-    WAKE_TRY(cog, angle_deg(f[7]));
-    WAKE_TRY(date, rmc_date(f[8]));
-    WAKE_TRY(variation, rmc_variation(f[9], shifted ? std::string_view{} : f[10]));
+    WAKE_TRY_FIELD(sog, speed(f[6]), f[6], sog);
+    WAKE_TRY_FIELD(cog, angle_deg(f[7]), f[7], cog);
+    WAKE_TRY_FIELD(date, rmc_date(f[8]), f[8], utc_date);
+    WAKE_TRY_FIELD(variation, rmc_variation(f[9], shifted ? std::string_view{} : f[10]), f[9],
+                   magnetic_variation);
     if (!*lat || !*lon) return Error::empty_field;  // status A promises a position
     o.lat_deg = *lat;
     o.lon_deg = *lon;
@@ -330,7 +375,7 @@ Result<void> gga(Fields f, Observation& o) noexcept {
     if (f[5].size() != 1 || !is_digit(f[5][0])) return Error::bad_field;
     if (f[5][0] == '0') return Error::invalid_status;
     if (f[5][0] > '8') return Error::out_of_range;
-    WAKE_TRY(time, utc_time(f[0]));
+    WAKE_TRY_FIELD(time, utc_time(f[0]), f[0], utc_time);
     WAKE_TRY(lat, coordinate(f[1], f[2], 90.0, 'N', 'S'));
     WAKE_TRY(lon, coordinate(f[3], f[4], 180.0, 'E', 'W'));
     if (!*lat || !*lon) return Error::empty_field;
@@ -346,7 +391,7 @@ Result<void> gll(Fields f, Observation& o) noexcept {
     if (f.size() > 6) WAKE_CHECK(mode(f[6]));
     WAKE_TRY(lat, coordinate(f[0], f[1], 90.0, 'N', 'S'));
     WAKE_TRY(lon, coordinate(f[2], f[3], 180.0, 'E', 'W'));
-    WAKE_TRY(time, utc_time(f[4]));
+    WAKE_TRY_FIELD(time, utc_time(f[4]), f[4], utc_time);
     if (!*lat || !*lon) return Error::empty_field;
     o.lat_deg = *lat;
     o.lon_deg = *lon;
@@ -365,7 +410,7 @@ Result<void> rot(Fields f, Observation& o) noexcept {
 
 /// ZDA: time, day, month, year (four digits), local zone hours, local zone minutes.
 Result<void> zda(Fields f, Observation& o) noexcept {
-    WAKE_TRY(time, utc_time(f[0]));
+    WAKE_TRY_FIELD(time, utc_time(f[0]), f[0], utc_time);
     const std::string_view day = f[1];
     const std::string_view month = f[2];
     const std::string_view year = f[3];
@@ -374,16 +419,18 @@ Result<void> zda(Fields f, Observation& o) noexcept {
             !all_digits(month) || !all_digits(year)) {
             return Error::bad_field;
         }
-        WAKE_TRY(date, make_date(digits_value(year), digits_value(month), digits_value(day)));
+        WAKE_TRY_FIELD(date, make_date(digits_value(year), digits_value(month), digits_value(day)),
+                       std::string_view{}, utc_date);
         o.utc_date_yyyymmdd = *date;
     }
-    if (!*time && !o.utc_date_yyyymmdd) return Error::empty_field;
+    if (!*time && !o.utc_date_yyyymmdd) return nothing_left(o);
     o.utc_time_s_of_day = *time;
     return {};
 }
 
 #undef WAKE_TRY
 #undef WAKE_CHECK
+#undef WAKE_TRY_FIELD
 
 struct SentenceKind {
     std::string_view formatter;

@@ -4,13 +4,99 @@
 // Fields a message does not carry, or carries as "not available", stay empty: a consumer can
 // merge observations field by field without knowing where they came from (NMEA 0183 now,
 // NMEA 2000 and Modbus later). Protocol-specific raw fields belong to the decoders' own types.
+// A field that was sent but cannot be believed (out of its range, or a receiver's "unknown"
+// sentinel) is left empty too, and named in `dropped`, so that it is counted, not lost silently.
 #pragma once
 
+#include <array>
+#include <cassert>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace wake::codec {
+
+/// The fields a decoder may drop while keeping the rest of a sentence or message
+/// (docs/daemon.md, "Fields that drop themselves"). Few on purpose: they become metric labels.
+enum class DroppedField : std::uint8_t {
+    position,  ///< a position in an AIS report (the report keeps its MMSI and motion)
+    heading_true,
+    heading_magnetic,
+    magnetic_variation,
+    magnetic_deviation,
+    cog,
+    sog,
+    stw,
+    utc_time,
+    utc_date,
+    dimensions,       ///< AIS hull dimensions that contradict one another
+    mothership_mmsi,  ///< an AIS auxiliary craft's parent, not a valid MMSI
+};
+inline constexpr std::size_t dropped_field_count =
+    static_cast<std::size_t>(DroppedField::mothership_mmsi) + 1;
+
+[[nodiscard]] constexpr std::string_view dropped_field_name(DroppedField f) noexcept {
+    constexpr std::string_view names[] = {"position",
+                                          "heading_true",
+                                          "heading_magnetic",
+                                          "magnetic_variation",
+                                          "magnetic_deviation",
+                                          "cog",
+                                          "sog",
+                                          "stw",
+                                          "utc_time",
+                                          "utc_date",
+                                          "dimensions",
+                                          "mothership_mmsi"};
+    static_assert(std::size(names) == dropped_field_count);
+    return names[static_cast<std::size_t>(f)];
+}
+
+/// Why a field was dropped.
+enum class DropReason : std::uint8_t {
+    out_of_range,  ///< parses, but outside the field's range (variation 200°, heading 400°)
+    /// Out of range and written all in nines (999.9, 99.99, -9999): how some receivers say
+    /// "unknown" in a field NMEA 0183 would leave empty (a survey receiver's RMC variation).
+    sentinel,
+};
+inline constexpr std::size_t drop_reason_count = static_cast<std::size_t>(DropReason::sentinel) + 1;
+
+[[nodiscard]] constexpr std::string_view drop_reason_name(DropReason r) noexcept {
+    return r == DropReason::sentinel ? "sentinel" : "out_of_range";
+}
+
+struct FieldDrop {
+    DroppedField field = DroppedField::position;
+    DropReason reason = DropReason::out_of_range;
+    friend bool operator==(const FieldDrop&, const FieldDrop&) = default;
+};
+
+/// The fields one observation dropped: a fixed record, so that decoding allocates nothing for
+/// it. No sentence or message drops more than five (RMC: time, SOG, COG, date, variation).
+class FieldDrops {
+public:
+    static constexpr std::size_t capacity = 6;
+    void add(DroppedField field, DropReason reason) noexcept {
+        assert(size_ < capacity);
+        if (size_ < capacity) items_[size_++] = {field, reason};
+    }
+    [[nodiscard]] std::size_t size() const noexcept { return size_; }
+    [[nodiscard]] bool empty() const noexcept { return size_ == 0; }
+    [[nodiscard]] const FieldDrop* begin() const noexcept { return items_.data(); }
+    [[nodiscard]] const FieldDrop* end() const noexcept { return items_.data() + size_; }
+    [[nodiscard]] bool contains(DroppedField field) const noexcept {
+        for (const FieldDrop& d : *this) {
+            if (d.field == field) return true;
+        }
+        return false;
+    }
+
+private:
+    std::array<FieldDrop, capacity> items_{};
+    std::size_t size_ = 0;
+};
 
 /// Whom an observation is about.
 enum class Identity : std::uint8_t {
@@ -55,6 +141,10 @@ struct Observation {
     /// answering (a Modbus slave that times out), so what was last heard of it is stale now.
     /// Every other field is empty.
     bool link_lost = false;
+
+    /// Fields the message carried that were dropped as unbelievable; the sources count them
+    /// (`wake_fields_dropped_total{field,reason}`).
+    FieldDrops dropped;
 };
 
 }  // namespace wake::codec

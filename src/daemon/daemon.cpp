@@ -35,6 +35,19 @@ std::optional<asio::ip::tcp::endpoint> tcp_endpoint(const std::string& uri, std:
     return asio::ip::tcp::endpoint{parsed.uri->addresses.front(), parsed.uri->port};
 }
 
+/// `f(field, reason, count)` for each kind of field a source dropped at least once.
+template <class F>
+void for_each_field_drop(const ingest::SourceStats& s, F&& f) {
+    for (std::size_t d = 0; d < codec::dropped_field_count; ++d) {
+        for (std::size_t r = 0; r < codec::drop_reason_count; ++r) {
+            const auto field = static_cast<codec::DroppedField>(d);
+            const auto reason = static_cast<codec::DropReason>(r);
+            const std::uint64_t n = s.fields_dropped[ingest::field_drop_index(field, reason)];
+            if (n != 0) f(codec::dropped_field_name(field), codec::drop_reason_name(reason), n);
+        }
+    }
+}
+
 }  // namespace
 
 Daemon::Daemon(asio::io_context& io, DaemonConfig config)
@@ -70,6 +83,7 @@ Daemon::Daemon(asio::io_context& io, DaemonConfig config)
     }
     rejects_logged_.assign(sources_.size(), 0);
     not_decoded_logged_.assign(sources_.size(), 0);
+    fields_dropped_logged_.assign(sources_.size(), 0);
     queue_drops_logged_.assign(sources_.size(), 0);
 }
 
@@ -558,6 +572,23 @@ void Daemon::log_summaries() {
         rejects_logged_[i] = rejected;
         not_decoded_logged_[i] = not_decoded(s);
     }
+    // Fields dropped while their sentence was kept (a receiver that writes 999.9 for an
+    // unknown variation does so in every RMC): at info, one line per source and interval.
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        const ingest::SourceStats s = sources_[i]->stats();
+        std::uint64_t dropped = 0;
+        std::string fields;
+        for_each_field_drop(s,
+                            [&](std::string_view field, std::string_view reason, std::uint64_t n) {
+                                dropped += n;
+                                fields += (fields.empty() ? "" : ", ") + std::string{field} + "/" +
+                                          std::string{reason} + "=" + std::to_string(n);
+                            });
+        if (dropped == fields_dropped_logged_[i]) continue;
+        spdlog::info("{}: {} fields dropped since start ({} new), their sentences kept: {}",
+                     source_info_[i].name, dropped, dropped - fields_dropped_logged_[i], fields);
+        fields_dropped_logged_[i] = dropped;
+    }
     // Likewise for observations the tick could not take in time.
     for (std::size_t i = 0; i < queues_.size(); ++i) {
         const std::uint64_t dropped = queues_[i]->drops();
@@ -654,6 +685,9 @@ std::string Daemon::metrics_text() const {
     per_source("wake_ais_fragments_buffered_total", "counter",
                "AIS fragments held until their message is whole",
                [&](std::size_t i) { return stats[i].fragments_buffered; });
+    per_source("wake_n2k_fast_packet_frames_buffered_total", "counter",
+               "NMEA 2000 fast-packet frames held until their packet is whole",
+               [&](std::size_t i) { return stats[i].fast_packet_frames_buffered; });
     per_source("wake_source_queue_depth", "gauge",
                "Decoded observations waiting for the next tick, per source",
                [&](std::size_t i) { return queues_[i]->depth(); });
@@ -713,6 +747,21 @@ std::string Daemon::metrics_text() const {
         m.sample("wake_ais_reassembly_drops_total", static_cast<double>(a.abandoned),
                  label[i] + ",reason=\"abandoned\"");
     }
+    m.family("wake_n2k_fast_packet_drops_total", "counter",
+             "NMEA 2000 fast packets dropped unfinished, per source and reason");
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        for (std::size_t r = 0; r < codec::n2k::fast_packet_drop_count; ++r) {
+            m.sample("wake_n2k_fast_packet_drops_total",
+                     static_cast<double>(stats[i].fast_packets.dropped[r]),
+                     label[i] + ",reason=\"" +
+                         std::string{codec::n2k::fast_packet_drop_name(
+                             static_cast<codec::n2k::FastPacketDrop>(r))} +
+                         "\"");
+        }
+    }
+    per_source("wake_n2k_fast_packets_late_total", "counter",
+               "NMEA 2000 fast packets put together with a gap of over 1 s between two frames",
+               [&](std::size_t i) { return stats[i].fast_packets.late; });
     m.family("wake_sentences_total", "counter",
              "Decoded sentences and messages, per source and kind");
     for (std::size_t i = 0; i < sources_.size(); ++i) {
@@ -737,6 +786,17 @@ std::string Daemon::metrics_text() const {
                  "source=\"tracker\",reason=\"" +
                      std::string{track::reject_reason_name(static_cast<track::RejectReason>(r))} +
                      "\"");
+    }
+    m.family("wake_fields_dropped_total", "counter",
+             "Fields dropped as out of range or a sentinel while the rest of their sentence or "
+             "message was kept, per source, field and reason");
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        for_each_field_drop(stats[i],
+                            [&](std::string_view field, std::string_view reason, std::uint64_t n) {
+                                m.sample("wake_fields_dropped_total", static_cast<double>(n),
+                                         label[i] + ",field=\"" + std::string{field} +
+                                             "\",reason=\"" + std::string{reason} + "\"");
+                            });
     }
     m.family("wake_vessels", "gauge", "Vessels tracked");
     m.sample("wake_vessels", static_cast<double>(fleet_.vessels().size()));

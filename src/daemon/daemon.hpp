@@ -144,8 +144,9 @@ private:
     std::vector<ingest::ObservationQueue*> queue_order_;  // queues_, for drain_in_order
     std::vector<std::unique_ptr<ingest::Source>> sources_;
     std::vector<track::SourceInfo> source_info_;
-    std::vector<std::uint64_t> rejects_logged_;      // per source, at the last summary
-    std::vector<std::uint64_t> not_decoded_logged_;  // of those, not decoded here
+    std::vector<std::uint64_t> rejects_logged_;         // per source, at the last summary
+    std::vector<std::uint64_t> not_decoded_logged_;     // of those, not decoded here
+    std::vector<std::uint64_t> fields_dropped_logged_;  // per source, at the last summary
     std::vector<std::pair<ingest::SourceState, std::string>> states_logged_;  // likewise
     std::vector<std::uint64_t> queue_drops_logged_;  // per source, at the last summary
     // The simulation time for the receive threads' clocks (AIS reassembly timeouts), stored

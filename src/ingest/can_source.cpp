@@ -221,15 +221,16 @@ void CanSource::handle(const can::Received& r) {
     // between the two readings is taken as no wait).
     const double waited = std::clamp(real - stamp, 0.0, 1.0);
     auto result = decoder_.decode_frame(r.frame, stamp);
+    counters_.set_fast_packets(decoder_.fast_packet_stats());
     counters_.add_datagram(r.frame.length);
     if (!result) {
         counters_.add_reject(result.error());
     } else if (!*result) {
-        counters_.add_fragment();  // a fast packet waiting for more frames
+        counters_.add_fast_packet_frame();  // a fast packet waiting for more frames
     } else {
         codec::Observation& obs = **result;
         if (options_.own_key_by_address) key_own_ship_by_address(obs);
-        counters_.add_observation(obs.sentence);
+        counters_.add_observation(obs);
         sink_(std::move(obs), now - waited);
     }
     counters_.add_line();

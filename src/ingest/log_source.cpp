@@ -207,6 +207,7 @@ bool LogSource::prepare() {
         const codec::candump::Line& l = **parsed;
         if (l.time_s) last_stamp_ = *l.time_s;
         auto r = n2k_.decode_frame(l.frame, last_stamp_);
+        counters_.set_fast_packets(n2k_.fast_packet_stats());
         if (own_key_by_address_ && r && *r) key_own_ship_by_address(**r);
         pending_.emplace(Pending{l.time_s, std::move(r), line_.size()});
         return true;
@@ -236,9 +237,14 @@ void LogSource::deliver() {
     if (!p.result) {
         counters_.add_reject(p.result.error());
     } else if (!*p.result) {
-        counters_.add_fragment();  // a fast packet or an AIS message waiting for more
+        // A frame of a fast packet, or a fragment of an AIS message, waiting for the rest.
+        if (play_.format == LogFormat::candump) {
+            counters_.add_fast_packet_frame();
+        } else {
+            counters_.add_fragment();
+        }
     } else {
-        counters_.add_observation((*p.result)->sentence);
+        counters_.add_observation(**p.result);
         sink_(std::move(**p.result), now);
     }
     counters_.add_line();

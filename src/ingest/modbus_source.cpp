@@ -321,7 +321,7 @@ void ModbusSource::poll() {
     codec::modbus::decode_map(*options_.map, image_, decoded_);
     const double now = clock_();
     for (codec::Observation& obs : decoded_) {
-        counters_.add_observation(obs.sentence);
+        counters_.add_observation(obs);
         try {
             sink_(std::move(obs), now);
         } catch (const std::exception&) {

@@ -3,7 +3,12 @@
 
 namespace wake::ingest {
 
-void SourceCounters::add_observation(std::string_view sentence) {
+void SourceCounters::add_observation(const codec::Observation& observation) {
+    for (const codec::FieldDrop& d : observation.dropped) {
+        fields_dropped_[field_drop_index(d.field, d.reason)].fetch_add(1,
+                                                                       std::memory_order_relaxed);
+    }
+    const std::string_view sentence = observation.sentence;
     observations_.fetch_add(1, std::memory_order_relaxed);
     // Only this thread changes the map, so it may look up without the lock.
     if (const auto it = by_sentence_.find(sentence); it != by_sentence_.end()) {
@@ -22,6 +27,15 @@ SourceStats SourceCounters::snapshot() const {
     s.bytes = bytes_.load(std::memory_order_relaxed);
     s.observations = observations_.load(std::memory_order_relaxed);
     s.fragments_buffered = fragments_buffered_.load(std::memory_order_relaxed);
+    s.fast_packet_frames_buffered = fast_packet_frames_buffered_.load(std::memory_order_relaxed);
+    for (std::size_t i = 0; i < fields_dropped_.size(); ++i) {
+        s.fields_dropped[i] = fields_dropped_[i].load(std::memory_order_relaxed);
+    }
+    s.fast_packets.completed = fast_packets_completed_.load(std::memory_order_relaxed);
+    s.fast_packets.late = fast_packets_late_.load(std::memory_order_relaxed);
+    for (std::size_t i = 0; i < fast_packets_dropped_.size(); ++i) {
+        s.fast_packets.dropped[i] = fast_packets_dropped_[i].load(std::memory_order_relaxed);
+    }
     s.receive_errors = receive_errors_.load(std::memory_order_relaxed);
     s.reconnects = reconnects_.load(std::memory_order_relaxed);
     s.kernel_drops = kernel_drops_.load(std::memory_order_relaxed);

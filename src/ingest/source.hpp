@@ -24,6 +24,7 @@
 
 #include "codec/ais.hpp"
 #include "codec/error.hpp"
+#include "codec/n2k.hpp"
 #include "codec/observation.hpp"
 
 namespace wake::ingest {
@@ -39,6 +40,13 @@ enum class SourceState : std::uint8_t { stopped, live, reconnecting, failed };
 inline constexpr std::size_t source_state_count = 4;
 
 inline constexpr std::size_t codec_error_count = codec::error_count;
+/// Dropped fields are counted per field and reason: a bounded label set.
+inline constexpr std::size_t field_drop_kinds =
+    codec::dropped_field_count * codec::drop_reason_count;
+[[nodiscard]] constexpr std::size_t field_drop_index(codec::DroppedField f,
+                                                     codec::DropReason r) noexcept {
+    return static_cast<std::size_t>(f) * codec::drop_reason_count + static_cast<std::size_t>(r);
+}
 
 /// What a Modbus master (modbus-tcp:, modbus-rtu:) asked and how each request ended.
 struct ModbusStats {
@@ -59,12 +67,18 @@ struct ModbusStats {
 struct SourceStats {
     std::uint64_t datagrams = 0;
     std::uint64_t bytes = 0;
-    /// Lines (NMEA 0183 and AIS sentences) and ShipState records that arrived. Each ends as
-    /// exactly one of: an observation handed on, a reject (by reason), or a fragment buffered
-    /// until its message is whole: lines = observations + rejected() + fragments_buffered.
+    /// Lines (NMEA 0183 and AIS sentences, CAN frames) and ShipState records that arrived.
+    /// Each ends as exactly one of: an observation handed on, a reject (by reason), an AIS
+    /// fragment or a fast-packet frame buffered until its message is whole:
+    /// lines = observations + rejected() + fragments_buffered + fast_packet_frames_buffered.
     std::uint64_t lines = 0;
-    std::uint64_t observations = 0;        ///< decoded and handed on
-    std::uint64_t fragments_buffered = 0;  ///< AIS fragments taken in to wait for the rest
+    std::uint64_t observations = 0;                 ///< decoded and handed on
+    std::uint64_t fragments_buffered = 0;           ///< AIS fragments taken in to wait for the rest
+    std::uint64_t fast_packet_frames_buffered = 0;  ///< NMEA 2000 fast-packet frames, likewise
+    /// Fields of the observations handed on that were dropped, by field_drop_index().
+    std::array<std::uint64_t, field_drop_kinds> fields_dropped{};
+    /// The NMEA 2000 fast-packet reassembly (zero for a source without CAN frames).
+    codec::n2k::FastPacketStats fast_packets;
     std::uint64_t receive_errors = 0;
     std::uint64_t reconnects = 0;  ///< times it went from reconnecting back to live
     /// Datagrams the kernel dropped because the socket's receive queue was full
@@ -87,8 +101,8 @@ struct SourceStats {
 /// Each datagram's counts are complete before `datagrams` counts it, and each line's before
 /// `lines` does (release stores, acquire loads first in snapshot()): a snapshot that shows N
 /// datagrams or lines shows everything those N produced. Counts of later datagrams may be in it
-/// too, so `lines = observations + rejected() + fragments_buffered` holds exactly only while
-/// nothing arrives.
+/// too, so `lines = observations + rejected() + fragments_buffered +
+/// fast_packet_frames_buffered` holds exactly only while nothing arrives.
 class SourceCounters {
 public:
     /// Receiving thread only.
@@ -97,8 +111,20 @@ public:
         datagrams_.fetch_add(1, std::memory_order_release);
     }
     void add_line() noexcept { lines_.fetch_add(1, std::memory_order_release); }
-    void add_observation(std::string_view sentence);
+    /// An observation handed on: counted by its sentence, and the fields it dropped.
+    void add_observation(const codec::Observation& observation);
     void add_fragment() noexcept { fragments_buffered_.fetch_add(1, std::memory_order_relaxed); }
+    void add_fast_packet_frame() noexcept {
+        fast_packet_frames_buffered_.fetch_add(1, std::memory_order_relaxed);
+    }
+    /// The decoder's fast-packet reassembly as it stands now.
+    void set_fast_packets(const codec::n2k::FastPacketStats& f) noexcept {
+        fast_packets_completed_.store(f.completed, std::memory_order_relaxed);
+        fast_packets_late_.store(f.late, std::memory_order_relaxed);
+        for (std::size_t i = 0; i < f.dropped.size(); ++i) {
+            fast_packets_dropped_[i].store(f.dropped[i], std::memory_order_relaxed);
+        }
+    }
     void add_reject(codec::Error e) noexcept {
         rejects_[static_cast<std::size_t>(e)].fetch_add(1, std::memory_order_relaxed);
     }
@@ -162,6 +188,11 @@ private:
     Counter lines_{0};
     Counter observations_{0};
     Counter fragments_buffered_{0};
+    Counter fast_packet_frames_buffered_{0};
+    std::array<Counter, field_drop_kinds> fields_dropped_{};
+    Counter fast_packets_completed_{0};
+    Counter fast_packets_late_{0};
+    std::array<Counter, codec::n2k::fast_packet_drop_count> fast_packets_dropped_{};
     Counter receive_errors_{0};
     Counter reconnects_{0};
     Counter ais_timed_out_{0};

@@ -232,7 +232,7 @@ void UdpSource::drain() {
 }
 
 void UdpSource::accept(codec::Observation&& obs, double now) {
-    counters_.add_observation(obs.sentence);
+    counters_.add_observation(obs);
     sink_(std::move(obs), now);
 }
 

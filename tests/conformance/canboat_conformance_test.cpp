@@ -335,9 +335,10 @@ TEST_P(CanboatConformance, EveryDecodedFieldAgreesWithCanboatjs) {
 }
 
 // wake-decode prints a candump log as analyzerjs does: the same objects in the same order for
-// the PGNs decoded here, each field it prints named as canboat names it and equal within the
-// field's resolution (canboat prints lookups as texts where wake-decode prints numbers, and
-// fields wake-decode does not read it does not print).
+// the PGNs decoded here, one per message (those waked ignores, with nothing available or a
+// GNSS fix of "no GNSS", included), each field it prints named as canboat names it and equal
+// within the field's resolution (canboat prints lookups as texts where wake-decode prints
+// numbers, and fields wake-decode does not read it does not print).
 TEST_P(CanboatConformance, WakeDecodePrintsCanboatsFieldsForTheDecodedPgns) {
     ASSERT_TRUE(std::filesystem::exists(WAKE_CANBOATJS_ANALYZER)) << WAKE_CANBOATJS_ANALYZER;
     const std::string path = std::string{WAKE_CANBOAT_CORPUS_DIR} + "/" + GetParam();
@@ -353,7 +354,8 @@ TEST_P(CanboatConformance, WakeDecodePrintsCanboatsFieldsForTheDecodedPgns) {
             if (j.contains("pgn")) ours.push_back(std::move(j));
         }
     }
-    // Pair per PGN in order; wake-decode has no object where the codec refused the message.
+    EXPECT_EQ(ours.size(), theirs.size()) << "not one object per message";
+    // Pair per PGN in order.
     std::map<std::uint32_t, std::vector<const Json*>> by_pgn;
     for (const Json& j : ours) by_pgn[j["pgn"].get<std::uint32_t>()].push_back(&j);
     std::map<std::uint32_t, std::size_t> next;
@@ -364,9 +366,10 @@ TEST_P(CanboatConformance, WakeDecodePrintsCanboatsFieldsForTheDecodedPgns) {
         const auto pgn = t["pgn"].get<std::uint32_t>();
         const Json& tf = t["fields"];
         std::size_t& k = next[pgn];
-        if (k == by_pgn[pgn].size()) continue;  // refused by the codec (checked above)
-        // A GNSS fix of "no GNSS" the codec refuses: canboat's only.
-        if (pgn == 129029 && tf.value("Method", "") == "no GNSS") continue;
+        if (k == by_pgn[pgn].size()) {
+            problems.push_back("PGN " + std::to_string(pgn) + ": canboat's only");
+            continue;
+        }
         const Json& o = *by_pgn[pgn][k++];
         ++compared;
         if (o["src"] != t["src"] || o["prio"] != t["prio"] || o["dst"] != t["dst"] ||
@@ -397,6 +400,68 @@ TEST_P(CanboatConformance, WakeDecodePrintsCanboatsFieldsForTheDecodedPgns) {
     EXPECT_GT(compared, 100U);
     for (std::size_t i = 0; i < problems.size() && i < 20; ++i) ADD_FAILURE() << problems[i];
     EXPECT_EQ(problems.size(), 0U);
+}
+
+// A device without a fix sends PGN 129025 and 129026 with every value "not available"
+// (0x7FFFFFFF, 0xFFFF): analyzerjs prints each message with those fields left out, and so
+// must wake-decode, object for object, though waked itself keeps nothing of them.
+TEST(CanboatConformanceNotAvailable, WakeDecodePrintsAMessageOfNothingAsAnalyzerjsDoes) {
+    ASSERT_TRUE(std::filesystem::exists(WAKE_CANBOATJS_ANALYZER)) << WAKE_CANBOATJS_ANALYZER;
+    const std::string path = ::testing::TempDir() + "/not_available.candump";
+    {
+        std::ofstream log{path};
+        for (int i = 0; i < 10; ++i) {
+            log << "(17000000" << 10 + i << ".000000) can0 09F80101#FFFFFF7FFFFFFF7F\n"
+                << "(17000000" << 10 + i << ".100000) can0 09F80201#FFFCFFFFFFFFFFFF\n";
+        }
+    }
+    const std::vector<Json> theirs = decode_canboat(path);
+    ASSERT_EQ(theirs.size(), 20U) << "analyzerjs no longer prints such messages";
+    const auto [text, status] = run(std::string{"'"} + WAKE_DECODE_BIN + "' '" + path + "'");
+    ASSERT_EQ(status, 0);
+    std::vector<Json> ours;
+    std::istringstream lines{text};
+    for (std::string line; std::getline(lines, line);) ours.push_back(Json::parse(line));
+    ASSERT_EQ(ours.size(), theirs.size()) << text;
+    for (std::size_t i = 0; i < ours.size(); ++i) {
+        SCOPED_TRACE(ours[i].dump());
+        EXPECT_EQ(ours[i]["pgn"], theirs[i]["pgn"]);
+        EXPECT_EQ(ours[i]["src"], theirs[i]["src"]);
+        EXPECT_EQ(ours[i]["fields"], theirs[i]["fields"]);
+    }
+    // waked keeps nothing of them: the codec refuses each as empty_field.
+    for (const auto& [line, pgn] : {std::pair{"(1) can0 09F80101#FFFFFF7FFFFFFF7F", 129025},
+                                    std::pair{"(1) can0 09F80201#FFFCFFFFFFFFFFFF", 129026}}) {
+        SCOPED_TRACE(pgn);
+        n2k::Decoder d;
+        const auto r = d.decode_frame((*codec::candump::parse_line(line))->frame, 1.0);
+        ASSERT_FALSE(r.has_value());
+        EXPECT_EQ(r.error(), codec::Error::empty_field);
+    }
+}
+
+// A class A position report whose first two frames came 1.2 s before the other three (seen on
+// a real bus): analyzerjs puts it together, and so does wake-decode.
+TEST(CanboatConformanceSlowFastPacket, WakeDecodePutsItTogetherAsAnalyzerjsDoes) {
+    ASSERT_TRUE(std::filesystem::exists(WAKE_CANBOATJS_ANALYZER)) << WAKE_CANBOATJS_ANALYZER;
+    const std::string path = ::testing::TempDir() + "/slow_fast_packet.candump";
+    {
+        std::ofstream log{path};
+        log << "(1502984871.313729) slcan0 11F80E2B#401C01603AED0E8A\n"
+               "(1502984871.323919) slcan0 11F80E2B#413445FF10DA811B\n"
+               "(1502984872.533430) slcan0 11F80E2B#4290CDEA0000C05E\n"
+               "(1502984872.544306) slcan0 11F80E2B#430065A800000000\n"
+               "(1502984872.553569) slcan0 11F80E2B#44FFFFFFFFFFFFFF\n";
+    }
+    const std::vector<Json> theirs = decode_canboat(path);
+    ASSERT_EQ(theirs.size(), 1U);
+    const auto [text, status] = run(std::string{"'"} + WAKE_DECODE_BIN + "' '" + path + "'");
+    ASSERT_EQ(status, 0);
+    const Json ours = Json::parse(text, nullptr, false);
+    ASSERT_FALSE(ours.is_discarded()) << text;
+    EXPECT_EQ(ours["pgn"], 129038);
+    EXPECT_EQ(ours["fields"]["User ID"], theirs[0]["fields"]["User ID"]);
+    EXPECT_EQ(ours["fields"]["Latitude"], theirs[0]["fields"]["Latitude"]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Samples, CanboatConformance,

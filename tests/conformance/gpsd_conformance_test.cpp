@@ -130,6 +130,8 @@ void expect_same_fields(const Message& gpsd, const Message& wake) {
         }
     }
     for (const auto& [key, value] : wake.json.items()) {
+        // "dropped" is wake-decode's own: the fields waked would not believe (json_output.hpp).
+        if (key == "dropped") continue;
         EXPECT_TRUE(gpsd.json.contains(key)) << "field gpsd does not print: " << key;
     }
 }

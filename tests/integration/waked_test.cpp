@@ -637,6 +637,32 @@ TEST(Waked, RealDevicesSentencesAreAcceptedAsGpsdAcceptsThem) {
     EXPECT_EQ(body.find("udp://127.0.0.1:0\""), std::string::npos) << body;
 }
 
+// A survey receiver writes its RMC's magnetic variation as 999.9 ("unknown"): waked keeps the
+// fix, speed and course, as gpsd does, and counts only the variation as dropped.
+TEST(Waked, AnRmcWithVariation999point9KeepsItsFixAndCountsTheField) {
+    Waked w = start_waked();
+    ASSERT_NE(w.stream_port, 0);
+    Client client{w.stream_port};
+    udp_send(w.source_port,
+             "$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,999.9,E*7A\r\n");
+    const std::string dropped = "field=\"magnetic_variation\",reason=\"sentinel\"";
+    const std::string body = metrics_when(
+        w.metrics_port, [&](const std::string& b) { return metric(b, dropped) >= 1; }, 5s);
+    EXPECT_EQ(metric(body, dropped), 1.0) << body;
+    EXPECT_TRUE(std::isnan(metric(body, "wake_rejects_total"))) << "nothing rejected:\n" << body;
+    EXPECT_EQ(metric(body, "sentence=\"RMC\""), 1.0) << body;
+    const auto f = client.until(
+        [](const auto& fs) {
+            const auto* own = find(fs, "own");
+            return own != nullptr && own->has_lat_deg();
+        },
+        5s);
+    ASSERT_TRUE(f.has_value()) << "the receiver's own ship has no position";
+    const auto* own = find(*f, "own");
+    EXPECT_NEAR(own->lat_deg(), 48.0 + 7.038 / 60.0, 1e-4);
+    EXPECT_NEAR(own->speed_kn(), 22.4, 1e-6);
+}
+
 // A vessel's name and sources go into each tick's FleetState only when they changed: a name
 // heard after the vessel was tracked (a type 5 after its position reports) still shows.
 TEST(Waked, ANameHeardLaterShowsInTheFleetState) {
@@ -1293,6 +1319,15 @@ TEST(WakedCandump, TheEndOfTheLogStopsTheSourceAndNotTheDaemon) {
     const std::string body = metrics_at_end(*w, uri, "2 plays");
     // Every one of its 2,368 frames, twice, each decoded, refused or waiting in a fast packet.
     EXPECT_EQ(metric(body, "wake_lines_total{" + label + "}"), 2.0 * 2368.0) << body;
+    // Each is an observation, a reject, or a fast-packet frame waiting for the rest of its
+    // packet: counted as that, not as an AIS fragment.
+    const double frames = metric(body, "wake_n2k_fast_packet_frames_buffered_total{" + label + "}");
+    EXPECT_GT(frames, 0.0) << body;
+    EXPECT_EQ(metric(body, "wake_ais_fragments_buffered_total{" + label + "}"), 0.0) << body;
+    EXPECT_EQ(metric_sum(body, "wake_sentences_total{" + label) +
+                  metric_sum(body, "wake_rejects_total{" + label) + frames,
+              2.0 * 2368.0)
+        << body;
     // What it queued reaches the tracker with the ticks after.
     const std::string tracked = metrics_when(
         w->metrics_port, [&](const std::string& b) { return metric(b, "wake_vessels") > 3.0; }, 5s);

@@ -3,6 +3,7 @@
 // code value).
 #include "json_output.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <variant>
@@ -14,6 +15,21 @@ namespace ais = codec::ais;
 namespace {
 
 using json::ObjectWriter;
+
+/// `"dropped":{"magnetic_variation":"sentinel",...}`: the fields the codec dropped while it kept
+/// the message (each field once), when there are any; waked counts the same ones in
+/// wake_fields_dropped_total.
+void put_dropped(ObjectWriter& j, const codec::FieldDrops& dropped) {
+    if (dropped.empty()) return;
+    ObjectWriter d = j.object("dropped");
+    for (const codec::FieldDrop* it = dropped.begin(); it != dropped.end(); ++it) {
+        const bool again = std::any_of(
+            dropped.begin(), it, [&](const codec::FieldDrop& e) { return e.field == it->field; });
+        if (!again)
+            d.field(codec::dropped_field_name(it->field), codec::drop_reason_name(it->reason));
+    }
+    d.close();
+}
 
 /// Rounds to `decimals` places, as gpsd's printf formats ("%.1f", "%.6f") show the value.
 double rounded(double v, int decimals) {
@@ -75,7 +91,8 @@ char* two_digits(char* p, unsigned v) {
     return std::to_chars(p, p + 3, v).ptr;
 }
 
-void message_json(json::Writer& out, const ais::PositionReportA& m, const std::string& device) {
+void message_json(json::Writer& out, const ais::PositionReportA& m, const std::string& device,
+                  const codec::FieldDrops& dropped) {
     ObjectWriter j = header_json(out, m.header, device);
     j.field("status", m.nav_status).field("status_text", nav_status_text(m.nav_status));
     put_turn(j, m.rot_indicator);
@@ -96,10 +113,12 @@ void message_json(json::Writer& out, const ais::PositionReportA& m, const std::s
         .field("maneuver", m.maneuver)
         .field("raim", m.raim)
         .field("radio", m.radio_status);
+    put_dropped(j, dropped);
     j.close();
 }
 
-void message_json(json::Writer& out, const ais::StaticVoyageData& m, const std::string& device) {
+void message_json(json::Writer& out, const ais::StaticVoyageData& m, const std::string& device,
+                  const codec::FieldDrops& dropped) {
     ObjectWriter j = header_json(out, m.header, device);
     j.field("imo", m.imo)
         .field("ais_version", m.ais_version)
@@ -121,6 +140,7 @@ void message_json(json::Writer& out, const ais::StaticVoyageData& m, const std::
         .field("draught", tenths(m.draught_tenth_m))
         .field("destination", m.destination)
         .field("dte", m.dte ? 1 : 0);
+    put_dropped(j, dropped);
     j.close();
 }
 
@@ -137,7 +157,8 @@ void class_b_position(ObjectWriter& j, const M& m) {
         .field("regional", m.regional);
 }
 
-void message_json(json::Writer& out, const ais::PositionReportB& m, const std::string& device) {
+void message_json(json::Writer& out, const ais::PositionReportB& m, const std::string& device,
+                  const codec::FieldDrops& dropped) {
     ObjectWriter j = header_json(out, m.header, device);
     class_b_position(j, m);
     j.field("cs", m.cs_unit)
@@ -147,10 +168,12 @@ void message_json(json::Writer& out, const ais::PositionReportB& m, const std::s
         .field("msg22", m.accepts_message_22)
         .field("raim", m.raim)  // gpsd 3.22 prints no "assigned" for type 18
         .field("radio", m.radio_status);
+    put_dropped(j, dropped);
     j.close();
 }
 
-void message_json(json::Writer& out, const ais::ExtendedReportB& m, const std::string& device) {
+void message_json(json::Writer& out, const ais::ExtendedReportB& m, const std::string& device,
+                  const codec::FieldDrops& dropped) {
     ObjectWriter j = header_json(out, m.header, device);
     class_b_position(j, m);
     j.field("shipname", m.name);
@@ -158,11 +181,12 @@ void message_json(json::Writer& out, const ais::ExtendedReportB& m, const std::s
     put_dimensions(j, m.dimensions);
     put_epfd(j, m.epfd);
     j.field("raim", m.raim).field("dte", m.dte ? 1 : 0).field("assigned", m.assigned);
+    put_dropped(j, dropped);
     j.close();
 }
 
 void static_data(json::Writer& out, const ais::StaticDataB& m, const std::string& name,
-                 const std::string& device) {
+                 const std::string& device, const codec::FieldDrops& dropped) {
     ObjectWriter j = header_json(out, m.header, device);
     j.field("shipname", name);
     put_ship_type(j, m.ship_type);
@@ -175,6 +199,7 @@ void static_data(json::Writer& out, const ais::StaticDataB& m, const std::string
     } else {
         put_dimensions(j, m.dimensions);
     }
+    put_dropped(j, dropped);
     j.close();
 }
 
@@ -282,11 +307,20 @@ std::string_view epfd_text(unsigned epfd) noexcept {
 }
 
 bool AisPrinter::print(const ais::Decoded& decoded, json::Writer& out) {
+    // The fields waked would drop from this message (heading 360..510, a course past 360°, a
+    // position past the poles), the only thing taken from the observation.
+    // Only position reports drop fields, so only they are made into observations here.
+    codec::FieldDrops dropped;
+    if (std::holds_alternative<ais::PositionReportA>(decoded.message) ||
+        std::holds_alternative<ais::PositionReportB>(decoded.message) ||
+        std::holds_alternative<ais::ExtendedReportB>(decoded.message)) {
+        if (const auto o = ais::to_observation(decoded)) dropped = o->dropped;
+    }
     ChannelNames& names = names_[decoded.channel == 'B' || decoded.channel == '2' ? 1 : 0];
     return std::visit(Overloaded{
                           // Types 1-3, 5, 18, 19: one object each.
                           [&](const auto& m) {
-                              message_json(out, m, device_);
+                              message_json(out, m, device_, dropped);
                               return true;
                           },
                           [&](const ais::StaticDataA& m) {
@@ -298,14 +332,16 @@ bool AisPrinter::print(const ais::Decoded& decoded, json::Writer& out) {
                               for (PendingName& slot : names.slots) {
                                   if (slot.used && slot.mmsi == m.header.mmsi) {
                                       slot.used = false;
-                                      static_data(out, m, slot.name, device_);
+                                      static_data(out, m, slot.name, device_, dropped);
                                       return true;
                                   }
                               }
                               return false;
                           },
                           [&](const ais::OtherMessage& m) {
-                              header_json(out, m.header, device_).close();
+                              ObjectWriter j = header_json(out, m.header, device_);
+                              put_dropped(j, dropped);
+                              j.close();
                               return true;
                           },
                       },
@@ -334,12 +370,13 @@ void write_nmea_json(json::Writer& out, const codec::Observation& o, std::string
     } else {
         put("tag_source", o.tag_source);
     }
+    put_dropped(j, o.dropped);
     j.close();
 }
 
 void write_n2k_json(json::Writer& out, const codec::n2k::CanId& id,
-                    std::optional<double> timestamp_s,
-                    const std::vector<codec::n2k::Field>& fields) {
+                    std::optional<double> timestamp_s, const std::vector<codec::n2k::Field>& fields,
+                    const codec::FieldDrops& dropped) {
     ObjectWriter j{out};
     j.field("pgn", id.pgn)
         .field("prio", id.priority)
@@ -353,6 +390,7 @@ void write_n2k_json(json::Writer& out, const codec::n2k::CanId& id,
         std::visit([&](const auto& v) { f.field(field.name, v); }, field.value);
     }
     f.close();
+    put_dropped(j, dropped);
     j.close();
 }
 

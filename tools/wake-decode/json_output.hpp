@@ -68,16 +68,19 @@ private:
 
 /// `{"class":"NMEA","talker":..,"sentence":..}` and every field the observation has; as
 /// "tag_source", `tag_source` (the line's tag block `s:`) when not empty, else the
-/// observation's own.
+/// observation's own; then `"dropped":{"FIELD":"REASON",..}` when it dropped fields (out of
+/// range, a sentinel) and kept the rest.
 void write_nmea_json(json::Writer& out, const codec::Observation& observation,
                      std::string_view tag_source = {});
 
 /// One decoded PGN as canboat's analyzerjs prints it:
 /// `{"pgn","prio","src","dst"[,"timestamp"],"description","fields":{..}}`, the fields in
-/// canboat's names and units, "timestamp" (seconds) when the log line has a stamp.
+/// canboat's names and units, "timestamp" (seconds) when the log line has a stamp; then, where
+/// the codec dropped fields of it, `"dropped":{..}` as for NMEA 0183 (canboat prints such a
+/// field's value as sent).
 void write_n2k_json(json::Writer& out, const codec::n2k::CanId& id,
-                    std::optional<double> timestamp_s,
-                    const std::vector<codec::n2k::Field>& fields);
+                    std::optional<double> timestamp_s, const std::vector<codec::n2k::Field>& fields,
+                    const codec::FieldDrops& dropped = {});
 
 /// `{"class":"ERROR","reason":"bad_checksum","line":N}`.
 void write_error_json(json::Writer& out, codec::Error error, std::uint64_t line_number);

@@ -132,9 +132,21 @@ void LogDecoder::candump_line(std::string_view text, std::uint64_t number, json:
     const codec::candump::Line& l = **line;
     if (l.time_s) last_stamp_s_ = *l.time_s;
     const auto r = n2k_.decode_frame(l.frame, last_stamp_s_, &fields_);
-    if (!r) return reject(r.error(), number, out);
+    const codec::n2k::CanId id = codec::n2k::parse_can_id(l.frame.id);
+    if (!r) {
+        // A message that carries nothing waked keeps (every field not available, a GNSS fix
+        // of "no GNSS") is still a message: analyzerjs prints it with what is available, and
+        // so does this, so that both print one object per message.
+        if (r.error() == codec::Error::empty_field || r.error() == codec::Error::invalid_status) {
+            write_n2k_json(out, id, l.time_s, fields_);
+            out.put('\n');
+            ++decoded_;
+            return;
+        }
+        return reject(r.error(), number, out);
+    }
     if (!*r) return;  // a fast packet waiting for more frames
-    write_n2k_json(out, codec::n2k::parse_can_id(l.frame.id), l.time_s, fields_);
+    write_n2k_json(out, id, l.time_s, fields_, (*r)->dropped);
     out.put('\n');
     ++decoded_;
 }

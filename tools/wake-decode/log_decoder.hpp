@@ -10,7 +10,9 @@
 //     types get every field and where the two differ);
 //   - candump: one object per decoded PGN ({"pgn","prio","src","dst","description","fields"}),
 //     fields in canboat's names and units (radians, m/s, metres; "Type of ship" as its number),
-//     the line's stamp as "timestamp" (seconds) when it has one; a PGN not decoded here is an
+//     the line's stamp as "timestamp" (seconds) when it has one; a message whose fields are all
+//     "not available" (or a GNSS fix of "no GNSS"), which waked ignores, is printed all the
+//     same with those fields left out, as analyzerjs prints it; a PGN not decoded here is an
 //     ERROR (unsupported_pgn), a fast packet's frames print nothing until its last one;
 //   - a rejected line: {"class":"ERROR","reason":"bad_checksum","line":N}, N counting every
 //     line given from 1.

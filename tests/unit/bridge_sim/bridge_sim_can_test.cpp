@@ -170,7 +170,7 @@ TEST(BridgeSimCan, ARunAsCandumpLinesDecodesBack) {
             }
         }
         EXPECT_EQ(count_by_pgn(messages), c.expected);
-        EXPECT_EQ(decoder.fast_packet_stats().lost, 0U);
+        EXPECT_EQ(decoder.fast_packet_stats().lost(), 0U);
         // One stamp per step, the simulated time from the start.
         ASSERT_EQ(stamps.size(), static_cast<std::size_t>(std::lround(c.seconds * 10.0)));
         EXPECT_DOUBLE_EQ(*stamps.begin(), bs::default_start_unix_s);

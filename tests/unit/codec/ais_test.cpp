@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -597,22 +598,30 @@ TEST(AisObservation, OwnShipFromVdoKeepsItsMmsi) {
     EXPECT_EQ(o->sentence, "VDO:1");
 }
 
-TEST(AisObservation, NotAvailableValuesStayEmpty) {
+// Not-available codes stay empty silently; values out of range are dropped and named, and the
+// report keeps its other fields.
+TEST(AisObservation, NotAvailableValuesStayEmptyAndOutOfRangeOnesAreDropped) {
     struct Case {
         const char* legend;
         ClassA message;
         bool position, sog, cog, heading, rot;
+        std::optional<DroppedField> dropped = std::nullopt;
     };
     const Case cases[] = {
         {"all available", ClassA{}, true, true, true, true, true},
         {"heading 511", ClassA{.heading = 511}, true, true, true, false, true},
         {"heading 360..510 is no heading either", ClassA{.heading = 400}, true, true, true, false,
-         true},
+         true, DroppedField::heading_true},
         {"SOG 1023", ClassA{.sog = 1023}, true, false, true, true, true},
         {"COG 3600", ClassA{.cog = 3600}, true, true, false, true, true},
-        {"COG 3601 is out of range", ClassA{.cog = 3601}, true, true, false, true, true},
+        {"COG 3601 is out of range", ClassA{.cog = 3601}, true, true, false, true, true,
+         DroppedField::cog},
         {"longitude 181°", ClassA{.lon = 181 * 600000}, false, true, true, true, true},
         {"latitude 91°", ClassA{.lat = 91 * 600000}, false, true, true, true, true},
+        {"latitude 95°", ClassA{.lat = 95 * 600000}, false, true, true, true, true,
+         DroppedField::position},
+        {"longitude -190°", ClassA{.lon = -190 * 600000}, false, true, true, true, true,
+         DroppedField::position},
         {"ROT -128", ClassA{.rot = -128}, true, true, true, true, false},
         {"ROT 127: faster than 5°/30 s to starboard", ClassA{.rot = 127}, true, true, true, true,
          false},
@@ -630,6 +639,14 @@ TEST(AisObservation, NotAvailableValuesStayEmpty) {
         EXPECT_EQ(o->cog_true_deg.has_value(), c.cog);
         EXPECT_EQ(o->heading_true_deg.has_value(), c.heading);
         EXPECT_EQ(o->rot_deg_per_min.has_value(), c.rot);
+        if (c.dropped) {
+            ASSERT_EQ(o->dropped.size(), 1U);
+            EXPECT_EQ(dropped_field_name(o->dropped.begin()->field),
+                      dropped_field_name(*c.dropped));
+            EXPECT_EQ(o->dropped.begin()->reason, DropReason::out_of_range);
+        } else {
+            EXPECT_TRUE(o->dropped.empty());
+        }
     }
 }
 

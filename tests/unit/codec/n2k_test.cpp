@@ -3,9 +3,13 @@
 // canboat), with the values canboat's own decoder (@canboat/canboatjs analyzerjs) gives them.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
+#include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "codec/candump.hpp"
@@ -190,13 +194,14 @@ TEST(N2kFastPacket, ANewPacketOrATimeoutLosesTheUnfinishedOne) {
     const auto next = d.decode_frame(frame("(1) slcan0 11F80E2B#601C01603AED0E8A"), 0.0);
     ASSERT_FALSE(next.has_value());
     EXPECT_EQ(next.error(), Error::fast_packet_lost);
-    EXPECT_EQ(d.fast_packet_stats().lost, 1U);
+    EXPECT_EQ(d.fast_packet_stats().dropped_for(FastPacketDrop::new_message), 1U);
     // Sequence 3 goes quiet past the timeout: its rest is a packet of its own, never whole.
     ASSERT_TRUE(d.decode_frame(frame("(1) slcan0 11F80E2B#613445FF10DA811B"), 0.1).has_value());
     const auto late = d.decode_frame(frame("(1) slcan0 11F80E2B#623445FF10DA811B"), 5.0);
     ASSERT_TRUE(late.has_value());
     EXPECT_FALSE(late->has_value());
-    EXPECT_EQ(d.fast_packet_stats().lost, 2U);
+    EXPECT_EQ(d.fast_packet_stats().dropped_for(FastPacketDrop::timeout), 1U);
+    EXPECT_EQ(d.fast_packet_stats().lost(), 2U);
     EXPECT_EQ(d.fast_packet_stats().completed, 0U);
 }
 
@@ -221,7 +226,185 @@ TEST(N2kFastPacket, NeverMoreThan223BytesNorUnboundedPendingState) {
         ASSERT_TRUE(a.add(other, first, 0.0).has_value());
     }
     EXPECT_EQ(a.pending(), 4U);
-    EXPECT_EQ(a.stats().lost, 96U);
+    EXPECT_EQ(a.stats().dropped_for(FastPacketDrop::evicted), 96U);
+    EXPECT_EQ(a.stats().dropped_for(FastPacketDrop::too_long), 2U);
+}
+
+// A class A position report seen on a real bus: two frames, then the other three 1.2 s later
+// (canboat's analyzer and analyzerjs put it together). Kept, and counted late.
+TEST(N2kFastPacket, TwoFramesThenThreeMore1point2SecondsLaterArePutTogether) {
+    Decoder d;  // the default timeout
+    const double at[] = {100.0, 100.01, 101.21, 101.22, 101.23};
+    std::optional<Observation> got;
+    for (std::size_t i = 0; i < 5; ++i) {
+        const auto r = d.decode_frame(frame(class_a[i]), at[i]);
+        ASSERT_TRUE(r.has_value()) << i << ": " << error_name(r.error());
+        if (r->has_value()) got = **r;
+    }
+    ASSERT_TRUE(got);
+    expect_class_a(*got);
+    EXPECT_EQ(d.fast_packet_stats().completed, 1U);
+    EXPECT_EQ(d.fast_packet_stats().late, 1U);
+    EXPECT_EQ(d.fast_packet_stats().lost(), 0U);
+    // Back to back, it is not late.
+    Decoder quick;
+    for (std::size_t i = 0; i < 5; ++i) {
+        ASSERT_TRUE(quick.decode_frame(frame(class_a[i]), 0.01 * static_cast<double>(i)));
+    }
+    EXPECT_EQ(quick.fast_packet_stats().completed, 1U);
+    EXPECT_EQ(quick.fast_packet_stats().late, 0U);
+}
+
+// Frames that cannot be of the packet under way end it, each counted under its own reason;
+// the frame that showed it begins the next packet.
+struct FastPacketDropCase {
+    const char* legend;
+    std::vector<std::pair<const char*, double>> frames;  ///< candump lines and their times
+    FastPacketDrop reason;
+    Error last;  ///< what the last frame gives
+};
+
+TEST(N2kFastPacket, AnUnfinishedPacketIsDroppedAndCountedByReason) {
+    const FastPacketDropCase cases[] = {
+        {"a frame counter again (frame 1 twice): out of sequence",
+         {{class_a[0], 0.0}, {class_a[1], 0.01}, {class_a[1], 0.02}},
+         FastPacketDrop::out_of_sequence,
+         Error::fast_packet_lost},
+        {"a frame of sequence id 3 while sequence 2 waits: a new message",
+         {{class_a[0], 0.0}, {class_a[1], 0.01}, {"(1) slcan0 11F80E2B#624290CDEA0000C0", 0.02}},
+         FastPacketDrop::new_message,
+         Error::fast_packet_lost},
+        {"a first frame again, same sequence id: a new message",
+         {{class_a[0], 0.0}, {class_a[1], 0.01}, {class_a[0], 0.02}},
+         FastPacketDrop::new_message,
+         Error::fast_packet_lost},
+        {"frame 2 six seconds after frame 1: past the timeout",
+         {{class_a[0], 0.0}, {class_a[1], 0.01}, {class_a[2], 6.01}},
+         FastPacketDrop::timeout,
+         Error::empty},  // buffered: the start of a packet of its own
+    };
+    for (const FastPacketDropCase& c : cases) {
+        SCOPED_TRACE(c.legend);
+        Decoder d;
+        Result<std::optional<Observation>> r = std::optional<Observation>{};
+        for (const auto& [line, t] : c.frames) r = d.decode_frame(frame(line), t);
+        if (c.last == Error::empty) {
+            ASSERT_TRUE(r.has_value()) << error_name(r.error());
+            EXPECT_FALSE(r->has_value());
+        } else {
+            ASSERT_FALSE(r.has_value());
+            EXPECT_EQ(error_name(r.error()), error_name(c.last));
+        }
+        const FastPacketStats& s = d.fast_packet_stats();
+        for (std::size_t k = 0; k < fast_packet_drop_count; ++k) {
+            const auto reason = static_cast<FastPacketDrop>(k);
+            EXPECT_EQ(s.dropped_for(reason), reason == c.reason ? 1U : 0U)
+                << fast_packet_drop_name(reason);
+        }
+        EXPECT_EQ(s.completed, 0U);
+    }
+}
+
+/// A payload of `bytes` bytes of 0xFF ("not available" everywhere) with fields set: each
+/// `n` bits at bit `offset`, least significant first, as NMEA 2000 lays them out.
+std::vector<std::uint8_t> payload(std::size_t bytes,
+                                  std::initializer_list<std::array<std::uint64_t, 3>> fields) {
+    std::vector<std::uint8_t> p(bytes, 0xFF);
+    for (const auto& [offset, n, value] : fields) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t bit = offset + i;
+            const auto mask = static_cast<std::uint8_t>(1U << (bit % 8));
+            if (((value >> i) & 1U) != 0U) {
+                p[bit / 8] |= mask;
+            } else {
+                p[bit / 8] = static_cast<std::uint8_t>(p[bit / 8] & ~mask);
+            }
+        }
+    }
+    return p;
+}
+
+// A field out of its range drops itself; the PGN keeps the rest (the same rule as NMEA 0183's,
+// docs/daemon.md "Fields that drop themselves").
+struct PgnDropCase {
+    const char* legend;
+    std::uint32_t id29;
+    std::vector<std::uint8_t> bytes;
+    DroppedField field;
+    bool (*kept)(const Observation&);
+};
+
+TEST(N2kPgn, KeepsTheMessageAndDropsTheFieldOutOfRange) {
+    using O = const Observation&;
+    constexpr std::uint64_t past_2pi = 63000;  // 6.3 rad
+    constexpr std::uint64_t past_pi = 32000;   // 3.2 rad
+    const PgnDropCase cases[] = {
+        {"127250 heading 6.3 rad (true) beside a variation", 0x09F11201,
+         payload(8, {{{8, 16, past_2pi}}, {{40, 16, 500}}, {{56, 2, 0}}}),
+         DroppedField::heading_true,
+         [](O o) { return o.magnetic_variation_deg && !o.heading_true_deg; }},
+        {"127250 variation 3.2 rad beside a magnetic heading", 0x09F11201,
+         payload(8, {{{8, 16, 10000}}, {{40, 16, past_pi}}, {{56, 2, 1}}}),
+         DroppedField::magnetic_variation,
+         [](O o) { return o.heading_magnetic_deg && !o.heading_true_deg; }},
+        {"127250 deviation 3.2 rad: taken as none", 0x09F11201,
+         payload(8, {{{8, 16, 10000}}, {{24, 16, past_pi}}, {{56, 2, 1}}}),
+         DroppedField::magnetic_deviation,
+         [](O o) {
+             return o.heading_magnetic_deg &&
+                    std::abs(*o.heading_magnetic_deg - 1.0 * deg_per_rad) < 1e-9;
+         }},
+        {"129026 true course 6.3 rad beside a speed", 0x09F80201,
+         payload(8, {{{8, 2, 0}}, {{16, 16, past_2pi}}, {{32, 16, 200}}}), DroppedField::cog,
+         [](O o) { return o.sog_kn && !o.cog_true_deg; }},
+        {"129038 heading 6.3 rad: the report keeps its position", 0x11F80E2B,
+         payload(28, {{{8, 32, 250428000}},
+                      {{40, 32, 12241782}},
+                      {{72, 32, 461494800}},
+                      {{112, 16, 10000}},
+                      {{128, 16, 0}},
+                      {{168, 16, past_2pi}}}),
+         DroppedField::heading_true,
+         [](O o) {
+             return o.mmsi == 250428000U && o.lat_deg && o.cog_true_deg && !o.heading_true_deg;
+         }},
+        {"129039 latitude 91°: the report keeps its course and speed", 0x11F80F2B,
+         payload(27, {{{8, 32, 367000000}},
+                      {{40, 32, 12241782}},
+                      {{72, 32, 910000000}},
+                      {{112, 16, 10000}},
+                      {{128, 16, 300}},
+                      {{168, 16, 10000}}}),
+         DroppedField::position,
+         [](O o) { return o.mmsi == 367000000U && !o.lat_deg && o.cog_true_deg && o.sog_kn; }},
+        {"129029 time 402653 s: the fix keeps its position", 0x0DF80501,
+         payload(43, {{{8, 16, 19000}},
+                      {{24, 32, 0xF0000000}},
+                      {{56, 64, 461494800000000000}},
+                      {{120, 64, 12241782000000000}},
+                      {{252, 4, 1}}}),
+         DroppedField::utc_time,
+         [](O o) { return o.lat_deg && o.utc_date_yyyymmdd && !o.utc_time_s_of_day; }},
+    };
+    for (const PgnDropCase& c : cases) {
+        SCOPED_TRACE(c.legend);
+        const auto r = decode_pgn(parse_can_id(c.id29), c.bytes);
+        ASSERT_TRUE(r.has_value()) << error_name(r.error());
+        EXPECT_TRUE(c.kept(*r));
+        ASSERT_EQ(r->dropped.size(), 1U);
+        EXPECT_EQ(dropped_field_name(r->dropped.begin()->field), dropped_field_name(c.field));
+        EXPECT_EQ(r->dropped.begin()->reason, DropReason::out_of_range);
+    }
+    // A PGN whose only field is dropped has nothing left: out_of_range, not empty_field.
+    const auto variation_only =
+        decode_pgn(parse_can_id(0x09F11A01), payload(8, {{{32, 16, past_pi}}}));
+    ASSERT_FALSE(variation_only.has_value());
+    EXPECT_EQ(variation_only.error(), Error::out_of_range);
+    // The position that defines 129025 still rejects it.
+    const auto far =
+        decode_pgn(parse_can_id(0x09F80101), payload(8, {{{0, 32, 910000000}}, {{32, 32, 0}}}));
+    ASSERT_FALSE(far.has_value());
+    EXPECT_EQ(far.error(), Error::out_of_range);
 }
 
 TEST(N2kPgn, AisStaticDataOfClassAAndB) {

@@ -362,18 +362,21 @@ std::vector<RejectCase> reject_cases() {
         {"longitude 181°", sentence("GPGLL,4807.038,N,18100.000,E,123519,A"), Error::out_of_range},
         {"60 minutes of latitude", sentence("GPGLL,4860.000,N,01131.000,E,123519,A"),
          Error::out_of_range},
-        {"hour 25", sentence("GPGLL,4807.038,N,01131.000,E,250000,A"), Error::out_of_range},
-        {"RMC yyyymmdd with month 13",
-         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,1.0,84.4,20241301,,"),
+        {"RMC latitude 91°", sentence("GPRMC,123519,A,9100.000,N,01131.000,E,1.0,84.4,230394,,"),
          Error::out_of_range},
-        {"RMC ddmmyy with day 32",
-         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,1.0,84.4,320394,,"), Error::out_of_range},
-        {"negative speed over ground", sentence("GPVTG,054.7,T,034.4,M,-1.0,N,,K,A"),
+        {"GGA longitude 181°",
+         sentence("GPGGA,123519,4807.038,N,18100.000,E,1,08,0.9,545.4,M,46.9,M,,"),
          Error::out_of_range},
         {"GGA fix quality 9",
          sentence("GPGGA,123519,4807.038,N,01131.000,E,9,08,0.9,545.4,M,46.9,M,,"),
          Error::out_of_range},
-        {"HDG variation of 200°", sentence("HCHDG,98.3,,,200.0,E"), Error::out_of_range},
+        {"HDG sensor heading 400°", sentence("HCHDG,400.0,,,1.0,E"), Error::out_of_range},
+        // Every field there dropped: nothing left to say.
+        {"VTG with only a negative speed", sentence("GPVTG,,T,,M,-1.0,N,,K,A"),
+         Error::out_of_range},
+        {"VHW with only a heading of 999.9", sentence("VWVHW,999.9,T,,M,,N,,K"),
+         Error::out_of_range},
+        {"ZDA with only hour 25", sentence("GPZDA,250000,,,,,"), Error::out_of_range},
         // The sender says the data is invalid.
         {"RMC status V (no fix)", sentence("GPRMC,123519,V,,,,,,,230394,,"), Error::invalid_status},
         {"RMC status A but mode N",
@@ -394,6 +397,121 @@ TEST(Nmea0183Parse, RejectsMalformedSentences) {
         const Result<Observation> r = nmea::parse(c.line);
         ASSERT_FALSE(r.has_value());
         EXPECT_EQ(error_name(r.error()), error_name(c.expected));
+    }
+}
+
+// A field out of its range, or a receiver's all-nines "unknown", drops itself: the sentence
+// keeps the rest (gpsd keeps an RMC's fix when its variation is 999.9), and the observation
+// names the field so that the source counts it.
+struct DropCase {
+    const char* legend;
+    std::string line;
+    DroppedField field;
+    DropReason reason;
+    bool (*kept)(const Observation&);     ///< what the sentence still says
+    bool (*dropped)(const Observation&);  ///< the dropped field, empty
+};
+
+std::vector<DropCase> drop_cases() {
+    using O = const Observation&;
+    const auto fix = [](O o) { return o.lat_deg && o.lon_deg && o.sog_kn && o.cog_true_deg; };
+    return {
+        {"survey receiver: RMC variation 999.9 E",
+         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,999.9,E"),
+         DroppedField::magnetic_variation, DropReason::sentinel, fix,
+         [](O o) { return !o.magnetic_variation_deg; }},
+        {"RMC variation 999.9 without a direction",
+         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,999.9,"),
+         DroppedField::magnetic_variation, DropReason::sentinel, fix,
+         [](O o) { return !o.magnetic_variation_deg; }},
+        {"RMC variation 200.0 W",
+         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,200.0,W"),
+         DroppedField::magnetic_variation, DropReason::out_of_range, fix,
+         [](O o) { return !o.magnetic_variation_deg; }},
+        {"RMC ddmmyy with day 32",
+         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,1.0,84.4,320394,,"),
+         DroppedField::utc_date, DropReason::out_of_range, fix,
+         [](O o) { return !o.utc_date_yyyymmdd; }},
+        {"RMC yyyymmdd with month 13",
+         sentence("GPRMC,123519,A,4807.038,N,01131.000,E,1.0,84.4,20241301,,"),
+         DroppedField::utc_date, DropReason::out_of_range, fix,
+         [](O o) { return !o.utc_date_yyyymmdd; }},
+        {"RMC course 400°", sentence("GPRMC,123519,A,4807.038,N,01131.000,E,1.0,400.0,230394,,"),
+         DroppedField::cog, DropReason::out_of_range,
+         [](O o) { return o.lat_deg && o.sog_kn && o.utc_date_yyyymmdd; },
+         [](O o) { return !o.cog_true_deg; }},
+        {"RMC speed -1.0", sentence("GPRMC,123519,A,4807.038,N,01131.000,E,-1.0,84.4,230394,,"),
+         DroppedField::sog, DropReason::out_of_range,
+         [](O o) { return o.lat_deg && o.cog_true_deg; }, [](O o) { return !o.sog_kn; }},
+        {"RMC hour 25", sentence("GPRMC,250000,A,4807.038,N,01131.000,E,1.0,84.4,230394,,"),
+         DroppedField::utc_time, DropReason::out_of_range, fix,
+         [](O o) { return !o.utc_time_s_of_day; }},
+        {"GGA time 999999",
+         sentence("GPGGA,999999,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"),
+         DroppedField::utc_time, DropReason::sentinel, [](O o) { return o.lat_deg && o.lon_deg; },
+         [](O o) { return !o.utc_time_s_of_day; }},
+        {"GLL hour 25", sentence("GPGLL,4807.038,N,01131.000,E,250000,A"), DroppedField::utc_time,
+         DropReason::out_of_range, [](O o) { return o.lat_deg && o.lon_deg; },
+         [](O o) { return !o.utc_time_s_of_day; }},
+        {"HDG variation 200.0 E", sentence("HCHDG,98.3,,,200.0,E"),
+         DroppedField::magnetic_variation, DropReason::out_of_range,
+         [](O o) { return o.heading_magnetic_deg == std::optional<double>{98.3}; },
+         [](O o) { return !o.magnetic_variation_deg && !o.heading_true_deg; }},
+        {"HDG deviation 999.9 E: the sensor heading is the magnetic one",
+         sentence("HCHDG,98.3,999.9,E,1.5,E"), DroppedField::magnetic_deviation,
+         DropReason::sentinel,
+         [](O o) {
+             return o.heading_magnetic_deg == std::optional<double>{98.3} &&
+                    o.heading_true_deg == std::optional<double>{99.8};
+         },
+         [](O) { return true; }},
+        {"VHW true heading 400° beside a speed", sentence("VWVHW,400.0,T,,M,5.5,N,,K"),
+         DroppedField::heading_true, DropReason::out_of_range,
+         [](O o) { return o.stw_kn == std::optional<double>{5.5}; },
+         [](O o) { return !o.heading_true_deg; }},
+        {"VHW speed -5.5 beside a heading", sentence("VWVHW,120.0,T,,M,-5.5,N,,K"),
+         DroppedField::stw, DropReason::out_of_range,
+         [](O o) { return o.heading_true_deg == std::optional<double>{120.0}; },
+         [](O o) { return !o.stw_kn; }},
+        {"VTG speed -1.0 beside a course", sentence("GPVTG,054.7,T,034.4,M,-1.0,N,,K,A"),
+         DroppedField::sog, DropReason::out_of_range,
+         [](O o) { return o.cog_true_deg == std::optional<double>{54.7}; },
+         [](O o) { return !o.sog_kn; }},
+        {"VTG course 999.9 beside a speed", sentence("GPVTG,999.9,T,,M,5.5,N,,K,A"),
+         DroppedField::cog, DropReason::sentinel,
+         [](O o) { return o.sog_kn == std::optional<double>{5.5}; },
+         [](O o) { return !o.cog_true_deg; }},
+        {"ZDA day 32 beside a time", sentence("GPZDA,123519,32,01,2024,00,00"),
+         DroppedField::utc_date, DropReason::out_of_range,
+         [](O o) { return o.utc_time_s_of_day.has_value(); },
+         [](O o) { return !o.utc_date_yyyymmdd; }},
+    };
+}
+
+TEST(Nmea0183Parse, KeepsTheFixAndDropsTheFieldOutOfRange) {
+    for (const DropCase& c : drop_cases()) {
+        SCOPED_TRACE(c.legend);
+        const Result<Observation> r = nmea::parse(c.line);
+        ASSERT_TRUE(r.has_value()) << error_name(r.error());
+        EXPECT_TRUE(c.kept(*r));
+        EXPECT_TRUE(c.dropped(*r));
+        ASSERT_EQ(r->dropped.size(), 1U);
+        EXPECT_EQ(dropped_field_name(r->dropped.begin()->field), dropped_field_name(c.field));
+        EXPECT_EQ(drop_reason_name(r->dropped.begin()->reason), drop_reason_name(c.reason));
+    }
+}
+
+// GGA's HDOP and altitude (99.99 and -9999.9 from receivers without them) are not read, so
+// they neither reject nor drop anything.
+TEST(Nmea0183Parse, AValidSentenceDropsNothing) {
+    for (const std::string& line :
+         {sentence("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W"),
+          sentence("GPGGA,123519,4807.038,N,01131.000,E,1,08,99.99,-9999.9,M,46.9,M,,"),
+          sentence("HCHDG,98.3,0.0,E,12.6,W"), sentence("VWVHW,120.0,T,118.0,M,5.5,N,10.2,K")}) {
+        SCOPED_TRACE(line);
+        const Result<Observation> r = nmea::parse(line);
+        ASSERT_TRUE(r.has_value());
+        EXPECT_TRUE(r->dropped.empty());
     }
 }
 

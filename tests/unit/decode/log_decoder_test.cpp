@@ -85,6 +85,29 @@ const LineCase line_cases[] = {
      {"interface = can0", ""},
      R"({"class":"ERROR","reason":"no_start","line":1})"
      "\n"},
+    {"a device without a fix: 129025 and 129026 all 0x7FFFFFFF / 0xFFFF, one object each as "
+     "analyzerjs prints them, the unavailable fields left out",
+     {"(1700000000.0) can0 09F80101#FFFFFF7FFFFFFF7F",
+      "(1700000000.1) can0 09F80201#FFFCFFFFFFFFFFFF"},
+     R"({"pgn":129025,"prio":2,"src":1,"dst":255,"timestamp":1700000000.0,)"
+     R"("description":"Position, Rapid Update","fields":{}})"
+     "\n"
+     R"({"pgn":129026,"prio":2,"src":1,"dst":255,"timestamp":1700000000.1,)"
+     R"("description":"COG & SOG, Rapid Update","fields":{"COG Reference":"True"}})"
+     "\n"},
+    {"the survey receiver's RMC: the fix kept, the variation 999.9 named as dropped",
+     {"$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,999.9,E*7A"},
+     R"({"class":"NMEA","talker":"GP","sentence":"RMC","lat_deg":48.1173,)"
+     R"("lon_deg":11.516666666666667,"cog_true_deg":84.4,"sog_kn":22.4,)"
+     R"("utc_time_s_of_day":45319.0,"utc_date_yyyymmdd":19940323,)"
+     R"("dropped":{"magnetic_variation":"sentinel"}})"
+     "\n"},
+    {"a PGN 129026 whose true course is 6.3 rad: canboat's value, and dropped by waked",
+     {"(0.5) can0 09F80201#FFFC18F6C800FFFF"},
+     R"({"pgn":129026,"prio":2,"src":1,"dst":255,"timestamp":0.5,)"
+     R"("description":"COG & SOG, Rapid Update","fields":{"COG Reference":"True","COG":6.3,)"
+     R"("SOG":2.0},"dropped":{"cog":"out_of_range"}})"
+     "\n"},
     {"a bad frame after the first one is a bad frame, not NMEA 0183",
      {"(0.5) can0 09F112CC#FF725AFF7FFF7FFD", "$GPHDT,123.4,T*31"},
      R"({"pgn":127250,"prio":2,"src":204,"dst":255,"timestamp":0.5,)"
