@@ -300,7 +300,9 @@ private:
 
 /// What a message says about its vessel, without the not-available values: heading 511,
 /// SOG 1023, COG 3600, longitude 181°, latitude 91°, ROT −128 (and ±127, which says only
-/// "turning fast"), ship type 0, dimensions all 0, empty names. OtherMessage gives
+/// "turning fast"), ship type 0, dimensions all 0, empty names; values out of range (heading
+/// 360..510, COG 3601..4095, a position past the poles or 180° other than the not-available
+/// codes) are left out too and named in Observation::dropped. OtherMessage gives
 /// unsupported_type. The identity is the MMSI for VDM, own_ship (with the MMSI) for VDO.
 [[nodiscard]] Result<Observation> to_observation(const Decoded& decoded);
 

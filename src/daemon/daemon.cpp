@@ -747,9 +747,17 @@ std::string Daemon::metrics_text() const {
         m.sample("wake_ais_reassembly_drops_total", static_cast<double>(a.abandoned),
                  label[i] + ",reason=\"abandoned\"");
     }
+    // Sources that have seen fast packets only (a CAN bus or a candump log): the others never
+    // will, and a UDP source's zeros would only hide the families' real samples.
+    const auto has_fast_packets = [&](std::size_t i) {
+        const codec::n2k::FastPacketStats& f = stats[i].fast_packets;
+        return stats[i].fast_packet_frames_buffered != 0 || f.completed != 0 || f.lost() != 0 ||
+               f.dropped_for(codec::n2k::FastPacketDrop::too_long) != 0;
+    };
     m.family("wake_n2k_fast_packet_drops_total", "counter",
              "NMEA 2000 fast packets dropped unfinished, per source and reason");
     for (std::size_t i = 0; i < sources_.size(); ++i) {
+        if (!has_fast_packets(i)) continue;
         for (std::size_t r = 0; r < codec::n2k::fast_packet_drop_count; ++r) {
             m.sample("wake_n2k_fast_packet_drops_total",
                      static_cast<double>(stats[i].fast_packets.dropped[r]),
@@ -759,9 +767,13 @@ std::string Daemon::metrics_text() const {
                          "\"");
         }
     }
-    per_source("wake_n2k_fast_packets_late_total", "counter",
-               "NMEA 2000 fast packets put together with a gap of over 1 s between two frames",
-               [&](std::size_t i) { return stats[i].fast_packets.late; });
+    m.family("wake_n2k_fast_packets_late_total", "counter",
+             "NMEA 2000 fast packets put together with a gap of over 1 s between two frames");
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+        if (!has_fast_packets(i)) continue;
+        m.sample("wake_n2k_fast_packets_late_total",
+                 static_cast<double>(stats[i].fast_packets.late), label[i]);
+    }
     m.family("wake_sentences_total", "counter",
              "Decoded sentences and messages, per source and kind");
     for (std::size_t i = 0; i < sources_.size(); ++i) {

@@ -1324,8 +1324,8 @@ TEST(WakedCandump, TheEndOfTheLogStopsTheSourceAndNotTheDaemon) {
     const double frames = metric(body, "wake_n2k_fast_packet_frames_buffered_total{" + label + "}");
     EXPECT_GT(frames, 0.0) << body;
     EXPECT_EQ(metric(body, "wake_ais_fragments_buffered_total{" + label + "}"), 0.0) << body;
-    EXPECT_EQ(metric_sum(body, "wake_sentences_total{" + label) +
-                  metric_sum(body, "wake_rejects_total{" + label) + frames,
+    EXPECT_EQ(wake::testing::metric_sum(body, "wake_sentences_total{" + label) +
+                  wake::testing::metric_sum(body, "wake_rejects_total{" + label) + frames,
               2.0 * 2368.0)
         << body;
     // What it queued reaches the tracker with the ticks after.

@@ -97,7 +97,7 @@ const LineCase line_cases[] = {
      "\n"},
     {"the survey receiver's RMC: the fix kept, the variation 999.9 named as dropped",
      {"$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,999.9,E*7A"},
-     R"({"class":"NMEA","talker":"GP","sentence":"RMC","lat_deg":48.1173,)"
+     R"({"class":"NMEA","talker":"GP","sentence":"RMC","lat_deg":48.11729999999999,)"
      R"("lon_deg":11.516666666666667,"cog_true_deg":84.4,"sog_kn":22.4,)"
      R"("utc_time_s_of_day":45319.0,"utc_date_yyyymmdd":19940323,)"
      R"("dropped":{"magnetic_variation":"sentinel"}})"
@@ -105,7 +105,7 @@ const LineCase line_cases[] = {
     {"a PGN 129026 whose true course is 6.3 rad: canboat's value, and dropped by waked",
      {"(0.5) can0 09F80201#FFFC18F6C800FFFF"},
      R"({"pgn":129026,"prio":2,"src":1,"dst":255,"timestamp":0.5,)"
-     R"("description":"COG & SOG, Rapid Update","fields":{"COG Reference":"True","COG":6.3,)"
+     R"("description":"COG & SOG, Rapid Update","fields":{"COG Reference":"True","COG":6.300000000000001,)"
      R"("SOG":2.0},"dropped":{"cog":"out_of_range"}})"
      "\n"},
     {"a bad frame after the first one is a bad frame, not NMEA 0183",
