@@ -33,9 +33,10 @@ enum class DroppedField : std::uint8_t {
     utc_date,
     dimensions,       ///< AIS hull dimensions that contradict one another
     mothership_mmsi,  ///< an AIS auxiliary craft's parent, not a valid MMSI
+    rate_of_turn,     ///< beyond what any vessel turns (the tracker's bound)
 };
 inline constexpr std::size_t dropped_field_count =
-    static_cast<std::size_t>(DroppedField::mothership_mmsi) + 1;
+    static_cast<std::size_t>(DroppedField::rate_of_turn) + 1;
 
 [[nodiscard]] constexpr std::string_view dropped_field_name(DroppedField f) noexcept {
     constexpr std::string_view names[] = {"position",
@@ -49,7 +50,8 @@ inline constexpr std::size_t dropped_field_count =
                                           "utc_time",
                                           "utc_date",
                                           "dimensions",
-                                          "mothership_mmsi"};
+                                          "mothership_mmsi",
+                                          "rate_of_turn"};
     static_assert(std::size(names) == dropped_field_count);
     return names[static_cast<std::size_t>(f)];
 }

@@ -858,6 +858,14 @@ std::string Daemon::metrics_text() const {
                                              "\",reason=\"" + std::string{reason} + "\"");
                             });
     }
+    // The tracker's own: values no vessel has (120 kn, a heading of 400°) that reached it.
+    for (std::size_t f = 0; f < codec::dropped_field_count; ++f) {
+        if (tracker_.field_drops()[f] == 0) continue;
+        m.sample("wake_fields_dropped_total", static_cast<double>(tracker_.field_drops()[f]),
+                 "source=\"tracker\",field=\"" +
+                     std::string{codec::dropped_field_name(static_cast<codec::DroppedField>(f))} +
+                     "\",reason=\"out_of_range\"");
+    }
     m.family("wake_vessels", "gauge", "Vessels tracked");
     m.sample("wake_vessels", static_cast<double>(fleet_.vessels().size()));
     m.family("wake_vessels_beyond_radius", "gauge",

@@ -83,6 +83,54 @@ std::optional<RejectReason> validate(const codec::Observation& o) {
     return std::nullopt;
 }
 
+/// Clears each field of `o` that validate() would refuse, noting it in `drops`: what a sensor
+/// got wrong in one field (a GPS glitch's 120 kn, a heading of 400°) costs that field, not the
+/// fix beside it (docs/daemon.md, "Fields that drop themselves").
+void screen(codec::Observation& o, codec::FieldDrops& drops) {
+    using codec::DroppedField;
+    const auto bad = [](const std::optional<double>& v, double lo, double hi, bool hi_open) {
+        return v && (!std::isfinite(*v) || *v < lo || (hi_open ? *v >= hi : *v > hi));
+    };
+    const auto drop = [&](std::optional<double>& v, DroppedField f, double lo, double hi,
+                          bool hi_open = false) {
+        if (!bad(v, lo, hi, hi_open)) return;
+        v.reset();
+        if (!drops.contains(f)) drops.add(f, codec::DropReason::out_of_range);
+    };
+    if (bad(o.lat_deg, -90.0, 90.0, false) || bad(o.lon_deg, -180.0, 180.0, false) ||
+        o.lat_deg.has_value() != o.lon_deg.has_value()) {
+        o.lat_deg.reset();
+        o.lon_deg.reset();
+        drops.add(DroppedField::position, codec::DropReason::out_of_range);
+    }
+    drop(o.heading_true_deg, DroppedField::heading_true, 0.0, 360.0, true);
+    drop(o.heading_magnetic_deg, DroppedField::heading_magnetic, 0.0, 360.0, true);
+    drop(o.magnetic_variation_deg, DroppedField::magnetic_variation, -180.0, 180.0);
+    drop(o.cog_true_deg, DroppedField::cog, 0.0, 360.0, true);
+    drop(o.sog_kn, DroppedField::sog, 0.0, max_speed_kn);
+    drop(o.stw_kn, DroppedField::stw, 0.0, max_speed_kn);
+    drop(o.rot_deg_per_min, DroppedField::rate_of_turn, -max_rot_deg_min, max_rot_deg_min);
+    bool dimensions_bad = false;
+    for (const auto& v : {o.to_bow_m, o.to_stern_m, o.to_port_m, o.to_starboard_m}) {
+        dimensions_bad = dimensions_bad || bad(v, 0.0, max_dimension_m, false);
+    }
+    if (dimensions_bad) {
+        o.to_bow_m.reset();
+        o.to_stern_m.reset();
+        o.to_port_m.reset();
+        o.to_starboard_m.reset();
+        drops.add(DroppedField::dimensions, codec::DropReason::out_of_range);
+    }
+}
+
+/// Whether `o` still says anything the tracker uses about its vessel.
+bool carries_anything(const codec::Observation& o) {
+    return o.lat_deg || o.heading_true_deg || o.heading_magnetic_deg || o.cog_true_deg ||
+           o.sog_kn || o.stw_kn || o.rot_deg_per_min || o.to_bow_m || o.to_stern_m || o.to_port_m ||
+           o.to_starboard_m || (o.name && !o.name->empty()) || o.callsign || o.ship_type ||
+           o.draught_m;
+}
+
 // A field may be taken by this source now: it is unset, the source ranks at least as high as
 // the one that set it, or that one has not refreshed it for `hold_s`.
 bool may_set(const TrackedVessel::Field& f, int priority, double now_s, double hold_s) {
@@ -248,9 +296,27 @@ std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const
         return std::nullopt;
     }
     if (const auto reason = validate(obs)) {
-        ++rejects_[static_cast<std::size_t>(*reason)];
-        return reason;
+        // Impossible values drop themselves; the rest is merged, unless nothing is left (or
+        // nothing can say whom it is about).
+        if (*reason == RejectReason::no_identity) {
+            ++rejects_[static_cast<std::size_t>(*reason)];
+            return reason;
+        }
+        codec::Observation kept = obs;
+        codec::FieldDrops drops;
+        screen(kept, drops);
+        if (!carries_anything(kept)) {
+            ++rejects_[static_cast<std::size_t>(*reason)];
+            return reason;
+        }
+        for (const codec::FieldDrop& d : drops) ++field_drops_[static_cast<std::size_t>(d.field)];
+        return ingest_valid(kept, source, now_s);
     }
+    return ingest_valid(obs, source, now_s);
+}
+
+std::optional<RejectReason> Tracker::ingest_valid(const codec::Observation& obs,
+                                                  const SourceInfo& source, double now_s) {
     const std::string key = key_of(obs, source);
     const bool fresh = !entries_.contains(key);
     TrackedVessel* admitted = admit(key, now_s);

@@ -151,6 +151,12 @@ public:
 
     [[nodiscard]] const TrackedVessel* find(std::string_view key) const;
     [[nodiscard]] std::size_t size() const noexcept { return entries_.size(); }
+    /// Fields cleared as impossible while the rest of their observation was merged, by
+    /// codec::DroppedField (always out of range).
+    [[nodiscard]] const std::array<std::uint64_t, codec::dropped_field_count>& field_drops()
+        const noexcept {
+        return field_drops_;
+    }
     [[nodiscard]] const std::array<std::uint64_t, reject_reason_count>& rejects() const noexcept {
         return rejects_;
     }
@@ -168,6 +174,9 @@ public:
                                             const SourceInfo& source);
 
 private:
+    /// ingest() for an observation with nothing impossible left in it.
+    std::optional<RejectReason> ingest_valid(const codec::Observation& obs,
+                                             const SourceInfo& source, double now_s);
     struct Entry;
     using Map = std::unordered_map<std::string, Entry>;
 
@@ -191,6 +200,7 @@ private:
     Map entries_;
     std::uint64_t labels_revisions_ = 0;  ///< TrackedVessel::labels_revision's count
     std::array<std::uint64_t, reject_reason_count> rejects_{};
+    std::array<std::uint64_t, codec::dropped_field_count> field_drops_{};
     std::uint64_t evictions_ = 0;
     std::uint64_t accepted_ = 0;
 };

@@ -115,6 +115,66 @@ TEST(Tracker, RejectsImpossibleValuesByReason) {
     EXPECT_TRUE(r.tracker.size() == 0) << "a rejected observation created a vessel";
 }
 
+// Each case above carried one field, so nothing was left of it. Beside a fix, an impossible
+// value costs only itself: the fix and the other fields are merged, the field counted.
+TEST(Tracker, AnImpossibleFieldBesideAFixDropsItselfAndIsCounted) {
+    using codec::DroppedField;
+    struct Case {
+        const char* legend;
+        void (*set)(Observation&);
+        DroppedField dropped;
+    };
+    const Case cases[] = {
+        {"SOG 120 kn", [](Observation& o) { o.sog_kn = 120.0; }, DroppedField::sog},
+        {"STW negative", [](Observation& o) { o.stw_kn = -2.0; }, DroppedField::stw},
+        {"heading 400", [](Observation& o) { o.heading_true_deg = 400.0; },
+         DroppedField::heading_true},
+        {"COG NaN", [](Observation& o) { o.cog_true_deg = std::nan(""); }, DroppedField::cog},
+        {"ROT 1000°/min", [](Observation& o) { o.rot_deg_per_min = 1000.0; },
+         DroppedField::rate_of_turn},
+        {"bow 5000 m",
+         [](Observation& o) {
+             o.to_bow_m = 5000.0;
+             o.to_stern_m = 20.0;
+             o.to_port_m = 5.0;
+             o.to_starboard_m = 5.0;
+         },
+         DroppedField::dimensions},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        Rig r;
+        Observation o = ais(244000010);
+        o.lat_deg = 51.95;
+        o.lon_deg = 4.05;
+        o.heading_true_deg = 90.0;
+        o.sog_kn = 10.0;
+        c.set(o);
+        EXPECT_FALSE(r.tracker.ingest(o, r.gps, 0.0).has_value());
+        const model::Vessel& v = r.fleet.find("244000010")->vessel();
+        EXPECT_TRUE(v.has_position());
+        EXPECT_EQ(r.tracker.field_drops()[static_cast<std::size_t>(c.dropped)], 1U);
+        std::uint64_t rejected = 0;
+        for (const auto n : r.tracker.rejects()) rejected += n;
+        EXPECT_EQ(rejected, 0U);
+        if (c.dropped != DroppedField::heading_true) {
+            EXPECT_NEAR(
+                Tracker::true_heading_deg(*r.tracker.find("244000010"), v.pose().heading_rad), 90.0,
+                1e-9);
+        }
+    }
+    // A position off the globe beside a heading: the heading is kept, no position invented.
+    Rig r;
+    Observation o = ais(244000011);
+    o.lat_deg = 91.0;
+    o.lon_deg = 4.05;
+    o.heading_true_deg = 45.0;
+    EXPECT_FALSE(r.tracker.ingest(o, r.gps, 0.0).has_value());
+    EXPECT_FALSE(r.fleet.find("244000011")->vessel().has_position());
+    EXPECT_TRUE(r.fleet.find("244000011")->vessel().has_heading());
+    EXPECT_EQ(r.tracker.field_drops()[static_cast<std::size_t>(DroppedField::position)], 1U);
+}
+
 TEST(Tracker, HigherPriorityWinsLowerTakesOverAfterTheHold) {
     Rig r;
     Observation a = own();
