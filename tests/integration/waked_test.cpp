@@ -533,6 +533,14 @@ TEST(Waked, AWakeTapIsServedWhileThreeHundredIdleConnectionsAreHeld) {
     EXPECT_EQ(metric(body, "wake_stream_disconnects_total{reason=\"too_many_from_address\"}"), 0.0);
 }
 
+/// waked on the configuration `text` exits 2 having written the file's name and `error`, no more.
+void expect_refused(const fs::path& dir, const std::string& text, const std::string& error) {
+    const wake::testing::ConfigRun r = wake::testing::run_waked_on_config(waked_bin, dir, text);
+    ASSERT_TRUE(r.status.has_value());
+    EXPECT_EQ(WEXITSTATUS(*r.status), 2);
+    EXPECT_EQ(r.stderr_text, (dir / "bad.toml").string() + error);
+}
+
 // Each source kind reads its own keys of [source."URI"]; the daemon its common ones; a key
 // nobody reads, a value of the wrong type or a URI no kind takes is named with its line.
 TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
@@ -560,11 +568,7 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.text);
-        const wake::testing::ConfigRun r =
-            wake::testing::run_waked_on_config(waked_bin, dir, c.text);
-        ASSERT_TRUE(r.status.has_value());
-        EXPECT_EQ(WEXITSTATUS(*r.status), 2);
-        EXPECT_EQ(r.stderr_text, (dir / "bad.toml").string() + c.error);
+        expect_refused(dir, c.text, c.error);
     }
     // On the command line, likewise, without a file to name.
     Process p{{waked_bin, "--config", "/dev/null", "--source", "can0"}, (dir / "err.log").string()};
@@ -633,11 +637,7 @@ TEST(Waked, ConfigRefusalsPrintTheValueAndTheBoundsAsWritten) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        const wake::testing::ConfigRun r =
-            wake::testing::run_waked_on_config(waked_bin, dir, c.text);
-        ASSERT_TRUE(r.status.has_value());
-        EXPECT_EQ(WEXITSTATUS(*r.status), 2);
-        EXPECT_EQ(r.stderr_text, (dir / "bad.toml").string() + c.error);
+        expect_refused(dir, c.text, c.error);
     }
     fs::remove_all(dir);
 }

@@ -460,28 +460,48 @@ TEST(StreamBirths, AStalledBirthsClientLosesWholeTicksThenStartsAgainFromALiveSe
     EXPECT_EQ(st.out_of_step, 0U);
 }
 
-// A births client that re-subscribes over and over (the same Subscribe, or two in turn) costs
-// the server one live set per resubscribe_interval, not one per Subscribe: it goes on getting
-// the subscription in force, in step, and a change waits for its turn.
-TEST(StreamBirths, ReSubscribingCostsALiveSetAtMostOncePerInterval) {
-    const std::vector<model::VesselClass> classes = quick_classes();
-    model::Fleet fleet{classes, 9};
-    StreamServerOptions options;
-    options.resubscribe_interval = std::chrono::hours{1};  // nothing deferred comes due here
-    Server s{options};
-    const v1::Subscribe every = births_subscription(v1::ENCODING_INT16);
-    v1::Subscribe only_a = every;
-    only_a.add_vessel_keys("a");
-    auto c = s.subscribed(every);
-    client::FramePairer pairer;
-    Snapshot snap;
-    int k = 0;
-    const auto tick = [&] {
+/// The script's fleet published tick by tick to a server with `resubscribe_interval`, and a
+/// births client of every vessel subscribed to it.
+struct ResubscribeRig {
+    explicit ResubscribeRig(std::chrono::milliseconds interval) : s{options(interval)} {
+        only_a.add_vessel_keys("a");
+        c = s.subscribed(every);
+    }
+    static StreamServerOptions options(std::chrono::milliseconds interval) {
+        StreamServerOptions o;
+        o.resubscribe_interval = interval;
+        return o;
+    }
+    void tick() {
         script(fleet, k++);
         fleet.tick();
         fill_snapshot(fleet, nullptr, snap, s.server.content_needed());
         s.server.publish(snap);
-    };
+    }
+    std::vector<model::VesselClass> classes = quick_classes();
+    model::Fleet fleet{classes, 9};
+    Server s;
+    const v1::Subscribe every = births_subscription(v1::ENCODING_INT16);
+    v1::Subscribe only_a = every;
+    std::unique_ptr<StreamClient> c;
+    client::FramePairer pairer;
+    Snapshot snap;
+    int k = 0;
+};
+
+// A births client that re-subscribes over and over (the same Subscribe, or two in turn) costs
+// the server one live set per resubscribe_interval, not one per Subscribe: it goes on getting
+// the subscription in force, in step, and a change waits for its turn.
+TEST(StreamBirths, ReSubscribingCostsALiveSetAtMostOncePerInterval) {
+    ResubscribeRig rig{std::chrono::hours{1}};  // nothing deferred comes due here
+    model::Fleet& fleet = rig.fleet;
+    Server& s = rig.s;
+    const v1::Subscribe& every = rig.every;
+    const v1::Subscribe& only_a = rig.only_a;
+    client::FramePairer& pairer = rig.pairer;
+    const int& k = rig.k;
+    StreamClient* c = rig.c.get();
+    const auto tick = [&] { rig.tick(); };
     const auto resubscribes = [&] {
         std::uint64_t n = 0;
         for (const std::uint64_t r : s.server.stats().resubscribes) n += r;
@@ -522,24 +542,15 @@ TEST(StreamBirths, ReSubscribingCostsALiveSetAtMostOncePerInterval) {
 }
 
 TEST(StreamBirths, AChangeLeftWaitingTakesEffectWhenItsIntervalIsUp) {
-    const std::vector<model::VesselClass> classes = quick_classes();
-    model::Fleet fleet{classes, 9};
-    StreamServerOptions options;
-    options.resubscribe_interval = std::chrono::milliseconds{200};
-    Server s{options};
-    v1::Subscribe only_a = births_subscription(v1::ENCODING_INT16);
-    only_a.add_vessel_keys("a");
-    auto c = s.subscribed(births_subscription(v1::ENCODING_INT16));
+    const auto interval = std::chrono::milliseconds{200};
+    ResubscribeRig rig{interval};
     const auto subscribed_at = std::chrono::steady_clock::now();
-    client::FramePairer pairer;
-    Snapshot snap;
-    int k = 0;
-    const auto tick = [&] {
-        script(fleet, k++);
-        fleet.tick();
-        fill_snapshot(fleet, nullptr, snap, s.server.content_needed());
-        s.server.publish(snap);
-    };
+    model::Fleet& fleet = rig.fleet;
+    Server& s = rig.s;
+    const v1::Subscribe& only_a = rig.only_a;
+    client::FramePairer& pairer = rig.pairer;
+    StreamClient* c = rig.c.get();
+    const auto tick = [&] { rig.tick(); };
     tick();
     ASSERT_TRUE(read_frame(*c, pairer, fleet.tick_count()));
     ASSERT_FALSE(c->subscribe(only_a, timeout));
@@ -558,7 +569,7 @@ TEST(StreamBirths, AChangeLeftWaitingTakesEffectWhenItsIntervalIsUp) {
         }
     }
     ASSERT_TRUE(switched);
-    EXPECT_GE(std::chrono::steady_clock::now() - subscribed_at, options.resubscribe_interval)
+    EXPECT_GE(std::chrono::steady_clock::now() - subscribed_at, interval)
         << "the change came before its interval was up";
     EXPECT_EQ(pairer.particles().vessels(0).key(), "a");
     EXPECT_EQ(s.server.stats().live_sets_sent, 2U);
