@@ -254,6 +254,12 @@ std::string Daemon::reload_configuration() {
         ++reload_failures_[1 + static_cast<std::size_t>(e.kind())];
         spdlog::error("SIGHUP: {} (keeping the running configuration)", e.what());
         return "reload failed, running configuration kept: " + std::string{e.what()};
+    } catch (const std::exception& e) {
+        // Anything else a reader may throw (memory, a library's own error): the reload fails
+        // as a file that does not load, and never leaves the signal's handler.
+        ++reload_failures_[1 + static_cast<std::size_t>(config::ConfigError::Kind::invalid)];
+        spdlog::error("SIGHUP: {}: {} (keeping the running configuration)", config_.file, e.what());
+        return "reload failed, running configuration kept: " + config_.file + ": " + e.what();
     }
 }
 

@@ -227,17 +227,20 @@ Outcome Client::fail_link(std::string why) {
 }
 
 std::string Client::describe(const mb::Request& q, const mb::AnswerCheck& c) const {
+    // This text becomes the source's state reason, a label of wake_source_state: what a slave
+    // sends picks among a few hundred texts at most (a unit, a function, a byte count), never
+    // among the 65,536 of a 16-bit word, which a hostile slave could turn into a new series
+    // every poll.
     const auto& a = answer_;
-    const auto word = [&](std::size_t i) { return std::to_string((a[i] << 8U) | a[i + 1]); };
     switch (c.mismatch) {
         case mb::Mismatch::protocol_id:
-            return "answer of protocol id " + word(2) + ", not 0 (Modbus)";
+            return "answer of a protocol id other than 0 (Modbus)";
         case mb::Mismatch::length:
-            if (!rtu_ && c.framing_lost) return "answer of MBAP length " + word(4) + " (2..254)";
+            if (!rtu_ && c.framing_lost) return "answer of an MBAP length outside 2..254";
             return "answer of " + std::to_string(c.size) + " bytes, not the " +
                    std::to_string(mb::answer_data_bytes(q)) + " data bytes asked for";
         case mb::Mismatch::transaction_id:
-            return "answer to transaction " + word(0) + ", not " + std::to_string(q.transaction);
+            return "answer to another transaction than the request's";
         case mb::Mismatch::unit_id:
             return "answer from unit " + std::to_string(a[rtu_ ? 0 : 6]) + ", not " +
                    std::to_string(q.unit);
@@ -330,7 +333,9 @@ void Client::flush() noexcept {
     if (fd_ < 0) return;
     std::uint8_t scratch[512];
     if (!rtu_) {
-        while (::recv(fd_, scratch, sizeof scratch, MSG_DONTWAIT) > 0) {
+        // What is waiting now, and no more than 64 KiB of it: a slave that sends without pause
+        // must not hold the poll here (the next answer's check resynchronises or closes).
+        for (int i = 0; i < 128 && ::recv(fd_, scratch, sizeof scratch, MSG_DONTWAIT) > 0; ++i) {
         }
         return;
     }

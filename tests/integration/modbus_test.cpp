@@ -640,12 +640,13 @@ TEST(ModbusHostileSlave, WrongAnswersOverTcpAreCountedByReasonAndNeverApplied) {
     const BadAnswerCase cases[] = {
         {"unit id 7 to a poll of unit 1", "unit", "unit_id", "answer from unit 7, not 1"},
         {"the transaction id one above the request's", "transaction", "transaction_id",
-         "answer to transaction "},
+         "answer to another transaction than the request's"},
         {"function 4 to a read of holding registers (3)", "function", "function",
          "answer of function 4 to function 3"},
-        {"MBAP protocol id 1", "protocol", "protocol_id", "answer of protocol id 1, not 0"},
-        {"MBAP length 0", "length0", "length", "answer of MBAP length 0 (2..254)"},
-        {"MBAP length 65535", "length65535", "length", "answer of MBAP length 65535 (2..254)"},
+        {"MBAP protocol id 1", "protocol", "protocol_id",
+         "answer of a protocol id other than 0 (Modbus)"},
+        {"MBAP length 0", "length0", "length", "answer of an MBAP length outside 2..254"},
+        {"MBAP length 65535", "length65535", "length", "answer of an MBAP length outside 2..254"},
         {"a register short, MBAP length and byte count agreeing with it", "short", "length",
          "not the 12 data bytes asked for"},
     };

@@ -751,6 +751,31 @@ TEST(Waked, AnRmcWithVariation999point9KeepsItsFixAndCountsTheField) {
     EXPECT_NEAR(own->speed_kn(), 22.4, 1e-6);
 }
 
+// The same receiver's SOG as 999.9: in range for the decoder, beyond the model's 80 kn. The
+// tracker drops the speed, counted, and keeps the fix and course instead of the whole RMC.
+TEST(Waked, AnRmcWithSpeed999point9KeepsItsFixAndCountsTheSpeed) {
+    Waked w = start_waked();
+    ASSERT_NE(w.stream_port, 0);
+    Client client{w.stream_port};
+    udp_send(w.source_port,
+             "$GPRMC,123519,A,4807.038,N,01131.000,E,999.9,084.4,230394,003.1,W*6E\r\n");
+    const std::string dropped = "source=\"tracker\",field=\"sog\",reason=\"out_of_range\"";
+    const std::string body = metrics_when(
+        w.metrics_port, [&](const std::string& b) { return metric(b, dropped) >= 1; }, 5s);
+    EXPECT_EQ(metric(body, dropped), 1.0) << body;
+    EXPECT_TRUE(std::isnan(metric(body, "wake_rejects_total"))) << "nothing rejected:\n" << body;
+    const auto f = client.until(
+        [](const auto& fs) {
+            const auto* own = find(fs, "own");
+            return own != nullptr && own->has_lat_deg();
+        },
+        5s);
+    ASSERT_TRUE(f.has_value()) << "the receiver's own ship has no position";
+    const auto* own = find(*f, "own");
+    EXPECT_NEAR(own->lat_deg(), 48.0 + 7.038 / 60.0, 1e-4);
+    EXPECT_FALSE(own->has_speed_kn()) << own->speed_kn();
+}
+
 // A vessel's name and sources go into each tick's FleetState only when they changed: a name
 // heard after the vessel was tracked (a type 5 after its position reports) still shows.
 TEST(Waked, ANameHeardLaterShowsInTheFleetState) {
