@@ -34,6 +34,14 @@ target_compile_definitions(wake-bench-flood PRIVATE WAKED_BIN="$<TARGET_FILE:wak
 add_dependencies(wake-bench-flood waked)
 wake_target_defaults(wake-bench-flood)
 
+# What births clients that re-subscribe every few milliseconds cost the real waked.
+add_executable(wake-bench-resubscribe resubscribe_bench.cpp)
+target_link_libraries(wake-bench-resubscribe PRIVATE wake::stream wake::codec CLI11::CLI11)
+target_include_directories(wake-bench-resubscribe PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+target_compile_definitions(wake-bench-resubscribe PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
+add_dependencies(wake-bench-resubscribe waked)
+wake_target_defaults(wake-bench-resubscribe)
+
 # Stream bytes per particle for each encoding, on a real fleet.
 add_executable(wake-bench-stream-size stream_size_bench.cpp)
 target_link_libraries(wake-bench-stream-size PRIVATE wake::stream)
