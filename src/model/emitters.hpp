@@ -91,8 +91,6 @@ public:
     [[nodiscard]] double outer_x1_m() const noexcept { return x1_m_ * crest_lines_; }
     [[nodiscard]] int crest_lines() const noexcept { return crest_lines_; }
     [[nodiscard]] double extent_m() const noexcept { return extent_m_; }
-    /// The θ below which particles are drawn only for the envelope (physical, Fr > 0.5).
-    [[nodiscard]] float narrow_theta_rad() const noexcept { return narrow_theta_; }
     /// Physical mode: whether a spawn `behind` the stem at `lateral` lies inside the hull's
     /// footprint (the near-field crest points on the centre line), where no water is to spray.
     [[nodiscard]] bool under_hull(float behind, float lateral) const noexcept {
@@ -143,7 +141,6 @@ public:
     SternSampler(const VesselClass& cls, const HullGeometry& hull, double speed_mps) noexcept;
     Spawn operator()(Rng& rng) const noexcept;
     [[nodiscard]] float spray_v_max_mps() const noexcept { return v_max_mps_; }
-    [[nodiscard]] float foam_v_max_mps() const noexcept { return foam_v_mps_; }
 
 private:
     Spawn paper(Rng& rng) const noexcept;

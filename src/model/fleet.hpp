@@ -139,11 +139,6 @@ public:
     [[nodiscard]] std::uint32_t live_particles() const noexcept;
     /// The stem's recorded track (physical mode).
     [[nodiscard]] const TrackHistory& track() const noexcept { return track_; }
-    /// Physical mode: the speed the crest pattern is drawn for (it follows the vessel's speed
-    /// over pattern_response_s and holds after a stop), and the pattern's strength in [0, 1]
-    /// (1 under way; after a stop it dies out over decay_s).
-    [[nodiscard]] double pattern_speed_mps() const noexcept { return pattern_speed_mps_; }
-    [[nodiscard]] double pattern_amplitude() const noexcept { return amplitude_; }
 
     /// What this vessel's wake takes at its current speed, steady state: what the budget plans
     /// with.

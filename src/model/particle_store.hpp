@@ -219,10 +219,6 @@ public:
     [[nodiscard]] std::uint64_t refused() const noexcept { return refused_; }
     [[nodiscard]] std::uint32_t chunks_held() const noexcept { return count_; }
     [[nodiscard]] std::uint32_t max_chunks() const noexcept { return max_chunks_; }
-    /// Particle slots held, dead ones included (chunks × chunk size).
-    [[nodiscard]] std::uint32_t slots_held() const noexcept {
-        return count_ * ParticlePool::chunk_particles;
-    }
     [[nodiscard]] std::uint32_t max_life_ticks() const noexcept { return max_life_ticks_; }
 
 private:

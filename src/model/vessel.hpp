@@ -115,7 +115,6 @@ public:
     /// Whether the vessel may emit at all (the daemon turns it off for vessels beyond the
     /// world frame's useful radius); tracking and dead reckoning go on either way.
     void allow_emission(bool allowed) noexcept { emission_allowed_ = allowed; }
-    [[nodiscard]] bool emission_allowed() const noexcept { return emission_allowed_; }
 
 private:
     std::string key_;

@@ -104,7 +104,7 @@ public:
 
     [[nodiscard]] const std::vector<ViewVessel>& vessels() const noexcept { return vessels_; }
     [[nodiscard]] const ViewVessel* find(std::string_view key) const noexcept;
-    /// Particles appended since take_pending() last emptied it, in arrival order.
+    /// Particles appended since the caller last emptied it, in arrival order.
     [[nodiscard]] std::vector<GpuParticle>& pending() noexcept { return pending_; }
     /// Each slot's current generation (the low 16 bits a particle's tag must carry to be
     /// drawn), and whether any changed since the last clear_generations_changed().

@@ -15,7 +15,6 @@ bool FramePairer::take(const v1::ServerMessage& msg) {
             ++frames_;
             return true;
         case v1::ServerMessage::kBirths:
-            ++births_frames_;
             last_births_ = live_set_.take(msg.births());
             if (!live_set_.in_step()) return false;
             live_set_.frame(particles_);

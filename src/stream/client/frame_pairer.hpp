@@ -30,7 +30,6 @@ public:
     /// Births mode: the reconstruction, and what the last BirthsFrame did to it.
     [[nodiscard]] const LiveSet& live_set() const noexcept { return live_set_; }
     [[nodiscard]] LiveSet::Outcome last_births() const noexcept { return last_births_; }
-    [[nodiscard]] std::uint64_t births_frames() const noexcept { return births_frames_; }
 
 private:
     v1::FleetState fleet_;
@@ -39,7 +38,6 @@ private:
     LiveSet::Outcome last_births_ = LiveSet::Outcome::out_of_step;
     bool has_fleet_ = false;
     std::uint64_t frames_ = 0;
-    std::uint64_t births_frames_ = 0;
 };
 
 }  // namespace wake::client
