@@ -8,5 +8,6 @@ target_link_libraries(wake_snapshot_lib PUBLIC wake::model wake::raster
 wake_target_defaults(wake_snapshot_lib)
 
 add_executable(wake-snapshot main.cpp)
-target_link_libraries(wake-snapshot PRIVATE wake_snapshot_lib wake::config wake::version CLI11::CLI11)
+target_link_libraries(wake-snapshot PRIVATE wake_snapshot_lib wake::config wake::common wake::version
+                      CLI11::CLI11)
 wake_target_defaults(wake-snapshot)

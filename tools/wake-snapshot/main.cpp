@@ -7,11 +7,15 @@
 #include <fstream>
 #include <iostream>
 
+#include "common/picture_size.hpp"
 #include "config/config_error.hpp"
 #include "config/loaders.hpp"
 #include "raster/views.hpp"
 #include "snapshot.hpp"
 #include "version/version.hpp"
+
+/// The largest side of a picture the CPU rasteriser draws (its memory: 16384² × 3 bytes).
+constexpr int max_picture_side = 16384;
 
 int main(int argc, char** argv) {
     CLI::App app{
@@ -36,18 +40,10 @@ int main(int argc, char** argv) {
     app.add_option("--side-png", side_png, "side-view PNG to write");
     app.add_option("--dump", dump, "CSV of live particles: vessel,emitter,x_m,y_m,z_m,age_s");
     app.add_option("--size", size, "picture size WxH")->check([](const std::string& s) {
-        int w = 0;
-        int h = 0;
-        char extra = 0;
-        return std::sscanf(s.c_str(), "%dx%d%c", &w, &h, &extra) == 2 && w >= 16 && h >= 16 &&
-                       w <= 16384 && h <= 16384
-                   ? std::string{}
-                   : std::string{"expected WxH, each 16..16384"};
+        return wake::common::picture_size_problem(s, max_picture_side);
     });
     CLI11_PARSE(app, argc, argv);
-    int width = 0;
-    int height = 0;
-    std::sscanf(size.c_str(), "%dx%d", &width, &height);
+    const auto [width, height] = *wake::common::parse_picture_size(size, max_picture_side);
 
     std::vector<wake::model::VesselClass> classes;
     wake::model::Scenario scenario;

@@ -14,6 +14,7 @@
 
 #include <asio/io_context.hpp>
 
+#include "common/picture_size.hpp"
 #include "raster/views.hpp"
 #include "stream/stream_client.hpp"
 #include "stream/stream_uri.hpp"
@@ -45,6 +46,9 @@ bool write_png(const wake::tap::FramePairer& pairer, const std::string& path, in
 
 }  // namespace
 
+/// The largest side of a picture the CPU rasteriser draws (its memory: 16384² × 3 bytes).
+constexpr int max_picture_side = 16384;
+
 int main(int argc, char** argv) {
     CLI::App app{"Subscribes to a wake stream server and prints what it sends"};
     app.set_version_flag("--version", wake::version::line("wake-tap"));
@@ -69,13 +73,7 @@ int main(int argc, char** argv) {
                  "with --json, every particle's ENU position per emitter");
     app.add_option("--png", png, "top-view PNG of the last frame received, written at exit");
     app.add_option("--size", size, "picture size WxH")->check([](const std::string& s) {
-        int w = 0;
-        int h = 0;
-        char extra = 0;
-        return std::sscanf(s.c_str(), "%dx%d%c", &w, &h, &extra) == 2 && w >= 16 && h >= 16 &&
-                       w <= 16384 && h <= 16384
-                   ? std::string{}
-                   : std::string{"expected WxH, each 16..16384"};
+        return wake::common::picture_size_problem(s, max_picture_side);
     });
     app.add_option("--encoding", encoding,
                    "particle encoding asked for: float32 (12 bytes a particle), int16 (6) or "
@@ -96,9 +94,7 @@ int main(int argc, char** argv) {
                    "write every message received to this file, as the stream frames them "
                    "(wake-view plays it back: wake-view file:FILE)");
     CLI11_PARSE(app, argc, argv);
-    int width = 0;
-    int height = 0;
-    std::sscanf(size.c_str(), "%dx%d", &width, &height);
+    const auto [width, height] = *wake::common::parse_picture_size(size, max_picture_side);
 
     const wake::stream::ParsedStreamUri parsed = wake::stream::parse_stream_uri(uri_text);
     if (!parsed.uri) {

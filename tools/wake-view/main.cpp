@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/picture_size.hpp"
 #include "common/stop_signal.hpp"
 #include "file_source.hpp"
 #include "render/camera.hpp"
@@ -88,14 +89,13 @@ int main(int argc, char** argv) {
     app.add_flag("--plain", plain, "every particle white (W toggles)");
     CLI11_PARSE(app, argc, argv);
 
-    int width = 0;
-    int height = 0;
-    if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 ||
-        width > 8192 || height > 8192) {
+    const auto picture = wake::common::parse_picture_size(size, 8192);
+    if (!picture) {
         std::cerr << "wake-view: --size: expected WxH between 16x16 and 8192x8192, got '" << size
                   << "'\n";
         return 2;
     }
+    const auto [width, height] = *picture;
     std::optional<wake::render::CameraState> camera = wake::render::parse_camera(camera_text);
     if (!camera) {
         std::cerr << "wake-view: --camera: expected top, orbit, follow or follow:KEY, got '"
