@@ -206,7 +206,10 @@ template <class T>
 Result<std::optional<T>> droppable(Result<std::optional<T>> value, std::string_view raw,
                                    DroppedField field, Observation& o) noexcept {
     if (value || value.error() != Error::out_of_range) return value;
-    o.dropped.add(field, all_nines(raw) ? DropReason::sentinel : DropReason::out_of_range);
+    // Once per field: VHW and VTG carry one speed twice (knots and km/h).
+    if (!o.dropped.contains(field)) {
+        o.dropped.add(field, all_nines(raw) ? DropReason::sentinel : DropReason::out_of_range);
+    }
     return std::optional<T>{};
 }
 
