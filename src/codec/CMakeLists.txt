@@ -1,10 +1,12 @@
 # wake::codec: NMEA 0183, AIS and IEC 61162-450 framing and ShipState datagrams, bytes in,
-# observations out. Pure: no sockets, Asio, files, threads or logging
+# observations out, and the encoders beside the decoders (sentences, AIS messages and PGN
+# payloads in the layouts the decoders read). Pure: no sockets, Asio, files, threads or logging
 # (tests/unit/codec/purity_test enforces the include list), so a recorded log decodes the same
 # anywhere. The ShipState records are parsed by their generated message (wake::proto), which
 # no header of the codec shows: linked privately.
 add_library(wake_codec
     ais.cpp
+    ais_writer.cpp
     candump.cpp
     decoder.cpp
     framing.cpp
@@ -13,7 +15,9 @@ add_library(wake_codec
     modbus_frame.cpp
     modbus_map.cpp
     n2k.cpp
+    n2k_writer.cpp
     nmea0183.cpp
+    nmea0183_writer.cpp
     ship_state_datagram.cpp)
 add_library(wake::codec ALIAS wake_codec)
 wake_module_include_root(wake_codec codec)

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "ais_writer.hpp"
+#include "codec/ais_writer.hpp"
 #include "waked_harness.hpp"  // UdpSender
 
 namespace wake::testing {
@@ -24,7 +24,7 @@ inline constexpr std::uint32_t flood_first_mmsi = 200'000'000;
 
 /// One position report for `mmsi`, the `index`-th vessel of a flood, on a 200 m grid.
 inline std::string flood_report(std::uint32_t mmsi, std::size_t index) {
-    bridge_sim::AisPosition p;
+    wake::codec::ais::AisPosition p;
     p.mmsi = mmsi;
     const auto row = static_cast<double>(index / 100);
     const auto column = static_cast<double>(index % 100);
@@ -34,7 +34,7 @@ inline std::string flood_report(std::uint32_t mmsi, std::size_t index) {
     p.sog_kn = 10.0;
     p.heading_deg = static_cast<double>((index * 37) % 360);
     p.cog_deg = p.heading_deg;
-    return bridge_sim::write_ais_type1(p, 'A');
+    return wake::codec::ais::write_ais_type1(p, 'A');
 }
 
 /// `count` datagrams, one report of each of the vessels first_mmsi … first_mmsi + count − 1.

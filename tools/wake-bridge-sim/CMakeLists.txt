@@ -1,19 +1,16 @@
 # wake-bridge-sim: a scenario played as a bridge simulator's NMEA 0183 / AIS / ShipState UDP
 # feed, as an NMEA 2000 bus (SocketCAN, or a candump log), and as a Modbus gateway's registers
-# (TCP, RTU). The writers, the stepper and the register image live in a library so the unit
-# tests use them without a socket; the Modbus server, the one part that links libmodbus, in a
-# library of its own that only the tool links.
+# (TCP, RTU). The sentence, AIS and PGN encoders are wake::codec's; the stepper, the faults and
+# the register image live in a library so the unit tests use them without a socket; the Modbus
+# server, the one part that links libmodbus, in a library of its own that only the tool links.
 find_package(CLI11 REQUIRED)
 
 add_library(wake_bridge_sim_lib
-    ais_writer.cpp
     bridge_sim.cpp
     faults.cpp
     modbus_faults.cpp
     modbus_image.cpp
     modbus_rtu_frame.cpp
-    n2k_writer.cpp
-    nmea_writer.cpp
     proto_writer.cpp
     udp_sender.cpp)
 target_include_directories(wake_bridge_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

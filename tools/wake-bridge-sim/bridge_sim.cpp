@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "codec/ship_state_datagram.hpp"
+#include "model/rng.hpp"
 #include "proto_writer.hpp"
 
 namespace wake::bridge_sim {
@@ -75,6 +76,16 @@ const model::VesselClass* find_class(const std::vector<model::VesselClass>& clas
 
 }  // namespace
 
+std::uint32_t made_up_mmsi(std::string_view vessel_id) noexcept {
+    return 200000000U + static_cast<std::uint32_t>(model::fnv1a64(vessel_id) % 1000000U);
+}
+
+int ship_type_of_class(std::string_view vessel_class) noexcept {
+    if (vessel_class == "ferry") return 60;  // passenger ship
+    if (vessel_class == "tug") return 52;
+    return 70;  // cargo ship
+}
+
 std::string_view format_name(Format f) noexcept {
     switch (f) {
         case Format::nmea:
@@ -116,10 +127,11 @@ BridgeSim::BridgeSim(const model::Scenario& scenario,
     }
 }
 
-AisPosition BridgeSim::ais_position(const model::ScenarioPlayer& player, std::size_t i) const {
+codec::ais::AisPosition BridgeSim::ais_position(const model::ScenarioPlayer& player,
+                                                std::size_t i) const {
     const model::TruthState& t = player.truth(i);
     const model::Geodetic g = player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
-    AisPosition p;
+    codec::ais::AisPosition p;
     p.mmsi = vessels_[i].mmsi;
     p.rate_deg_min = rate_deg_min_of(t);
     p.sog_kn = speed_kn_of(t);
@@ -132,9 +144,9 @@ AisPosition BridgeSim::ais_position(const model::ScenarioPlayer& player, std::si
     return p;
 }
 
-AisStatic BridgeSim::ais_static(std::size_t i) const {
+codec::ais::AisStatic BridgeSim::ais_static(std::size_t i) const {
     const SimVessel& v = vessels_[i];
-    AisStatic s;
+    codec::ais::AisStatic s;
     s.mmsi = v.mmsi;
     s.name = v.name;
     s.callsign = v.callsign;
@@ -146,10 +158,10 @@ AisStatic BridgeSim::ais_static(std::size_t i) const {
     return s;
 }
 
-OwnShipFix BridgeSim::own_ship_fix(const model::ScenarioPlayer& player) const {
+codec::n2k::OwnShipFix BridgeSim::own_ship_fix(const model::ScenarioPlayer& player) const {
     const model::TruthState& t = player.truth(own_);
     const model::Geodetic g = player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
-    OwnShipFix f;
+    codec::n2k::OwnShipFix f;
     f.unix_time_s = unix_time(player);
     f.lat_deg = g.lat_deg;
     f.lon_deg = g.lon_deg;
@@ -167,16 +179,17 @@ OwnShipFix BridgeSim::own_ship_fix(const model::ScenarioPlayer& player) const {
 }
 
 std::vector<std::string> BridgeSim::own_ship_sentences(const model::ScenarioPlayer& player) const {
-    const OwnShipFix f = own_ship_fix(player);
+    const codec::n2k::OwnShipFix f = own_ship_fix(player);
     std::vector<std::string> out;
     out.reserve(6);
-    out.push_back(write_rmc(f.unix_time_s, f.lat_deg, f.lon_deg, f.sog_kn, f.cog_deg, gnss_talker));
-    out.push_back(write_gga(f.unix_time_s, f.lat_deg, f.lon_deg, f.satellites, f.hdop, f.altitude_m,
-                            gnss_talker));
-    out.push_back(write_vtg(f.cog_deg, f.sog_kn, gnss_talker));
-    out.push_back(write_hdt(f.heading_deg, gyro_talker));
-    out.push_back(write_rot(f.rate_deg_min, rot_talker));
-    out.push_back(write_vhw(f.heading_deg, f.stw_kn, log_talker));
+    out.push_back(codec::nmea::write_rmc(f.unix_time_s, f.lat_deg, f.lon_deg, f.sog_kn, f.cog_deg,
+                                         gnss_talker));
+    out.push_back(codec::nmea::write_gga(f.unix_time_s, f.lat_deg, f.lon_deg, f.satellites, f.hdop,
+                                         f.altitude_m, gnss_talker));
+    out.push_back(codec::nmea::write_vtg(f.cog_deg, f.sog_kn, gnss_talker));
+    out.push_back(codec::nmea::write_hdt(f.heading_deg, gyro_talker));
+    out.push_back(codec::nmea::write_rot(f.rate_deg_min, rot_talker));
+    out.push_back(codec::nmea::write_vhw(f.heading_deg, f.stw_kn, log_talker));
     return out;
 }
 
@@ -187,22 +200,22 @@ std::vector<std::string> BridgeSim::ais_sentences(const model::ScenarioPlayer& p
     std::vector<std::string> out;
     for (std::size_t i = 0; i < vessels_.size(); ++i) {
         if (i == own_) continue;
-        const AisPosition p = ais_position(player, i);
+        const codec::ais::AisPosition p = ais_position(player, i);
         if (options_.ais_class == AisClass::a) {
-            out.push_back(write_ais_type1(p, channel));
+            out.push_back(codec::ais::write_ais_type1(p, channel));
         } else {
-            out.push_back(write_ais_type18(p, channel));
+            out.push_back(codec::ais::write_ais_type18(p, channel));
         }
         if (!with_static) continue;
-        const AisStatic s = ais_static(i);
+        const codec::ais::AisStatic s = ais_static(i);
         if (options_.ais_class == AisClass::a) {
-            for (std::string& fragment : write_ais_type5(s, sequence_id_, 'A')) {
+            for (std::string& fragment : codec::ais::write_ais_type5(s, sequence_id_, 'A')) {
                 out.push_back(std::move(fragment));
             }
             sequence_id_ = (sequence_id_ + 1) % 10;
         } else {
-            out.push_back(write_ais_type24a(s, 'A'));
-            out.push_back(write_ais_type24b(s, 'A'));
+            out.push_back(codec::ais::write_ais_type24a(s, 'A'));
+            out.push_back(codec::ais::write_ais_type24b(s, 'A'));
         }
     }
     return out;
@@ -281,7 +294,7 @@ std::vector<std::string> BridgeSim::datagrams(const model::ScenarioPlayer& playe
         // IEC 61162-450: sentence datagrams start with "UdPbC" and NUL.
         constexpr std::string_view header{"UdPbC\0", 6};
         const std::string tag =
-            write_tag_block(options_.tag_source, whole_seconds(unix_time(player)));
+            codec::nmea::write_tag_block(options_.tag_source, whole_seconds(unix_time(player)));
         for (std::vector<std::string>* group : {&own, &ais}) {
             for (std::string& s : *group) s.insert(0, tag);
         }

@@ -14,15 +14,26 @@
 #include <string_view>
 #include <vector>
 
-#include "ais_writer.hpp"
+#include "codec/ais_writer.hpp"
 #include "codec/n2k.hpp"
+#include "codec/n2k_writer.hpp"
+#include "codec/nmea0183_writer.hpp"
 #include "faults.hpp"
 #include "model/scenario.hpp"
 #include "model/vessel_class.hpp"
-#include "n2k_writer.hpp"
-#include "nmea_writer.hpp"
 
 namespace wake::bridge_sim {
+
+/// Simulated UTC: 2026-01-01T00:00:00Z, a fixed start so that runs compare byte for byte.
+inline constexpr double default_start_unix_s = 1767225600.0;
+
+/// A stable MMSI for a vessel the scenario gives none: MID 200 is allocated to no country
+/// (ITU Maritime Identification Digits), so a made-up number cannot alias a real ship.
+[[nodiscard]] std::uint32_t made_up_mmsi(std::string_view vessel_id) noexcept;
+
+/// AIS ship type for one of the built-in vessel classes (ITU-R M.1371-5 "type of ship"):
+/// ferry 60 passenger, tug 52, anything else 70 cargo.
+[[nodiscard]] int ship_type_of_class(std::string_view vessel_class) noexcept;
 
 enum class Format : std::uint8_t {
     nmea,          ///< bare sentences, CR LF after each, as Bridge Command sends them
@@ -55,7 +66,7 @@ struct BridgeSimOptions {
     /// IEC 61162-450 tag block `s:` source.
     std::string tag_source = "WAKESIM";
     /// NMEA 2000 source addresses of the own ship's sensors and of the AIS receiver.
-    N2kAddresses can_addresses;
+    codec::n2k::N2kAddresses can_addresses;
 };
 
 /// A scenario vessel with everything a report needs resolved once.
@@ -80,7 +91,7 @@ public:
     [[nodiscard]] std::vector<std::string> datagrams(const model::ScenarioPlayer& player);
 
     /// What the own ship's sensors measure at the player's time (NMEA 0183 and 2000 alike).
-    [[nodiscard]] OwnShipFix own_ship_fix(const model::ScenarioPlayer& player) const;
+    [[nodiscard]] codec::n2k::OwnShipFix own_ship_fix(const model::ScenarioPlayer& player) const;
     /// The own ship's sentences at the player's time: RMC, GGA, VTG, HDT, ROT, VHW.
     [[nodiscard]] std::vector<std::string> own_ship_sentences(
         const model::ScenarioPlayer& player) const;
@@ -101,11 +112,11 @@ public:
     [[nodiscard]] const BridgeSimOptions& options() const noexcept { return options_; }
 
     /// AIS position fields of vessel `i` at the player's time.
-    [[nodiscard]] AisPosition ais_position(const model::ScenarioPlayer& player,
-                                           std::size_t i) const;
+    [[nodiscard]] codec::ais::AisPosition ais_position(const model::ScenarioPlayer& player,
+                                                       std::size_t i) const;
     /// AIS static fields of vessel `i`: the antenna at the hull centre, so A = B = length / 2
     /// and C = D = beam / 2.
-    [[nodiscard]] AisStatic ais_static(std::size_t i) const;
+    [[nodiscard]] codec::ais::AisStatic ais_static(std::size_t i) const;
 
     /// The simulated UTC of the player's time, Unix seconds.
     [[nodiscard]] double unix_time(const model::ScenarioPlayer& player) const noexcept {
@@ -125,7 +136,7 @@ private:
     std::size_t own_ = 0;
     FaultInjector faults_;
     double next_static_s_ = 0.0;
-    N2kWriter n2k_;
+    codec::n2k::N2kWriter n2k_;
     double next_can_static_s_ = 0.0;
     int sequence_id_ = 0;           ///< IEC 61162-1 sequential message identifier, 0-9
     std::uint64_t step_count_ = 0;  ///< alternates position reports between channels A and B

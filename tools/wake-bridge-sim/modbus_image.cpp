@@ -13,7 +13,7 @@ namespace mb = codec::modbus;
 
 ModbusVesselValues modbus_vessel_values(const BridgeSim& sim, const model::ScenarioPlayer& player,
                                         std::size_t i) {
-    const AisPosition p = sim.ais_position(player, i);
+    const codec::ais::AisPosition p = sim.ais_position(player, i);
     const SimVessel& v = sim.vessels()[i];
     ModbusVesselValues out;
     const auto set = [&](mb::Quantity q, std::optional<double> value) {

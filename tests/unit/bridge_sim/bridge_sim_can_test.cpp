@@ -85,20 +85,22 @@ TEST(BridgeSimCan, OneStepCarriesTheTruth) {
         expect_near_if(d.o.stw_kn, 12.0, 0.01, "STW");
         expect_near_if(d.o.lat_deg, g.lat_deg, 1e-7, "latitude");
         expect_near_if(d.o.lon_deg, g.lon_deg, 1e-7, "longitude");
-        if (d.pgn == bs::pgn_gnss_position) {
+        if (d.pgn == wake::codec::n2k::pgn_gnss_position) {
             EXPECT_EQ(d.o.utc_date_yyyymmdd, 20260101);
             ASSERT_TRUE(d.o.utc_time_s_of_day);
             EXPECT_NEAR(*d.o.utc_time_s_of_day, 10.0, 1e-4);
         }
     }
-    EXPECT_EQ(own_pgns, (std::set<std::uint32_t>{bs::pgn_vessel_heading, bs::pgn_rate_of_turn,
-                                                 bs::pgn_speed, bs::pgn_position_rapid,
-                                                 bs::pgn_cog_sog_rapid, bs::pgn_gnss_position}));
+    EXPECT_EQ(own_pgns,
+              (std::set<std::uint32_t>{
+                  wake::codec::n2k::pgn_vessel_heading, wake::codec::n2k::pgn_rate_of_turn,
+                  wake::codec::n2k::pgn_speed, wake::codec::n2k::pgn_position_rapid,
+                  wake::codec::n2k::pgn_cog_sog_rapid, wake::codec::n2k::pgn_gnss_position}));
     EXPECT_EQ(ais_mmsis, (std::set<std::uint32_t>{244123000U, 244789000U}));  // not the ferry
 
     // The tug, in its class A report.
     for (const Decoded& d : messages) {
-        if (d.pgn != bs::pgn_ais_class_a_position || d.o.mmsi != 244789000U) continue;
+        if (d.pgn != wake::codec::n2k::pgn_ais_class_a_position || d.o.mmsi != 244789000U) continue;
         ASSERT_TRUE(d.o.heading_true_deg && d.o.sog_kn && d.o.rot_deg_per_min);
         EXPECT_NEAR(*d.o.heading_true_deg, 45.0, 0.003);
         EXPECT_NEAR(*d.o.sog_kn, 8.0, 0.01);

@@ -89,33 +89,33 @@ Check sid_check(std::uint8_t sid, bool ais) {
     return {ais ? "Sequence ID" : "SID", sid, 0.0, ais};
 }
 
-void own_ship(std::vector<Meant>& out, const bs::OwnShipFix& f, std::uint8_t sid,
+void own_ship(std::vector<Meant>& out, const wake::codec::n2k::OwnShipFix& f, std::uint8_t sid,
               std::uint8_t source) {
     const double heading_rad = f.heading_deg * rad_per_deg;
     const double cog_rad = f.cog_deg * rad_per_deg;
-    out.push_back({bs::pgn_vessel_heading,
+    out.push_back({wake::codec::n2k::pgn_vessel_heading,
                    source,
                    {sid_check(sid, false), number("Heading", heading_rad, 0.6e-4),
                     text("Reference", "True")}});
     out.push_back(
-        {bs::pgn_rate_of_turn,
+        {wake::codec::n2k::pgn_rate_of_turn,
          source,
          {sid_check(sid, false), number("Rate", f.rate_deg_min / 60.0 * rad_per_deg, 2e-8)}});
     out.push_back(
-        {bs::pgn_speed,
+        {wake::codec::n2k::pgn_speed,
          source,
          {sid_check(sid, false), number("Speed Water Referenced", f.stw_kn * mps_per_kn, 0.006),
           text("Speed Water Referenced Type", "Doppler")}});
     out.push_back(
-        {bs::pgn_position_rapid,
+        {wake::codec::n2k::pgn_position_rapid,
          source,
          {number("Latitude", f.lat_deg, 0.6e-7), number("Longitude", f.lon_deg, 0.6e-7)}});
-    out.push_back({bs::pgn_cog_sog_rapid,
+    out.push_back({wake::codec::n2k::pgn_cog_sog_rapid,
                    source,
                    {sid_check(sid, false), text("COG Reference", "True"),
                     number("COG", cog_rad, 0.6e-4), number("SOG", f.sog_kn * mps_per_kn, 0.006)}});
     const double day_s = std::fmod(f.unix_time_s, 86400.0);
-    out.push_back({bs::pgn_gnss_position,
+    out.push_back({wake::codec::n2k::pgn_gnss_position,
                    source,
                    {sid_check(sid, false),
                     text("Date", "2026.01.01"),
@@ -147,8 +147,8 @@ std::string transceiver_text(int channel) {
     return channel == 0 ? "Channel A VDL reception" : "Channel B VDL reception";
 }
 
-void ais_position(std::vector<Meant>& out, const bs::AisPosition& p, bool class_a, int channel,
-                  std::uint8_t sid, std::uint8_t source) {
+void ais_position(std::vector<Meant>& out, const wake::codec::ais::AisPosition& p, bool class_a,
+                  int channel, std::uint8_t sid, std::uint8_t source) {
     std::vector<Check> c = ais_header(class_a ? 1 : 18, p.mmsi);
     append(c, {
                   number("Longitude", p.lon_deg, 0.6e-7),
@@ -181,19 +181,20 @@ void ais_position(std::vector<Meant>& out, const bs::AisPosition& p, bool class_
                       text("AIS communication state", "ITDMA"),
                   });
     }
-    out.push_back({class_a ? bs::pgn_ais_class_a_position : bs::pgn_ais_class_b_position, source,
-                   std::move(c)});
+    out.push_back({class_a ? wake::codec::n2k::pgn_ais_class_a_position
+                           : wake::codec::n2k::pgn_ais_class_b_position,
+                   source, std::move(c)});
 }
 
-std::vector<Check> dimensions(const bs::AisStatic& s) {
+std::vector<Check> dimensions(const wake::codec::ais::AisStatic& s) {
     return {number("Length", s.to_bow_m + s.to_stern_m, 0.05),
             number("Beam", s.to_port_m + s.to_starboard_m, 0.05),
             number("Position reference from Starboard", s.to_starboard_m, 0.05),
             number("Position reference from Bow", s.to_bow_m, 0.05)};
 }
 
-void ais_static(std::vector<Meant>& out, const bs::AisStatic& s, bool class_a, int channel,
-                std::uint8_t sid, std::uint8_t source) {
+void ais_static(std::vector<Meant>& out, const wake::codec::ais::AisStatic& s, bool class_a,
+                int channel, std::uint8_t sid, std::uint8_t source) {
     if (class_a) {
         std::vector<Check> c = ais_header(5, s.mmsi);
         append(c, dimensions(s));
@@ -207,14 +208,14 @@ void ais_static(std::vector<Meant>& out, const bs::AisStatic& s, bool class_a, i
                       text("AIS Transceiver information", transceiver_text(channel)),
                       sid_check(sid, true),
                   });
-        out.push_back({bs::pgn_ais_class_a_static, source, std::move(c)});
+        out.push_back({wake::codec::n2k::pgn_ais_class_a_static, source, std::move(c)});
         return;
     }
     std::vector<Check> a = ais_header(24, s.mmsi);
     a.push_back(text("Name", s.name));
     a.push_back(text("AIS Transceiver information", transceiver_text(channel)));
     a.push_back(sid_check(sid, true));
-    out.push_back({bs::pgn_ais_class_b_static_a, source, std::move(a)});
+    out.push_back({wake::codec::n2k::pgn_ais_class_b_static_a, source, std::move(a)});
     std::vector<Check> b = ais_header(24, s.mmsi);
     append(b, dimensions(s));
     append(b, {
@@ -226,7 +227,7 @@ void ais_static(std::vector<Meant>& out, const bs::AisStatic& s, bool class_a, i
                   text("AIS Transceiver information", transceiver_text(channel)),
                   sid_check(sid, true),
               });
-    out.push_back({bs::pgn_ais_class_b_static_b, source, std::move(b)});
+    out.push_back({wake::codec::n2k::pgn_ais_class_b_static_b, source, std::move(b)});
 }
 
 /// What `command` prints on stdout.
@@ -245,7 +246,8 @@ std::string run(const std::string& command) {
 std::vector<std::string> compare(const Json& j, const Meant& meant) {
     std::vector<std::string> problems;
     const auto problem = [&](const std::string& what) { problems.push_back(what); };
-    if (j.value("prio", -1) != bs::n2k_default_priority(meant.pgn)) problem("priority");
+    if (j.value("prio", -1) != wake::codec::n2k::n2k_default_priority(meant.pgn))
+        problem("priority");
     if (j.value("dst", -1) != 255) problem("destination");
     const Json fields = j.value("fields", Json::object());
     std::map<std::string, bool> checked;
@@ -304,7 +306,7 @@ TEST(BridgeSimCanboat, CanboatjsDecodesEveryPgnAsMeant) {
         rd::Harbour h{o};
         h.advance(90);  // from t = 9 s: the ferry turns
         const bool class_a = c.ais_class == bs::AisClass::a;
-        const bs::N2kAddresses& a = o.can_addresses;
+        const wake::codec::n2k::N2kAddresses& a = o.can_addresses;
 
         const std::string path = ::testing::TempDir() + "bridge_sim_canboat.log";
         std::vector<Meant> meant;

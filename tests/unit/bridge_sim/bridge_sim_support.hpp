@@ -15,6 +15,9 @@
 
 namespace wake::bridge_sim::test {
 
+// The sentence reader's functions beside the harbour's, under the one name these tests use.
+using namespace wake::testing::sentence;
+
 inline model::Scenario load_harbour() {
     return config::load_scenario(WAKE_SOURCE_DIR "/config/scenarios/harbour.toml",
                                  model::builtin_vessel_classes());

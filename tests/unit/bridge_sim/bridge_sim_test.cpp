@@ -16,6 +16,7 @@
 
 #include "bridge_sim.hpp"
 #include "bridge_sim_support.hpp"
+#include "codec/framing.hpp"
 #include "codec/ship_state_datagram.hpp"
 #include "proto_writer.hpp"
 #include "sentence_reader.hpp"
@@ -57,7 +58,7 @@ TEST(BridgeSimStep, OwnShipSentencesFollowTheTruth) {
         const std::vector<std::string> f = rd::fields_of(s);
         SCOPED_TRACE(f.at(0));
         EXPECT_TRUE(rd::checksum_ok(s));
-        EXPECT_LE(s.size(), bs::nmea_max_sentence_chars);
+        EXPECT_LE(s.size(), wake::codec::nmea::standard_sentence_length);
         if (f[0] == "GPRMC") {
             EXPECT_NEAR(rd::degrees_of(f.at(3), f.at(4)), g.lat_deg, 1e-6);
             EXPECT_NEAR(rd::degrees_of(f.at(5), f.at(6)), g.lon_deg, 1e-6);
@@ -95,7 +96,7 @@ TEST(BridgeSimStep, AisCarriesEveryOtherVessel) {
     const wake::model::Geodetic g = h.position(1);
     EXPECT_NEAR(static_cast<double>(ferry.s(89, 27)) / 600000.0, g.lat_deg, 1e-6);
     EXPECT_NEAR(static_cast<double>(ferry.s(61, 28)) / 600000.0, g.lon_deg, 1e-6);
-    EXPECT_EQ(ferry.s(42, 8), bs::ais_rot(180.0));
+    EXPECT_EQ(ferry.s(42, 8), wake::codec::ais::ais_rot(180.0));
     EXPECT_EQ(ferry.u(50, 10), 120U);
     EXPECT_EQ(ferry.u(137, 6), 10U);  // 00:00:10 UTC
     const rd::Payload& tug = by_mmsi.at(244789000U);
@@ -266,7 +267,7 @@ TEST(BridgeSimLoopback, HarbourTwoSecondsOverUdp) {
     const std::vector<std::string> lines = rd::sentences_of(received);
     for (const std::string& line : lines) {
         EXPECT_TRUE(rd::checksum_ok(line)) << line;
-        EXPECT_LE(line.size(), bs::nmea_max_sentence_chars);
+        EXPECT_LE(line.size(), wake::codec::nmea::standard_sentence_length);
     }
     const std::map<std::string, int> n = count_by_kind(lines);
     const std::map<std::string, int> expected = {
@@ -275,4 +276,11 @@ TEST(BridgeSimLoopback, HarbourTwoSecondsOverUdp) {
         {"AIVDM5", 2},                                 // 2 vessels, once at t = 0
     };
     EXPECT_EQ(n, expected);
+}
+
+TEST(BridgeSimStep, MadeUpMmsiIsStableAndUnallocated) {
+    const std::uint32_t a = bs::made_up_mmsi("tug");
+    EXPECT_EQ(a, bs::made_up_mmsi("tug"));
+    EXPECT_NE(a, bs::made_up_mmsi("ferry"));
+    EXPECT_EQ(a / 1000000U, 200U);  // MID 200, a 9-digit ship station number
 }

@@ -123,7 +123,7 @@ TEST(BridgeSimFaults, SeedReproducesThePattern) {
 }
 
 TEST(BridgeSimFaults, CorruptionChangesOneBodyCharacter) {
-    const std::string clean = bs::write_hdt(123.4, "HE");
+    const std::string clean = wake::codec::nmea::write_hdt(123.4, "HE");
     ASSERT_TRUE(rd::checksum_ok(clean));
     for (std::uint32_t pick = 0; pick < 40; ++pick) {
         SCOPED_TRACE(pick);

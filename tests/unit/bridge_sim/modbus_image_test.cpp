@@ -72,7 +72,7 @@ const wake::codec::Observation* find_key(const std::vector<wake::codec::Observat
 /// Checks that `o` holds vessel `i`'s state at `h`'s time, to the default map's resolution
 /// (1e-7°, 0.01° and kn, 0.1 deg/min and m).
 void expect_vessel(const wake::codec::Observation& o, const rd::Harbour& h, std::size_t i) {
-    const bs::AisPosition p = h.sim.ais_position(h.player, i);
+    const wake::codec::ais::AisPosition p = h.sim.ais_position(h.player, i);
     const bs::SimVessel& v = h.sim.vessels()[i];
     SCOPED_TRACE(v.id);
     ASSERT_TRUE(o.lat_deg && o.lon_deg);
@@ -263,7 +263,7 @@ name = { address = 19, registers = 4, word_order = "BADC" }
     const auto obs = decode(image);
     ASSERT_EQ(obs.size(), 1U);
     const auto& o = obs[0];
-    const bs::AisPosition p = h.sim.ais_position(h.player, 0);
+    const wake::codec::ais::AisPosition p = h.sim.ais_position(h.player, 0);
     ASSERT_TRUE(o.heading_true_deg && o.cog_true_deg && o.sog_kn && o.stw_kn);
     EXPECT_FLOAT_EQ(static_cast<float>(*o.heading_true_deg), static_cast<float>(p.heading_deg));
     EXPECT_FLOAT_EQ(static_cast<float>(*o.cog_true_deg), static_cast<float>(p.cog_deg));

@@ -8,13 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace wake::bridge_sim {
-
-/// NMEA 0183: at most 82 characters from the leading `$` or `!` through the closing CR LF.
-inline constexpr std::size_t nmea_max_sentence_chars = 82;
-
-/// Simulated UTC: 2026-01-01T00:00:00Z, a fixed start so that runs compare byte for byte.
-inline constexpr double default_start_unix_s = 1767225600.0;
+namespace wake::codec::nmea {
 
 /// `start` + body + `*hh` + CR LF, with the checksum in upper-case hex.
 [[nodiscard]] std::string finish_sentence(char start, std::string_view body);
@@ -50,4 +44,4 @@ struct UtcTime {
 /// between the backslashes before `*`.
 [[nodiscard]] std::string write_tag_block(std::string_view source, std::int64_t unix_time_s);
 
-}  // namespace wake::bridge_sim
+}  // namespace wake::codec::nmea

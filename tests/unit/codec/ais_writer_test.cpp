@@ -6,18 +6,20 @@
 #include <cmath>
 #include <string>
 
-#include "ais_writer.hpp"
-#include "nmea_writer.hpp"
+#include "codec/ais_writer.hpp"
+#include "codec/framing.hpp"
+#include "codec/nmea0183_writer.hpp"
 #include "sentence_reader.hpp"
 
-namespace bs = wake::bridge_sim;
-namespace rd = wake::bridge_sim::test;
+namespace ais = wake::codec::ais;
+namespace nmea = wake::codec::nmea;
+namespace rd = wake::testing::sentence;
 
 namespace {
 
 void expect_sentence_ok(const std::string& s) {
     EXPECT_TRUE(rd::checksum_ok(s)) << s;
-    EXPECT_LE(s.size(), bs::nmea_max_sentence_chars) << s;
+    EXPECT_LE(s.size(), nmea::standard_sentence_length) << s;
 }
 
 rd::Payload payload_of(const std::string& sentence) {
@@ -26,7 +28,7 @@ rd::Payload payload_of(const std::string& sentence) {
 
 }  // namespace
 
-TEST(BridgeSimAis, KnownType1VectorFieldByField) {
+TEST(AisWriter, KnownType1VectorFieldByField) {
     // gpsd test/sample.aivdm, first message 1 (from Kurt Schwehr, checked with noaadata).
     const std::string known = "!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0*4A\r\n";
     ASSERT_TRUE(rd::checksum_ok(known));
@@ -42,7 +44,7 @@ TEST(BridgeSimAis, KnownType1VectorFieldByField) {
     EXPECT_EQ(k.u(128, 9), 215U);
     EXPECT_EQ(k.u(137, 6), 33U);
 
-    bs::AisPosition p;
+    ais::AisPosition p;
     p.mmsi = 371798000;
     p.sog_kn = 12.3;
     p.lon_deg = -123.395383;
@@ -50,7 +52,7 @@ TEST(BridgeSimAis, KnownType1VectorFieldByField) {
     p.cog_deg = 224.0;
     p.heading_deg = 215.0;
     p.utc_second = 33;
-    const std::string ours = bs::write_ais_type1(p, 'A');
+    const std::string ours = ais::write_ais_type1(p, 'A');
     expect_sentence_ok(ours);
     const rd::Payload o = payload_of(ours);
     ASSERT_EQ(o.size(), 168U);
@@ -73,7 +75,7 @@ TEST(BridgeSimAis, KnownType1VectorFieldByField) {
     EXPECT_EQ(rd::fields_of(ours).at(6), "0");  // 168 bits: 28 characters, no fill
 }
 
-TEST(BridgeSimAis, Type1FieldsRoundTrip) {
+TEST(AisWriter, Type1FieldsRoundTrip) {
     struct Fields {
         std::int64_t rot;
         std::uint64_t sog;
@@ -82,7 +84,7 @@ TEST(BridgeSimAis, Type1FieldsRoundTrip) {
     };
     struct Case {
         const char* legend;
-        bs::AisPosition p;
+        ais::AisPosition p;
         Fields expected;
     };
     const Case cases[] = {
@@ -98,7 +100,7 @@ TEST(BridgeSimAis, Type1FieldsRoundTrip) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        const std::string s = bs::write_ais_type1(c.p, 'B');
+        const std::string s = ais::write_ais_type1(c.p, 'B');
         expect_sentence_ok(s);
         EXPECT_EQ(rd::fields_of(s).at(4), "B");
         const rd::Payload d = payload_of(s);
@@ -116,7 +118,7 @@ TEST(BridgeSimAis, Type1FieldsRoundTrip) {
     }
 }
 
-TEST(BridgeSimAis, RotFollowsTheSquareRootLaw) {
+TEST(AisWriter, RotFollowsTheSquareRootLaw) {
     struct Case {
         const char* legend;
         double deg_min;
@@ -135,12 +137,12 @@ TEST(BridgeSimAis, RotFollowsTheSquareRootLaw) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        EXPECT_EQ(bs::ais_rot(c.deg_min), c.expected);
+        EXPECT_EQ(ais::ais_rot(c.deg_min), c.expected);
     }
 }
 
-TEST(BridgeSimAis, Type5SpansTwoFragmentsWithOneSequenceId) {
-    bs::AisStatic s;
+TEST(AisWriter, Type5SpansTwoFragmentsWithOneSequenceId) {
+    ais::AisStatic s;
     s.mmsi = 244123000;
     s.name = "Northern Concord";
     s.callsign = "WK23000";
@@ -149,7 +151,7 @@ TEST(BridgeSimAis, Type5SpansTwoFragmentsWithOneSequenceId) {
     s.to_stern_m = 100;
     s.to_port_m = 16;
     s.to_starboard_m = 16;
-    const std::vector<std::string> fragments = bs::write_ais_type5(s, 7, 'A');
+    const std::vector<std::string> fragments = ais::write_ais_type5(s, 7, 'A');
     ASSERT_EQ(fragments.size(), 2U);
     for (std::size_t i = 0; i < fragments.size(); ++i) {
         SCOPED_TRACE(i);
@@ -181,7 +183,7 @@ TEST(BridgeSimAis, Type5SpansTwoFragmentsWithOneSequenceId) {
     EXPECT_EQ(d.u(288, 6), 60U);   // ETA minute not available
 }
 
-TEST(BridgeSimAis, TextIsUpperCasedPaddedAndCut) {
+TEST(AisWriter, TextIsUpperCasedPaddedAndCut) {
     struct Case {
         const char* legend;
         const char* name;
@@ -194,16 +196,16 @@ TEST(BridgeSimAis, TextIsUpperCasedPaddedAndCut) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        bs::AisStatic s;
+        ais::AisStatic s;
         s.mmsi = 244789000;
         s.name = c.name;
-        const rd::Payload d = rd::payload_of(bs::write_ais_type5(s, 0, 'A'));
+        const rd::Payload d = rd::payload_of(ais::write_ais_type5(s, 0, 'A'));
         EXPECT_EQ(d.text(112, 20), c.expected);
     }
 }
 
-TEST(BridgeSimAis, ClassBMessages18And24) {
-    bs::AisPosition p;
+TEST(AisWriter, ClassBMessages18And24) {
+    ais::AisPosition p;
     p.mmsi = 244789000;
     p.sog_kn = 8.0;
     p.lat_deg = 51.950297;
@@ -211,7 +213,7 @@ TEST(BridgeSimAis, ClassBMessages18And24) {
     p.cog_deg = 45.0;
     p.heading_deg = 45.0;
     p.utc_second = 12;
-    const std::string m18 = bs::write_ais_type18(p, 'A');
+    const std::string m18 = ais::write_ais_type18(p, 'A');
     expect_sentence_ok(m18);
     const rd::Payload d18 = payload_of(m18);
     ASSERT_EQ(d18.size(), 168U);
@@ -225,7 +227,7 @@ TEST(BridgeSimAis, ClassBMessages18And24) {
     EXPECT_EQ(d18.u(133, 6), 12U);
     EXPECT_EQ(d18.u(141, 1), 1U);  // class B "CS"
 
-    bs::AisStatic s;
+    ais::AisStatic s;
     s.mmsi = 244789000;
     s.name = "SMIT HUNTER";
     s.callsign = "WK89000";
@@ -234,8 +236,8 @@ TEST(BridgeSimAis, ClassBMessages18And24) {
     s.to_stern_m = 15;
     s.to_port_m = 5;
     s.to_starboard_m = 5;
-    const std::string a = bs::write_ais_type24a(s, 'A');
-    const std::string b = bs::write_ais_type24b(s, 'A');
+    const std::string a = ais::write_ais_type24a(s, 'A');
+    const std::string b = ais::write_ais_type24b(s, 'A');
     expect_sentence_ok(a);
     expect_sentence_ok(b);
     const rd::Payload da = payload_of(a);
@@ -252,11 +254,4 @@ TEST(BridgeSimAis, ClassBMessages18And24) {
     EXPECT_EQ(db.u(141, 9), 15U);
     EXPECT_EQ(db.u(150, 6), 5U);
     EXPECT_EQ(db.u(156, 6), 5U);
-}
-
-TEST(BridgeSimAis, MadeUpMmsiIsStableAndUnallocated) {
-    const std::uint32_t a = bs::made_up_mmsi("tug");
-    EXPECT_EQ(a, bs::made_up_mmsi("tug"));
-    EXPECT_NE(a, bs::made_up_mmsi("ferry"));
-    EXPECT_EQ(a / 1000000U, 200U);  // MID 200, a 9-digit ship station number
 }

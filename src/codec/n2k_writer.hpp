@@ -18,10 +18,10 @@
 #include <utility>
 #include <vector>
 
-#include "ais_writer.hpp"
+#include "codec/ais_writer.hpp"
 #include "codec/n2k.hpp"
 
-namespace wake::bridge_sim {
+namespace wake::codec::n2k {
 
 // The PGNs written here, canboat.json "PGN" and "Description"; "Type" Single (8 bytes) or Fast.
 inline constexpr std::uint32_t pgn_vessel_heading = 127250;        ///< Single
@@ -96,19 +96,19 @@ struct OwnShipFix {
                                                              double sog_kn);
 [[nodiscard]] std::vector<std::uint8_t> encode_gnss_position(std::uint8_t sid,
                                                              const OwnShipFix& fix);
-[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_a_position(const AisPosition& p,
+[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_a_position(const ais::AisPosition& p,
                                                                     int transceiver,
                                                                     std::uint8_t sid);
-[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_b_position(const AisPosition& p,
+[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_b_position(const ais::AisPosition& p,
                                                                     int transceiver,
                                                                     std::uint8_t sid);
-[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_a_static(const AisStatic& s,
+[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_a_static(const ais::AisStatic& s,
                                                                   int transceiver,
                                                                   std::uint8_t sid);
-[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_b_static_a(const AisStatic& s,
+[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_b_static_a(const ais::AisStatic& s,
                                                                     int transceiver,
                                                                     std::uint8_t sid);
-[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_b_static_b(const AisStatic& s,
+[[nodiscard]] std::vector<std::uint8_t> encode_ais_class_b_static_b(const ais::AisStatic& s,
                                                                     int transceiver,
                                                                     std::uint8_t sid);
 
@@ -117,8 +117,9 @@ struct OwnShipFix {
 /// the low 5, the payload's length in byte 1 and its first 6 bytes; each later frame the same
 /// counter and its index, then 7 bytes. The last frame is padded with 0xFF to 8 bytes, as
 /// devices send them. `payload` holds at most 223 bytes (max_fast_packet_bytes).
-[[nodiscard]] std::vector<codec::n2k::CanFrame> fast_packet_frames(
-    std::uint32_t id29, std::span<const std::uint8_t> payload, std::uint8_t sequence);
+[[nodiscard]] std::vector<CanFrame> fast_packet_frames(std::uint32_t id29,
+                                                       std::span<const std::uint8_t> payload,
+                                                       std::uint8_t sequence);
 
 /// Bus addresses of the simulated devices (ISO 11783-5: 0..253 claimable; 254 is the null
 /// address, 255 global). One address for all own-ship sensors, as a single navigation gateway
@@ -136,11 +137,11 @@ public:
     explicit N2kWriter(N2kAddresses addresses = {}) : addresses_(addresses) {}
 
     /// 127250, 127251, 128259, 129025, 129026 and 129029 for `fix`.
-    void own_ship(const OwnShipFix& fix, std::vector<codec::n2k::CanFrame>& out);
+    void own_ship(const OwnShipFix& fix, std::vector<CanFrame>& out);
     /// 129038 (class A) or 129039 (class B).
-    void ais_position(const AisPosition& p, bool class_a, std::vector<codec::n2k::CanFrame>& out);
+    void ais_position(const ais::AisPosition& p, bool class_a, std::vector<CanFrame>& out);
     /// 129794 (class A), or 129809 and 129810 (class B, messages 24 A and B).
-    void ais_static(const AisStatic& s, bool class_a, std::vector<codec::n2k::CanFrame>& out);
+    void ais_static(const ais::AisStatic& s, bool class_a, std::vector<CanFrame>& out);
     /// Ends a cycle: the next SID (252 wraps to 0) and the other AIS channel.
     void next_cycle() noexcept;
 
@@ -150,7 +151,7 @@ public:
     /// The frames of PGN `pgn` from `source` at its default priority: one frame, or a fast
     /// packet with the next sequence counter of (source, pgn), 0..7 round.
     void append(std::uint32_t pgn, std::uint8_t source, std::span<const std::uint8_t> payload,
-                std::vector<codec::n2k::CanFrame>& out);
+                std::vector<CanFrame>& out);
 
 private:
     [[nodiscard]] int transceiver() const noexcept { return static_cast<int>(cycle_ % 2); }
@@ -162,4 +163,4 @@ private:
     std::vector<std::pair<std::uint32_t, std::uint8_t>> sequences_;
 };
 
-}  // namespace wake::bridge_sim
+}  // namespace wake::codec::n2k

@@ -1,6 +1,7 @@
-// A small reader of NMEA 0183 and AIS written for the tests alone, so that the bridge
-// simulator's writers are checked against an independent reading of the standards rather
-// than against themselves: checksums, fields, ddmm.mmmm positions and the 6-bit AIS payload.
+// A small reader of NMEA 0183 and AIS written for the tests alone, so that the codec's writers
+// and the bridge simulator's output are checked against an independent reading of the
+// standards rather than against themselves: checksums, fields, ddmm.mmmm positions and the 6-bit
+// AIS payload.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace wake::bridge_sim::test {
+namespace wake::testing::sentence {
 
 /// `$…*hh\r\n` or `!…*hh\r\n` with hh the XOR of everything between the start and `*`.
 inline bool checksum_ok(std::string_view line) {
@@ -118,4 +119,4 @@ inline Payload payload_of(const std::vector<std::string>& sentences) {
     return Payload{chars, fill};
 }
 
-}  // namespace wake::bridge_sim::test
+}  // namespace wake::testing::sentence

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace wake::bridge_sim {
+namespace wake::codec::ais {
 
 /// A message body under construction, most significant bit first (ITU-R M.1371-5 §3.3.7:
 /// fields are sent MSB first, and the armoring takes the bits in that order).
@@ -46,10 +46,6 @@ struct ArmoredPayload {
 /// ±126 (±127 and −128 mean "no turn indicator" and "not available", not a rate).
 [[nodiscard]] int ais_rot(double rate_deg_min) noexcept;
 
-/// A stable MMSI for a vessel the scenario gives none: MID 200 is allocated to no country
-/// (ITU Maritime Identification Digits), so a made-up number cannot alias a real ship.
-[[nodiscard]] std::uint32_t made_up_mmsi(std::string_view vessel_id) noexcept;
-
 /// What a position report carries (messages 1 and 18).
 struct AisPosition {
     std::uint32_t mmsi = 0;
@@ -77,10 +73,6 @@ struct AisStatic {
     int to_starboard_m = 0;
 };
 
-/// AIS ship type for one of the built-in vessel classes (ITU-R M.1371-5 "type of ship"):
-/// ferry 60 passenger, tug 52, anything else 70 cargo.
-[[nodiscard]] int ship_type_of_class(std::string_view vessel_class) noexcept;
-
 [[nodiscard]] AisBits encode_type1(const AisPosition& p);
 [[nodiscard]] AisBits encode_type5(const AisStatic& s);
 [[nodiscard]] AisBits encode_type18(const AisPosition& p);
@@ -95,4 +87,4 @@ struct AisStatic {
 [[nodiscard]] std::string write_ais_type24a(const AisStatic& s, char channel);
 [[nodiscard]] std::string write_ais_type24b(const AisStatic& s, char channel);
 
-}  // namespace wake::bridge_sim
+}  // namespace wake::codec::ais

@@ -1,16 +1,14 @@
 // NMEA 2000 encoders; see n2k_writer.hpp. Each encoder lists its PGN's fields as canboat's
 // docs/canboat.json has them, `name offset/length`, in bits from the start of the payload.
-#include "n2k_writer.hpp"
+#include "codec/n2k_writer.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
 
-namespace wake::bridge_sim {
+namespace wake::codec::n2k {
 namespace {
-
-namespace n2k = codec::n2k;
 
 constexpr double rad_per_deg = std::numbers::pi / 180.0;
 constexpr double mps_per_kn = 1852.0 / 3600.0;  // 1 international nautical mile = 1852 m
@@ -87,7 +85,7 @@ void ais_header(N2kFields& f, std::uint64_t message_id, std::uint32_t mmsi) {
 /// (1e-07°), Position Accuracy 104/1, RAIM 105/1, Time Stamp 106/6, COG 112/16 (0.0001 rad),
 /// SOG 128/16 (0.01 m/s), Communication State 144/19, AIS Transceiver information 163/5,
 /// Heading 168/16.
-void ais_position_fields(N2kFields& f, const AisPosition& p, std::uint64_t communication_state,
+void ais_position_fields(N2kFields& f, const ais::AisPosition& p, std::uint64_t communication_state,
                          int transceiver) {
     f.signed_number(p.lon_deg, 1e-07, 32);
     f.signed_number(p.lat_deg, 1e-07, 32);
@@ -103,7 +101,7 @@ void ais_position_fields(N2kFields& f, const AisPosition& p, std::uint64_t commu
 
 /// Length, Beam, Position reference from Starboard, from Bow (0.1 m each), from the AIS
 /// dimensions to the reference point: the whole metres a transponder sends over the VDL.
-void ais_dimension_fields(N2kFields& f, const AisStatic& s) {
+void ais_dimension_fields(N2kFields& f, const ais::AisStatic& s) {
     f.number(s.to_bow_m + s.to_stern_m, ais_length_resolution_m, 16);
     f.number(s.to_port_m + s.to_starboard_m, ais_length_resolution_m, 16);
     f.number(s.to_starboard_m, ais_length_resolution_m, 16);
@@ -307,7 +305,7 @@ std::vector<std::uint8_t> encode_gnss_position(std::uint8_t sid, const OwnShipFi
 // Rate of Turn 184/16 signed (3.125e-05 rad/s), Nav Status 200/4 (NAV_STATUS), Special
 // Maneuver Indicator 204/2, Reserved 206/2, Spare 208/3, Reserved 211/5, Sequence ID 216/8.
 // The rate is the vessel's own, not message 1's 4.733·√ law: this PGN carries rad/s.
-std::vector<std::uint8_t> encode_ais_class_a_position(const AisPosition& p, int transceiver,
+std::vector<std::uint8_t> encode_ais_class_a_position(const ais::AisPosition& p, int transceiver,
                                                       std::uint8_t sid) {
     N2kFields f;
     ais_header(f, 1, p.mmsi);
@@ -328,7 +326,7 @@ std::vector<std::uint8_t> encode_ais_class_a_position(const AisPosition& p, int 
 // AIS communication state 200/1, Reserved 201/7, Sequence ID 208/8. The flags are
 // ais_writer's message 18's: a CS unit, no display, no DSC, whole band, message 22,
 // autonomous, ITDMA.
-std::vector<std::uint8_t> encode_ais_class_b_position(const AisPosition& p, int transceiver,
+std::vector<std::uint8_t> encode_ais_class_b_position(const ais::AisPosition& p, int transceiver,
                                                       std::uint8_t sid) {
     N2kFields f;
     ais_header(f, 18, p.mmsi);
@@ -354,7 +352,7 @@ std::vector<std::uint8_t> encode_ais_class_b_position(const AisPosition& p, int 
 // GNSS type 586/4 (POSITION_FIX_DEVICE), DTE 590/1 (AVAILABLE), Reserved 591/1, AIS
 // Transceiver information 592/5, Reserved 597/3, Sequence ID 600/8. As ais_writer's message
 // 5: no IMO number, ETA, draught or destination (not available).
-std::vector<std::uint8_t> encode_ais_class_a_static(const AisStatic& s, int transceiver,
+std::vector<std::uint8_t> encode_ais_class_a_static(const ais::AisStatic& s, int transceiver,
                                                     std::uint8_t sid) {
     N2kFields f;
     ais_header(f, 5, s.mmsi);
@@ -377,7 +375,7 @@ std::vector<std::uint8_t> encode_ais_class_a_static(const AisStatic& s, int tran
 
 // PGN 129809 AIS Class B static data (msg 24 Part A), 27 bytes: the header, Name 40/160, AIS
 // Transceiver information 200/5, Reserved 205/3, Sequence ID 208/8.
-std::vector<std::uint8_t> encode_ais_class_b_static_a(const AisStatic& s, int transceiver,
+std::vector<std::uint8_t> encode_ais_class_b_static_a(const ais::AisStatic& s, int transceiver,
                                                       std::uint8_t sid) {
     N2kFields f;
     ais_header(f, 24, s.mmsi);
@@ -391,7 +389,7 @@ std::vector<std::uint8_t> encode_ais_class_b_static_a(const AisStatic& s, int tr
 // Starboard 192/16, from Bow 208/16, Mothership User ID 224/32, Reserved 256/2, Spare 258/2,
 // GNSS type 260/4, AIS Transceiver information 264/5, Reserved 269/3, Sequence ID 272/8. No
 // mothership: the vessel is no auxiliary craft.
-std::vector<std::uint8_t> encode_ais_class_b_static_b(const AisStatic& s, int transceiver,
+std::vector<std::uint8_t> encode_ais_class_b_static_b(const ais::AisStatic& s, int transceiver,
                                                       std::uint8_t sid) {
     N2kFields f;
     ais_header(f, 24, s.mmsi);
@@ -407,15 +405,14 @@ std::vector<std::uint8_t> encode_ais_class_b_static_b(const AisStatic& s, int tr
     return finish(f, 35);
 }
 
-std::vector<n2k::CanFrame> fast_packet_frames(std::uint32_t id29,
-                                              std::span<const std::uint8_t> payload,
-                                              std::uint8_t sequence) {
-    assert(payload.size() <= n2k::max_fast_packet_bytes);
+std::vector<CanFrame> fast_packet_frames(std::uint32_t id29, std::span<const std::uint8_t> payload,
+                                         std::uint8_t sequence) {
+    assert(payload.size() <= max_fast_packet_bytes);
     assert(sequence < 8);
-    std::vector<n2k::CanFrame> frames;
+    std::vector<CanFrame> frames;
     std::size_t at = 0;
     for (std::uint8_t index = 0; index == 0 || at < payload.size(); ++index) {
-        n2k::CanFrame frame;
+        CanFrame frame;
         frame.id = id29;
         frame.extended = true;
         frame.length = 8;
@@ -430,16 +427,16 @@ std::vector<n2k::CanFrame> fast_packet_frames(std::uint32_t id29,
 }
 
 void N2kWriter::append(std::uint32_t pgn, std::uint8_t source,
-                       std::span<const std::uint8_t> payload, std::vector<n2k::CanFrame>& out) {
-    n2k::CanId id;
+                       std::span<const std::uint8_t> payload, std::vector<CanFrame>& out) {
+    CanId id;
     id.priority = n2k_default_priority(pgn);
     id.pgn = pgn;
     id.source = source;
     id.destination = 255;
-    const std::uint32_t id29 = n2k::make_can_id(id);
-    if (!n2k::is_fast_packet(pgn)) {
+    const std::uint32_t id29 = make_can_id(id);
+    if (!is_fast_packet(pgn)) {
         assert(payload.size() <= 8);
-        n2k::CanFrame frame;
+        CanFrame frame;
         frame.id = id29;
         frame.extended = true;
         frame.length = static_cast<std::uint8_t>(payload.size());
@@ -451,13 +448,13 @@ void N2kWriter::append(std::uint32_t pgn, std::uint8_t source,
     auto it = std::find_if(sequences_.begin(), sequences_.end(),
                            [&](const auto& entry) { return entry.first == key; });
     if (it == sequences_.end()) it = sequences_.insert(sequences_.end(), {key, 0});
-    for (const n2k::CanFrame& frame : fast_packet_frames(id29, payload, it->second)) {
+    for (const CanFrame& frame : fast_packet_frames(id29, payload, it->second)) {
         out.push_back(frame);
     }
     it->second = static_cast<std::uint8_t>((it->second + 1) % 8);
 }
 
-void N2kWriter::own_ship(const OwnShipFix& fix, std::vector<n2k::CanFrame>& out) {
+void N2kWriter::own_ship(const OwnShipFix& fix, std::vector<CanFrame>& out) {
     const std::uint8_t from = addresses_.own_ship;
     append(pgn_vessel_heading, from, encode_vessel_heading(sid_, fix.heading_deg), out);
     append(pgn_rate_of_turn, from, encode_rate_of_turn(sid_, fix.rate_deg_min), out);
@@ -467,7 +464,7 @@ void N2kWriter::own_ship(const OwnShipFix& fix, std::vector<n2k::CanFrame>& out)
     append(pgn_gnss_position, from, encode_gnss_position(sid_, fix), out);
 }
 
-void N2kWriter::ais_position(const AisPosition& p, bool class_a, std::vector<n2k::CanFrame>& out) {
+void N2kWriter::ais_position(const ais::AisPosition& p, bool class_a, std::vector<CanFrame>& out) {
     if (class_a) {
         append(pgn_ais_class_a_position, addresses_.ais,
                encode_ais_class_a_position(p, transceiver(), sid_), out);
@@ -477,7 +474,7 @@ void N2kWriter::ais_position(const AisPosition& p, bool class_a, std::vector<n2k
     }
 }
 
-void N2kWriter::ais_static(const AisStatic& s, bool class_a, std::vector<n2k::CanFrame>& out) {
+void N2kWriter::ais_static(const ais::AisStatic& s, bool class_a, std::vector<CanFrame>& out) {
     if (class_a) {
         append(pgn_ais_class_a_static, addresses_.ais,
                encode_ais_class_a_static(s, transceiver(), sid_), out);
@@ -494,4 +491,4 @@ void N2kWriter::next_cycle() noexcept {
     ++cycle_;
 }
 
-}  // namespace wake::bridge_sim
+}  // namespace wake::codec::n2k

@@ -1,15 +1,14 @@
 // AIS encoders; see ais_writer.hpp. Bit offsets in the comments are from the start of the
 // message, as ITU-R M.1371-5 numbers them.
-#include "ais_writer.hpp"
+#include "codec/ais_writer.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
-#include "model/rng.hpp"
-#include "nmea_writer.hpp"
+#include "codec/nmea0183_writer.hpp"
 
-namespace wake::bridge_sim {
+namespace wake::codec::ais {
 namespace {
 
 /// IEC 61162-1 `!AIVDM,n,k,s,c,` is 14 characters with an empty sequence id, 15 with one; with
@@ -108,7 +107,7 @@ std::vector<std::string> write_aivdm(const AisBits& bits, int sequence_id, char 
         body.push_back(',');
         body.append(payload.chars).push_back(',');
         body.append(std::to_string(payload.fill_bits));
-        sentences.push_back(finish_sentence('!', body));
+        sentences.push_back(nmea::finish_sentence('!', body));
         return sentences;
     }
     const std::size_t count = (n_chars + fragment_payload_chars - 1) / fragment_payload_chars;
@@ -125,7 +124,7 @@ std::vector<std::string> write_aivdm(const AisBits& bits, int sequence_id, char 
         body.push_back(',');
         // Only the last fragment can end inside a character.
         body.append(std::to_string(last ? payload.fill_bits : 0));
-        sentences.push_back(finish_sentence('!', body));
+        sentences.push_back(nmea::finish_sentence('!', body));
     }
     return sentences;
 }
@@ -135,16 +134,6 @@ int ais_rot(double rate_deg_min) noexcept {
     const long long magnitude =
         std::min(std::llround(4.733 * std::sqrt(std::abs(rate_deg_min))), 126LL);
     return static_cast<int>(rate_deg_min < 0.0 ? -magnitude : magnitude);
-}
-
-std::uint32_t made_up_mmsi(std::string_view vessel_id) noexcept {
-    return 200000000U + static_cast<std::uint32_t>(model::fnv1a64(vessel_id) % 1000000U);
-}
-
-int ship_type_of_class(std::string_view vessel_class) noexcept {
-    if (vessel_class == "ferry") return 60;  // passenger ship
-    if (vessel_class == "tug") return 52;
-    return 70;  // cargo ship
 }
 
 // ITU-R M.1371-5 message 1, 168 bits: id 6, repeat 2, MMSI 30 (8), navigational status 4 (38),
@@ -289,4 +278,4 @@ std::string write_ais_type24b(const AisStatic& s, char channel) {
     return write_aivdm(encode_type24b(s), 0, channel).front();
 }
 
-}  // namespace wake::bridge_sim
+}  // namespace wake::codec::ais

@@ -12,14 +12,17 @@
 #include <vector>
 
 #include "codec/n2k.hpp"
-#include "n2k_writer.hpp"
-#include "nmea_writer.hpp"
+#include "codec/n2k_writer.hpp"
+#include "codec/nmea0183_writer.hpp"
 
-namespace bs = wake::bridge_sim;
+namespace ais = wake::codec::ais;
 namespace codec = wake::codec;
 namespace n2k = wake::codec::n2k;
 
 namespace {
+
+/// 2026-01-01T00:00:00Z.
+constexpr double start_unix_s = 1767225600.0;
 
 constexpr double deg_per_rad = 180.0 / std::numbers::pi;
 // Half a step of each field, in the units the observation carries.
@@ -31,7 +34,7 @@ codec::Result<codec::Observation> decode(std::uint32_t pgn,
                                          const std::vector<std::uint8_t>& payload,
                                          std::vector<n2k::Field>* fields = nullptr) {
     n2k::CanId id;
-    id.priority = bs::n2k_default_priority(pgn);
+    id.priority = n2k::n2k_default_priority(pgn);
     id.pgn = pgn;
     id.source = 1;
     return n2k::decode_pgn(id, payload, fields);
@@ -54,7 +57,7 @@ const n2k::Field* find_field(const std::vector<n2k::Field>& fields, std::string_
 
 }  // namespace
 
-TEST(BridgeSimN2k, KnownPayloadBytes) {
+TEST(N2kWriter, KnownPayloadBytes) {
     struct Case {
         const char* legend;
         std::vector<std::uint8_t> ours;
@@ -64,28 +67,28 @@ TEST(BridgeSimN2k, KnownPayloadBytes) {
         // 90° = 1.5708 rad = 15708 × 0.0001 (0x3D5C); deviation and variation 0x7FFF; reference
         // True (0) under six reserved ones.
         {"127250 heading east",
-         bs::encode_vessel_heading(7, 90.0),
+         n2k::encode_vessel_heading(7, 90.0),
          {0x07, 0x5C, 0x3D, 0xFF, 0x7F, 0xFF, 0x7F, 0xFC}},
         // 51.950539° = 519505390 × 1e-07 (0x1EF705EE), 4.042421° = 40424210 (0x0268D312).
         {"129025 harbour",
-         bs::encode_position_rapid(51.950539, 4.042421),
+         n2k::encode_position_rapid(51.950539, 4.042421),
          {0xEE, 0x05, 0xF7, 0x1E, 0x12, 0xD3, 0x68, 0x02}},
         // 10 °/min = 0.00290888 rad/s = 93084 × 3.125e-08 (0x00016B9C), then 24 reserved ones.
         {"127251 10 deg/min to starboard",
-         bs::encode_rate_of_turn(0, 10.0),
+         n2k::encode_rate_of_turn(0, 10.0),
          {0x00, 0x9C, 0x6B, 0x01, 0x00, 0xFF, 0xFF, 0xFF}},
         // −10 °/min: the two's complement, 0xFFFE9464.
         {"127251 10 deg/min to port",
-         bs::encode_rate_of_turn(0, -10.0),
+         n2k::encode_rate_of_turn(0, -10.0),
          {0x00, 0x64, 0x94, 0xFE, 0xFF, 0xFF, 0xFF, 0xFF}},
         // 18 kn = 9.26 m/s = 926 (0x039E) through the water; over the ground not available
         // (0xFFFF); Doppler (2); direction not available (0xF) and 12 reserved ones.
         {"128259 18 kn",
-         bs::encode_speed(3, 18.0),
+         n2k::encode_speed(3, 18.0),
          {0x03, 0x9E, 0x03, 0xFF, 0xFF, 0x02, 0xFF, 0xFF}},
         // True (0) under six reserved ones; 180° = 31416 (0x7AB8); 0 m/s; 16 reserved ones.
         {"129026 south, stopped",
-         bs::encode_cog_sog_rapid(252, 180.0, 0.0),
+         n2k::encode_cog_sog_rapid(252, 180.0, 0.0),
          {0xFC, 0xFC, 0xB8, 0x7A, 0x00, 0x00, 0xFF, 0xFF}},
     };
     for (const Case& c : cases) {
@@ -94,15 +97,15 @@ TEST(BridgeSimN2k, KnownPayloadBytes) {
     }
 }
 
-TEST(BridgeSimN2k, OwnShipPgnsRoundTrip) {
+TEST(N2kWriter, OwnShipPgnsRoundTrip) {
     struct Case {
         const char* legend;
-        bs::OwnShipFix fix;
+        n2k::OwnShipFix fix;
         double expected_heading_deg;
         std::int32_t expected_date;
         double expected_time_s;
     };
-    const double start = bs::default_start_unix_s;
+    const double start = start_unix_s;
     const Case cases[] = {
         {"harbour, straight",
          {start, 51.950539, 4.042421, 90.0, 90.0, 18.0, 18.0, 0.0, 10, 0.9, 15.0},
@@ -129,11 +132,11 @@ TEST(BridgeSimN2k, OwnShipPgnsRoundTrip) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        const bs::OwnShipFix& f = c.fix;
+        const n2k::OwnShipFix& f = c.fix;
         {
             SCOPED_TRACE("127250");
             const auto o =
-                decode(bs::pgn_vessel_heading, bs::encode_vessel_heading(5, f.heading_deg));
+                decode(n2k::pgn_vessel_heading, n2k::encode_vessel_heading(5, f.heading_deg));
             ASSERT_TRUE(o) << codec::error_name(o.error());
             ASSERT_TRUE(o->heading_true_deg);
             EXPECT_NEAR(bearing_difference_deg(*o->heading_true_deg, c.expected_heading_deg), 0.0,
@@ -144,14 +147,15 @@ TEST(BridgeSimN2k, OwnShipPgnsRoundTrip) {
         }
         {
             SCOPED_TRACE("127251");
-            const auto o = decode(bs::pgn_rate_of_turn, bs::encode_rate_of_turn(5, f.rate_deg_min));
+            const auto o =
+                decode(n2k::pgn_rate_of_turn, n2k::encode_rate_of_turn(5, f.rate_deg_min));
             ASSERT_TRUE(o) << codec::error_name(o.error());
             ASSERT_TRUE(o->rot_deg_per_min);
             EXPECT_NEAR(*o->rot_deg_per_min, f.rate_deg_min, 3.125e-08 * deg_per_rad * 60.0);
         }
         {
             SCOPED_TRACE("128259");
-            const auto o = decode(bs::pgn_speed, bs::encode_speed(5, f.stw_kn));
+            const auto o = decode(n2k::pgn_speed, n2k::encode_speed(5, f.stw_kn));
             ASSERT_TRUE(o) << codec::error_name(o.error());
             ASSERT_TRUE(o->stw_kn);
             EXPECT_NEAR(*o->stw_kn, f.stw_kn, speed_tolerance_kn);
@@ -160,7 +164,7 @@ TEST(BridgeSimN2k, OwnShipPgnsRoundTrip) {
         {
             SCOPED_TRACE("129025");
             const auto o =
-                decode(bs::pgn_position_rapid, bs::encode_position_rapid(f.lat_deg, f.lon_deg));
+                decode(n2k::pgn_position_rapid, n2k::encode_position_rapid(f.lat_deg, f.lon_deg));
             ASSERT_TRUE(o) << codec::error_name(o.error());
             ASSERT_TRUE(o->lat_deg && o->lon_deg);
             EXPECT_NEAR(*o->lat_deg, f.lat_deg, 0.5e-07);
@@ -169,7 +173,7 @@ TEST(BridgeSimN2k, OwnShipPgnsRoundTrip) {
         {
             SCOPED_TRACE("129026");
             const auto o =
-                decode(bs::pgn_cog_sog_rapid, bs::encode_cog_sog_rapid(5, f.cog_deg, f.sog_kn));
+                decode(n2k::pgn_cog_sog_rapid, n2k::encode_cog_sog_rapid(5, f.cog_deg, f.sog_kn));
             ASSERT_TRUE(o) << codec::error_name(o.error());
             ASSERT_TRUE(o->cog_true_deg && o->sog_kn);
             EXPECT_NEAR(bearing_difference_deg(*o->cog_true_deg, f.cog_deg), 0.0,
@@ -179,9 +183,9 @@ TEST(BridgeSimN2k, OwnShipPgnsRoundTrip) {
         {
             SCOPED_TRACE("129029");
             std::vector<n2k::Field> fields;
-            const std::vector<std::uint8_t> payload = bs::encode_gnss_position(5, f);
+            const std::vector<std::uint8_t> payload = n2k::encode_gnss_position(5, f);
             EXPECT_EQ(payload.size(), 43U);
-            const auto o = decode(bs::pgn_gnss_position, payload, &fields);
+            const auto o = decode(n2k::pgn_gnss_position, payload, &fields);
             ASSERT_TRUE(o) << codec::error_name(o.error());
             ASSERT_TRUE(o->lat_deg && o->lon_deg);
             EXPECT_NEAR(*o->lat_deg, f.lat_deg, 1e-12);
@@ -203,10 +207,10 @@ TEST(BridgeSimN2k, OwnShipPgnsRoundTrip) {
     }
 }
 
-TEST(BridgeSimN2k, AisPositionReportsRoundTrip) {
+TEST(N2kWriter, AisPositionReportsRoundTrip) {
     struct Case {
         const char* legend;
-        bs::AisPosition p;
+        ais::AisPosition p;
     };
     const Case cases[] = {
         {"harbour, straight", {244123000, 0, 0.0, 18.0, true, 51.950539, 4.042421, 90.0, 90.0, 5}},
@@ -220,11 +224,11 @@ TEST(BridgeSimN2k, AisPositionReportsRoundTrip) {
         for (const bool class_a : {true, false}) {
             SCOPED_TRACE(class_a ? "129038" : "129039");
             const std::vector<std::uint8_t> payload =
-                class_a ? bs::encode_ais_class_a_position(c.p, 1, 9)
-                        : bs::encode_ais_class_b_position(c.p, 1, 9);
+                class_a ? n2k::encode_ais_class_a_position(c.p, 1, 9)
+                        : n2k::encode_ais_class_b_position(c.p, 1, 9);
             EXPECT_EQ(payload.size(), class_a ? 28U : 27U);
             const auto o = decode(
-                class_a ? bs::pgn_ais_class_a_position : bs::pgn_ais_class_b_position, payload);
+                class_a ? n2k::pgn_ais_class_a_position : n2k::pgn_ais_class_b_position, payload);
             ASSERT_TRUE(o) << codec::error_name(o.error());
             EXPECT_EQ(o->identity, codec::Identity::mmsi);
             EXPECT_EQ(o->mmsi, c.p.mmsi);
@@ -253,10 +257,10 @@ TEST(BridgeSimN2k, AisPositionReportsRoundTrip) {
     }
 }
 
-TEST(BridgeSimN2k, AisStaticDataRoundTrip) {
+TEST(N2kWriter, AisStaticDataRoundTrip) {
     struct Case {
         const char* legend;
-        bs::AisStatic s;
+        ais::AisStatic s;
         const char* expected_name;
     };
     const Case cases[] = {
@@ -285,10 +289,11 @@ TEST(BridgeSimN2k, AisStaticDataRoundTrip) {
             bool callsign_type_hull;
         };
         const Pgn pgns[] = {
-            {bs::pgn_ais_class_a_static, bs::encode_ais_class_a_static(c.s, 0, 4), 76, true, true},
-            {bs::pgn_ais_class_b_static_a, bs::encode_ais_class_b_static_a(c.s, 0, 4), 27, true,
+            {n2k::pgn_ais_class_a_static, n2k::encode_ais_class_a_static(c.s, 0, 4), 76, true,
+             true},
+            {n2k::pgn_ais_class_b_static_a, n2k::encode_ais_class_b_static_a(c.s, 0, 4), 27, true,
              false},
-            {bs::pgn_ais_class_b_static_b, bs::encode_ais_class_b_static_b(c.s, 0, 4), 35, false,
+            {n2k::pgn_ais_class_b_static_b, n2k::encode_ais_class_b_static_b(c.s, 0, 4), 35, false,
              true},
         };
         for (const Pgn& p : pgns) {
@@ -314,7 +319,7 @@ TEST(BridgeSimN2k, AisStaticDataRoundTrip) {
     }
 }
 
-TEST(BridgeSimN2k, ReservedBitsAreOnesAndSpareBitsZeros) {
+TEST(N2kWriter, ReservedBitsAreOnesAndSpareBitsZeros) {
     struct Case {
         const char* legend;
         std::vector<std::uint8_t> payload;
@@ -322,26 +327,26 @@ TEST(BridgeSimN2k, ReservedBitsAreOnesAndSpareBitsZeros) {
         std::uint8_t mask;      // the bits of that byte that are reserved or spare
         std::uint8_t expected;  // their value
     };
-    bs::AisPosition p{244123000, 0, 0.0, 18.0, true, 51.950539, 4.042421, 90.0, 90.0, 5};
-    bs::AisStatic s{244123000, "NORTHERN CONCORD", "WK23000", 70, 100, 100, 16, 16};
+    ais::AisPosition p{244123000, 0, 0.0, 18.0, true, 51.950539, 4.042421, 90.0, 90.0, 5};
+    ais::AisStatic s{244123000, "NORTHERN CONCORD", "WK23000", 70, 100, 100, 16, 16};
     const Case cases[] = {
-        {"127250 Reserved 58/6", bs::encode_vessel_heading(0, 0.0), 7, 0xFC, 0xFC},
-        {"127251 Reserved 40/24", bs::encode_rate_of_turn(0, 0.0), 7, 0xFF, 0xFF},
-        {"128259 Reserved 52/12", bs::encode_speed(0, 0.0), 6, 0xF0, 0xF0},
-        {"129026 Reserved 10/6", bs::encode_cog_sog_rapid(0, 0.0, 0.0), 1, 0xFC, 0xFC},
-        {"129026 Reserved 48/16", bs::encode_cog_sog_rapid(0, 0.0, 0.0), 6, 0xFF, 0xFF},
-        {"129038 Reserved 206/2", bs::encode_ais_class_a_position(p, 0, 0), 25, 0xC0, 0xC0},
-        {"129038 Spare 208/3, Reserved 211/5", bs::encode_ais_class_a_position(p, 0, 0), 26, 0xFF,
+        {"127250 Reserved 58/6", n2k::encode_vessel_heading(0, 0.0), 7, 0xFC, 0xFC},
+        {"127251 Reserved 40/24", n2k::encode_rate_of_turn(0, 0.0), 7, 0xFF, 0xFF},
+        {"128259 Reserved 52/12", n2k::encode_speed(0, 0.0), 6, 0xF0, 0xF0},
+        {"129026 Reserved 10/6", n2k::encode_cog_sog_rapid(0, 0.0, 0.0), 1, 0xFC, 0xFC},
+        {"129026 Reserved 48/16", n2k::encode_cog_sog_rapid(0, 0.0, 0.0), 6, 0xFF, 0xFF},
+        {"129038 Reserved 206/2", n2k::encode_ais_class_a_position(p, 0, 0), 25, 0xC0, 0xC0},
+        {"129038 Spare 208/3, Reserved 211/5", n2k::encode_ais_class_a_position(p, 0, 0), 26, 0xFF,
          0xF8},
-        {"129039 Regional Application 184/8 spare", bs::encode_ais_class_b_position(p, 0, 0), 23,
+        {"129039 Regional Application 184/8 spare", n2k::encode_ais_class_b_position(p, 0, 0), 23,
          0xFF, 0x00},
-        {"129039 Reserved 201/7", bs::encode_ais_class_b_position(p, 0, 0), 25, 0xFE, 0xFE},
-        {"129794 Reserved 591/1", bs::encode_ais_class_a_static(s, 0, 0), 73, 0x80, 0x80},
-        {"129794 Reserved 597/3", bs::encode_ais_class_a_static(s, 0, 0), 74, 0xE0, 0xE0},
-        {"129809 Reserved 205/3", bs::encode_ais_class_b_static_a(s, 0, 0), 25, 0xE0, 0xE0},
-        {"129810 Reserved 256/2, Spare 258/2", bs::encode_ais_class_b_static_b(s, 0, 0), 32, 0x0F,
+        {"129039 Reserved 201/7", n2k::encode_ais_class_b_position(p, 0, 0), 25, 0xFE, 0xFE},
+        {"129794 Reserved 591/1", n2k::encode_ais_class_a_static(s, 0, 0), 73, 0x80, 0x80},
+        {"129794 Reserved 597/3", n2k::encode_ais_class_a_static(s, 0, 0), 74, 0xE0, 0xE0},
+        {"129809 Reserved 205/3", n2k::encode_ais_class_b_static_a(s, 0, 0), 25, 0xE0, 0xE0},
+        {"129810 Reserved 256/2, Spare 258/2", n2k::encode_ais_class_b_static_b(s, 0, 0), 32, 0x0F,
          0x03},
-        {"129810 Reserved 269/3", bs::encode_ais_class_b_static_b(s, 0, 0), 33, 0xE0, 0xE0},
+        {"129810 Reserved 269/3", n2k::encode_ais_class_b_static_b(s, 0, 0), 33, 0xE0, 0xE0},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
@@ -350,7 +355,7 @@ TEST(BridgeSimN2k, ReservedBitsAreOnesAndSpareBitsZeros) {
     }
 }
 
-TEST(BridgeSimN2k, FastPacketsSplitIntoCountedPaddedFrames) {
+TEST(N2kWriter, FastPacketsSplitIntoCountedPaddedFrames) {
     struct Case {
         const char* legend;
         std::size_t length;
@@ -371,8 +376,8 @@ TEST(BridgeSimN2k, FastPacketsSplitIntoCountedPaddedFrames) {
         std::vector<std::uint8_t> payload(c.length);
         for (std::size_t i = 0; i < c.length; ++i) payload[i] = static_cast<std::uint8_t>(i % 200);
         sequence = static_cast<std::uint8_t>((sequence + 3) % 8);
-        const std::uint32_t id = n2k::make_can_id({3, bs::pgn_gnss_position, 1, 255});
-        const std::vector<n2k::CanFrame> frames = bs::fast_packet_frames(id, payload, sequence);
+        const std::uint32_t id = n2k::make_can_id({3, n2k::pgn_gnss_position, 1, 255});
+        const std::vector<n2k::CanFrame> frames = n2k::fast_packet_frames(id, payload, sequence);
         ASSERT_EQ(frames.size(), c.frames);
         std::size_t at = 0;
         for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -403,11 +408,11 @@ TEST(BridgeSimN2k, FastPacketsSplitIntoCountedPaddedFrames) {
     }
 }
 
-TEST(BridgeSimN2k, WriterCountsSidsAndSequencesAndAddressesFrames) {
-    bs::N2kWriter w{{7, 43}};
-    const bs::OwnShipFix fix{
-        bs::default_start_unix_s, 51.95, 4.05, 90.0, 90.0, 18.0, 18.0, 0.0, 10, 0.9, 15.0};
-    const bs::AisPosition p{244123000, 0, 0.0, 18.0, true, 51.950539, 4.042421, 90.0, 90.0, 5};
+TEST(N2kWriter, WriterCountsSidsAndSequencesAndAddressesFrames) {
+    n2k::N2kWriter w{{7, 43}};
+    const n2k::OwnShipFix fix{start_unix_s, 51.95, 4.05, 90.0, 90.0, 18.0,
+                              18.0,         0.0,   10,   0.9,  15.0};
+    const ais::AisPosition p{244123000, 0, 0.0, 18.0, true, 51.950539, 4.042421, 90.0, 90.0, 5};
     std::vector<std::uint8_t> gnss_sequences;
     std::vector<std::uint8_t> ais_sequences;
     for (int cycle = 0; cycle < 10; ++cycle) {
@@ -420,15 +425,15 @@ TEST(BridgeSimN2k, WriterCountsSidsAndSequencesAndAddressesFrames) {
         for (const n2k::CanFrame& f : frames) {
             const n2k::CanId id = n2k::parse_can_id(f.id);
             SCOPED_TRACE(id.pgn);
-            EXPECT_EQ(id.priority, bs::n2k_default_priority(id.pgn));
+            EXPECT_EQ(id.priority, n2k::n2k_default_priority(id.pgn));
             EXPECT_EQ(id.destination, 255U);
-            EXPECT_EQ(id.source, id.pgn == bs::pgn_ais_class_a_position ? 43U : 7U);
+            EXPECT_EQ(id.source, id.pgn == n2k::pgn_ais_class_a_position ? 43U : 7U);
             // The cycle's SID leads every own-ship PGN that has one (all but 129025).
-            if (!n2k::is_fast_packet(id.pgn) && id.pgn != bs::pgn_position_rapid) {
+            if (!n2k::is_fast_packet(id.pgn) && id.pgn != n2k::pgn_position_rapid) {
                 EXPECT_EQ(f.data[0], cycle);
             }
             if ((f.data[0] & 0x1F) != 0 || !n2k::is_fast_packet(id.pgn)) continue;
-            const bool gnss = id.pgn == bs::pgn_gnss_position;
+            const bool gnss = id.pgn == n2k::pgn_gnss_position;
             (gnss ? gnss_sequences : ais_sequences)
                 .push_back(static_cast<std::uint8_t>(f.data[0] >> 5));
             if (gnss) {
@@ -444,12 +449,12 @@ TEST(BridgeSimN2k, WriterCountsSidsAndSequencesAndAddressesFrames) {
 
     // Another sender's packets of the same PGN count on their own.
     std::vector<n2k::CanFrame> other;
-    w.append(bs::pgn_gnss_position, 9, bs::encode_gnss_position(0, fix), other);
+    w.append(n2k::pgn_gnss_position, 9, n2k::encode_gnss_position(0, fix), other);
     ASSERT_FALSE(other.empty());
     EXPECT_EQ(other.front().data[0], 0x00);
 
     // SID: 0..252, then 0 again.
-    bs::N2kWriter sids;
+    n2k::N2kWriter sids;
     for (int k = 0; k < 252; ++k) sids.next_cycle();
     EXPECT_EQ(sids.sid(), 252U);
     sids.next_cycle();

@@ -5,13 +5,17 @@
 #include <cmath>
 #include <string>
 
-#include "nmea_writer.hpp"
+#include "codec/framing.hpp"
+#include "codec/nmea0183_writer.hpp"
 #include "sentence_reader.hpp"
 
-namespace bs = wake::bridge_sim;
-namespace rd = wake::bridge_sim::test;
+namespace nmea = wake::codec::nmea;
+namespace rd = wake::testing::sentence;
 
 namespace {
+
+/// 2026-01-01T00:00:00Z.
+constexpr double start_unix_s = 1767225600.0;
 
 struct SentenceCase {
     const char* legend;
@@ -20,34 +24,34 @@ struct SentenceCase {
 };
 
 std::vector<SentenceCase> sentence_cases() {
-    const double t = bs::default_start_unix_s + 86399.999;  // the last centisecond of a day
+    const double t = start_unix_s + 86399.999;  // the last centisecond of a day
     return {
-        {"HDT north", bs::write_hdt(0.0, "HE"), "HEHDT"},
-        {"HDT just under 360", bs::write_hdt(359.99, "HE"), "HEHDT"},
-        {"VTG fast", bs::write_vtg(123.4, 102.3, "GP"), "GPVTG"},
-        {"RMC widest position", bs::write_rmc(t, -89.999999, -179.999999, 102.3, 359.9, "GP"),
+        {"HDT north", nmea::write_hdt(0.0, "HE"), "HEHDT"},
+        {"HDT just under 360", nmea::write_hdt(359.99, "HE"), "HEHDT"},
+        {"VTG fast", nmea::write_vtg(123.4, 102.3, "GP"), "GPVTG"},
+        {"RMC widest position", nmea::write_rmc(t, -89.999999, -179.999999, 102.3, 359.9, "GP"),
          "GPRMC"},
-        {"RMC harbour", bs::write_rmc(t, 51.950539, 4.042421, 18.0, 90.0, "GP"), "GPRMC"},
-        {"GGA widest position", bs::write_gga(t, -89.999999, -179.999999, 12, 0.9, -12.5, "GP"),
+        {"RMC harbour", nmea::write_rmc(t, 51.950539, 4.042421, 18.0, 90.0, "GP"), "GPRMC"},
+        {"GGA widest position", nmea::write_gga(t, -89.999999, -179.999999, 12, 0.9, -12.5, "GP"),
          "GPGGA"},
-        {"ROT hard to port", bs::write_rot(-720.0, "TI"), "TIROT"},
-        {"ROT straight", bs::write_rot(-0.01, "TI"), "TIROT"},
-        {"VHW", bs::write_vhw(271.25, 35.5, "VD"), "VDVHW"},
+        {"ROT hard to port", nmea::write_rot(-720.0, "TI"), "TIROT"},
+        {"ROT straight", nmea::write_rot(-0.01, "TI"), "TIROT"},
+        {"VHW", nmea::write_vhw(271.25, 35.5, "VD"), "VDVHW"},
     };
 }
 
 }  // namespace
 
-TEST(BridgeSimNmea, EverySentenceHasAValidChecksumAndFitsTheLimit) {
+TEST(Nmea0183Writer, EverySentenceHasAValidChecksumAndFitsTheLimit) {
     for (const SentenceCase& c : sentence_cases()) {
         SCOPED_TRACE(c.legend);
         EXPECT_TRUE(rd::checksum_ok(c.sentence)) << c.sentence;
-        EXPECT_LE(c.sentence.size(), bs::nmea_max_sentence_chars) << c.sentence;
+        EXPECT_LE(c.sentence.size(), nmea::standard_sentence_length) << c.sentence;
         EXPECT_EQ(rd::fields_of(c.sentence).at(0), c.address);
     }
 }
 
-TEST(BridgeSimNmea, RmcAndGgaPositionsRoundTrip) {
+TEST(Nmea0183Writer, RmcAndGgaPositionsRoundTrip) {
     struct Case {
         const char* legend;
         double lat_deg;
@@ -63,7 +67,7 @@ TEST(BridgeSimNmea, RmcAndGgaPositionsRoundTrip) {
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
         const std::string rmc =
-            bs::write_rmc(bs::default_start_unix_s, c.lat_deg, c.lon_deg, 10.0, 45.0, "GP");
+            nmea::write_rmc(start_unix_s, c.lat_deg, c.lon_deg, 10.0, 45.0, "GP");
         const std::vector<std::string> r = rd::fields_of(rmc);
         EXPECT_NEAR(rd::degrees_of(r.at(3), r.at(4)), c.lat_deg, 1e-6);
         EXPECT_NEAR(rd::degrees_of(r.at(5), r.at(6)), c.lon_deg, 1e-6);
@@ -71,17 +75,17 @@ TEST(BridgeSimNmea, RmcAndGgaPositionsRoundTrip) {
         EXPECT_EQ(r.at(5).find('.'), 5U);  // dddmm.
 
         const std::string gga =
-            bs::write_gga(bs::default_start_unix_s, c.lat_deg, c.lon_deg, 10, 0.9, 15.0, "GP");
+            nmea::write_gga(start_unix_s, c.lat_deg, c.lon_deg, 10, 0.9, 15.0, "GP");
         const std::vector<std::string> g = rd::fields_of(gga);
         EXPECT_NEAR(rd::degrees_of(g.at(2), g.at(3)), c.lat_deg, 1e-6);
         EXPECT_NEAR(rd::degrees_of(g.at(4), g.at(5)), c.lon_deg, 1e-6);
     }
 }
 
-TEST(BridgeSimNmea, RmcFieldLayout) {
+TEST(Nmea0183Writer, RmcFieldLayout) {
     // 2026-01-01T01:02:03.50Z
     const std::string rmc =
-        bs::write_rmc(bs::default_start_unix_s + 3723.5, 51.950539, 4.042421, 18.0, 90.0, "GP");
+        nmea::write_rmc(start_unix_s + 3723.5, 51.950539, 4.042421, 18.0, 90.0, "GP");
     const std::vector<std::string> f = rd::fields_of(rmc);
     ASSERT_EQ(f.size(), 13U);  // address + 12 fields of NMEA 0183 v2.3
     EXPECT_EQ(f[1], "010203.50");
@@ -96,13 +100,13 @@ TEST(BridgeSimNmea, RmcFieldLayout) {
     EXPECT_EQ(f[12], "A");
 }
 
-TEST(BridgeSimNmea, TimeAndDateRollOverTogether) {
+TEST(Nmea0183Writer, TimeAndDateRollOverTogether) {
     // 0.996 s before midnight rounds to the next day's 00:00:00.00: date follows the time.
-    const std::vector<std::string> f = rd::fields_of(
-        bs::write_rmc(bs::default_start_unix_s + 86399.996, 0.0, 0.0, 0.0, 0.0, "GP"));
+    const std::vector<std::string> f =
+        rd::fields_of(nmea::write_rmc(start_unix_s + 86399.996, 0.0, 0.0, 0.0, 0.0, "GP"));
     EXPECT_EQ(f.at(1), "000000.00");
     EXPECT_EQ(f.at(9), "020126");
-    const bs::UtcTime t = bs::utc_of(bs::default_start_unix_s + 31.0 * 86400.0 + 61.25);
+    const nmea::UtcTime t = nmea::utc_of(start_unix_s + 31.0 * 86400.0 + 61.25);
     EXPECT_EQ(t.year, 2026);
     EXPECT_EQ(t.month, 2);
     EXPECT_EQ(t.day, 1);
@@ -111,9 +115,9 @@ TEST(BridgeSimNmea, TimeAndDateRollOverTogether) {
     EXPECT_DOUBLE_EQ(t.second, 1.25);
 }
 
-TEST(BridgeSimNmea, GgaFieldLayout) {
+TEST(Nmea0183Writer, GgaFieldLayout) {
     const std::vector<std::string> f =
-        rd::fields_of(bs::write_gga(bs::default_start_unix_s, 51.95, 4.05, 10, 0.9, 15.0, "GP"));
+        rd::fields_of(nmea::write_gga(start_unix_s, 51.95, 4.05, 10, 0.9, 15.0, "GP"));
     ASSERT_EQ(f.size(), 15U);  // address + 14 fields
     EXPECT_EQ(f[1], "000000.00");
     EXPECT_EQ(f[6], "1");   // GNSS fix
@@ -124,23 +128,23 @@ TEST(BridgeSimNmea, GgaFieldLayout) {
     EXPECT_EQ(f[12], "M");
 }
 
-TEST(BridgeSimNmea, HeadingSpeedAndTurnFields) {
+TEST(Nmea0183Writer, HeadingSpeedAndTurnFields) {
     struct Case {
         const char* legend;
         std::string sentence;
         std::vector<std::string> expected;
     };
     const Case cases[] = {
-        {"HDT", bs::write_hdt(123.44, "HE"), {"HEHDT", "123.4", "T"}},
-        {"HDT wraps 359.96 to 0", bs::write_hdt(359.96, "HE"), {"HEHDT", "0.0", "T"}},
+        {"HDT", nmea::write_hdt(123.44, "HE"), {"HEHDT", "123.4", "T"}},
+        {"HDT wraps 359.96 to 0", nmea::write_hdt(359.96, "HE"), {"HEHDT", "0.0", "T"}},
         {"VTG",
-         bs::write_vtg(90.0, 10.0, "GP"),
+         nmea::write_vtg(90.0, 10.0, "GP"),
          {"GPVTG", "90.0", "T", "", "M", "10.00", "N", "18.52", "K", "A"}},
-        {"ROT to starboard", bs::write_rot(180.0, "TI"), {"TIROT", "180.0", "A"}},
-        {"ROT to port", bs::write_rot(-12.34, "TI"), {"TIROT", "-12.3", "A"}},
-        {"ROT tiny negative is zero", bs::write_rot(-0.01, "TI"), {"TIROT", "0.0", "A"}},
+        {"ROT to starboard", nmea::write_rot(180.0, "TI"), {"TIROT", "180.0", "A"}},
+        {"ROT to port", nmea::write_rot(-12.34, "TI"), {"TIROT", "-12.3", "A"}},
+        {"ROT tiny negative is zero", nmea::write_rot(-0.01, "TI"), {"TIROT", "0.0", "A"}},
         {"VHW",
-         bs::write_vhw(45.0, 8.0, "VD"),
+         nmea::write_vhw(45.0, 8.0, "VD"),
          {"VDVHW", "45.0", "T", "", "M", "8.00", "N", "14.82", "K"}},
     };
     for (const Case& c : cases) {
@@ -149,8 +153,8 @@ TEST(BridgeSimNmea, HeadingSpeedAndTurnFields) {
     }
 }
 
-TEST(BridgeSimNmea, TagBlockChecksumCoversTheTextBetweenBackslashes) {
-    const std::string tag = bs::write_tag_block("WAKESIM", 1767225600);
+TEST(Nmea0183Writer, TagBlockChecksumCoversTheTextBetweenBackslashes) {
+    const std::string tag = nmea::write_tag_block("WAKESIM", 1767225600);
     ASSERT_GE(tag.size(), 6U);
     EXPECT_EQ(tag.front(), '\\');
     EXPECT_EQ(tag.back(), '\\');
