@@ -44,7 +44,7 @@ std::uint64_t heading_field(double heading_deg) noexcept {
     return static_cast<std::uint64_t>(deg);
 }
 
-/// The four dimension fields shared by messages 5 and 24B: 9, 9, 6 and 6 bits, where 511 and
+/// The four dimension fields shared by messages 5, 19 and 24B: 9, 9, 6 and 6 bits, where 511 and
 /// 63 mean "that many metres or more".
 void push_dimensions(AisBits& bits, const AisStatic& s) {
     bits.push(clamp_field(s.to_bow_m, 0, 511), 9);
@@ -224,6 +224,36 @@ AisBits encode_type18(const AisPosition& p) {
     return bits;
 }
 
+// ITU-R M.1371-5 message 19, 312 bits: id 6, repeat 2, MMSI 30, spare 8 (38), SOG 10 (46),
+// position accuracy 1 (56), longitude 28 (57), latitude 27 (85), COG 12 (112), true heading 9
+// (124), time stamp 6 (133), spare 4 (139), name 120 (143), type of ship 8 (263), dimensions 30
+// (271), EPFD type 4 (301), RAIM 1 (305), DTE 1 (306), assigned mode 1 (307), spare 4 (308).
+AisBits encode_type19(const AisPosition& p, const AisStatic& s) {
+    AisBits bits;
+    bits.push(19, 6);
+    bits.push(0, 2);
+    bits.push(p.mmsi, 30);
+    bits.push(0, 8);
+    bits.push(sog_field(p.sog_kn), 10);
+    bits.push(p.high_accuracy ? 1U : 0U, 1);
+    bits.push_signed(ten_thousandth_minutes(p.lon_deg), 28);
+    bits.push_signed(ten_thousandth_minutes(p.lat_deg), 27);
+    bits.push(cog_field(p.cog_deg), 12);
+    bits.push(heading_field(p.heading_deg), 9);
+    bits.push(clamp_field(p.utc_second, 0, 59), 6);
+    bits.push(0, 4);
+    bits.push_text(s.name, 20);
+    bits.push(clamp_field(s.ship_type, 0, 255), 8);
+    push_dimensions(bits, s);
+    bits.push(epfd_gps, 4);
+    bits.push(0, 1);  // RAIM not in use
+    bits.push(0, 1);  // DTE available
+    bits.push(0, 1);  // autonomous mode
+    bits.push(0, 4);
+    assert(bits.size() == 312);
+    return bits;
+}
+
 // ITU-R M.1371-5 message 24 part A, 160 bits: id 6, repeat 2, MMSI 30, part number 2 (38) = 0,
 // name 120 (40).
 AisBits encode_type24a(const AisStatic& s) {
@@ -268,6 +298,11 @@ std::vector<std::string> write_ais_type5(const AisStatic& s, int sequence_id, ch
 
 std::string write_ais_type18(const AisPosition& p, char channel) {
     return write_aivdm(encode_type18(p), 0, channel).front();
+}
+
+std::vector<std::string> write_ais_type19(const AisPosition& p, const AisStatic& s, int sequence_id,
+                                          char channel) {
+    return write_aivdm(encode_type19(p, s), sequence_id, channel);
 }
 
 std::string write_ais_type24a(const AisStatic& s, char channel) {

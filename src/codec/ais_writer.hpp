@@ -1,7 +1,7 @@
 // AIS messages as a shipborne receiver hands them to the bridge: ITU-R M.1371-5 bit layouts,
 // packed into IEC 61162-1 `!AIVDM` sentences with 6-bit armoring, fill bits, fragments and
-// checksums. The other vessels of a scenario reach the daemon this way, as they would from a
-// real AIS receiver. Pure: bits in, strings out.
+// checksums, as ais.hpp's decoder reads them. wake-bridge-sim sends a scenario's other vessels
+// this way, as a real AIS receiver would. Pure: bits in, strings out.
 #pragma once
 
 #include <cstdint>
@@ -76,6 +76,9 @@ struct AisStatic {
 [[nodiscard]] AisBits encode_type1(const AisPosition& p);
 [[nodiscard]] AisBits encode_type5(const AisStatic& s);
 [[nodiscard]] AisBits encode_type18(const AisPosition& p);
+/// Message 19, the class B extended report: a position report and the static data together.
+/// The simulator sends 18 and 24 instead; this one is for listeners and tests that want it.
+[[nodiscard]] AisBits encode_type19(const AisPosition& p, const AisStatic& s);
 [[nodiscard]] AisBits encode_type24a(const AisStatic& s);
 [[nodiscard]] AisBits encode_type24b(const AisStatic& s);
 
@@ -84,6 +87,9 @@ struct AisStatic {
 [[nodiscard]] std::vector<std::string> write_ais_type5(const AisStatic& s, int sequence_id,
                                                        char channel);
 [[nodiscard]] std::string write_ais_type18(const AisPosition& p, char channel);
+/// Message 19 is 312 bits: always two sentences.
+[[nodiscard]] std::vector<std::string> write_ais_type19(const AisPosition& p, const AisStatic& s,
+                                                        int sequence_id, char channel);
 [[nodiscard]] std::string write_ais_type24a(const AisStatic& s, char channel);
 [[nodiscard]] std::string write_ais_type24b(const AisStatic& s, char channel);
 

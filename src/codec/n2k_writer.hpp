@@ -1,8 +1,8 @@
-// The scenario as an NMEA 2000 bus carries it: the own ship's heading sensor, rate-of-turn
-// sensor, speed log and GNSS receiver, and an AIS receiver's reports of every other vessel,
-// as PGN payloads and then as the CAN frames a device puts on the bus (single frames, or fast
-// packets split and counted as senders do). Pure: states in, frames out; the candump writer
-// and the SocketCAN sender of main.cpp take the frames from here.
+// Ship state as an NMEA 2000 bus carries it: the own ship's heading sensor, rate-of-turn
+// sensor, speed log and GNSS receiver, and an AIS receiver's reports of other vessels, as PGN
+// payloads and then as the CAN frames a device puts on the bus (single frames, or fast packets
+// split and counted as senders do). Pure: states in, frames out, in the layouts n2k.hpp's
+// decoder reads; wake-bridge-sim's candump writer and SocketCAN sender take the frames.
 //
 // Field layouts, resolutions, ranges, "not available" values and default priorities are those
 // of canboat's PGN database (github.com/canboat/canboat, docs/canboat.json at commit 01d0dc3),

@@ -13,7 +13,7 @@ wake_unit_test(codec_modbus_test SOURCES modbus_test.cpp modbus_frame_test.cpp L
 # The encoders: each writer read back by an independent reader (tests/support/sentence_reader.hpp,
 # the frames by the codec's NMEA 2000 decoder), and round trips through the codec's own decoders.
 wake_unit_test(codec_writer_test
-    SOURCES nmea0183_writer_test.cpp ais_writer_test.cpp n2k_writer_test.cpp
+    SOURCES nmea0183_writer_test.cpp ais_writer_test.cpp n2k_writer_test.cpp roundtrip_test.cpp
     LIBS wake::codec)
 
 # CAN: candump lines and NMEA 2000.
