@@ -53,6 +53,19 @@ void push_dimensions(AisBits& bits, const AisStatic& s) {
     bits.push(clamp_field(s.to_starboard_m, 0, 63), 6);
 }
 
+/// Bits 38-138 of messages 18 and 19, the same in both: spare 8, SOG, accuracy, longitude,
+/// latitude, COG, true heading and time stamp.
+void push_class_b_position(AisBits& bits, const AisPosition& p) {
+    bits.push(0, 8);
+    bits.push(sog_field(p.sog_kn), 10);
+    bits.push(p.high_accuracy ? 1U : 0U, 1);
+    bits.push_signed(ten_thousandth_minutes(p.lon_deg), 28);
+    bits.push_signed(ten_thousandth_minutes(p.lat_deg), 27);
+    bits.push(cog_field(p.cog_deg), 12);
+    bits.push(heading_field(p.heading_deg), 9);
+    bits.push(clamp_field(p.utc_second, 0, 59), 6);
+}
+
 /// Type of electronic position fixing device: 1 GPS.
 constexpr std::uint64_t epfd_gps = 1;
 
@@ -201,14 +214,7 @@ AisBits encode_type18(const AisPosition& p) {
     bits.push(18, 6);
     bits.push(0, 2);
     bits.push(p.mmsi, 30);
-    bits.push(0, 8);
-    bits.push(sog_field(p.sog_kn), 10);
-    bits.push(p.high_accuracy ? 1U : 0U, 1);
-    bits.push_signed(ten_thousandth_minutes(p.lon_deg), 28);
-    bits.push_signed(ten_thousandth_minutes(p.lat_deg), 27);
-    bits.push(cog_field(p.cog_deg), 12);
-    bits.push(heading_field(p.heading_deg), 9);
-    bits.push(clamp_field(p.utc_second, 0, 59), 6);
+    push_class_b_position(bits, p);
     bits.push(0, 2);
     bits.push(1, 1);  // class B "CS" (carrier-sense) unit, the common leisure-craft kind
     bits.push(0, 1);  // no display
@@ -233,14 +239,7 @@ AisBits encode_type19(const AisPosition& p, const AisStatic& s) {
     bits.push(19, 6);
     bits.push(0, 2);
     bits.push(p.mmsi, 30);
-    bits.push(0, 8);
-    bits.push(sog_field(p.sog_kn), 10);
-    bits.push(p.high_accuracy ? 1U : 0U, 1);
-    bits.push_signed(ten_thousandth_minutes(p.lon_deg), 28);
-    bits.push_signed(ten_thousandth_minutes(p.lat_deg), 27);
-    bits.push(cog_field(p.cog_deg), 12);
-    bits.push(heading_field(p.heading_deg), 9);
-    bits.push(clamp_field(p.utc_second, 0, 59), 6);
+    push_class_b_position(bits, p);
     bits.push(0, 4);
     bits.push_text(s.name, 20);
     bits.push(clamp_field(s.ship_type, 0, 255), 8);

@@ -27,8 +27,7 @@ wake_target_defaults(wake-bench-latency)
 
 # Fleet fill time under a flood of new MMSIs, through the real waked.
 add_executable(wake-bench-flood flood_bench.cpp)
-target_link_libraries(wake-bench-flood PRIVATE wake::stream wake::codec wake_bridge_sim_lib
-                      CLI11::CLI11)
+target_link_libraries(wake-bench-flood PRIVATE wake::stream wake::codec CLI11::CLI11)
 target_include_directories(wake-bench-flood PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
 target_compile_definitions(wake-bench-flood PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
 add_dependencies(wake-bench-flood waked)
@@ -49,8 +48,7 @@ wake_target_defaults(wake-bench-stream-size)
 
 # waked end to end with a thousand moving AIS vessels and its clients.
 add_executable(wake-bench-fleet fleet_bench.cpp)
-target_link_libraries(wake-bench-fleet PRIVATE wake::stream wake::codec wake_bridge_sim_lib
-                      CLI11::CLI11)
+target_link_libraries(wake-bench-fleet PRIVATE wake::stream wake::codec CLI11::CLI11)
 target_include_directories(wake-bench-fleet PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
 target_compile_definitions(wake-bench-fleet PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
     WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -69,7 +69,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-namespace bs = wake::bridge_sim;
+namespace ais = wake::codec::ais;
 using wake::bench::bucket_delta;
 using wake::bench::bucket_quantile;
 using wake::bench::percentile;
@@ -150,7 +150,7 @@ void advance(Ship& s, double dt) {
 }
 
 std::string position_report(const Ship& s) {
-    wake::codec::ais::AisPosition p;
+    ais::AisPosition p;
     p.mmsi = s.mmsi;
     p.lat_deg = s.lat;
     p.lon_deg = s.lon;
@@ -159,11 +159,11 @@ std::string position_report(const Ship& s) {
     if (p.heading_deg >= 360.0) p.heading_deg -= 360.0;
     p.cog_deg = p.heading_deg;
     p.rate_deg_min = s.turn_deg_s * 60.0;
-    return wake::codec::ais::write_ais_type1(p, 'A');
+    return ais::write_ais_type1(p, 'A');
 }
 
 std::string static_report(const Ship& s, int sequence) {
-    wake::codec::ais::AisStatic st;
+    ais::AisStatic st;
     st.mmsi = s.mmsi;
     st.name = "FLEET " + std::to_string(s.mmsi % 10'000);
     st.callsign = "F" + std::to_string(s.mmsi % 100'000);
@@ -173,8 +173,7 @@ std::string static_report(const Ship& s, int sequence) {
     st.to_port_m = s.beam_m / 2;
     st.to_starboard_m = s.beam_m - s.beam_m / 2;
     std::string datagram;
-    for (const std::string& line : wake::codec::ais::write_ais_type5(st, sequence % 10, 'A'))
-        datagram += line;
+    for (const std::string& line : ais::write_ais_type5(st, sequence % 10, 'A')) datagram += line;
     return datagram;
 }
 

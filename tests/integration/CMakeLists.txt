@@ -20,10 +20,10 @@ wake_target_defaults(waked_test)
 add_dependencies(waked_test waked wake-bridge-sim wake-tap)
 gtest_discover_tests(waked_test PROPERTIES LABELS integration TIMEOUT 120)
 
-# A flood of 20,000 MMSIs (issue 8): the AIS writer of the bridge simulator makes it.
+# A flood of 20,000 MMSIs: the codec's AIS writer makes it.
 add_executable(waked_flood_test flood_test.cpp)
 target_link_libraries(waked_flood_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
-                      wake::codec wake_bridge_sim_lib)
+                      wake::codec)
 target_compile_definitions(waked_flood_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
 wake_target_defaults(waked_flood_test)
 add_dependencies(waked_flood_test waked)
