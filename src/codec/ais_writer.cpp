@@ -1,15 +1,14 @@
 // AIS encoders; see ais_writer.hpp. Bit offsets in the comments are from the start of the
 // message, as ITU-R M.1371-5 numbers them.
-#include "ais_writer.hpp"
+#include "codec/ais_writer.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
-#include "model/rng.hpp"
-#include "nmea_writer.hpp"
+#include "codec/nmea0183_writer.hpp"
 
-namespace wake::bridge_sim {
+namespace wake::codec::ais {
 namespace {
 
 /// IEC 61162-1 `!AIVDM,n,k,s,c,` is 14 characters with an empty sequence id, 15 with one; with
@@ -45,13 +44,26 @@ std::uint64_t heading_field(double heading_deg) noexcept {
     return static_cast<std::uint64_t>(deg);
 }
 
-/// The four dimension fields shared by messages 5 and 24B: 9, 9, 6 and 6 bits, where 511 and
+/// The four dimension fields shared by messages 5, 19 and 24B: 9, 9, 6 and 6 bits, where 511 and
 /// 63 mean "that many metres or more".
 void push_dimensions(AisBits& bits, const AisStatic& s) {
     bits.push(clamp_field(s.to_bow_m, 0, 511), 9);
     bits.push(clamp_field(s.to_stern_m, 0, 511), 9);
     bits.push(clamp_field(s.to_port_m, 0, 63), 6);
     bits.push(clamp_field(s.to_starboard_m, 0, 63), 6);
+}
+
+/// Bits 38-138 of messages 18 and 19, the same in both: spare 8, SOG, accuracy, longitude,
+/// latitude, COG, true heading and time stamp.
+void push_class_b_position(AisBits& bits, const AisPosition& p) {
+    bits.push(0, 8);
+    bits.push(sog_field(p.sog_kn), 10);
+    bits.push(p.high_accuracy ? 1U : 0U, 1);
+    bits.push_signed(ten_thousandth_minutes(p.lon_deg), 28);
+    bits.push_signed(ten_thousandth_minutes(p.lat_deg), 27);
+    bits.push(cog_field(p.cog_deg), 12);
+    bits.push(heading_field(p.heading_deg), 9);
+    bits.push(clamp_field(p.utc_second, 0, 59), 6);
 }
 
 /// Type of electronic position fixing device: 1 GPS.
@@ -108,7 +120,7 @@ std::vector<std::string> write_aivdm(const AisBits& bits, int sequence_id, char 
         body.push_back(',');
         body.append(payload.chars).push_back(',');
         body.append(std::to_string(payload.fill_bits));
-        sentences.push_back(finish_sentence('!', body));
+        sentences.push_back(nmea::finish_sentence('!', body));
         return sentences;
     }
     const std::size_t count = (n_chars + fragment_payload_chars - 1) / fragment_payload_chars;
@@ -125,7 +137,7 @@ std::vector<std::string> write_aivdm(const AisBits& bits, int sequence_id, char 
         body.push_back(',');
         // Only the last fragment can end inside a character.
         body.append(std::to_string(last ? payload.fill_bits : 0));
-        sentences.push_back(finish_sentence('!', body));
+        sentences.push_back(nmea::finish_sentence('!', body));
     }
     return sentences;
 }
@@ -135,16 +147,6 @@ int ais_rot(double rate_deg_min) noexcept {
     const long long magnitude =
         std::min(std::llround(4.733 * std::sqrt(std::abs(rate_deg_min))), 126LL);
     return static_cast<int>(rate_deg_min < 0.0 ? -magnitude : magnitude);
-}
-
-std::uint32_t made_up_mmsi(std::string_view vessel_id) noexcept {
-    return 200000000U + static_cast<std::uint32_t>(model::fnv1a64(vessel_id) % 1000000U);
-}
-
-int ship_type_of_class(std::string_view vessel_class) noexcept {
-    if (vessel_class == "ferry") return 60;  // passenger ship
-    if (vessel_class == "tug") return 52;
-    return 70;  // cargo ship
 }
 
 // ITU-R M.1371-5 message 1, 168 bits: id 6, repeat 2, MMSI 30 (8), navigational status 4 (38),
@@ -212,14 +214,7 @@ AisBits encode_type18(const AisPosition& p) {
     bits.push(18, 6);
     bits.push(0, 2);
     bits.push(p.mmsi, 30);
-    bits.push(0, 8);
-    bits.push(sog_field(p.sog_kn), 10);
-    bits.push(p.high_accuracy ? 1U : 0U, 1);
-    bits.push_signed(ten_thousandth_minutes(p.lon_deg), 28);
-    bits.push_signed(ten_thousandth_minutes(p.lat_deg), 27);
-    bits.push(cog_field(p.cog_deg), 12);
-    bits.push(heading_field(p.heading_deg), 9);
-    bits.push(clamp_field(p.utc_second, 0, 59), 6);
+    push_class_b_position(bits, p);
     bits.push(0, 2);
     bits.push(1, 1);  // class B "CS" (carrier-sense) unit, the common leisure-craft kind
     bits.push(0, 1);  // no display
@@ -232,6 +227,29 @@ AisBits encode_type18(const AisPosition& p) {
     // A CS unit has no slot state to report; M.1371-5 fixes its state to 1100000000000000110.
     bits.push(0b1100000000000000110U, 19);
     assert(bits.size() == 168);
+    return bits;
+}
+
+// ITU-R M.1371-5 message 19, 312 bits: id 6, repeat 2, MMSI 30, spare 8 (38), SOG 10 (46),
+// position accuracy 1 (56), longitude 28 (57), latitude 27 (85), COG 12 (112), true heading 9
+// (124), time stamp 6 (133), spare 4 (139), name 120 (143), type of ship 8 (263), dimensions 30
+// (271), EPFD type 4 (301), RAIM 1 (305), DTE 1 (306), assigned mode 1 (307), spare 4 (308).
+AisBits encode_type19(const AisPosition& p, const AisStatic& s) {
+    AisBits bits;
+    bits.push(19, 6);
+    bits.push(0, 2);
+    bits.push(p.mmsi, 30);
+    push_class_b_position(bits, p);
+    bits.push(0, 4);
+    bits.push_text(s.name, 20);
+    bits.push(clamp_field(s.ship_type, 0, 255), 8);
+    push_dimensions(bits, s);
+    bits.push(epfd_gps, 4);
+    bits.push(0, 1);  // RAIM not in use
+    bits.push(0, 1);  // DTE available
+    bits.push(0, 1);  // autonomous mode
+    bits.push(0, 4);
+    assert(bits.size() == 312);
     return bits;
 }
 
@@ -281,6 +299,11 @@ std::string write_ais_type18(const AisPosition& p, char channel) {
     return write_aivdm(encode_type18(p), 0, channel).front();
 }
 
+std::vector<std::string> write_ais_type19(const AisPosition& p, const AisStatic& s, int sequence_id,
+                                          char channel) {
+    return write_aivdm(encode_type19(p, s), sequence_id, channel);
+}
+
 std::string write_ais_type24a(const AisStatic& s, char channel) {
     return write_aivdm(encode_type24a(s), 0, channel).front();
 }
@@ -289,4 +312,4 @@ std::string write_ais_type24b(const AisStatic& s, char channel) {
     return write_aivdm(encode_type24b(s), 0, channel).front();
 }
 
-}  // namespace wake::bridge_sim
+}  // namespace wake::codec::ais

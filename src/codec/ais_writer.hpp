@@ -1,7 +1,7 @@
 // AIS messages as a shipborne receiver hands them to the bridge: ITU-R M.1371-5 bit layouts,
 // packed into IEC 61162-1 `!AIVDM` sentences with 6-bit armoring, fill bits, fragments and
-// checksums. The other vessels of a scenario reach the daemon this way, as they would from a
-// real AIS receiver. Pure: bits in, strings out.
+// checksums, as ais.hpp's decoder reads them. wake-bridge-sim sends a scenario's other vessels
+// this way, as a real AIS receiver would. Pure: bits in, strings out.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace wake::bridge_sim {
+namespace wake::codec::ais {
 
 /// A message body under construction, most significant bit first (ITU-R M.1371-5 §3.3.7:
 /// fields are sent MSB first, and the armoring takes the bits in that order).
@@ -46,10 +46,6 @@ struct ArmoredPayload {
 /// ±126 (±127 and −128 mean "no turn indicator" and "not available", not a rate).
 [[nodiscard]] int ais_rot(double rate_deg_min) noexcept;
 
-/// A stable MMSI for a vessel the scenario gives none: MID 200 is allocated to no country
-/// (ITU Maritime Identification Digits), so a made-up number cannot alias a real ship.
-[[nodiscard]] std::uint32_t made_up_mmsi(std::string_view vessel_id) noexcept;
-
 /// What a position report carries (messages 1 and 18).
 struct AisPosition {
     std::uint32_t mmsi = 0;
@@ -77,13 +73,12 @@ struct AisStatic {
     int to_starboard_m = 0;
 };
 
-/// AIS ship type for one of the built-in vessel classes (ITU-R M.1371-5 "type of ship"):
-/// ferry 60 passenger, tug 52, anything else 70 cargo.
-[[nodiscard]] int ship_type_of_class(std::string_view vessel_class) noexcept;
-
 [[nodiscard]] AisBits encode_type1(const AisPosition& p);
 [[nodiscard]] AisBits encode_type5(const AisStatic& s);
 [[nodiscard]] AisBits encode_type18(const AisPosition& p);
+/// Message 19, the class B extended report: a position report and the static data together.
+/// The simulator sends 18 and 24 instead; this one is for listeners and tests that want it.
+[[nodiscard]] AisBits encode_type19(const AisPosition& p, const AisStatic& s);
 [[nodiscard]] AisBits encode_type24a(const AisStatic& s);
 [[nodiscard]] AisBits encode_type24b(const AisStatic& s);
 
@@ -92,7 +87,10 @@ struct AisStatic {
 [[nodiscard]] std::vector<std::string> write_ais_type5(const AisStatic& s, int sequence_id,
                                                        char channel);
 [[nodiscard]] std::string write_ais_type18(const AisPosition& p, char channel);
+/// Message 19 is 312 bits: always two sentences.
+[[nodiscard]] std::vector<std::string> write_ais_type19(const AisPosition& p, const AisStatic& s,
+                                                        int sequence_id, char channel);
 [[nodiscard]] std::string write_ais_type24a(const AisStatic& s, char channel);
 [[nodiscard]] std::string write_ais_type24b(const AisStatic& s, char channel);
 
-}  // namespace wake::bridge_sim
+}  // namespace wake::codec::ais
