@@ -150,7 +150,6 @@ public:
     }
 
     [[nodiscard]] bool births() const noexcept { return births_; }
-    [[nodiscard]] bool has_waiting() const noexcept { return waiting_.has_value(); }
     /// After a tick: a deferred births subscription whose time has come takes effect, so that
     /// the next tick's snapshot is filled with its live set.
     void apply_waiting(Clock::time_point now) {
@@ -884,9 +883,6 @@ SnapshotContent StreamServer::publish_fleet(const Snapshot& snap) {
 
 void StreamServer::publish_particles(const Snapshot& snap) {
     for (const auto& s : connections_) s->offer_wakes(snap, encoder_);
-    bool waiting = false;
-    for (const auto& s : connections_) waiting = waiting || s->has_waiting();
-    if (!waiting) return;
     const Clock::time_point now = Clock::now();
     for (const auto& s : connections_) s->apply_waiting(now);
 }

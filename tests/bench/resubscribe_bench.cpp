@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "codec/nmea0183_writer.hpp"
 #include "stream/stream_client.hpp"
 #include "wake/v1/stream.pb.h"
 #include "waked_harness.hpp"
@@ -50,24 +51,13 @@ double cpu_seconds(pid_t pid) {
     return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
-std::string checksummed(const std::string& body) {
-    unsigned sum = 0;
-    for (const char c : body) sum ^= static_cast<unsigned char>(c);
-    char tail[8];
-    std::snprintf(tail, sizeof tail, "*%02X\r\n", sum);
-    return "$" + body + tail;
-}
-
 /// The own ship's RMC and HDT at `t` seconds: 18 kn due east from the origin.
 std::string own_ship(double t) {
     constexpr double kn = 18.0;
     const double east_m = kn * 1852.0 / 3600.0 * t;
     const double lon = 4.05 + east_m / (111'320.0 * std::cos(51.95 * M_PI / 180.0));
-    const double lon_min = (lon - 4.0) * 60.0;
-    char rmc[128];
-    std::snprintf(rmc, sizeof rmc, "GPRMC,120000.00,A,5157.000,N,004%07.4f,E,%.1f,90.0,251226,,",
-                  lon_min, kn);
-    return checksummed(rmc) + checksummed("HEHDT,90.0,T");
+    return wake::codec::nmea::write_rmc(1767225600.0 + t, 51.95, lon, kn, 90.0, "GP") +
+           wake::codec::nmea::write_hdt(90.0, "HE");
 }
 
 struct Mode {

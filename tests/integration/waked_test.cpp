@@ -727,26 +727,39 @@ TEST(Waked, RealDevicesSentencesAreAcceptedAsGpsdAcceptsThem) {
 
 // A survey receiver writes its RMC's magnetic variation as 999.9 ("unknown"): waked keeps the
 // fix, speed and course, as gpsd does, and counts only the variation as dropped.
-TEST(Waked, AnRmcWithVariation999point9KeepsItsFixAndCountsTheField) {
+/// What a waked that was sent `rmc` alone says: its metrics once the field drop `dropped` is
+/// counted, and the own ship once it has a position (none if it never has).
+struct RmcOutcome {
+    std::string body;
+    std::optional<wake::v1::FleetState> fleet;
+};
+RmcOutcome send_rmc(const std::string& rmc, const std::string& dropped) {
     Waked w = start_waked();
-    ASSERT_NE(w.stream_port, 0);
+    EXPECT_NE(w.stream_port, 0);
     Client client{w.stream_port};
-    udp_send(w.source_port,
-             "$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,999.9,E*7A\r\n");
-    const std::string dropped = "field=\"magnetic_variation\",reason=\"sentinel\"";
-    const std::string body = metrics_when(
+    udp_send(w.source_port, rmc);
+    RmcOutcome r;
+    r.body = metrics_when(
         w.metrics_port, [&](const std::string& b) { return metric(b, dropped) >= 1; }, 5s);
-    EXPECT_EQ(metric(body, dropped), 1.0) << body;
-    EXPECT_TRUE(std::isnan(metric(body, "wake_rejects_total"))) << "nothing rejected:\n" << body;
-    EXPECT_EQ(metric(body, "sentence=\"RMC\""), 1.0) << body;
-    const auto f = client.until(
+    r.fleet = client.until(
         [](const auto& fs) {
             const auto* own = find(fs, "own");
             return own != nullptr && own->has_lat_deg();
         },
         5s);
-    ASSERT_TRUE(f.has_value()) << "the receiver's own ship has no position";
-    const auto* own = find(*f, "own");
+    return r;
+}
+
+TEST(Waked, AnRmcWithVariation999point9KeepsItsFixAndCountsTheField) {
+    const std::string dropped = "field=\"magnetic_variation\",reason=\"sentinel\"";
+    const RmcOutcome r = send_rmc(
+        "$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,999.9,E*7A\r\n", dropped);
+    EXPECT_EQ(metric(r.body, dropped), 1.0) << r.body;
+    EXPECT_TRUE(std::isnan(metric(r.body, "wake_rejects_total"))) << "nothing rejected:\n"
+                                                                  << r.body;
+    EXPECT_EQ(metric(r.body, "sentence=\"RMC\""), 1.0) << r.body;
+    ASSERT_TRUE(r.fleet.has_value()) << "the receiver's own ship has no position";
+    const auto* own = find(*r.fleet, "own");
     EXPECT_NEAR(own->lat_deg(), 48.0 + 7.038 / 60.0, 1e-4);
     EXPECT_NEAR(own->speed_kn(), 22.4, 1e-6);
 }
@@ -754,24 +767,14 @@ TEST(Waked, AnRmcWithVariation999point9KeepsItsFixAndCountsTheField) {
 // The same receiver's SOG as 999.9: in range for the decoder, beyond the model's 80 kn. The
 // tracker drops the speed, counted, and keeps the fix and course instead of the whole RMC.
 TEST(Waked, AnRmcWithSpeed999point9KeepsItsFixAndCountsTheSpeed) {
-    Waked w = start_waked();
-    ASSERT_NE(w.stream_port, 0);
-    Client client{w.stream_port};
-    udp_send(w.source_port,
-             "$GPRMC,123519,A,4807.038,N,01131.000,E,999.9,084.4,230394,003.1,W*6E\r\n");
     const std::string dropped = "source=\"tracker\",field=\"sog\",reason=\"out_of_range\"";
-    const std::string body = metrics_when(
-        w.metrics_port, [&](const std::string& b) { return metric(b, dropped) >= 1; }, 5s);
-    EXPECT_EQ(metric(body, dropped), 1.0) << body;
-    EXPECT_TRUE(std::isnan(metric(body, "wake_rejects_total"))) << "nothing rejected:\n" << body;
-    const auto f = client.until(
-        [](const auto& fs) {
-            const auto* own = find(fs, "own");
-            return own != nullptr && own->has_lat_deg();
-        },
-        5s);
-    ASSERT_TRUE(f.has_value()) << "the receiver's own ship has no position";
-    const auto* own = find(*f, "own");
+    const RmcOutcome r = send_rmc(
+        "$GPRMC,123519,A,4807.038,N,01131.000,E,999.9,084.4,230394,003.1,W*6E\r\n", dropped);
+    EXPECT_EQ(metric(r.body, dropped), 1.0) << r.body;
+    EXPECT_TRUE(std::isnan(metric(r.body, "wake_rejects_total"))) << "nothing rejected:\n"
+                                                                  << r.body;
+    ASSERT_TRUE(r.fleet.has_value()) << "the receiver's own ship has no position";
+    const auto* own = find(*r.fleet, "own");
     EXPECT_NEAR(own->lat_deg(), 48.0 + 7.038 / 60.0, 1e-4);
     EXPECT_FALSE(own->has_speed_kn()) << own->speed_kn();
 }
