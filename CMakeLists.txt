@@ -44,6 +44,7 @@ set_target_properties(GeographicLib::GeographicLib PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES ${GEOGRAPHICLIB_INCLUDE_DIR})
 
 add_subdirectory(src/common)
+add_subdirectory(src/metrics)
 add_subdirectory(src/version)
 add_subdirectory(src/uri)
 add_subdirectory(src/model)
@@ -59,7 +60,7 @@ if(WAKE_BUILD_RENDER)
     add_subdirectory(tools/wake-view)
     # waked --view: the same renderer on the daemon's own ticks (the daemon's library itself
     # never includes GL; only its executable links the renderer).
-    target_link_libraries(waked PRIVATE wake::render)
+    target_link_libraries(waked PRIVATE wake::render wake::view_output)
     target_compile_definitions(waked PRIVATE WAKE_HAVE_VIEW=1)
 endif()
 add_subdirectory(tools/wake-snapshot)

@@ -14,9 +14,9 @@ wake_module_include_root(wake_daemon daemon)
 wake_target_defaults(wake_daemon)
 
 add_library(wake_daemon_core daemon.cpp daemon_config.cpp journal_log.cpp metrics_server.cpp
-            protobuf_log.cpp service_notify.cpp worker_pool.cpp)
+            pipeline.cpp protobuf_log.cpp service_notify.cpp worker_pool.cpp)
 target_link_libraries(wake_daemon_core PUBLIC wake::daemon wake::track wake::ingest wake::stream
-                      wake::config spdlog::spdlog Threads::Threads)
+                      wake::config wake::metrics spdlog::spdlog Threads::Threads)
 target_link_libraries(wake_daemon_core PRIVATE PkgConfig::SYSTEMD)
 wake_target_defaults(wake_daemon_core)
 

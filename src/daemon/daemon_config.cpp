@@ -1,6 +1,7 @@
 // waked's configuration; see daemon_config.hpp and config/waked.toml.
 #include "daemon/daemon_config.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include "config/loaders.hpp"
 #include "config/toml_reader.hpp"
 #include "ingest/source_kind.hpp"
+#include "stream/tcp_output.hpp"
 
 namespace wake::daemon {
 
@@ -93,6 +95,8 @@ DaemonConfig load_daemon_config(const std::string& file) {
                })
         .known("sources")
         .known("source")
+        .known("outputs")
+        .known("output")
         .known("vessel")
         .known("class")
         .finish();
@@ -145,6 +149,47 @@ DaemonConfig load_daemon_config(const std::string& file) {
             c.sources.push_back(std::move(s));
         }
     }
+    // outputs = ["URI", …]: outputs after the stream, of stream::output_kinds().
+    if (const toml::node* n = doc.get("outputs")) {
+        const toml::array* a = n->as_array();
+        if (a == nullptr) top.fail("outputs", "expected an array of URIs");
+        for (const toml::node& e : *a) {
+            const auto uri = e.value_exact<std::string>();
+            const auto fail = [&](const std::string& why) {
+                throw config::ConfigError(file, e.source().begin.line, "outputs", why);
+            };
+            if (!uri) fail("expected a string URI");
+            std::string why;
+            OutputConfig o{*uri, stream::find_output_kind(*uri, &why), nullptr};
+            if (o.kind == nullptr) fail("\"" + *uri + "\": " + why);
+            // One stream server: its families and the readiness line's stream= are the one.
+            if (o.kind == &stream::tcp_output_kind()) {
+                fail("\"" + *uri + "\": the stream server is `stream`, not an output");
+            }
+            for (const OutputConfig& known : c.outputs) {
+                if (known.uri == *uri) fail("\"" + *uri + "\": listed twice");
+            }
+            o.options = o.kind->read_options(nullptr);
+            c.outputs.push_back(std::move(o));
+        }
+    }
+    // [output."URI"]: an output's options, its kind's keys.
+    top.table("output", [&](const toml::table& all, const std::string& path) {
+        for (const auto& [uri, node] : all) {
+            const toml::table* t = node.as_table();
+            const std::string p = path + ".\"" + std::string{uri.str()} + "\"";
+            if (t == nullptr)
+                throw config::ConfigError(file, node.source().begin.line, p, "expected a table");
+            const auto o = std::find_if(c.outputs.begin(), c.outputs.end(),
+                                        [&](const OutputConfig& x) { return x.uri == uri.str(); });
+            if (o == c.outputs.end()) {
+                throw config::ConfigError(file, node.source().begin.line, p, "not in outputs");
+            }
+            TableReader r{*t, file, p};
+            o->options = o->kind->read_options(&r);
+            r.finish();
+        }
+    });
     (void)sources_given;
     // [source."URI"]: options per source, the daemon's keys here and the rest its kind's. Class
     // names are checked once the classes are in.

@@ -12,6 +12,7 @@
 #include "ingest/source_kind.hpp"
 #include "model/geo_frame.hpp"
 #include "model/vessel_class.hpp"
+#include "stream/output_kind.hpp"
 #include "stream/stream_server.hpp"
 #include "track/tracker.hpp"
 
@@ -27,6 +28,14 @@ struct SourceConfig {
     /// The kind of `uri`, and its options (its defaults when it has no table).
     const ingest::SourceKind* kind = nullptr;
     std::shared_ptr<const ingest::SourceOptions> options;
+};
+
+/// An output after the stream: a URI of one of stream::output_kinds() and what its kind read of
+/// `[output."URI"]`.
+struct OutputConfig {
+    std::string uri;
+    const stream::OutputKind* kind = nullptr;
+    std::shared_ptr<const stream::OutputOptions> options;
 };
 
 /// `uri` as a source with the daemon's defaults and its kind's (what it refers to looked up in
@@ -52,7 +61,10 @@ struct DaemonConfig {
     /// threads, where the process may (root, CAP_SYS_NICE, or RLIMIT_RTPRIO at least this); 0:
     /// the normal scheduler. The full frames' thread stays below them (nice 10) either way.
     int realtime_priority = 0;
+    /// The stream server, the first output (tcp://HOST:PORT).
     std::string stream = "tcp://127.0.0.1:7878";
+    /// Outputs besides the stream (`outputs = [...]`), in order.
+    std::vector<OutputConfig> outputs;
     std::string metrics = "http://127.0.0.1:9187";  ///< empty: no metrics endpoint
     /// Connection limits of the two servers (stream_* and metrics_* keys).
     stream::StreamServerOptions stream_options{};

@@ -1,6 +1,8 @@
 // Metrics endpoint; see metrics_server.hpp.
 #include "daemon/metrics_server.hpp"
 
+#include "metrics/registry.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -251,6 +253,27 @@ void MetricsServer::accept() {
             exchange->start();
         }
         accept();
+    });
+}
+
+void MetricsServer::add_metrics(metrics::Registry& registry) const {
+    using metrics::Type;
+    registry.family("wake_metrics_scrapes_total", Type::counter, "Requests for /metrics answered");
+    registry.family("wake_metrics_connections", Type::gauge, "Metrics connections open");
+    registry.family("wake_metrics_accept_errors_total", Type::counter,
+                    "Failed accepts on the metrics port (EMFILE: descriptors exhausted)");
+    registry.family("wake_metrics_rejects_total", Type::counter,
+                    "Metrics connections ended without a scrape, per reason");
+    registry.add_collector([this](metrics::Samples& m) {
+        const MetricsServerStats ms = stats();
+        m.add("wake_metrics_scrapes_total", static_cast<double>(ms.scrapes));
+        m.add("wake_metrics_connections", static_cast<double>(ms.connections_open));
+        m.add("wake_metrics_accept_errors_total", static_cast<double>(ms.accept_errors));
+        for (std::size_t r = 0; r < metrics_reject_count; ++r) {
+            m.add("wake_metrics_rejects_total", static_cast<double>(ms.rejects[r]),
+                  std::string{"reason=\""} + metrics_reject_name(static_cast<MetricsReject>(r)) +
+                      "\"");
+        }
     });
 }
 

@@ -26,6 +26,10 @@
 #include "daemon/http_request.hpp"
 #include "stream/stream_server.hpp"
 
+namespace wake::metrics {
+class Registry;
+}  // namespace wake::metrics
+
 namespace wake::daemon {
 
 struct MetricsServerOptions {
@@ -85,6 +89,8 @@ public:
     [[nodiscard]] asio::ip::tcp::endpoint local_endpoint() const;
     [[nodiscard]] std::uint64_t scrapes() const noexcept { return stats_.scrapes; }
     [[nodiscard]] MetricsServerStats stats() const;
+    /// Its own families (scrapes, connections, rejects) and their collector.
+    void add_metrics(metrics::Registry& registry) const;
 
 private:
     class Exchange;

@@ -1,6 +1,8 @@
 // The rate-limited libprotobuf log handler; see protobuf_log.hpp.
 #include "daemon/protobuf_log.hpp"
 
+#include "metrics/registry.hpp"
+
 #include <mutex>
 #include <string>
 
@@ -72,6 +74,19 @@ ProtobufLogStats protobuf_log_stats() noexcept {
     HandlerState& s = state();
     const std::lock_guard lock{s.mutex};
     return s.stats;
+}
+
+void add_protobuf_log_metrics(metrics::Registry& registry) {
+    using metrics::Type;
+    registry.family("wake_protobuf_log_messages_total", Type::counter,
+                    "Lines libprotobuf logged (invalid UTF-8 strings in input), written or not");
+    registry.family("wake_protobuf_log_suppressed_total", Type::counter,
+                    "Lines of libprotobuf left out of the log by the rate limit");
+    registry.add_collector([](metrics::Samples& m) {
+        const ProtobufLogStats pl = protobuf_log_stats();
+        m.add("wake_protobuf_log_messages_total", static_cast<double>(pl.messages));
+        m.add("wake_protobuf_log_suppressed_total", static_cast<double>(pl.suppressed));
+    });
 }
 
 }  // namespace wake::daemon

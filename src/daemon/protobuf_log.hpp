@@ -12,6 +12,10 @@
 #include <cstddef>
 #include <cstdint>
 
+namespace wake::metrics {
+class Registry;
+}  // namespace wake::metrics
+
 namespace wake::daemon {
 
 struct ProtobufLogOptions {
@@ -30,5 +34,8 @@ struct ProtobufLogStats {
 void install_protobuf_log_handler(ProtobufLogOptions options = {});
 
 [[nodiscard]] ProtobufLogStats protobuf_log_stats() noexcept;
+
+/// Its families (lines logged, lines left out) and their collector.
+void add_protobuf_log_metrics(metrics::Registry& registry);
 
 }  // namespace wake::daemon

@@ -25,29 +25,10 @@
 #include <atomic>
 #include <thread>
 
+#include "common/picture_size.hpp"
 #include "render/camera.hpp"
+#include "render/view_output.hpp"
 #include "render/viewer.hpp"
-#include "wake/v1/stream.pb.h"
-#endif
-
-#ifdef WAKE_HAVE_VIEW
-namespace {
-
-/// The daemon's ticks into the view's queue.
-class ViewListener : public wake::daemon::TickListener {
-public:
-    explicit ViewListener(wake::render::MessageQueue& queue) : queue_(queue) {}
-    bool wants_live_set() override { return queue_.take_live_set_request(); }
-    void on_tick(wake::v1::ServerMessage& fleet, wake::v1::ServerMessage& births) override {
-        queue_.push(std::move(fleet));
-        queue_.push(std::move(births));
-    }
-
-private:
-    wake::render::MessageQueue& queue_;
-};
-
-}  // namespace
 #endif
 
 int main(int argc, char** argv) {
@@ -118,15 +99,15 @@ int main(int argc, char** argv) {
                       << view_camera << "'\n";
             return 2;
         }
-        if (std::sscanf(view_size.c_str(), "%dx%d", &view_options.width, &view_options.height) !=
-                2 ||
-            view_options.width < 16 || view_options.height < 16 || view_options.width > 8192 ||
-            view_options.height > 8192) {
+        const auto size = wake::common::parse_picture_size(view_size, 8192);
+        if (!size) {
             std::cerr << error_prefix
                       << "--view-size: expected WxH between 16x16 and 8192x8192, got '" << view_size
                       << "'\n";
             return 2;
         }
+        view_options.width = size->width;
+        view_options.height = size->height;
         view_options.name = "waked view";
         view_options.source_label = "in-process";
         view_options.camera = *camera;
@@ -143,6 +124,14 @@ int main(int argc, char** argv) {
     // Before anything parses: libprotobuf would otherwise write a line per bad string.
     wake::daemon::install_protobuf_log_handler();
 
+#ifdef WAKE_HAVE_VIEW
+    // The view is an output of the daemon's like any other (view:), its kind known to waked
+    // alone: the window lives on this thread, the ticks on the daemon's.
+    wake::render::MessageQueue view_queue;
+    std::atomic<bool> view_closed{false};
+    const wake::render::ViewOutputKind view_kind{view_queue, view_closed};
+    if (view) (void)wake::stream::register_output_kind(&view_kind);
+#endif
     wake::daemon::DaemonConfig config;
     try {
         config = wake::daemon::load_daemon_config(config_file);
@@ -161,13 +150,14 @@ int main(int argc, char** argv) {
     if (app.count("--report-every-ticks") > 0) config.report_every_ticks = report_every_ticks;
     if (app.count("--metrics") > 0) config.metrics = metrics;
 
+#ifdef WAKE_HAVE_VIEW
+    if (view) {
+        config.outputs.push_back({"view:", &view_kind, view_kind.read_options(nullptr)});
+    }
+#endif
+
     asio::io_context io{1};
     wake::daemon::Daemon daemon{io, std::move(config)};
-#ifdef WAKE_HAVE_VIEW
-    wake::render::MessageQueue view_queue;
-    ViewListener listener{view_queue};
-    if (view) daemon.set_tick_listener(&listener);
-#endif
     std::string error;
     // A listener that cannot be had (port in use, address not local) is a start-up error
     // like a configuration error: status 2, naming the URI and why, and nothing left open.
@@ -189,8 +179,8 @@ int main(int argc, char** argv) {
             stopped = true;
         }};
         const int status = wake::render::run_viewer(view_options, view_queue, &stopped);
-        // On the daemon's thread, which reads it every tick: the view is gone.
-        asio::post(io, [&daemon] { daemon.set_tick_listener(nullptr); });
+        // The view is gone: its output takes no more ticks.
+        view_closed = true;
         if (view_options.screenshot.empty() || status != 0) {
             asio::post(io, [&daemon] { daemon.stop(); });
         }

@@ -5,17 +5,20 @@ add_library(wake_ingest
     can_socket.cpp
     can_source.cpp
     log_pacer.cpp
+    log_metrics.cpp
     log_source.cpp
     modbus_client.cpp
+    modbus_metrics.cpp
     modbus_source.cpp
     observation_queue.cpp
     receive_thread.cpp
     source.cpp
     source_kind.cpp
+    source_set.cpp
     udp_source.cpp)
 add_library(wake::ingest ALIAS wake_ingest)
 wake_module_include_root(wake_ingest ingest)
 target_compile_definitions(wake_ingest PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
-target_link_libraries(wake_ingest PUBLIC wake::codec wake::config wake::uri Threads::Threads
-                      PRIVATE wake::common)
+target_link_libraries(wake_ingest PUBLIC wake::codec wake::config wake::uri wake::common
+                      wake::metrics Threads::Threads)
 wake_target_defaults(wake_ingest)

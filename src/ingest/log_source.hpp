@@ -84,6 +84,8 @@ public:
     /// unstamped lines go with the line before; a jump costs no time, see LogTimeline). False
     /// once the log has ended.
     bool advance_to(double log_s) override;
+    /// wake_log_clock_jumps_total (log_metrics.cpp).
+    void add_metrics(metrics::Registry& registry, const std::string& label) const override;
 
 private:
     enum class Read : std::uint8_t { line, too_long, end };

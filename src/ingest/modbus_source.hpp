@@ -113,6 +113,8 @@ public:
     [[nodiscard]] SourceState state() const noexcept override { return state_.state(); }
     [[nodiscard]] std::string state_reason() const override { return state_.reason(); }
     [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
+    /// wake_modbus_*: polls, requests and how each ended (modbus_metrics.cpp).
+    void add_metrics(metrics::Registry& registry, const std::string& label) const override;
 
 private:
     void connect();

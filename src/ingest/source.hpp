@@ -28,6 +28,10 @@
 #include "codec/n2k.hpp"
 #include "codec/observation.hpp"
 
+namespace wake::metrics {
+class Registry;
+}  // namespace wake::metrics
+
 namespace wake::ingest {
 
 /// live: receiving; reconnecting: its device or socket went away and it is trying again (with
@@ -281,6 +285,10 @@ public:
     [[nodiscard]] virtual std::string state_reason() const { return {}; }
     /// Multi-sentence AIS messages it dropped unfinished (none for a feed without AIS).
     [[nodiscard]] virtual codec::ais::AssemblerStats ais_stats() const noexcept { return {}; }
+    /// A kind's own metric families, declared in `registry` with a collector that writes this
+    /// source's samples labelled `label` (`source="…"`); what every source reports is the
+    /// SourceSet's (source_set.hpp).
+    virtual void add_metrics(metrics::Registry& /*registry*/, const std::string& /*label*/) const {}
     /// A copy of the counters, safe from any thread.
     [[nodiscard]] virtual SourceStats stats() const = 0;
     /// Whether it can be stepped by the daemon's log clock (a log: candump:, file:), made with

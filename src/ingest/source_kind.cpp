@@ -3,6 +3,7 @@
 
 #include <array>
 
+#include "common/kind_table.hpp"
 #include "ingest/can_source.hpp"
 #include "ingest/log_source.hpp"
 #include "ingest/modbus_source.hpp"
@@ -11,11 +12,24 @@
 
 namespace wake::ingest {
 
-std::span<const SourceKind* const> source_kinds() {
+namespace {
+
+/// The kinds of this module: one line each.
+std::span<const SourceKind* const> builtin_kinds() {
     static const std::array<const SourceKind*, 6> kinds = {
         &udp_source_kind(),  &can_source_kind(),        &candump_source_kind(),
         &file_source_kind(), &modbus_tcp_source_kind(), &modbus_rtu_source_kind()};
     return kinds;
+}
+
+}  // namespace
+
+std::vector<const SourceKind*> source_kinds() {
+    return common::KindTable<SourceKind>::all(builtin_kinds());
+}
+
+bool register_source_kind(const SourceKind* kind) {
+    return common::KindTable<SourceKind>::add(builtin_kinds(), kind);
 }
 
 const SourceKind* find_source_kind(std::string_view uri, std::string* error) {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <toml++/toml.h>
 #include <asio/any_io_executor.hpp>
@@ -89,8 +90,11 @@ public:
                                                        SourceContext context) const = 0;
 };
 
-/// Every kind there is.
-[[nodiscard]] std::span<const SourceKind* const> source_kinds();
+/// Every kind there is: the module's own (source_kind.cpp), then those registered.
+[[nodiscard]] std::vector<const SourceKind*> source_kinds();
+/// Adds a kind that lives outside this module (a test's), before the configuration is read;
+/// false if its scheme is taken.
+bool register_source_kind(const SourceKind* kind);
 
 /// The kind of `uri`, by its scheme, with the URI checked; null and the problem in `error`
 /// ("unsupported scheme 'tcp' (sources are udp://HOST:PORT, …)" or the kind's own) if none

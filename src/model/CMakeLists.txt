@@ -3,6 +3,7 @@
 add_library(wake_model
     emitters.cpp
     fleet.cpp
+    fleet_metrics.cpp
     particle_store.cpp
     scenario.cpp
     vessel.cpp
@@ -10,5 +11,5 @@ add_library(wake_model
     vessel_class.cpp)
 add_library(wake::model ALIAS wake_model)
 wake_module_include_root(wake_model model)
-target_link_libraries(wake_model PUBLIC GeographicLib::GeographicLib)
+target_link_libraries(wake_model PUBLIC GeographicLib::GeographicLib PRIVATE wake::metrics)
 wake_target_defaults(wake_model)

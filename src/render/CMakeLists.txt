@@ -21,3 +21,10 @@ target_link_libraries(wake_render
     PUBLIC wake::render_feed wake::raster PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI
            glm::glm)
 wake_target_defaults(wake_render)
+
+# The daemon's own view as one of its outputs (view:), linked by waked alone.
+add_library(wake_view_output view_output.cpp)
+add_library(wake::view_output ALIAS wake_view_output)
+wake_module_include_root(wake_view_output render)
+target_link_libraries(wake_view_output PUBLIC wake::render wake::stream)
+wake_target_defaults(wake_view_output)

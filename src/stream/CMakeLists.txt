@@ -60,11 +60,14 @@ add_library(wake_stream
     births_encoder.cpp
     encoder.cpp
     frame_build.cpp
+    output_kind.cpp
     snapshot.cpp
     stream_server.cpp
-    subscription.cpp)
+    subscription.cpp
+    tcp_output.cpp)
 add_library(wake::stream ALIAS wake_stream)
 wake_module_include_root(wake_stream stream)
 target_link_libraries(wake_stream PUBLIC wake::stream_client wake::client wake::proto wake::model
+                      wake::metrics wake::common
                       Threads::Threads)
 wake_target_defaults(wake_stream)
