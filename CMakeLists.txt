@@ -1,7 +1,8 @@
 # wake: the networked ship-wake server.
 # One library target per module under src/, with one-way dependencies:
-#   model (pure) <- codec (pure) <- track (pure), ingest <- daemon -> stream; config (TOML),
-#   raster (CPU pictures) and the tools beside them (../shared/STYLE.md has the table). Each
+#   model (pure) <- codec (pure) <- track (pure), ingest <- daemon -> stream; net (the TCP
+#   listener) <- stream, daemon; config (TOML), raster (CPU pictures) and the tools beside
+#   them (../shared/STYLE.md has the table). Each
 #   target's include root holds its own module alone (cmake/WakeModule.cmake), so a module
 #   includes only the headers of the modules it links.
 cmake_minimum_required(VERSION 3.25)
@@ -51,6 +52,7 @@ add_subdirectory(src/config)
 add_subdirectory(src/raster)
 add_subdirectory(src/codec)
 add_subdirectory(src/track)
+add_subdirectory(src/net)
 add_subdirectory(src/stream)
 add_subdirectory(src/ingest)
 add_subdirectory(src/daemon)

@@ -15,7 +15,7 @@ wake_target_defaults(wake_daemon)
 
 add_library(wake_daemon_core daemon.cpp daemon_config.cpp journal_log.cpp metrics_server.cpp
             protobuf_log.cpp service_notify.cpp worker_pool.cpp)
-target_link_libraries(wake_daemon_core PUBLIC wake::daemon wake::track wake::ingest wake::stream
+target_link_libraries(wake_daemon_core PUBLIC wake::daemon wake::track wake::ingest wake::stream wake::net
                       wake::config spdlog::spdlog Threads::Threads)
 target_link_libraries(wake_daemon_core PRIVATE PkgConfig::SYSTEMD)
 wake_target_defaults(wake_daemon_core)

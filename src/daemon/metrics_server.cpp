@@ -149,54 +149,38 @@ private:
 MetricsServer::MetricsServer(asio::any_io_executor executor, asio::ip::tcp::endpoint listen,
                              std::function<std::string()> render, MetricsServerOptions options,
                              stream::LogSink log)
-    : executor_(std::move(executor)),
-      listen_(std::move(listen)),
-      render_(std::move(render)),
+    : render_(std::move(render)),
       options_(options),
-      log_(std::move(log)),
-      acceptor_(executor_),
-      accept_retry_(executor_) {}
+      listener_(std::move(executor), std::move(listen),
+                {.name = "metrics",
+                 .accept_retry_delay = options_.accept_retry_delay,
+                 .max_connections = options_.max_connections},
+                {.on_accept = [this](asio::ip::tcp::socket socket) { admit(std::move(socket)); },
+                 .open_connections = [this] { return exchanges_.size(); },
+                 .on_refused = [this] { count(MetricsReject::too_many); }},
+                std::move(log)) {}
 
 MetricsServer::~MetricsServer() {
     stop();
 }
 
 std::error_code MetricsServer::start() {
-    // Everything happens here, so that a failure can only be reported, never half-done: a
-    // socket that failed to bind must not reach listen(), which would bind it to the wildcard
-    // address on a port of the kernel's choosing.
-    std::error_code ec;
-    acceptor_.open(listen_.protocol(), ec);
-    if (ec) return ec;
-    // A restarted daemon must not wait out TIME_WAIT of its previous run's scrapes. On Linux
-    // this never lets two listeners share a port.
-    acceptor_.set_option(asio::ip::tcp::acceptor::reuse_address(true), ec);
-    if (!ec) acceptor_.bind(listen_, ec);
-    if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
-    if (ec) {
-        std::error_code ignored;
-        acceptor_.close(ignored);
-        return ec;
-    }
-    accept();
-    return {};
+    return listener_.start();
 }
 
 void MetricsServer::stop() noexcept {
-    std::error_code ignored;
-    acceptor_.close(ignored);
-    accept_retry_.cancel();
+    listener_.stop();
     for (const auto& e : exchanges_) e->detach();
     exchanges_.clear();
 }
 
 asio::ip::tcp::endpoint MetricsServer::local_endpoint() const {
-    std::error_code ec;
-    return acceptor_.local_endpoint(ec);
+    return listener_.local_endpoint();
 }
 
 MetricsServerStats MetricsServer::stats() const {
     MetricsServerStats s = stats_;
+    s.accept_errors = listener_.accept_errors();
     s.connections_open = exchanges_.size();
     return s;
 }
@@ -206,52 +190,10 @@ void MetricsServer::finish(Exchange& exchange) {
                   [&](const std::shared_ptr<Exchange>& p) { return p.get() == &exchange; });
 }
 
-void MetricsServer::accept() {
-    acceptor_.async_accept([this, alive = std::weak_ptr<char>(alive_)](
-                               const std::error_code& ec, asio::ip::tcp::socket socket) {
-        if (alive.expired() || ec == asio::error::operation_aborted || !acceptor_.is_open()) {
-            return;
-        }
-        if (ec) {
-            // EMFILE leaves the pending connection in the backlog, so the next accept fails
-            // at once: without the pause this loop took a whole core. One line when accepts
-            // start failing, one when they recover.
-            ++stats_.accept_errors;
-            if (!accept_failing_) {
-                accept_failing_ = true;
-                failing_since_ = stats_.accept_errors - 1;
-                if (log_) {
-                    log_(stream::LogLevel::warn,
-                         "metrics accept failed: " + ec.message() + "; retrying every " +
-                             std::to_string(options_.accept_retry_delay.count()) + " ms");
-                }
-            }
-            accept_retry_.expires_after(options_.accept_retry_delay);
-            accept_retry_.async_wait([this, alive](const std::error_code& wait_ec) {
-                if (!alive.expired() && !wait_ec && acceptor_.is_open()) accept();
-            });
-            return;
-        }
-        if (accept_failing_) {
-            accept_failing_ = false;
-            if (log_) {
-                log_(stream::LogLevel::info,
-                     "metrics accepting again after " +
-                         std::to_string(stats_.accept_errors - failing_since_) +
-                         " failed accept(s)");
-            }
-        }
-        if (exchanges_.size() >= options_.max_connections) {
-            count(MetricsReject::too_many);
-            std::error_code ignored;
-            socket.close(ignored);
-        } else {
-            auto exchange = std::make_shared<Exchange>(*this, std::move(socket));
-            exchanges_.push_back(exchange);
-            exchange->start();
-        }
-        accept();
-    });
+void MetricsServer::admit(asio::ip::tcp::socket socket) {
+    auto exchange = std::make_shared<Exchange>(*this, std::move(socket));
+    exchanges_.push_back(exchange);
+    exchange->start();
 }
 
 MetricsText& MetricsText::family(const std::string& name, const char* type,

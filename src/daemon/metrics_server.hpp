@@ -21,9 +21,9 @@
 
 #include <asio/any_io_executor.hpp>
 #include <asio/ip/tcp.hpp>
-#include <asio/steady_timer.hpp>
 
 #include "daemon/http_request.hpp"
+#include "net/tcp_listener.hpp"
 #include "stream/stream_server.hpp"
 
 namespace wake::daemon {
@@ -90,23 +90,17 @@ private:
     class Exchange;
     friend class Exchange;
 
-    void accept();
+    /// The listener's on_accept, within max_connections.
+    void admit(asio::ip::tcp::socket socket);
     void finish(Exchange& exchange);
     void count(MetricsReject r) noexcept { ++stats_.rejects[static_cast<std::size_t>(r)]; }
 
-    asio::any_io_executor executor_;
-    asio::ip::tcp::endpoint listen_;
     std::function<std::string()> render_;
     MetricsServerOptions options_;
-    stream::LogSink log_;  // the daemon's logger; may be empty
-    asio::ip::tcp::acceptor acceptor_;
-    asio::steady_timer accept_retry_;
     std::vector<std::shared_ptr<Exchange>> exchanges_;
     MetricsServerStats stats_;
-    bool accept_failing_ = false;      // logged once when accepts start failing
-    std::uint64_t failing_since_ = 0;  // accept_errors when they did
-    // Handlers still queued after the server is gone see this expired and return.
-    std::shared_ptr<char> alive_ = std::make_shared<char>();
+    // Binding, the accept back-off and max_connections; logs to the daemon's logger.
+    net::TcpListener listener_;
 };
 
 /// Prometheus' text format, one family at a time (https://prometheus.io/docs/instrumenting/

@@ -55,7 +55,7 @@ target_link_libraries(wake_stream_client PUBLIC wake::client wake::uri Threads::
 wake_target_defaults(wake_stream_client)
 
 # wake::stream: snapshots from the model, the frame and births encoders, subscriptions and the
-# TCP fan-out server.
+# TCP fan-out server (accepting through wake::net's listener).
 add_library(wake_stream
     births_encoder.cpp
     encoder.cpp
@@ -66,5 +66,5 @@ add_library(wake_stream
 add_library(wake::stream ALIAS wake_stream)
 wake_module_include_root(wake_stream stream)
 target_link_libraries(wake_stream PUBLIC wake::stream_client wake::client wake::proto wake::model
-                      Threads::Threads)
+                      wake::net Threads::Threads)
 wake_target_defaults(wake_stream)

@@ -22,6 +22,7 @@ namespace {
 constexpr double rate_slack_s = 1e-6;
 // A slow client's drops are logged at most once per this much simulation time.
 constexpr double drop_log_interval_s = 10.0;
+// After an accept error (EMFILE: descriptors exhausted), accepting pauses this long.
 constexpr auto accept_retry_delay = std::chrono::milliseconds{200};
 // Peer-caused log lines (connects, disconnects, refusals): a real fleet of render clients
 // writes far fewer; a flood of connections writes this many and a count.
@@ -662,11 +663,14 @@ private:
 StreamServer::StreamServer(asio::any_io_executor executor, asio::ip::tcp::endpoint listen,
                            StreamServerOptions options, LogSink log)
     : executor_(std::move(executor)),
-      listen_(std::move(listen)),
       options_(options),
       log_(std::move(log)),
-      acceptor_(executor_),
-      accept_retry_(executor_),
+      // Every cap of the stream port evicts or refuses by its own rules (make_room), so the
+      // listener's plain cap is left off.
+      listener_(executor_, std::move(listen),
+                {.name = "stream", .accept_retry_delay = accept_retry_delay},
+                {.on_accept = [this](asio::ip::tcp::socket socket) { admit(std::move(socket)); }},
+                log_),
       sweep_timer_(executor_),
       peer_log_(peer_log_lines, peer_log_interval) {}
 
@@ -675,28 +679,14 @@ StreamServer::~StreamServer() {
 }
 
 std::error_code StreamServer::start() {
-    std::error_code ec;
-    acceptor_.open(listen_.protocol(), ec);
-    if (ec) return ec;
-    // A restarted daemon must not wait out TIME_WAIT of its previous run's connections.
-    acceptor_.set_option(asio::socket_base::reuse_address(true), ec);
-    if (!ec) acceptor_.bind(listen_, ec);
-    if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
-    if (ec) {
-        std::error_code ignored;
-        acceptor_.close(ignored);
-        return ec;
-    }
+    if (const std::error_code ec = listener_.start()) return ec;
     log(LogLevel::info, "stream listening on tcp://" + endpoint_text(local_endpoint()));
-    accept_next();
     schedule_sweep();
     return {};
 }
 
 void StreamServer::stop() noexcept {
-    std::error_code ignored;
-    acceptor_.close(ignored);
-    accept_retry_.cancel();
+    listener_.stop();
     sweep_timer_.cancel();
     for (const auto& s : connections_) {
         s->detach();
@@ -706,69 +696,34 @@ void StreamServer::stop() noexcept {
 }
 
 asio::ip::tcp::endpoint StreamServer::local_endpoint() const {
-    std::error_code ec;
-    asio::ip::tcp::endpoint ep = acceptor_.local_endpoint(ec);
-    return ec ? asio::ip::tcp::endpoint{} : ep;
+    return listener_.local_endpoint();
 }
 
-void StreamServer::accept_next() {
-    acceptor_.async_accept([this, alive = std::weak_ptr<char>(alive_)](
-                               std::error_code ec, asio::ip::tcp::socket socket) {
-        if (alive.expired() || ec == asio::error::operation_aborted || !acceptor_.is_open()) {
-            return;
-        }
-        if (ec) {
-            // EMFILE leaves the connection in the backlog, so an immediate retry fails again:
-            // pause instead of spinning. One line when accepts start failing, one when they
-            // recover.
-            ++stats_.accept_errors;
-            if (!accept_failing_) {
-                accept_failing_ = true;
-                failing_since_ = stats_.accept_errors - 1;
-                log(LogLevel::warn, "stream accept failed: " + ec.message() + "; retrying every " +
-                                        std::to_string(accept_retry_delay.count()) + " ms");
-            }
-            accept_retry_.expires_after(accept_retry_delay);
-            accept_retry_.async_wait([this, alive](std::error_code wait_ec) {
-                if (!alive.expired() && !wait_ec && acceptor_.is_open()) accept_next();
-            });
-            return;
-        }
-        if (accept_failing_) {
-            accept_failing_ = false;
-            log(LogLevel::info, "stream accepting again after " +
-                                    std::to_string(stats_.accept_errors - failing_since_) +
-                                    " failed accept(s)");
-        }
-        std::error_code peer_ec;
-        const asio::ip::tcp::endpoint peer_ep = socket.remote_endpoint(peer_ec);
-        const std::string peer = peer_ec ? std::string{"?"} : endpoint_text(peer_ep);
-        if (const std::optional<DisconnectReason> refused = make_room(peer_ep.address())) {
-            ++stats_.disconnects[static_cast<std::size_t>(*refused)];
-            log_peer(LogLevel::warn, "stream refused " + peer + ": " +
-                                         disconnect_reason_name(*refused) + ", " +
-                                         std::to_string(connections_.size()) + " clients");
-            std::error_code ignored;
-            socket.close(ignored);
-            accept_next();
-            return;
-        }
+void StreamServer::admit(asio::ip::tcp::socket socket) {
+    std::error_code peer_ec;
+    const asio::ip::tcp::endpoint peer_ep = socket.remote_endpoint(peer_ec);
+    const std::string peer = peer_ec ? std::string{"?"} : endpoint_text(peer_ep);
+    if (const std::optional<DisconnectReason> refused = make_room(peer_ep.address())) {
+        ++stats_.disconnects[static_cast<std::size_t>(*refused)];
+        log_peer(LogLevel::warn, "stream refused " + peer + ": " +
+                                     disconnect_reason_name(*refused) + ", " +
+                                     std::to_string(connections_.size()) + " clients");
         std::error_code ignored;
-        // Frames are whole messages written at once; Nagle would only hold the tail back.
-        socket.set_option(asio::ip::tcp::no_delay(true), ignored);
-        if (options_.send_buffer_bytes > 0) {
-            socket.set_option(asio::socket_base::send_buffer_size(options_.send_buffer_bytes),
-                              ignored);
-        }
-        auto connection = std::make_shared<Connection>(*this, std::move(socket), next_id_++, peer,
-                                                       peer_ep.address());
-        ++stats_.clients_accepted;
-        connections_.push_back(connection);
-        log_peer(LogLevel::info,
-                 "client " + std::to_string(next_id_ - 1) + " connected from " + peer);
-        connection->start();
-        accept_next();
-    });
+        socket.close(ignored);
+        return;
+    }
+    std::error_code ignored;
+    // Frames are whole messages written at once; Nagle would only hold the tail back.
+    socket.set_option(asio::ip::tcp::no_delay(true), ignored);
+    if (options_.send_buffer_bytes > 0) {
+        socket.set_option(asio::socket_base::send_buffer_size(options_.send_buffer_bytes), ignored);
+    }
+    auto connection =
+        std::make_shared<Connection>(*this, std::move(socket), next_id_++, peer, peer_ep.address());
+    ++stats_.clients_accepted;
+    connections_.push_back(connection);
+    log_peer(LogLevel::info, "client " + std::to_string(next_id_ - 1) + " connected from " + peer);
+    connection->start();
 }
 
 std::optional<DisconnectReason> StreamServer::make_room(const asio::ip::address& address) {
@@ -815,7 +770,7 @@ void StreamServer::schedule_sweep() {
         std::clamp<std::chrono::milliseconds>(shortest / 4, min_sweep_interval, max_sweep_interval);
     sweep_timer_.expires_after(interval);
     sweep_timer_.async_wait([this, alive = std::weak_ptr<char>(alive_)](std::error_code ec) {
-        if (alive.expired() || ec || !acceptor_.is_open()) return;
+        if (alive.expired() || ec || !listener_.is_open()) return;
         sweep();
         schedule_sweep();
     });
@@ -910,6 +865,7 @@ void StreamServer::deliver_frames(const std::vector<FrameRequest>& requests,
 StreamServerStats StreamServer::stats() const {
     StreamServerStats s = stats_;
     s.clients_connected = connections_.size();
+    s.accept_errors = listener_.accept_errors();
     s.messages_encoded = encoder_.messages_encoded();
     return s;
 }

@@ -43,6 +43,7 @@
 #include <asio/ip/tcp.hpp>
 #include <asio/steady_timer.hpp>
 
+#include "net/tcp_listener.hpp"
 #include "stream/encoder.hpp"
 #include "stream/frame_build.hpp"
 #include "stream/log_limiter.hpp"
@@ -50,9 +51,10 @@
 
 namespace wake::stream {
 
-enum class LogLevel : std::uint8_t { debug, info, warn };
-/// Where the server's log lines go; the daemon plugs its logger in. May be empty.
-using LogSink = std::function<void(LogLevel, std::string_view)>;
+/// Where the server's log lines go; the daemon plugs its logger in. May be empty. The same
+/// sink as the listener's, so that one logger serves every server.
+using LogLevel = net::LogLevel;
+using LogSink = net::LogSink;
 
 /// Why a client connection ended.
 enum class DisconnectReason : std::uint8_t {
@@ -229,7 +231,8 @@ private:
     class Connection;
     friend class Connection;
 
-    void accept_next();
+    /// The listener's on_accept: admits a connection, making room, or refuses it.
+    void admit(asio::ip::tcp::socket socket);
     /// Makes room for a connection from `address`, evicting unsubscribed connections where a
     /// limit is reached; the reason to refuse it when no eviction can.
     [[nodiscard]] std::optional<DisconnectReason> make_room(const asio::ip::address& address);
@@ -242,14 +245,10 @@ private:
     void request_frame(FrameRequest request);
 
     asio::any_io_executor executor_;
-    asio::ip::tcp::endpoint listen_;
     StreamServerOptions options_;
     LogSink log_;
-    asio::ip::tcp::acceptor acceptor_;
-    asio::steady_timer accept_retry_;  // after an accept error (EMFILE): retry, don't spin
-    asio::steady_timer sweep_timer_;   // subscribe and write deadlines
-    bool accept_failing_ = false;      // logged once when accepts start failing
-    std::uint64_t failing_since_ = 0;  // accept_errors then
+    net::TcpListener listener_;       // binding, the accept back-off, accept errors
+    asio::steady_timer sweep_timer_;  // subscribe and write deadlines
     LogLimiter peer_log_;
     std::vector<std::shared_ptr<Connection>> connections_;
     FrameEncoder encoder_;

@@ -17,22 +17,14 @@
 #include <asio/write.hpp>
 
 #include "daemon/metrics_server.hpp"
+#include "run_until.hpp"
 
 namespace wake::daemon {
 namespace {
 
 using namespace std::chrono_literals;
 
-template <class Done>
-bool run_until(asio::io_context& io, Done&& done,
-               std::chrono::steady_clock::duration timeout = 5s) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (!done() && std::chrono::steady_clock::now() < deadline) {
-        if (io.stopped()) io.restart();
-        io.run_one_for(10ms);
-    }
-    return done();
-}
+using wake::testing::run_until;
 
 struct Fixture {
     explicit Fixture(MetricsServerOptions options = {})

@@ -9,6 +9,7 @@
 #include <asio/io_context.hpp>
 
 #include "model/vessel.hpp"
+#include "run_until.hpp"
 #include "stream/snapshot.hpp"
 
 namespace wake::stream::testing {
@@ -79,17 +80,7 @@ inline SnapshotVessel& add_vessel(Snapshot& snap, const std::string& key, const 
     return v;
 }
 
-/// Runs `io` until `done()` or `timeout`; returns done().
-template <class Done>
-bool run_until(asio::io_context& io, Done&& done,
-               std::chrono::steady_clock::duration timeout = std::chrono::seconds{5}) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (!done() && std::chrono::steady_clock::now() < deadline) {
-        if (io.stopped()) io.restart();
-        io.run_one_for(std::chrono::milliseconds{10});
-    }
-    return done();
-}
+using wake::testing::run_until;
 
 /// A fix for model::Vessel::observe: position, heading, speed and rate of turn at `t`.
 inline model::VesselObservation pose(double t, double e, double n, double heading_deg, double kn,
