@@ -19,6 +19,7 @@
 
 #include <asio/io_context.hpp>
 #include <asio/ip/tcp.hpp>
+#include <asio/post.hpp>
 
 #include "net/tcp_listener.hpp"
 #include "run_until.hpp"
@@ -175,17 +176,30 @@ TEST(TcpListener, StopClosesTheAcceptorAndAConnectionWaitingIsNeverHandedOver) {
     EXPECT_EQ(ec, asio::error::connection_refused) << ec.message();
 }
 
-// The accept (and retry) handlers capture the listener; queued when it is destroyed, they must
-// see it gone and return (the dev preset's ASan fails this test on a use after free).
-TEST(TcpListener, HandlersQueuedWhenItIsDestroyedFindNothingToDo) {
-    Owner o;
-    ASSERT_FALSE(o.listener->start());
-    asio::ip::tcp::socket waiting{o.io};
-    waiting.connect(o.endpoint());
-    o.listener.reset();
-    o.io.run_for(50ms);
-    EXPECT_TRUE(o.held.empty());
-    EXPECT_EQ(o.refused, 0U);
+// The accept handlers capture the listener. One whose accept had already succeeded when the
+// listener was destroyed is queued with a connection that nothing can cancel any more: it must
+// see the listener gone and return (the dev preset's ASan fails this on a use after free).
+TEST(TcpListener, AHandlerQueuedWhenItIsDestroyedFindsNothingToDo) {
+    asio::io_context io;
+    std::size_t handed = 0;
+    std::unique_ptr<TcpListener> l;
+    l = std::make_unique<TcpListener>(io.get_executor(), loopback_any_port,
+                                      TcpListenerOptions{.name = "test"},
+                                      TcpListenerHandlers{.on_accept = [&](asio::ip::tcp::socket) {
+                                          ++handed;
+                                          // Runs before the second connection's handler, which the
+                                          // next accept, started once this returns, queues at once:
+                                          // that connection is already in the backlog.
+                                          asio::post(io, [&] { l.reset(); });
+                                      }});
+    ASSERT_FALSE(l->start());
+    asio::ip::tcp::socket one{io}, two{io};
+    one.connect(l->local_endpoint());
+    two.connect(l->local_endpoint());
+    ASSERT_TRUE(run_until(io, [&] { return l == nullptr; }));
+    io.run_for(50ms);
+    EXPECT_EQ(handed, 1U);
+    EXPECT_TRUE(closed_by_server(io, two)) << "its socket closed with the handler";
 }
 
 // Lowers RLIMIT_NOFILE so that the next descriptor, the one an accept would get, is over it;
