@@ -27,8 +27,8 @@ struct TcpListenerOptions {
     /// immediate retry, which would only spin.
     std::chrono::milliseconds accept_retry_delay{200};
     /// Connections the owner holds open at once, as `open_connections` counts them; one
-    /// accepted with that many open is closed at once and reported to `on_refused`. The
-    /// largest value is no cap: the owner decides in `on_accept`.
+    /// accepted with that many open is closed at once and reported to `on_refused`. Without
+    /// `open_connections` there is no cap, and the owner decides in `on_accept`.
     std::size_t max_connections = std::numeric_limits<std::size_t>::max();
 };
 
