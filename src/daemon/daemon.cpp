@@ -7,6 +7,7 @@
 
 #include "common/host_port.hpp"
 #include "config/config_error.hpp"
+#include "daemon/journal_log.hpp"
 #include "daemon/protobuf_log.hpp"
 #include "daemon/service_notify.hpp"
 #include "stream/stream_uri.hpp"
@@ -46,14 +47,7 @@ bool Daemon::start(std::string& error) {
         if (!metrics_ep) return false;
         metrics_ = std::make_unique<MetricsServer>(
             io_.get_executor(), *metrics_ep, [this] { return registry_.text(); },
-            config_.metrics_options,
-            [](stream::LogLevel level, std::string_view line) {
-                if (level == stream::LogLevel::warn) {
-                    spdlog::warn("{}", line);
-                } else {
-                    spdlog::info("{}", line);
-                }
-            });
+            config_.metrics_options, log_to_spdlog);
         if (const std::error_code ec = metrics_->start()) {
             error = "metrics " + config_.metrics + ": cannot listen: " + ec.message();
             return false;

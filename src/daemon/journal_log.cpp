@@ -87,4 +87,21 @@ std::shared_ptr<spdlog::logger> make_stderr_logger(const std::string& name, bool
     return logger;
 }
 
+void log_to_spdlog(net::LogLevel level, std::string_view line) {
+    switch (level) {
+        case net::LogLevel::debug:
+            spdlog::debug("{}", line);
+            break;
+        case net::LogLevel::info:
+            spdlog::info("{}", line);
+            break;
+        case net::LogLevel::warn:
+            spdlog::warn("{}", line);
+            break;
+        case net::LogLevel::error:
+            spdlog::error("{}", line);
+            break;
+    }
+}
+
 }  // namespace wake::daemon

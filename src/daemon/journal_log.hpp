@@ -16,6 +16,8 @@
 // stream with prefixes keeps a single ordered stream and works wherever stderr goes.
 #pragma once
 
+#include "net/log_sink.hpp"
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -42,5 +44,8 @@ namespace wake::daemon {
 /// colour on a terminal) otherwise.
 [[nodiscard]] std::shared_ptr<spdlog::logger> make_stderr_logger(const std::string& name,
                                                                  bool journal);
+
+/// A module's log sink (net/log_sink.hpp) into the default logger, at the line's level.
+void log_to_spdlog(net::LogLevel level, std::string_view line);
 
 }  // namespace wake::daemon

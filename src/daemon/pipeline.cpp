@@ -11,6 +11,7 @@
 #include <asio/post.hpp>
 
 #include "common/json_string.hpp"
+#include "daemon/journal_log.hpp"
 #include "model/fleet_metrics.hpp"
 #include "stream/tcp_output.hpp"
 #include "track/tracker_metrics.hpp"
@@ -23,23 +24,6 @@ std::vector<ingest::SourceSpec> specs_of(const std::vector<SourceConfig>& source
     std::vector<ingest::SourceSpec> specs;
     for (const SourceConfig& s : sources) specs.push_back({s.uri, s.kind, s.options});
     return specs;
-}
-
-void log_to_spdlog(common::LogLevel level, std::string_view line) {
-    switch (level) {
-        case common::LogLevel::debug:
-            spdlog::debug("{}", line);
-            break;
-        case common::LogLevel::info:
-            spdlog::info("{}", line);
-            break;
-        case common::LogLevel::warn:
-            spdlog::warn("{}", line);
-            break;
-        case common::LogLevel::error:
-            spdlog::error("{}", line);
-            break;
-    }
 }
 
 }  // namespace

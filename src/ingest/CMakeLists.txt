@@ -19,6 +19,6 @@ add_library(wake_ingest
 add_library(wake::ingest ALIAS wake_ingest)
 wake_module_include_root(wake_ingest ingest)
 target_compile_definitions(wake_ingest PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
-target_link_libraries(wake_ingest PUBLIC wake::codec wake::config wake::uri wake::common
+target_link_libraries(wake_ingest PUBLIC wake::codec wake::config wake::uri wake::common wake::net
                       wake::metrics Threads::Threads)
 wake_target_defaults(wake_ingest)

@@ -34,7 +34,7 @@ std::uint64_t not_decoded(const SourceStats& s) {
 }  // namespace
 
 SourceSet::SourceSet(std::span<const SourceSpec> specs, std::size_t queue_limit,
-                     const std::atomic<double>& sim_time_s, bool stepped, common::LogSink log)
+                     const std::atomic<double>& sim_time_s, bool stepped, net::LogSink log)
     : log_(std::move(log)) {
     for (const SourceSpec& s : specs) {
         const std::size_t index = sources_.size();
@@ -239,7 +239,7 @@ void SourceSet::add_metrics(metrics::Registry& registry) const {
 }
 
 void SourceSet::log_summary() {
-    const auto log = [this](common::LogLevel level, const std::string& line) {
+    const auto log = [this](net::LogLevel level, const std::string& line) {
         if (log_) log_(level, line);
     };
     for (std::size_t i = 0; i < sources_.size(); ++i) {
@@ -248,7 +248,7 @@ void SourceSet::log_summary() {
         std::pair<SourceState, std::string> now{sources_[i]->state(), sources_[i]->state_reason()};
         if (now != logged.state) {
             const std::string why = now.second.empty() ? "" : ": " + now.second;
-            log(now.first == SourceState::failed ? common::LogLevel::error : common::LogLevel::info,
+            log(now.first == SourceState::failed ? net::LogLevel::error : net::LogLevel::info,
                 names_[i] + ": " + source_state_name(now.first) + why);
             logged.state = std::move(now);
         }
@@ -266,7 +266,7 @@ void SourceSet::log_summary() {
             }
             const bool only_traffic =
                 rejected - logged.rejects == not_decoded(s) - logged.not_decoded;
-            log(only_traffic ? common::LogLevel::info : common::LogLevel::warn,
+            log(only_traffic ? net::LogLevel::info : net::LogLevel::warn,
                 names_[i] + ": " + std::to_string(rejected) + " rejected since start (" +
                     std::to_string(rejected - logged.rejects) + " new): " + reasons);
             logged.rejects = rejected;
@@ -277,7 +277,7 @@ void SourceSet::log_summary() {
         if (const auto& c = s.log_clock;
             c && c->jumps_forward + c->jumps_backward != logged.clock_jumps) {
             const std::uint64_t jumps = c->jumps_forward + c->jumps_backward;
-            log(common::LogLevel::warn,
+            log(net::LogLevel::warn,
                 names_[i] + ": " + std::to_string(jumps) + " log clock jump" +
                     (jumps == 1 ? "" : "s") + " since start (" +
                     std::to_string(jumps - logged.clock_jumps) +
@@ -298,7 +298,7 @@ void SourceSet::log_summary() {
                                           std::string{reason} + "=" + std::to_string(n);
                             });
         if (dropped != logged.fields_dropped) {
-            log(common::LogLevel::info, names_[i] + ": " + std::to_string(dropped) +
+            log(net::LogLevel::info, names_[i] + ": " + std::to_string(dropped) +
                                             " fields dropped since start (" +
                                             std::to_string(dropped - logged.fields_dropped) +
                                             " new), their sentences kept: " + fields);
@@ -306,7 +306,7 @@ void SourceSet::log_summary() {
         }
         // Likewise for observations the tick could not take in time.
         if (const std::uint64_t q = queues_[i]->drops(); q != logged.queue_drops) {
-            log(common::LogLevel::warn, names_[i] + ": " + std::to_string(q) +
+            log(net::LogLevel::warn, names_[i] + ": " + std::to_string(q) +
                                             " observations dropped since start (" +
                                             std::to_string(q - logged.queue_drops) +
                                             " new): " + std::to_string(queues_[i]->limit()) +

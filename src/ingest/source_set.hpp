@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/log_sink.hpp"
+#include "net/log_sink.hpp"
 #include "ingest/observation_queue.hpp"
 #include "ingest/receive_thread.hpp"
 #include "ingest/source.hpp"
@@ -42,7 +42,7 @@ public:
     /// stored by the tick; it outlives the set. `stepped`: every source is played by the log
     /// clock (advance_to).
     SourceSet(std::span<const SourceSpec> specs, std::size_t queue_limit,
-              const std::atomic<double>& sim_time_s, bool stepped, common::LogSink log);
+              const std::atomic<double>& sim_time_s, bool stepped, net::LogSink log);
     ~SourceSet();
     SourceSet(const SourceSet&) = delete;
     SourceSet& operator=(const SourceSet&) = delete;
@@ -83,7 +83,7 @@ public:
     void log_summary();
 
 private:
-    common::LogSink log_;
+    net::LogSink log_;
     // Declared in this order so that a source's socket goes before its io_context and its
     // queue; the threads are joined (stop()) before any of it goes.
     std::atomic<std::uint64_t> arrivals_{0};  // numbers observations across the queues

@@ -17,7 +17,7 @@
 
 #include <asio/any_io_executor.hpp>
 
-#include "common/log_sink.hpp"
+#include "net/log_sink.hpp"
 #include "stream/output.hpp"
 
 namespace wake::config {
@@ -35,7 +35,7 @@ struct OutputOptions {
 /// and its handlers must run there too) and the daemon's logger.
 struct OutputContext {
     asio::any_io_executor executor;
-    common::LogSink log;
+    net::LogSink log;
 };
 
 class OutputKind {

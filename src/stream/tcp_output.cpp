@@ -49,12 +49,7 @@ TcpOutput::TcpOutput(std::string uri, const TcpOutputOptions& options, OutputCon
         // The limits' defaults are documented in stream_server.hpp and docs/daemon.md.
         context.executor, endpoint_of(uri_), options.server,
         [log = std::move(context.log)](LogLevel level, std::string_view line) {
-            if (!log) return;
-            const std::string text = "stream: " + std::string{line};
-            log(level == LogLevel::warn   ? common::LogLevel::warn
-                : level == LogLevel::info ? common::LogLevel::info
-                                          : common::LogLevel::debug,
-                text);
+            if (log) log(level, "stream: " + std::string{line});
         });
     // Full frames are built by the tick, over as many ticks as they take (frame_build.hpp).
     server_->set_deferred_frames(true);
