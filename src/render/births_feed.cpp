@@ -29,7 +29,7 @@ void BirthsFeed::reset() {
     pending_.clear();
     forget_live();
     have_tick_ = false;
-    in_step_ = false;
+    sync_.restart();
 }
 
 std::uint32_t BirthsFeed::slot_for(const std::string& key) {
@@ -121,7 +121,6 @@ void BirthsFeed::advance_to(std::uint64_t tick) {
 
 void BirthsFeed::append(std::uint32_t slot, const client::Particle& p, client::Emitter e) {
     const auto k = static_cast<std::size_t>(e);
-    ++stats_.births;
     ++stats_.births_by_emitter[k];
     if (p.death_tick <= tick_) return;  // dead already: nothing to draw
     const std::uint64_t left = std::min<std::uint64_t>(p.death_tick - tick_, wheel_ticks - 1);
@@ -134,51 +133,37 @@ void BirthsFeed::append(std::uint32_t slot, const client::Particle& p, client::E
                         vessel_tag(slot, generations_[slot]), static_cast<std::uint32_t>(e)});
 }
 
+void BirthsFeed::forget_all() {
+    for (const auto& [key, slot] : slots_) invalidate(slot);
+    forget_live();
+    pending_.clear();
+}
+
+void BirthsFeed::take_vessel(const VesselBirths& births) {
+    const std::uint32_t slot = slot_for(births.key);
+    // A snapshot's vessels were all invalidated by forget_all(); once is enough.
+    if (births.live_set && !births.in_snapshot) invalidate(slot);
+    std::size_t at = 0;
+    for (const client::BirthRun& r : births.runs) {
+        for (std::size_t i = at; i < at + r.count; ++i)
+            append(slot, births.particles[i], r.emitter);
+        at += r.count;
+    }
+}
+
 BirthsFeed::Outcome BirthsFeed::take(const v1::BirthsFrame& births) {
-    const bool snapshot = births.live_set();
-    if (!client::births_apply(births, in_step_, births_tick_)) {
-        in_step_ = false;
-        ++stats_.out_of_step;
-        return Outcome::out_of_step;
+    const Outcome outcome = sync_.take(births, *this);
+    if (outcome != Outcome::out_of_step) {
+        time_s_ = births.time_s();
+        if (births.step_s() > 0.0) step_s_ = births.step_s();
     }
-    if (snapshot) {
-        // Everything drawn before goes: every slot's generation moves on.
-        for (const auto& [key, slot] : slots_) invalidate(slot);
-        forget_live();
-        pending_.clear();
-    }
-    advance_to(births.tick());
-    births_tick_ = births.tick();
-    time_s_ = births.time_s();
-    if (births.step_s() > 0.0) step_s_ = births.step_s();
-    for (const auto& vb : births.vessels()) {
-        scratch_.clear();
-        runs_.clear();
-        const client::BirthsError e =
-            client::decode_births(vb, births.tick(), births.step_s(), scratch_, runs_);
-        if (e != client::BirthsError::none) {
-            last_error_ = e;
-            in_step_ = false;
-            ++stats_.bad_messages;
-            return Outcome::bad_message;
-        }
-        const std::uint32_t slot = slot_for(vb.key());
-        if (vb.live_set() && !snapshot) {
-            invalidate(slot);
-            ++stats_.vessel_sets;
-        }
-        std::size_t at = 0;
-        for (const client::BirthRun& r : runs_) {
-            for (std::size_t i = at; i < at + r.count; ++i) append(slot, scratch_[i], r.emitter);
-            at += r.count;
-        }
-    }
-    if (snapshot) {
-        ++stats_.resyncs;
-        in_step_ = true;
-        return Outcome::resynced;
-    }
-    return Outcome::applied;
+    const client::BirthsSync::Stats& s = sync_.stats();
+    stats_.births = s.births + s.live_set_particles;
+    stats_.resyncs = s.resyncs;
+    stats_.vessel_sets = s.vessel_sets;
+    stats_.out_of_step = s.out_of_step;
+    stats_.bad_messages = s.bad_messages;
+    return outcome;
 }
 
 }  // namespace wake::render

@@ -8,10 +8,9 @@
 // nothing; per vessel, a slot and a generation. A particle carries its vessel's slot and the
 // generation it was born in: when a vessel's particles are replaced (a live set for it, a
 // live-set snapshot of the whole fleet) or it leaves the FleetState, its generation moves on and
-// the GPU stops drawing the older ones at once, long before their death ticks. Births that do
-// not follow the tick before (the client lost ticks) are not applied: the feed waits, out of
-// step, for the live-set snapshot the server sends after it drops ticks, as client::LiveSet
-// does.
+// the GPU stops drawing the older ones at once, long before their death ticks. Which frames
+// apply, and when everything starts afresh, is the client library's client::BirthsSync, the
+// same as client::LiveSet follows; the feed is its keeper.
 #pragma once
 
 #include <array>
@@ -24,6 +23,7 @@
 #include <vector>
 
 #include "stream/client/births.hpp"
+#include "stream/client/births_sync.hpp"
 
 namespace wake::v1 {
 class BirthsFrame;
@@ -71,18 +71,14 @@ struct ViewVessel {
     [[nodiscard]] std::string label() const;
 };
 
-class BirthsFeed {
+class BirthsFeed : private client::BirthsKeeper {
 public:
     /// Vessel slots (16 bits in GpuParticle::vessel): more vessels than this in a FleetState
     /// are listed, without particles.
     static constexpr std::size_t max_slots = 65535;
 
-    enum class Outcome : std::uint8_t {
-        applied,      ///< births of the tick after the last
-        resynced,     ///< a live-set snapshot: everything drawn before is gone
-        out_of_step,  ///< births without the tick before them: ignored until a snapshot
-        bad_message,  ///< a vessel did not decode: out of step until a snapshot
-    };
+    /// What take(BirthsFrame) did; resynced: everything drawn before is gone.
+    using Outcome = client::BirthsSync::Outcome;
 
     struct Stats {
         std::uint64_t births = 0;  ///< particles appended, live sets' included
@@ -114,7 +110,7 @@ public:
     [[nodiscard]] bool generations_changed() const noexcept { return generations_changed_; }
     void clear_generations_changed() noexcept { generations_changed_ = false; }
 
-    [[nodiscard]] bool in_step() const noexcept { return in_step_; }
+    [[nodiscard]] bool in_step() const noexcept { return sync_.in_step(); }
     /// The tick of the last births applied (or FleetState taken), its time and the step.
     [[nodiscard]] std::uint64_t tick() const noexcept { return tick_; }
     [[nodiscard]] double time_s() const noexcept { return time_s_; }
@@ -125,17 +121,23 @@ public:
         return live_;
     }
     [[nodiscard]] const Stats& stats() const noexcept { return stats_; }
-    [[nodiscard]] client::BirthsError last_error() const noexcept { return last_error_; }
+    [[nodiscard]] client::BirthsError last_error() const noexcept { return sync_.last_error(); }
     /// Forgets everything (a new connection): every slot's generation moves on.
     void reset();
 
 private:
+    /// Everything drawn before goes: every slot's generation moves on.
+    void forget_all() override;
+    /// Takes the deaths due by `tick` off live().
+    void advance_to(std::uint64_t tick) override;
+    void take_vessel(const VesselBirths& births) override;
     /// The vessel's slot, taking a free one for a new key; max_slots when none is left.
     std::uint32_t slot_for(const std::string& key);
     void invalidate(std::uint32_t slot);
-    void advance_to(std::uint64_t tick);
     void forget_live();
     void append(std::uint32_t slot, const client::Particle& p, client::Emitter e);
+
+    client::BirthsSync sync_;
 
     std::vector<ViewVessel> vessels_;
     std::unordered_map<std::string, std::size_t> index_;    // key → vessels_
@@ -149,16 +151,12 @@ private:
     static constexpr std::size_t wheel_ticks = 8192;
     std::vector<std::array<std::uint32_t, client::emitter_count>> wheel_;
     std::array<std::uint64_t, client::emitter_count> live_{};
+    // The drawing clock: FleetStates move it on as well as births.
     std::uint64_t tick_ = 0;
     bool have_tick_ = false;
-    std::uint64_t births_tick_ = 0;  ///< of the last BirthsFrame applied
     double time_s_ = 0.0;
     double step_s_ = 1.0 / 60.0;
-    bool in_step_ = false;
     Stats stats_;
-    client::BirthsError last_error_ = client::BirthsError::none;
-    std::vector<client::Particle> scratch_;
-    std::vector<client::BirthRun> runs_;
 };
 
 }  // namespace wake::render

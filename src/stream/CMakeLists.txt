@@ -29,12 +29,13 @@ target_compile_features(wake_proto PUBLIC cxx_std_20)
 set_target_properties(wake_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # wake::client: what a render client needs of the stream and nothing of the server: framing
-# (wire.cpp), decoding frames and births, the live set rebuilt from births, its CPU evaluator
-# and the frame pairer (client/). It links protobuf alone: no Asio, no model, no GeographicLib,
-# checked below at configure time.
+# (wire.cpp), decoding frames and births, the one births-sync state machine, the live set
+# rebuilt from births, its CPU evaluator and the frame pairer (client/). It links protobuf
+# alone: no Asio, no model, no GeographicLib, checked below at configure time.
 add_library(wake_client
     wire.cpp
     client/births.cpp
+    client/births_sync.cpp
     client/frame_pairer.cpp
     client/live_set.cpp
     client/positions.cpp)

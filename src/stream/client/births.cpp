@@ -22,10 +22,6 @@ bool finite(float v) noexcept {
 
 }  // namespace
 
-bool births_apply(const v1::BirthsFrame& b, bool in_step, std::uint64_t last_tick) noexcept {
-    return b.live_set() || (in_step && b.tick() == last_tick + 1);
-}
-
 const char* births_error_name(BirthsError e) noexcept {
     switch (e) {
         case BirthsError::none:

@@ -13,7 +13,6 @@
 #include <vector>
 
 namespace wake::v1 {
-class BirthsFrame;
 class BirthsFrame_VesselBirths;
 }  // namespace wake::v1
 
@@ -68,12 +67,6 @@ enum class BirthsError : std::uint8_t {
     trailing_bytes,  ///< bytes left after the last run's particles
 };
 [[nodiscard]] const char* births_error_name(BirthsError e) noexcept;
-
-/// Whether `b` can be applied to particles kept from the births frames before it: a live-set
-/// snapshot always; births only when the keeper is in step and its last frame was of the tick
-/// before (otherwise they would build on particles it lacks).
-[[nodiscard]] bool births_apply(const v1::BirthsFrame& b, bool in_step,
-                                std::uint64_t last_tick) noexcept;
 
 /// Decodes `in`, a VesselBirths of the BirthsFrame at `frame_tick` with clock step `step_s`:
 /// appends its particles in run order to `particles` and its runs to `runs`. On an error both

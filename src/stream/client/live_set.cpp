@@ -56,7 +56,13 @@ void LiveSet::take(const v1::FleetState& fleet) {
     index_ = std::move(index);
 }
 
-void LiveSet::retire(std::uint64_t tick) {
+void LiveSet::forget_all() {
+    for (Vessel& v : vessels_) {
+        for (auto& list : v.particles) list.clear();
+    }
+}
+
+void LiveSet::advance_to(std::uint64_t tick) {
     for (Vessel& v : vessels_) {
         for (auto& list : v.particles) {
             std::erase_if(list, [tick](const Particle& p) { return p.death_tick <= tick; });
@@ -64,60 +70,35 @@ void LiveSet::retire(std::uint64_t tick) {
     }
 }
 
+void LiveSet::take_vessel(const VesselBirths& births) {
+    Vessel& v = vessel(births.key);
+    if (births.live_set) {
+        for (auto& list : v.particles) list.clear();
+    }
+    std::size_t at = 0;
+    for (const BirthRun& r : births.runs) {
+        auto& list = v.particles[static_cast<std::size_t>(r.emitter)];
+        const auto from = births.particles.begin() + static_cast<std::ptrdiff_t>(at);
+        list.insert(list.end(), from, from + static_cast<std::ptrdiff_t>(r.count));
+        at += r.count;
+    }
+}
+
 LiveSet::Outcome LiveSet::take(const v1::BirthsFrame& births) {
-    const bool snapshot = births.live_set();
-    if (!births_apply(births, in_step_, tick_)) {
-        in_step_ = false;
-        ++stats_.out_of_step;
-        return Outcome::out_of_step;
-    }
-    if (snapshot) {
-        for (Vessel& v : vessels_) {
-            for (auto& list : v.particles) list.clear();
-        }
-    } else {
-        retire(births.tick());
-    }
-    tick_ = births.tick();
-    time_s_ = births.time_s();
-    step_s_ = births.step_s();
-    for (const auto& vb : births.vessels()) {
-        scratch_.clear();
-        runs_.clear();
-        const BirthsError e = decode_births(vb, births.tick(), births.step_s(), scratch_, runs_);
-        if (e != BirthsError::none) {
-            last_error_ = e;
-            in_step_ = false;
-            ++stats_.bad_messages;
-            return Outcome::bad_message;
-        }
-        Vessel& v = vessel(vb.key());
-        if (vb.live_set() || snapshot) {
-            for (auto& list : v.particles) list.clear();
-            ++stats_.vessel_sets;
-        } else {
-            stats_.births += scratch_.size();
-        }
-        std::size_t at = 0;
-        for (const BirthRun& r : runs_) {
-            auto& list = v.particles[static_cast<std::size_t>(r.emitter)];
-            list.insert(list.end(), scratch_.begin() + static_cast<std::ptrdiff_t>(at),
-                        scratch_.begin() + static_cast<std::ptrdiff_t>(at + r.count));
-            at += r.count;
-        }
-    }
-    if (snapshot) {
-        ++stats_.resyncs;
-        in_step_ = true;
-        return Outcome::resynced;
-    }
-    return Outcome::applied;
+    const Outcome outcome = sync_.take(births, *this);
+    const BirthsSync::Stats& s = sync_.stats();
+    stats_.births = s.births;
+    stats_.resyncs = s.resyncs;
+    stats_.vessel_sets = s.vessel_sets + s.snapshot_vessels;
+    stats_.out_of_step = s.out_of_step;
+    stats_.bad_messages = s.bad_messages;
+    return outcome;
 }
 
 void LiveSet::positions(const Vessel& v, std::uint64_t tick, std::vector<float>& xyz) const {
     xyz.clear();
     xyz.reserve(v.live() * 3);
-    const auto step = static_cast<float>(step_s_);
+    const auto step = static_cast<float>(sync_.step_s());
     for (const auto& list : v.particles) {
         for (const Particle& p : list) {
             const Position at = position_at(p, tick, step);
@@ -130,8 +111,8 @@ void LiveSet::positions(const Vessel& v, std::uint64_t tick, std::vector<float>&
 
 void LiveSet::frame(v1::ParticleFrame& out) const {
     out.Clear();
-    out.set_tick(tick_);
-    out.set_time_s(time_s_);
+    out.set_tick(tick());
+    out.set_time_s(time_s());
     std::vector<float> xyz;
     for (const Vessel& v : vessels_) {
         v1::ParticleFrame_VesselParticles& w = *out.add_vessels();
@@ -152,10 +133,10 @@ void LiveSet::frame(v1::ParticleFrame& out) const {
                 run.set_emitter(static_cast<v1::Emitter>(e));
                 run.set_count(1);
                 // As the server computes a run's age: ticks × step in double, then float.
-                run.set_age_s(static_cast<float>(static_cast<double>(tick_ - birth) * step_s_));
+                run.set_age_s(static_cast<float>(static_cast<double>(tick() - birth) * step_s()));
             }
         }
-        positions(v, tick_, xyz);
+        positions(v, tick(), xyz);
         std::string& bytes = *w.mutable_positions();
         bytes.resize(xyz.size() * sizeof(float));
         for (std::size_t i = 0; i < xyz.size(); ++i) {
