@@ -145,8 +145,9 @@ void BirthsFeed::take_vessel(const VesselBirths& births) {
     if (births.live_set && !births.in_snapshot) invalidate(slot);
     std::size_t at = 0;
     for (const client::BirthRun& r : births.runs) {
-        for (std::size_t i = at; i < at + r.count; ++i)
-            append(slot, births.particles[i], r.emitter);
+        for (const client::Particle& p : births.particles.subspan(at, r.count)) {
+            append(slot, p, r.emitter);
+        }
         at += r.count;
     }
 }

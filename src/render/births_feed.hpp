@@ -9,8 +9,8 @@
 // generation it was born in: when a vessel's particles are replaced (a live set for it, a
 // live-set snapshot of the whole fleet) or it leaves the FleetState, its generation moves on and
 // the GPU stops drawing the older ones at once, long before their death ticks. Which frames
-// apply, and when everything starts afresh, is the client library's client::BirthsSync, the
-// same as client::LiveSet follows; the feed is its keeper.
+// apply, and when everything starts afresh, is decided by the client library's
+// client::BirthsSync, as for client::LiveSet: the feed is only its keeper.
 #pragma once
 
 #include <array>
@@ -84,7 +84,7 @@ public:
         std::uint64_t births = 0;  ///< particles appended, live sets' included
         std::array<std::uint64_t, client::emitter_count> births_by_emitter{};
         std::uint64_t resyncs = 0;
-        std::uint64_t vessel_sets = 0;  ///< single vessels' live sets taken
+        std::uint64_t vessel_sets = 0;  ///< single vessels' live sets taken outside snapshots
         std::uint64_t out_of_step = 0;
         std::uint64_t bad_messages = 0;
         std::uint64_t vessels_without_slot = 0;  ///< beyond max_slots, drawn without particles
@@ -122,7 +122,8 @@ public:
     }
     [[nodiscard]] const Stats& stats() const noexcept { return stats_; }
     [[nodiscard]] client::BirthsError last_error() const noexcept { return sync_.last_error(); }
-    /// Forgets everything (a new connection): every slot's generation moves on.
+    /// Forgets everything (a new connection): every slot's generation moves on, and births
+    /// wait for the new connection's first live set.
     void reset();
 
 private:

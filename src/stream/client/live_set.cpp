@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <span>
 
 #include "wake/v1/stream.pb.h"
 
@@ -78,8 +79,8 @@ void LiveSet::take_vessel(const VesselBirths& births) {
     std::size_t at = 0;
     for (const BirthRun& r : births.runs) {
         auto& list = v.particles[static_cast<std::size_t>(r.emitter)];
-        const auto from = births.particles.begin() + static_cast<std::ptrdiff_t>(at);
-        list.insert(list.end(), from, from + static_cast<std::ptrdiff_t>(r.count));
+        const std::span<const Particle> run = births.particles.subspan(at, r.count);
+        list.insert(list.end(), run.begin(), run.end());
         at += r.count;
     }
 }

@@ -1,7 +1,8 @@
 // The client library alone (this executable links wake::client and nothing of the server):
-// decoding births by hand-built messages, the live set's bookkeeping (births added, deaths
-// retired, vessels dropped, live sets taken, gaps refused), the evaluator's formula and the
-// frame pairer in births mode.
+// decoding births by hand-built messages, the live set as BirthsSync's keeper (births added,
+// deaths retired, vessels and emitters dropped, live sets taken, refused births kept out), the
+// evaluator's formula and the frame pairer in births mode. Which frames apply is
+// births_sync_test's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,31 +85,54 @@ TEST(ClientLiveSet, AddsBirthsRetiresTheDeadAndFollowsTheFleet) {
     EXPECT_EQ(set.tick(), 12U);
 }
 
-TEST(ClientLiveSet, BirthsWithoutTheirPredecessorWaitForALiveSet) {
+TEST(ClientLiveSet, AVesselsLiveSetWithoutAnEmitterEmptiesItAndALeaverComesBackEmpty) {
     LiveSet set;
-    set.take(fleet_of(5, {"a"}));
-    v1::BirthsFrame first = births_frame(5, false);
-    EXPECT_EQ(set.take(first), LiveSet::Outcome::out_of_step) << "nothing to build on yet";
-    ASSERT_EQ(set.take(births_frame(6, true)), LiveSet::Outcome::resynced);
-    ASSERT_EQ(set.take(births_frame(7, false)), LiveSet::Outcome::applied);
-    // Tick 8 lost: 9's births are refused, and so is everything until a live set.
-    v1::BirthsFrame t9 = births_frame(9, false);
-    add_run(*t9.add_vessels(), v1::EMITTER_BOW, 0, {at(1.0F, 50)}, false);
-    t9.mutable_vessels(0)->set_key("a");
-    EXPECT_EQ(set.take(t9), LiveSet::Outcome::out_of_step);
-    EXPECT_FALSE(set.in_step());
-    EXPECT_EQ(set.live(), 0U) << "births of a lost base were applied";
-    EXPECT_EQ(set.take(births_frame(10, false)), LiveSet::Outcome::out_of_step);
-    v1::BirthsFrame t11 = births_frame(11, true);
-    auto& a = *t11.add_vessels();
+    set.take(fleet_of(1, {"a"}));
+    v1::BirthsFrame t1 = births_frame(1, true);
+    auto& a = *t1.add_vessels();
     a.set_key("a");
     a.set_live_set(true);
-    add_run(a, v1::EMITTER_BOW, 2, {at(1.0F, 50)}, true);
-    ASSERT_EQ(set.take(t11), LiveSet::Outcome::resynced);
-    EXPECT_TRUE(set.in_step());
-    EXPECT_EQ(set.live(), 1U);
-    EXPECT_EQ(set.stats().out_of_step, 3U);
-    EXPECT_EQ(set.stats().resyncs, 2U);
+    add_run(a, v1::EMITTER_SHIP_WAVE, 0, {at(1.0F, 100)}, true);
+    add_run(a, v1::EMITTER_STERN, 0, {at(2.0F, 100)}, true);
+    ASSERT_EQ(set.take(t1), LiveSet::Outcome::resynced);
+    // Tick 2: "a"'s live set has only a bow particle: its ship-wave and stern particles go.
+    v1::BirthsFrame t2 = births_frame(2, false);
+    auto& a2 = *t2.add_vessels();
+    a2.set_key("a");
+    a2.set_live_set(true);
+    add_run(a2, v1::EMITTER_BOW, 0, {at(3.0F, 100)}, true);
+    ASSERT_EQ(set.take(t2), LiveSet::Outcome::applied);
+    ASSERT_NE(set.find("a"), nullptr);
+    EXPECT_TRUE(set.find("a")->particles[0].empty());
+    EXPECT_EQ(set.find("a")->particles[1].size(), 1U);
+    EXPECT_TRUE(set.find("a")->particles[2].empty());
+    // "a" leaves the FleetState and is listed again: it has nothing until its births.
+    set.take(fleet_of(3, {}));
+    EXPECT_EQ(set.find("a"), nullptr);
+    ASSERT_EQ(set.take(births_frame(3, false)), LiveSet::Outcome::applied);
+    set.take(fleet_of(4, {"a"}));
+    ASSERT_NE(set.find("a"), nullptr);
+    EXPECT_EQ(set.live(), 0U);
+    EXPECT_EQ(set.stats().vessels_dropped, 1U);
+}
+
+TEST(ClientLiveSet, RefusedBirthsNeverReachTheSet) {
+    LiveSet set;
+    set.take(fleet_of(5, {"a"}));
+    v1::BirthsFrame early = births_frame(5, false);
+    add_run(*early.add_vessels(), v1::EMITTER_BOW, 0, {at(1.0F, 50)}, false);
+    early.mutable_vessels(0)->set_key("a");
+    EXPECT_EQ(set.take(early), LiveSet::Outcome::out_of_step) << "nothing to build on yet";
+    EXPECT_EQ(set.live(), 0U);
+    ASSERT_EQ(set.take(births_frame(6, true)), LiveSet::Outcome::resynced);
+    v1::BirthsFrame t8 = early;
+    t8.set_tick(8);
+    EXPECT_EQ(set.take(t8), LiveSet::Outcome::out_of_step) << "tick 7 lost";
+    EXPECT_EQ(set.live(), 0U) << "births of a lost base were applied";
+    EXPECT_EQ(set.tick(), 6U);
+    EXPECT_FALSE(set.in_step());
+    EXPECT_EQ(set.stats().out_of_step, 2U);
+    EXPECT_EQ(set.stats().resyncs, 1U);
 }
 
 TEST(ClientLiveSet, AVesselsLiveSetReplacesItsParticlesAndAResyncForgetsEveryone) {

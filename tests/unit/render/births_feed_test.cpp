@@ -1,6 +1,6 @@
 // The viewer's births feed without a GL context: births appended once with their vessel's slot
 // and generation, generations moving on when a vessel's particles are replaced or it leaves,
-// gaps refused until a live-set snapshot, and the live counts per emitter.
+// the live counts per emitter, and what it draws of client::BirthsSync's verdicts.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,14 +118,20 @@ TEST(RenderBirthsFeed, AVesselsLiveSetOrDepartureStopsItsOlderParticlesAtOnce) {
     EXPECT_EQ(feed.find("b"), nullptr);
 }
 
-TEST(RenderBirthsFeed, BirthsWithoutTheirPredecessorWaitForASnapshot) {
+// Which frames apply is client::BirthsSync's (tests/unit/client/births_sync_test.cpp); here,
+// what the feed makes of its verdicts: nothing drawn from a refused frame, everything drawn
+// before a snapshot gone, its counts, its clock, and a new connection.
+TEST(RenderBirthsFeed, DrawsWhatTheClientLibrarysSyncAppliesAndNothingElse) {
     BirthsFeed feed;
     feed.take(fleet_of(5, {"a"}));
     v1::BirthsFrame early = births_frame(5, false);
     add_run(*early.add_vessels(), v1::EMITTER_BOW, 0, {at(1.0F, 9)}, false);
     early.mutable_vessels(0)->set_key("a");
+    early.set_step_s(0.5);
     EXPECT_EQ(feed.take(early), BirthsFeed::Outcome::out_of_step) << "no snapshot yet";
     EXPECT_TRUE(feed.pending().empty());
+    EXPECT_EQ(feed.step_s(), 1.0 / 60.0) << "a refused frame's step";
+    EXPECT_EQ(feed.tick(), 5U) << "the FleetState's";
 
     v1::BirthsFrame snap = births_frame(6, true);
     auto* a = snap.add_vessels();
@@ -133,37 +139,61 @@ TEST(RenderBirthsFeed, BirthsWithoutTheirPredecessorWaitForASnapshot) {
     a->set_live_set(true);
     add_run(*a, v1::EMITTER_BOW, 0, {at(2.0F, 9)}, true);
     ASSERT_EQ(feed.take(snap), BirthsFeed::Outcome::resynced);
+    ASSERT_EQ(feed.pending().size(), 1U);
     const GpuParticle old = feed.pending()[0];
     feed.pending().clear();
-    // Tick 7 is lost: 8 does not apply, nor anything until the next snapshot.
-    v1::BirthsFrame t8 = births_frame(8, false);
-    auto* b = t8.add_vessels();
-    b->set_key("a");
-    add_run(*b, v1::EMITTER_BOW, 0, {at(3.0F, 9)}, false);
+    EXPECT_TRUE(drawn(feed, old));
+    EXPECT_EQ(feed.time_s(), snap.time_s());
+    // Tick 7 is lost: 8 draws nothing, nor anything until the next snapshot.
+    v1::BirthsFrame t8 = early;
+    t8.set_tick(8);
     EXPECT_EQ(feed.take(t8), BirthsFeed::Outcome::out_of_step);
     EXPECT_EQ(feed.take(births_frame(9, false)), BirthsFeed::Outcome::out_of_step);
     EXPECT_FALSE(feed.in_step());
     EXPECT_TRUE(feed.pending().empty());
-    EXPECT_EQ(feed.stats().out_of_step, 3U);
+    EXPECT_EQ(feed.live()[1], 1U) << "refused frames move no clock on";
     // The snapshot after the gap replaces everything: the particle from before is not drawn.
     ASSERT_EQ(feed.take(births_frame(10, true)), BirthsFeed::Outcome::resynced);
     EXPECT_FALSE(drawn(feed, old));
     EXPECT_EQ(feed.live()[1], 0U);
-}
 
-TEST(RenderBirthsFeed, AVesselThatDoesNotDecodeIsABadMessage) {
-    BirthsFeed feed;
-    feed.take(fleet_of(1, {"a"}));
-    v1::BirthsFrame snap = births_frame(1, true);
-    auto* a = snap.add_vessels();
-    a->set_key("a");
-    a->set_live_set(true);
-    add_run(*a, v1::EMITTER_BOW, 0, {at(2.0F, 9)}, true);
-    a->mutable_particles()->pop_back();  // the last float cut short
-    EXPECT_EQ(feed.take(snap), BirthsFeed::Outcome::bad_message);
+    // An undecodable vessel: the vessels before it in the frame are drawn, it is not.
+    feed.take(fleet_of(11, {"a", "b"}));
+    v1::BirthsFrame t11 = births_frame(11, false);
+    for (const char* key : {"a", "b"}) {
+        auto* v = t11.add_vessels();
+        v->set_key(key);
+        add_run(*v, v1::EMITTER_STERN, 0, {at(4.0F, 9)}, false);
+    }
+    t11.mutable_vessels(1)->mutable_particles()->pop_back();  // b's last float cut short
+    EXPECT_EQ(feed.take(t11), BirthsFeed::Outcome::bad_message);
     EXPECT_EQ(feed.last_error(), client::BirthsError::truncated);
     EXPECT_FALSE(feed.in_step());
+    ASSERT_EQ(feed.pending().size(), 1U);
+    EXPECT_EQ(feed.pending()[0].vessel >> 16U, feed.find("a")->slot);
+    feed.pending().clear();
+
+    // The sync's counts, as the feed reports them: every particle appended, live sets'
+    // included; single vessels' sets outside snapshots only.
+    EXPECT_EQ(feed.stats().out_of_step, 3U);
     EXPECT_EQ(feed.stats().bad_messages, 1U);
+    EXPECT_EQ(feed.stats().resyncs, 2U);
+    EXPECT_EQ(feed.stats().births, 2U);
+    EXPECT_EQ(feed.stats().births_by_emitter[1], 1U);
+    EXPECT_EQ(feed.stats().births_by_emitter[2], 1U);
+    EXPECT_EQ(feed.stats().vessel_sets, 0U);
+
+    // A new connection: everything drawn goes, and its births wait for its first snapshot.
+    feed.take(fleet_of(12, {"a"}));
+    ASSERT_EQ(feed.take(snap), BirthsFeed::Outcome::resynced) << "tick 6 again, a snapshot";
+    const GpuParticle before_reset = feed.pending()[0];
+    feed.pending().clear();
+    feed.reset();
+    EXPECT_FALSE(drawn(feed, before_reset));
+    EXPECT_FALSE(feed.in_step());
+    EXPECT_EQ(feed.take(births_frame(7, false)), BirthsFeed::Outcome::out_of_step)
+        << "the tick after the old connection's last";
+    EXPECT_TRUE(feed.vessels().empty());
 }
 
 TEST(RenderBirthsFeed, LabelsAreTheNameThenTheMmsiThenTheKey) {
