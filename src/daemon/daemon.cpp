@@ -593,7 +593,8 @@ void Daemon::log_summaries() {
     // A log whose stamps jumped (ingest/log_pacer.hpp) plays on as if no time had passed: its
     // timing is not the recording's there, which is worth a warning, once per summary.
     for (std::size_t i = 0; i < sources_.size(); ++i) {
-        const auto c = sources_[i]->stats().log_clock;
+        const ingest::KindStats kind = sources_[i]->kind_stats();
+        const auto* c = std::get_if<ingest::LogClockStats>(&kind);
         if (!c || c->jumps_forward + c->jumps_backward == clock_jumps_logged_[i]) continue;
         const std::uint64_t jumps = c->jumps_forward + c->jumps_backward;
         spdlog::warn(
@@ -675,6 +676,12 @@ std::string Daemon::metrics_text() const {
     for (const auto& s : sources_) states.emplace_back(s->state(), s->state_reason());
     std::vector<ingest::SourceStats> stats;
     for (const auto& s : sources_) stats.push_back(s->stats());
+    std::vector<ingest::KindStats> kinds;
+    for (const auto& s : sources_) kinds.push_back(s->kind_stats());
+    const auto modbus = [&](std::size_t i) { return std::get_if<ingest::ModbusStats>(&kinds[i]); };
+    const auto log_clock = [&](std::size_t i) {
+        return std::get_if<ingest::LogClockStats>(&kinds[i]);
+    };
     const auto per_source = [&](const std::string& name, const char* type, const char* help,
                                 auto value) {
         m.family(name, type, help);
@@ -732,8 +739,8 @@ std::string Daemon::metrics_text() const {
     const auto per_modbus = [&](const std::string& name, const char* help, auto value) {
         m.family(name, "counter", help);
         for (std::size_t i = 0; i < sources_.size(); ++i) {
-            if (stats[i].modbus) {
-                m.sample(name, static_cast<double>(value(*stats[i].modbus)), label[i]);
+            if (modbus(i)) {
+                m.sample(name, static_cast<double>(value(*modbus(i))), label[i]);
             }
         }
     };
@@ -756,12 +763,11 @@ std::string Daemon::metrics_text() const {
     m.family("wake_modbus_bad_responses_total", "counter",
              "Answers not to the request sent, never applied, per Modbus source and reason");
     for (std::size_t i = 0; i < sources_.size(); ++i) {
-        if (!stats[i].modbus) continue;
+        if (!modbus(i)) continue;
         for (std::size_t r = 0; r < codec::modbus::mismatch_count; ++r) {
             const auto why = static_cast<codec::modbus::Mismatch>(r);
             m.sample(
-                "wake_modbus_bad_responses_total",
-                static_cast<double>(stats[i].modbus->bad_responses[r]),
+                "wake_modbus_bad_responses_total", static_cast<double>(modbus(i)->bad_responses[r]),
                 label[i] + ",reason=\"" + std::string{codec::modbus::mismatch_name(why)} + "\"");
         }
     }
@@ -769,11 +775,10 @@ std::string Daemon::metrics_text() const {
     m.family("wake_modbus_exceptions_total", "counter",
              "Exception answers, per Modbus source and exception code as sent (0..255)");
     for (std::size_t i = 0; i < sources_.size(); ++i) {
-        if (!stats[i].modbus) continue;
-        for (std::size_t c = 0; c < stats[i].modbus->exceptions.size(); ++c) {
-            if (stats[i].modbus->exceptions[c] == 0) continue;
-            m.sample("wake_modbus_exceptions_total",
-                     static_cast<double>(stats[i].modbus->exceptions[c]),
+        if (!modbus(i)) continue;
+        for (std::size_t c = 0; c < modbus(i)->exceptions.size(); ++c) {
+            if (modbus(i)->exceptions[c] == 0) continue;
+            m.sample("wake_modbus_exceptions_total", static_cast<double>(modbus(i)->exceptions[c]),
                      label[i] + ",code=\"" + std::to_string(c) + "\"");
         }
     }
@@ -782,12 +787,10 @@ std::string Daemon::metrics_text() const {
              "A log's stamps more than an hour from the one before, per log source and "
              "direction (forward, backward): played as if no time had passed");
     for (std::size_t i = 0; i < sources_.size(); ++i) {
-        if (!stats[i].log_clock) continue;
-        m.sample("wake_log_clock_jumps_total",
-                 static_cast<double>(stats[i].log_clock->jumps_forward),
+        if (!log_clock(i)) continue;
+        m.sample("wake_log_clock_jumps_total", static_cast<double>(log_clock(i)->jumps_forward),
                  label[i] + ",direction=\"forward\"");
-        m.sample("wake_log_clock_jumps_total",
-                 static_cast<double>(stats[i].log_clock->jumps_backward),
+        m.sample("wake_log_clock_jumps_total", static_cast<double>(log_clock(i)->jumps_backward),
                  label[i] + ",direction=\"backward\"");
     }
     m.family("wake_ais_reassembly_drops_total", "counter",

@@ -11,6 +11,7 @@ add_library(wake_ingest
     observation_queue.cpp
     receive_thread.cpp
     source.cpp
+    source_base.cpp
     source_kind.cpp
     udp_source.cpp)
 add_library(wake::ingest ALIAS wake_ingest)

@@ -78,12 +78,11 @@ const SourceKind& can_source_kind() {
 
 CanSource::CanSource(CanSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
                      Clock clock)
-    : options_(std::move(options)),
-      interface_(parse_can_uri(options_.uri, nullptr).value_or(std::string{})),
+    : SourceBase(options.uri, std::move(sink), std::move(clock)),
+      options_(std::move(options)),
+      interface_(parse_can_uri(uri(), nullptr).value_or(std::string{})),
       descriptor_(executor),
-      timer_(executor),
-      sink_(std::move(sink)),
-      clock_(std::move(clock)) {}
+      timer_(executor) {}
 
 CanSource::~CanSource() {
     stop();
@@ -103,7 +102,7 @@ void CanSource::stop() noexcept {
     stopping_ = true;
     timer_.cancel();
     close_socket();
-    set_state(SourceState::stopped, {});
+    set_state(SourceState::stopped);
 }
 
 void CanSource::close_socket() noexcept {
@@ -141,10 +140,8 @@ bool CanSource::try_open() {
         set_state(SourceState::reconnecting, "cannot watch " + interface_ + ": " + ec.message());
         return false;
     }
-    if (was_live_) counters_.add_reconnect();
-    was_live_ = true;
     backoff_s_ = options_.reconnect_first_s;
-    set_state(SourceState::live, {});
+    set_live();
     wait();
     return true;
 }
@@ -173,7 +170,7 @@ void CanSource::wait() {
                 return;
             }
             if (ec) {
-                counters_.add_receive_error();
+                counters().add_receive_error();
                 lost(interface_ + ": " + ec.message());
                 return;
             }
@@ -190,50 +187,49 @@ void CanSource::drain() {
         const std::error_code ec = socket_.receive(r);
         if (ec == std::errc::resource_unavailable_try_again) break;
         if (ec == std::errc::network_down) {
-            counters_.add_receive_error();
+            counters().add_receive_error();
             lost("interface " + interface_ + " is down");
             return;
         }
         if (ec == std::errc::no_such_device) {
-            counters_.add_receive_error();
+            counters().add_receive_error();
             lost("no interface " + interface_);
             return;
         }
         if (ec) {
-            counters_.add_receive_error();  // a frame of a size the kernel should not give
+            counters().add_receive_error();  // a frame of a size the kernel should not give
             continue;
         }
-        if (r.dropped != 0) counters_.add_kernel_drops(r.dropped);
+        if (r.dropped != 0) counters().add_kernel_drops(r.dropped);
         try {
             handle(r);
         } catch (const std::exception&) {
-            counters_.add_receive_error();  // allocation failure: that frame is lost
+            counters().add_receive_error();  // allocation failure: that frame is lost
         }
     }
     wait();
 }
 
 void CanSource::handle(const can::Received& r) {
-    const double now = clock_();
+    const double now = now_s();
     const double real = realtime_now_s();
     const double stamp = r.kernel_time_s > 0.0 ? r.kernel_time_s : real;
     // How long it waited in the socket's queue, as the kernel's stamp tells (a clock step
     // between the two readings is taken as no wait).
     const double waited = std::clamp(real - stamp, 0.0, 1.0);
     auto result = decoder_.decode_frame(r.frame, stamp);
-    counters_.set_fast_packets(decoder_.fast_packet_stats());
-    counters_.add_datagram(r.frame.length);
+    counters().set_fast_packets(decoder_.fast_packet_stats());
+    counters().add_datagram(r.frame.length);
     if (!result) {
-        counters_.add_reject(result.error());
+        counters().add_reject(result.error());
     } else if (!*result) {
-        counters_.add_fast_packet_frame();  // a fast packet waiting for more frames
+        counters().add_fast_packet_frame();  // a fast packet waiting for more frames
     } else {
         codec::Observation& obs = **result;
         if (options_.own_key_by_address) key_own_ship_by_address(obs);
-        counters_.add_observation(obs);
-        sink_(std::move(obs), now - waited);
+        hand_on(std::move(obs), now - waited);
     }
-    counters_.add_line();
+    counters().add_line();
 }
 
 }  // namespace wake::ingest

@@ -25,14 +25,12 @@
 #include <asio/posix/stream_descriptor.hpp>
 #include <asio/steady_timer.hpp>
 
-#include <atomic>
-#include <mutex>
 #include <optional>
 #include <string>
 
 #include "codec/n2k.hpp"
 #include "ingest/can_socket.hpp"
-#include "ingest/source.hpp"
+#include "ingest/source_base.hpp"
 #include "ingest/source_kind.hpp"
 
 namespace wake::ingest {
@@ -53,7 +51,7 @@ struct CanSourceOptions {
     double reconnect_max_s = 2.0;
 };
 
-class CanSource final : public Source {
+class CanSource final : public SourceBase {
 public:
     CanSource(CanSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
               Clock clock);
@@ -64,11 +62,6 @@ public:
     [[nodiscard]] std::error_code start() override;
     /// On the executor's thread, or once that thread has stopped.
     void stop() noexcept override;
-    [[nodiscard]] const std::string& name() const noexcept override { return options_.uri; }
-    [[nodiscard]] std::string bound_uri() const override { return options_.uri; }
-    [[nodiscard]] SourceState state() const noexcept override { return state_.state(); }
-    [[nodiscard]] std::string state_reason() const override { return state_.reason(); }
-    [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
 
 private:
     /// Opens and binds the socket if the interface is there and up; else says why not.
@@ -80,20 +73,14 @@ private:
     void lost(std::string reason);
     void retry_later();
     void close_socket() noexcept;
-    void set_state(SourceState s, std::string reason) { state_.set(s, std::move(reason)); }
 
     CanSourceOptions options_;
     std::string interface_;
     asio::posix::stream_descriptor descriptor_;
     asio::steady_timer timer_;
-    ObservationSink sink_;
-    Clock clock_;
     can::Socket socket_;
     codec::n2k::Decoder decoder_;
-    StateCell state_;
-    SourceCounters counters_;
     double backoff_s_ = 0.0;
-    bool was_live_ = false;
     bool stopping_ = false;
 };
 

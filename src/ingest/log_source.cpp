@@ -126,27 +126,23 @@ const SourceKind& file_source_kind() {
 
 LogSource::LogSource(std::string uri, asio::any_io_executor executor, ObservationSink sink,
                      Clock clock, bool own_key_by_address, bool stepped)
-    : uri_(std::move(uri)),
+    : SourceBase(std::move(uri), std::move(sink), std::move(clock)),
       own_key_by_address_(own_key_by_address),
       stepped_(stepped),
-      play_(parse_log_uri(uri_, nullptr).value_or(LogPlay{})),
+      play_(parse_log_uri(this->uri(), nullptr).value_or(LogPlay{})),
       // `rate` gives stamps in seconds already: speed=max still plays without waiting.
       pacer_(play_.rate && play_.speed ? std::optional<double>{1.0} : play_.speed),
-      timer_(executor),
-      sink_(std::move(sink)),
-      clock_(std::move(clock)) {
-    counters_.set_log_clock_jumps(0, 0);  // the family lists every log from the start
-}
+      timer_(executor) {}
 
 LogSource::~LogSource() {
     stop();
 }
 
 std::error_code LogSource::start() {
-    if (!parse_log_uri(uri_, nullptr)) return std::make_error_code(std::errc::invalid_argument);
+    if (!parse_log_uri(uri(), nullptr)) return std::make_error_code(std::errc::invalid_argument);
     in_.open(play_.path, std::ios::binary);
     if (!in_) return std::make_error_code(std::errc::no_such_file_or_directory);
-    state_ = SourceState::live;
+    set_live();
     // Stepped, the daemon's clock pulls the lines (advance_to); otherwise they play by themselves.
     if (!stepped_) asio::post(timer_.get_executor(), [this] { step(); });
     return {};
@@ -154,20 +150,12 @@ std::error_code LogSource::start() {
 
 void LogSource::stop() noexcept {
     timer_.cancel();
-    if (state_ == SourceState::live) state_ = SourceState::stopped;
-}
-
-std::string LogSource::state_reason() const {
-    const std::lock_guard lock{reason_mutex_};
-    return reason_;
+    // At its end it is stopped already, with the reason that says so.
+    if (state() == SourceState::live) set_state(SourceState::stopped);
 }
 
 void LogSource::finish(std::string reason) {
-    {
-        const std::lock_guard lock{reason_mutex_};
-        reason_ = std::move(reason);
-    }
-    state_ = SourceState::stopped;
+    set_state(SourceState::stopped, std::move(reason));
 }
 
 LogSource::Read LogSource::read_line() {
@@ -199,8 +187,8 @@ void LogSource::rewind() {
 double LogSource::place(double stamp_s) {
     const double at = pacer_.place(stamp_s);
     const LogTimeline& t = pacer_.timeline();
-    counters_.set_log_clock_jumps(t.jumps(LogTimeline::Direction::forward),
-                                  t.jumps(LogTimeline::Direction::backward));
+    clock_jumps_.set(t.jumps(LogTimeline::Direction::forward),
+                     t.jumps(LogTimeline::Direction::backward));
     return at;
 }
 
@@ -215,7 +203,7 @@ bool LogSource::prepare() {
         const codec::candump::Line& l = **parsed;
         if (l.time_s) last_stamp_ = *l.time_s;
         auto r = n2k_.decode_frame(l.frame, last_stamp_);
-        counters_.set_fast_packets(n2k_.fast_packet_stats());
+        counters().set_fast_packets(n2k_.fast_packet_stats());
         if (own_key_by_address_ && r && *r) key_own_ship_by_address(**r);
         const std::optional<double> at = l.time_s ? std::optional{place(*l.time_s)} : std::nullopt;
         pending_.emplace(Pending{at, std::move(r), line_.size()});
@@ -225,7 +213,7 @@ bool LogSource::prepare() {
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos || line[first] == '#') return false;
     auto r = nmea_.decode_line(line.substr(first), last_stamp_);
-    counters_.set_ais(nmea_.ais_stats());
+    counters().set_ais(nmea_.ais_stats());
     std::optional<double> stamp;
     if (play_.rate) {
         stamp = static_cast<double>(lines_this_play_) / *play_.rate;
@@ -245,22 +233,21 @@ void LogSource::deliver() {
     Pending p = std::move(*pending_);
     pending_.reset();
     ++lines_this_play_;
-    const double now = clock_();
-    counters_.add_datagram(p.bytes);
+    const double now = now_s();
+    counters().add_datagram(p.bytes);
     if (!p.result) {
-        counters_.add_reject(p.result.error());
+        counters().add_reject(p.result.error());
     } else if (!*p.result) {
         // A frame of a fast packet, or a fragment of an AIS message, waiting for the rest.
         if (play_.format == LogFormat::candump) {
-            counters_.add_fast_packet_frame();
+            counters().add_fast_packet_frame();
         } else {
-            counters_.add_fragment();
+            counters().add_fragment();
         }
     } else {
-        counters_.add_observation(**p.result);
-        sink_(std::move(**p.result), now);
+        hand_on(std::move(**p.result), now);
     }
-    counters_.add_line();
+    counters().add_line();
 }
 
 bool LogSource::load_next() {
@@ -269,7 +256,7 @@ bool LogSource::load_next() {
         if (r == Read::end) {
             ++plays_done_;
             if (in_.bad()) {
-                counters_.add_receive_error();
+                counters().add_receive_error();
                 finish("read error in " + play_.path);
                 return false;
             }
@@ -295,7 +282,7 @@ bool LogSource::load_next() {
 }
 
 void LogSource::step() {
-    if (state_ != SourceState::live) return;
+    if (state() != SourceState::live) return;
     // A bounded number of lines per turn, so that stop() and whatever else shares the thread
     // get their turn even at speed=max.
     constexpr int max_per_turn = 256;
@@ -318,7 +305,7 @@ void LogSource::step() {
 }
 
 bool LogSource::advance_to(double log_s) {
-    if (state_ != SourceState::live) return false;
+    if (state() != SourceState::live) return false;
     for (;;) {
         if (!load_next()) return false;
         // The log's clock from its first stamp, each play continuing where the last ended.

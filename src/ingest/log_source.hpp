@@ -28,14 +28,13 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
-#include <mutex>
 #include <optional>
 #include <string>
 
 #include "codec/decoder.hpp"
 #include "codec/n2k.hpp"
 #include "ingest/log_pacer.hpp"
-#include "ingest/source.hpp"
+#include "ingest/source_base.hpp"
 #include "ingest/source_kind.hpp"
 
 namespace wake::ingest {
@@ -56,7 +55,26 @@ struct LogPlay {
 /// The parts of a `candump:` or `file:` URI, or the problem.
 [[nodiscard]] std::optional<LogPlay> parse_log_uri(std::string_view uri, std::string* error);
 
-class LogSource final : public Source {
+/// A log's clock jumps (LogTimeline), as the log's thread counts them and any thread reads them.
+class LogClockCounters {
+public:
+    /// The log's thread only: the jumps so far.
+    void set(std::uint64_t forward, std::uint64_t backward) noexcept {
+        forward_.store(forward, std::memory_order_relaxed);
+        backward_.store(backward, std::memory_order_relaxed);
+    }
+    /// Any thread.
+    [[nodiscard]] LogClockStats snapshot() const noexcept {
+        return {forward_.load(std::memory_order_relaxed),
+                backward_.load(std::memory_order_relaxed)};
+    }
+
+private:
+    std::atomic<std::uint64_t> forward_{0};
+    std::atomic<std::uint64_t> backward_{0};
+};
+
+class LogSource final : public SourceBase {
 public:
     /// `own_key_by_address`: a candump log's own-ship PGNs keyed by their sender's address.
     /// `stepped`: it plays only as advance_to() pulls it (the daemon's log clock), not by itself.
@@ -67,17 +85,8 @@ public:
     /// Opens the file (an error if it cannot be read) and starts playing it.
     [[nodiscard]] std::error_code start() override;
     void stop() noexcept override;
-    [[nodiscard]] const std::string& name() const noexcept override { return uri_; }
-    [[nodiscard]] std::string bound_uri() const override { return uri_; }
-    /// Acquire: a reader that sees `stopped` at the end of the file sees everything it queued.
-    [[nodiscard]] SourceState state() const noexcept override {
-        return state_.load(std::memory_order_acquire);
-    }
-    [[nodiscard]] std::string state_reason() const override;
-    [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
-    [[nodiscard]] codec::ais::AssemblerStats ais_stats() const noexcept override {
-        return counters_.ais();
-    }
+    /// Its clock's jumps (LogClockStats), every log's from the start, none or not.
+    [[nodiscard]] KindStats kind_stats() const override { return clock_jumps_.snapshot(); }
     [[nodiscard]] bool steppable() const noexcept override { return true; }
     /// Stepped: delivers, on the caller's thread, every line up to `log_s` seconds of the log's
     /// own clock (from its first stamp; a later play goes on from the end of the one before;
@@ -108,21 +117,15 @@ private:
     void finish(std::string reason);
     void rewind();
 
-    std::string uri_;
     bool own_key_by_address_ = false;
     bool stepped_ = false;
     LogPlay play_;
     LogPacer pacer_;
     asio::steady_timer timer_;
-    ObservationSink sink_;
-    Clock clock_;
     std::ifstream in_;
     codec::n2k::Decoder n2k_;
     codec::Decoder nmea_;
-    std::atomic<SourceState> state_{SourceState::stopped};
-    mutable std::mutex reason_mutex_;
-    std::string reason_;
-    SourceCounters counters_;
+    LogClockCounters clock_jumps_;
     std::uint64_t plays_done_ = 0;
     std::uint64_t lines_this_play_ = 0;  // lines with something on them
     double last_stamp_ = 0.0;            // the last stamp, for the decoders' timeouts

@@ -194,13 +194,32 @@ const SourceKind& modbus_rtu_source_kind() {
 
 ModbusSource::ModbusSource(ModbusSourceOptions options, asio::any_io_executor executor,
                            ObservationSink sink, Clock clock)
-    : options_(std::move(options)),
+    : SourceBase(options.uri, std::move(sink), std::move(clock)),
+      options_(std::move(options)),
       timer_(executor),
-      sink_(std::move(sink)),
-      clock_(std::move(clock)),
       backoff_(options_.reconnect_first_s, options_.reconnect_max_s, seed_of(options_.seed)) {
     if (options_.map) reads_ = codec::modbus::plan_reads(options_.map->needed());
-    counters_.set_modbus();
+}
+
+ModbusStats ModbusCounters::snapshot() const noexcept {
+    ModbusStats m;
+    const auto get = [&](Event e) {
+        return events_[static_cast<std::size_t>(e)].load(std::memory_order_relaxed);
+    };
+    m.polls = get(Event::poll);
+    m.requests = get(Event::request);
+    m.timeouts = get(Event::timeout);
+    m.crc_errors = get(Event::crc_error);
+    m.link_errors = get(Event::link_error);
+    m.responses = responses_.load(std::memory_order_relaxed);
+    m.response_ns_sum = response_ns_.load(std::memory_order_relaxed);
+    for (std::size_t r = 0; r < m.bad_responses.size(); ++r) {
+        m.bad_responses[r] = bad_[r].load(std::memory_order_relaxed);
+    }
+    for (std::size_t c = 0; c < m.exceptions.size(); ++c) {
+        m.exceptions[c] = exceptions_[c].load(std::memory_order_relaxed);
+    }
+    return m;
 }
 
 ModbusSource::~ModbusSource() {
@@ -225,7 +244,7 @@ void ModbusSource::stop() noexcept {
     stopping_.store(true, std::memory_order_release);
     timer_.cancel();
     client_.close();
-    set_state(SourceState::stopped, {});
+    set_state(SourceState::stopped);
 }
 
 void ModbusSource::schedule(std::chrono::steady_clock::time_point at,
@@ -261,40 +280,40 @@ void ModbusSource::connect() {
 }
 
 bool ModbusSource::read_range(const codec::modbus::Range& range, std::string& why) {
-    using E = SourceCounters::ModbusEvent;
+    using E = ModbusCounters::Event;
     bool answered = false;  // the last attempt got an answer, if a wrong one
     for (int attempt = 0; attempt <= options_.retries; ++attempt) {
         if (stopping_.load(std::memory_order_acquire)) {
             why = "stopping";
             return false;
         }
-        counters_.add_modbus(E::request);
+        modbus_counters_.add(E::request);
         const auto sent = std::chrono::steady_clock::now();
         const modbus::Outcome outcome = client_.read(range, values_);
         answered = true;
         switch (outcome) {
             case modbus::Outcome::ok: {
                 const auto rtt = std::chrono::steady_clock::now() - sent;
-                counters_.add_modbus_response(static_cast<std::uint64_t>(
+                modbus_counters_.add_response(static_cast<std::uint64_t>(
                     std::chrono::duration_cast<std::chrono::nanoseconds>(rtt).count()));
-                counters_.add_datagram(values_.size() * 2);
+                counters().add_datagram(values_.size() * 2);
                 image_.put(range, values_);
                 return true;
             }
             case modbus::Outcome::exception:
                 // The slave is there and says no: not retried, the range left out of this poll.
-                counters_.add_modbus_exception(client_.exception_code());
+                modbus_counters_.add_exception(client_.exception_code());
                 return true;
             case modbus::Outcome::timeout:
-                counters_.add_modbus(E::timeout);
+                modbus_counters_.add(E::timeout);
                 answered = false;
                 break;
             case modbus::Outcome::crc_error:
-                counters_.add_modbus(E::crc_error);
+                modbus_counters_.add(E::crc_error);
                 break;
             case modbus::Outcome::bad_response:
                 // Never applied: another unit's or an earlier request's registers are not these.
-                counters_.add_modbus_bad_response(client_.mismatch());
+                modbus_counters_.add_bad_response(client_.mismatch());
                 if (!client_.connected()) {
                     // Its framing lost (the client closed the connection): connect afresh.
                     why = client_.error();
@@ -302,7 +321,7 @@ bool ModbusSource::read_range(const codec::modbus::Range& range, std::string& wh
                 }
                 break;
             case modbus::Outcome::link_error:
-                counters_.add_modbus(E::link_error);
+                modbus_counters_.add(E::link_error);
                 why = client_.error();
                 return false;
         }
@@ -317,7 +336,7 @@ bool ModbusSource::read_range(const codec::modbus::Range& range, std::string& wh
 
 void ModbusSource::poll() {
     if (stopping_.load(std::memory_order_acquire)) return;
-    counters_.add_modbus(SourceCounters::ModbusEvent::poll);
+    modbus_counters_.add(ModbusCounters::Event::poll);
     image_.clear();
     for (const codec::modbus::Range& range : reads_) {
         std::string why;
@@ -327,22 +346,19 @@ void ModbusSource::poll() {
         }
     }
     if (state() != SourceState::live) {
-        if (was_live_) counters_.add_reconnect();
-        was_live_ = true;
         backoff_.reset();
-        set_state(SourceState::live, {});
+        set_live();
     }
     decoded_.clear();
     codec::modbus::decode_map(*options_.map, image_, decoded_);
-    const double now = clock_();
+    const double now = now_s();
     for (codec::Observation& obs : decoded_) {
-        counters_.add_observation(obs);
         try {
-            sink_(std::move(obs), now);
+            hand_on(std::move(obs), now);
         } catch (const std::exception&) {
-            counters_.add_receive_error();  // allocation failure: that observation is lost
+            counters().add_receive_error();  // allocation failure: that observation is lost
         }
-        counters_.add_line();
+        counters().add_line();
     }
     // A fixed rate: the next poll an interval after this one began, or at once if it ran over
     // (never a burst to catch up).
@@ -364,9 +380,9 @@ void ModbusSource::lost(std::string reason) {
         gone.sentence = "MODBUS";
         if (!b.key.empty()) gone.vessel_key = b.key;
         try {
-            sink_(std::move(gone), clock_());
+            hand_on_uncounted(std::move(gone), now_s());
         } catch (const std::exception&) {
-            counters_.add_receive_error();
+            counters().add_receive_error();
         }
     }
     set_state(SourceState::reconnecting, e.describe() + ": " + reason);

@@ -36,9 +36,9 @@
 #include <asio/any_io_executor.hpp>
 #include <asio/steady_timer.hpp>
 
+#include <array>
 #include <atomic>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <random>
 #include <string>
@@ -46,7 +46,7 @@
 
 #include "codec/modbus_map.hpp"
 #include "ingest/modbus_client.hpp"
-#include "ingest/source.hpp"
+#include "ingest/source_base.hpp"
 #include "ingest/source_kind.hpp"
 
 namespace wake::ingest {
@@ -96,7 +96,39 @@ struct ModbusSourceOptions {
     std::uint64_t seed = 0;
 };
 
-class ModbusSource final : public Source {
+/// A Modbus master's requests and how each ended (ModbusStats), as the polling thread counts
+/// them and any thread reads them.
+class ModbusCounters {
+public:
+    /// The polling thread only.
+    enum class Event : std::uint8_t { poll, request, timeout, crc_error, link_error };
+    void add(Event e) noexcept {
+        events_[static_cast<std::size_t>(e)].fetch_add(1, std::memory_order_relaxed);
+    }
+    void add_response(std::uint64_t round_trip_ns) noexcept {
+        responses_.fetch_add(1, std::memory_order_relaxed);
+        response_ns_.fetch_add(round_trip_ns, std::memory_order_relaxed);
+    }
+    /// By the code as the slave sent it, whatever byte that is.
+    void add_exception(int code) noexcept {
+        exceptions_[static_cast<std::size_t>(code) & 0xFFU].fetch_add(1, std::memory_order_relaxed);
+    }
+    void add_bad_response(codec::modbus::Mismatch why) noexcept {
+        bad_[static_cast<std::size_t>(why)].fetch_add(1, std::memory_order_relaxed);
+    }
+    /// Any thread.
+    [[nodiscard]] ModbusStats snapshot() const noexcept;
+
+private:
+    using Counter = std::atomic<std::uint64_t>;
+    std::array<Counter, 5> events_{};
+    Counter responses_{0};
+    Counter response_ns_{0};
+    std::array<Counter, codec::modbus::mismatch_count> bad_{};
+    std::array<Counter, 256> exceptions_{};
+};
+
+class ModbusSource final : public SourceBase {
 public:
     ModbusSource(ModbusSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
                  Clock clock);
@@ -108,11 +140,8 @@ public:
     /// On the executor's thread, or once that thread has stopped.
     void stop() noexcept override;
     void interrupt() noexcept override;
-    [[nodiscard]] const std::string& name() const noexcept override { return options_.uri; }
-    [[nodiscard]] std::string bound_uri() const override { return options_.uri; }
-    [[nodiscard]] SourceState state() const noexcept override { return state_.state(); }
-    [[nodiscard]] std::string state_reason() const override { return state_.reason(); }
-    [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
+    /// Its requests (ModbusStats), zero before the first.
+    [[nodiscard]] KindStats kind_stats() const override { return modbus_counters_.snapshot(); }
 
 private:
     void connect();
@@ -121,22 +150,17 @@ private:
     bool read_range(const codec::modbus::Range& range, std::string& why);
     void lost(std::string reason);
     void schedule(std::chrono::steady_clock::time_point at, void (ModbusSource::*step)());
-    void set_state(SourceState s, std::string reason) { state_.set(s, std::move(reason)); }
 
     ModbusSourceOptions options_;
     std::vector<codec::modbus::Range> reads_;
     asio::steady_timer timer_;
-    ObservationSink sink_;
-    Clock clock_;
     modbus::Client client_;
     Backoff backoff_;
     codec::modbus::RegisterImage image_;
     std::vector<std::uint16_t> values_;
     std::vector<codec::Observation> decoded_;
     std::chrono::steady_clock::time_point next_poll_{};
-    StateCell state_;
-    SourceCounters counters_;
-    bool was_live_ = false;
+    ModbusCounters modbus_counters_;
     std::atomic<bool> stopping_{false};
 };
 

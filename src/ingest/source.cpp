@@ -42,30 +42,6 @@ SourceStats SourceCounters::snapshot() const {
     for (std::size_t r = 0; r < rejects_.size(); ++r) {
         s.rejects[r] = rejects_[r].load(std::memory_order_relaxed);
     }
-    if (has_modbus_.load(std::memory_order_relaxed)) {
-        ModbusStats& m = s.modbus.emplace();
-        using E = ModbusEvent;
-        const auto get = [&](E e) {
-            return modbus_[static_cast<std::size_t>(e)].load(std::memory_order_relaxed);
-        };
-        m.polls = get(E::poll);
-        m.requests = get(E::request);
-        m.timeouts = get(E::timeout);
-        m.crc_errors = get(E::crc_error);
-        m.link_errors = get(E::link_error);
-        m.responses = modbus_responses_.load(std::memory_order_relaxed);
-        m.response_ns_sum = modbus_response_ns_.load(std::memory_order_relaxed);
-        for (std::size_t r = 0; r < m.bad_responses.size(); ++r) {
-            m.bad_responses[r] = modbus_bad_[r].load(std::memory_order_relaxed);
-        }
-        for (std::size_t c = 0; c < m.exceptions.size(); ++c) {
-            m.exceptions[c] = modbus_exceptions_[c].load(std::memory_order_relaxed);
-        }
-    }
-    if (has_log_clock_.load(std::memory_order_relaxed)) {
-        s.log_clock = LogClockStats{clock_jumps_forward_.load(std::memory_order_relaxed),
-                                    clock_jumps_backward_.load(std::memory_order_relaxed)};
-    }
     const std::lock_guard lock{sentence_mutex_};
     for (const auto& [kind, n] : by_sentence_) {
         s.by_sentence.emplace(kind, n.load(std::memory_order_relaxed));

@@ -3,8 +3,9 @@
 // A source owns its sockets, turns what arrives into codec observations and hands each to a
 // sink with the time it arrived (simulation time, from the clock the daemon gives it). Bad
 // input never leaves the source: it is dropped and counted per reason (codec::Error), and the
-// daemon logs a summary of the counts every few seconds, never a line per datagram. Later
-// sources (SocketCAN, candump files, Modbus) implement the same interface.
+// daemon logs a summary of the counts every few seconds, never a line per datagram. Every kind
+// (UDP, SocketCAN, candump and NMEA logs, Modbus) implements this interface through SourceBase
+// (source_base.hpp), which holds what they all have.
 //
 // A source runs on a receive thread of its own (receive_thread.hpp) while its counters are read
 // by the metrics on the tick's thread, so it counts into SourceCounters (atomics) and hands out
@@ -17,16 +18,15 @@
 #include <functional>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
 
 #include "codec/ais.hpp"
 #include "codec/error.hpp"
-#include "codec/modbus_frame.hpp"
 #include "codec/n2k.hpp"
 #include "codec/observation.hpp"
+#include "ingest/kind_stats.hpp"
 
 namespace wake::ingest {
 
@@ -48,30 +48,6 @@ inline constexpr std::size_t field_drop_kinds =
                                                      codec::DropReason r) noexcept {
     return static_cast<std::size_t>(f) * codec::drop_reason_count + static_cast<std::size_t>(r);
 }
-
-/// What a Modbus master (modbus-tcp:, modbus-rtu:) asked and how each request ended.
-struct ModbusStats {
-    std::uint64_t polls = 0;      ///< rounds of the map's reads
-    std::uint64_t requests = 0;   ///< read requests sent, retries included
-    std::uint64_t responses = 0;  ///< answered with data
-    std::uint64_t timeouts = 0;
-    std::uint64_t crc_errors = 0;   ///< RTU answers with a wrong CRC
-    std::uint64_t link_errors = 0;  ///< the connection or line failed under a request
-    /// Answers not to the request sent, by codec::modbus::Mismatch.
-    std::array<std::uint64_t, codec::modbus::mismatch_count> bad_responses{};
-    /// Exception answers by their code as sent, 0..255: v1.1b3 §7 defines 1..11, but a slave
-    /// may send any byte, and each is counted as what it is.
-    std::array<std::uint64_t, 256> exceptions{};
-    /// Round trips of the requests answered with data, summed.
-    std::uint64_t response_ns_sum = 0;
-};
-
-/// A log's clock (candump:, file:): its stamps that jumped further than the bound, forward or
-/// back (ingest/log_pacer.hpp, LogTimeline).
-struct LogClockStats {
-    std::uint64_t jumps_forward = 0;
-    std::uint64_t jumps_backward = 0;
-};
 
 struct SourceStats {
     std::uint64_t datagrams = 0;
@@ -95,10 +71,6 @@ struct SourceStats {
     std::uint64_t kernel_drops = 0;
     std::map<std::string, std::uint64_t, std::less<>> by_sentence;  ///< "RMC", "VDM:1", …
     std::array<std::uint64_t, codec_error_count> rejects{};         ///< by codec::Error
-    /// A Modbus master's; none for other sources.
-    std::optional<ModbusStats> modbus;
-    /// A log's; none for other sources.
-    std::optional<LogClockStats> log_clock;
 
     [[nodiscard]] std::uint64_t rejected() const noexcept {
         std::uint64_t n = 0;
@@ -159,35 +131,6 @@ public:
         kernel_drops_.fetch_add(n, std::memory_order_relaxed);
     }
 
-    /// Receiving thread only: a Modbus master's requests (its stats then carry `modbus`).
-    enum class ModbusEvent : std::uint8_t { poll, request, timeout, crc_error, link_error };
-    void add_modbus(ModbusEvent e) noexcept {
-        has_modbus_.store(true, std::memory_order_relaxed);
-        modbus_[static_cast<std::size_t>(e)].fetch_add(1, std::memory_order_relaxed);
-    }
-    void add_modbus_response(std::uint64_t round_trip_ns) noexcept {
-        has_modbus_.store(true, std::memory_order_relaxed);
-        modbus_responses_.fetch_add(1, std::memory_order_relaxed);
-        modbus_response_ns_.fetch_add(round_trip_ns, std::memory_order_relaxed);
-    }
-    void add_modbus_exception(int code) noexcept {
-        has_modbus_.store(true, std::memory_order_relaxed);
-        modbus_exceptions_[static_cast<std::size_t>(code) & 0xFFU].fetch_add(
-            1, std::memory_order_relaxed);
-    }
-    void add_modbus_bad_response(codec::modbus::Mismatch why) noexcept {
-        has_modbus_.store(true, std::memory_order_relaxed);
-        modbus_bad_[static_cast<std::size_t>(why)].fetch_add(1, std::memory_order_relaxed);
-    }
-    /// Marks the counters as a Modbus master's before anything happened.
-    void set_modbus() noexcept { has_modbus_.store(true, std::memory_order_relaxed); }
-    /// Receiving thread only: a log's clock jumps so far (its stats then carry `log_clock`).
-    void set_log_clock_jumps(std::uint64_t forward, std::uint64_t backward) noexcept {
-        clock_jumps_forward_.store(forward, std::memory_order_relaxed);
-        clock_jumps_backward_.store(backward, std::memory_order_relaxed);
-        has_log_clock_.store(true, std::memory_order_relaxed);
-    }
-
     /// Any thread.
     [[nodiscard]] SourceStats snapshot() const;
 
@@ -214,15 +157,6 @@ private:
     Counter ais_abandoned_{0};
     Counter kernel_drops_{0};
     std::array<Counter, codec_error_count> rejects_{};
-    std::atomic<bool> has_modbus_{false};
-    std::array<Counter, 5> modbus_{};
-    Counter modbus_responses_{0};
-    Counter modbus_response_ns_{0};
-    std::array<Counter, codec::modbus::mismatch_count> modbus_bad_{};
-    std::array<Counter, 256> modbus_exceptions_{};
-    std::atomic<bool> has_log_clock_{false};
-    Counter clock_jumps_forward_{0};
-    Counter clock_jumps_backward_{0};
     // The receiving thread looks kinds up without the lock (it is the only one that changes
     // the map) and takes it to add one; readers take it to walk the map.
     mutable std::mutex sentence_mutex_;
@@ -283,6 +217,9 @@ public:
     [[nodiscard]] virtual codec::ais::AssemblerStats ais_stats() const noexcept { return {}; }
     /// A copy of the counters, safe from any thread.
     [[nodiscard]] virtual SourceStats stats() const = 0;
+    /// A copy of the counters of its kind alone (a Modbus master's, a log's clock), safe from
+    /// any thread; monostate for a kind without any.
+    [[nodiscard]] virtual KindStats kind_stats() const { return {}; }
     /// Whether it can be stepped by the daemon's log clock (a log: candump:, file:), made with
     /// SourceContext::stepped; advance_to() then delivers, on the caller's thread, what the log
     /// holds up to `log_s` seconds of its own time, and is false once it has ended.

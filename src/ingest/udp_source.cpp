@@ -91,10 +91,9 @@ const SourceKind& udp_source_kind() {
 
 UdpSource::UdpSource(UdpSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
                      Clock clock)
-    : options_(std::move(options)),
+    : SourceBase(options.uri, std::move(sink), std::move(clock)),
+      options_(std::move(options)),
       socket_(executor),
-      sink_(std::move(sink)),
-      clock_(std::move(clock)),
       decoder_([&] {
           codec::DecoderOptions d = options_.decoder;
           d.sentence.require_checksum = options_.require_checksum;
@@ -106,7 +105,7 @@ UdpSource::~UdpSource() {
 }
 
 std::error_code UdpSource::start() {
-    const auto ep = parse_udp_uri(options_.uri, nullptr);
+    const auto ep = parse_udp_uri(uri(), nullptr);
     if (!ep) return std::make_error_code(std::errc::invalid_argument);
     std::error_code ec;
     const asio::ip::address address = asio::ip::make_address(ep->host, ec);
@@ -147,7 +146,7 @@ std::error_code UdpSource::start() {
         if (ec) return ec;
     }
     bound_uri_ = find_bound_uri();
-    state_ = SourceState::live;
+    set_live();
     receive();
     return {};
 }
@@ -155,20 +154,20 @@ std::error_code UdpSource::start() {
 void UdpSource::stop() noexcept {
     std::error_code ignored;
     socket_.close(ignored);
-    state_ = SourceState::stopped;
+    set_state(SourceState::stopped);
 }
 
 std::string UdpSource::bound_uri() const {
-    return bound_uri_.empty() ? options_.uri : bound_uri_;
+    return bound_uri_.empty() ? uri() : bound_uri_;
 }
 
 std::string UdpSource::find_bound_uri() const {
     std::error_code ec;
     const auto ep = socket_.local_endpoint(ec);
-    if (ec) return options_.uri;
+    if (ec) return uri();
     // A group is received on the wildcard address; the group is what identifies the source.
     asio::ip::address a = ep.address();
-    if (const auto configured = parse_udp_uri(options_.uri, nullptr)) {
+    if (const auto configured = parse_udp_uri(uri(), nullptr)) {
         std::error_code bad;
         const auto group = asio::ip::make_address(configured->host, bad);
         if (!bad && group.is_multicast()) a = group;
@@ -184,13 +183,13 @@ void UdpSource::receive() {
     socket_.async_wait(asio::ip::udp::socket::wait_read, [this](const std::error_code& ec) {
         if (ec == asio::error::operation_aborted || !socket_.is_open()) return;
         if (ec) {
-            counters_.add_receive_error();
+            counters().add_receive_error();
         } else {
             try {
                 drain();
             } catch (const std::exception&) {
                 // Allocation failure while decoding: that datagram is lost, the source goes on.
-                counters_.add_receive_error();
+                counters().add_receive_error();
             }
         }
         if (socket_.is_open()) receive();
@@ -214,7 +213,7 @@ void UdpSource::drain() {
         if (n < 0) {
             if (errno == EAGAIN || errno == EWOULDBLOCK) return;
             if (errno == EINTR) continue;
-            counters_.add_receive_error();  // ICMP errors and the like: the socket stays usable
+            counters().add_receive_error();  // ICMP errors and the like: the socket stays usable
             return;
         }
         for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
@@ -222,7 +221,7 @@ void UdpSource::drain() {
                 std::uint32_t dropped = 0;
                 std::memcpy(&dropped, CMSG_DATA(c), sizeof dropped);
                 // A running count since the option was set; unsigned difference survives wrap.
-                counters_.add_kernel_drops(
+                counters().add_kernel_drops(
                     static_cast<std::uint32_t>(dropped - kernel_drops_seen_));
                 kernel_drops_seen_ = dropped;
             }
@@ -231,39 +230,34 @@ void UdpSource::drain() {
     }
 }
 
-void UdpSource::accept(codec::Observation&& obs, double now) {
-    counters_.add_observation(obs);
-    sink_(std::move(obs), now);
-}
-
 void UdpSource::handle(std::size_t bytes) {
-    const double now = clock_();
+    const double now = now_s();
     const std::string_view datagram{buffer_.data(), bytes};
     // Each line is counted once its outcome is (SourceCounters: `lines` publishes the rest).
     if (codec::is_ship_state_datagram(datagram)) {
         codec::decode_ship_state_datagram(datagram, [&](codec::Result<codec::Observation>&& r) {
             if (!r) {
-                counters_.add_reject(r.error());
+                counters().add_reject(r.error());
             } else {
-                accept(std::move(*r), now);
+                hand_on(std::move(*r), now);
             }
-            counters_.add_line();
+            counters().add_line();
         });
     } else {
         decoder_.decode_datagram(datagram, now,
                                  [&](codec::Result<std::optional<codec::Observation>>&& r) {
                                      if (!r) {
-                                         counters_.add_reject(r.error());
+                                         counters().add_reject(r.error());
                                      } else if (!r->has_value()) {  // an AIS fragment waiting
-                                         counters_.add_fragment();
+                                         counters().add_fragment();
                                      } else {
-                                         accept(std::move(**r), now);
+                                         hand_on(std::move(**r), now);
                                      }
-                                     counters_.add_line();
+                                     counters().add_line();
                                  });
-        counters_.set_ais(decoder_.ais_stats());
+        counters().set_ais(decoder_.ais_stats());
     }
-    counters_.add_datagram(bytes);
+    counters().add_datagram(bytes);
 }
 
 }  // namespace wake::ingest

@@ -8,7 +8,6 @@
 #pragma once
 
 #include <array>
-#include <atomic>
 #include <memory>
 #include <string>
 
@@ -16,7 +15,7 @@
 #include <asio/ip/udp.hpp>
 
 #include "codec/decoder.hpp"
-#include "ingest/source.hpp"
+#include "ingest/source_base.hpp"
 #include "ingest/source_kind.hpp"
 
 namespace wake::ingest {
@@ -45,7 +44,7 @@ struct UdpEndpoint {
 };
 [[nodiscard]] std::optional<UdpEndpoint> parse_udp_uri(std::string_view uri, std::string* error);
 
-class UdpSource final : public Source {
+class UdpSource final : public SourceBase {
 public:
     UdpSource(UdpSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
               Clock clock);
@@ -56,33 +55,18 @@ public:
     [[nodiscard]] std::error_code start() override;
     /// Closes the socket: on the executor's thread, or once that thread has stopped.
     void stop() noexcept override;
-    [[nodiscard]] const std::string& name() const noexcept override { return options_.uri; }
     /// Where it listens, as found by start() (the configured URI before that).
     [[nodiscard]] std::string bound_uri() const override;
-    [[nodiscard]] SourceState state() const noexcept override {
-        return state_.load(std::memory_order_relaxed);
-    }
-    [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
-    /// AIS fragments dropped while waiting for the rest (timeout, eviction, reused key), as of
-    /// the last datagram.
-    [[nodiscard]] codec::ais::AssemblerStats ais_stats() const noexcept override {
-        return counters_.ais();
-    }
 
 private:
     void receive();
     void drain();
     void handle(std::size_t bytes);
-    void accept(codec::Observation&& obs, double now);
     [[nodiscard]] std::string find_bound_uri() const;
 
     UdpSourceOptions options_;
     asio::ip::udp::socket socket_;
-    ObservationSink sink_;
-    Clock clock_;
     codec::Decoder decoder_;
-    std::atomic<SourceState> state_{SourceState::stopped};
-    SourceCounters counters_;
     std::string bound_uri_;                // found by start(), read-only afterwards
     std::uint32_t kernel_drops_seen_ = 0;  // SO_RXQ_OVFL's running count, as last read
     // The largest UDP payload over IPv4 (65,535 − 8 − 20 bytes).

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <asio/io_context.hpp>
@@ -197,10 +198,10 @@ TEST(LogSourceClock, StampsThatAreNotStampsAreBadLinesAndTheClockEnds) {
     EXPECT_EQ(log.observations, 2);
     EXPECT_EQ(log.rejects(wake::codec::Error::bad_frame), 2U);
     EXPECT_EQ(log.rejects(wake::codec::Error::out_of_range), 1U);
-    const auto stats = log.source->stats();
-    EXPECT_EQ(stats.lines, 5U);
-    ASSERT_TRUE(stats.log_clock);
-    EXPECT_EQ(stats.log_clock->jumps_forward, 0U);
+    EXPECT_EQ(log.source->stats().lines, 5U);
+    const KindStats kind = log.source->kind_stats();
+    ASSERT_TRUE(std::holds_alternative<LogClockStats>(kind));
+    EXPECT_EQ(std::get<LogClockStats>(kind).jumps_forward, 0U);
 }
 
 TEST(LogSourceClock, AJumpIsCountedAndTheRestOfTheLogFollowsWithoutAGap) {
@@ -212,10 +213,10 @@ TEST(LogSourceClock, AJumpIsCountedAndTheRestOfTheLogFollowsWithoutAGap) {
     EXPECT_EQ(log.observations, 5);
     EXPECT_FALSE(log.source->advance_to(3.0));  // 3: the end
     EXPECT_EQ(log.observations, 6);
-    const auto stats = log.source->stats();
-    ASSERT_TRUE(stats.log_clock);
-    EXPECT_EQ(stats.log_clock->jumps_forward, 1U);
-    EXPECT_EQ(stats.log_clock->jumps_backward, 1U);
+    const KindStats kind = log.source->kind_stats();
+    ASSERT_TRUE(std::holds_alternative<LogClockStats>(kind));
+    EXPECT_EQ(std::get<LogClockStats>(kind).jumps_forward, 1U);
+    EXPECT_EQ(std::get<LogClockStats>(kind).jumps_backward, 1U);
 }
 
 TEST(LogSourceClock, AnOverlongLineIsTooLong) {
