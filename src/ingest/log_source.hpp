@@ -19,7 +19,7 @@
 // if no time had passed (LogTimeline, log_pacer.hpp), paced or under the daemon's log clock.
 //
 // Runs on the thread of the executor it is given, as UdpSource does: name(), bound_uri(),
-// state(), state_reason() and stats() may be called from any thread.
+// state(), state_reason(), stats() and kind_stats() may be called from any thread.
 #pragma once
 
 #include <asio/any_io_executor.hpp>
@@ -85,7 +85,8 @@ public:
     /// Opens the file (an error if it cannot be read) and starts playing it.
     [[nodiscard]] std::error_code start() override;
     void stop() noexcept override;
-    /// Its clock's jumps (LogClockStats), every log's from the start, none or not.
+    /// Its clock's jumps (LogClockStats), there at zero from the start: the daemon lists every
+    /// log in the family, whether its stamps jumped or not.
     [[nodiscard]] KindStats kind_stats() const override { return clock_jumps_.snapshot(); }
     [[nodiscard]] bool steppable() const noexcept override { return true; }
     /// Stepped: delivers, on the caller's thread, every line up to `log_s` seconds of the log's

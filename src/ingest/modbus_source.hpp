@@ -29,8 +29,8 @@
 //
 // Runs on the thread of the executor it is given, one the source has to itself: the client
 // blocks, so a slow or hung slave delays this source alone, never a tick or another source.
-// name(), bound_uri(), state(), state_reason() and stats() may be called from any thread;
-// interrupt() too, to cut a wait short at stop.
+// name(), bound_uri(), state(), state_reason(), stats() and kind_stats() may be called from
+// any thread; interrupt() too, to cut a wait short at stop.
 #pragma once
 
 #include <asio/any_io_executor.hpp>
@@ -102,6 +102,7 @@ class ModbusCounters {
 public:
     /// The polling thread only.
     enum class Event : std::uint8_t { poll, request, timeout, crc_error, link_error };
+    static constexpr std::size_t event_count = static_cast<std::size_t>(Event::link_error) + 1;
     void add(Event e) noexcept {
         events_[static_cast<std::size_t>(e)].fetch_add(1, std::memory_order_relaxed);
     }
@@ -121,7 +122,7 @@ public:
 
 private:
     using Counter = std::atomic<std::uint64_t>;
-    std::array<Counter, 5> events_{};
+    std::array<Counter, event_count> events_{};
     Counter responses_{0};
     Counter response_ns_{0};
     std::array<Counter, codec::modbus::mismatch_count> bad_{};
