@@ -13,6 +13,7 @@ add_library(wake_ingest
     observation_queue.cpp
     receive_thread.cpp
     source.cpp
+    source_base.cpp
     source_kind.cpp
     source_set.cpp
     udp_source.cpp)

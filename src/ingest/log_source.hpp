@@ -19,7 +19,7 @@
 // if no time had passed (LogTimeline, log_pacer.hpp), paced or under the daemon's log clock.
 //
 // Runs on the thread of the executor it is given, as UdpSource does: name(), bound_uri(),
-// state(), state_reason() and stats() may be called from any thread.
+// state(), state_reason(), stats() and clock_jumps() may be called from any thread.
 #pragma once
 
 #include <asio/any_io_executor.hpp>
@@ -28,14 +28,13 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
-#include <mutex>
 #include <optional>
 #include <string>
 
 #include "codec/decoder.hpp"
 #include "codec/n2k.hpp"
 #include "ingest/log_pacer.hpp"
-#include "ingest/source.hpp"
+#include "ingest/source_base.hpp"
 #include "ingest/source_kind.hpp"
 
 namespace wake::ingest {
@@ -56,7 +55,33 @@ struct LogPlay {
 /// The parts of a `candump:` or `file:` URI, or the problem.
 [[nodiscard]] std::optional<LogPlay> parse_log_uri(std::string_view uri, std::string* error);
 
-class LogSource final : public Source {
+/// A log's clock (candump:, file:): its stamps that jumped further than the bound, forward or
+/// back (ingest/log_pacer.hpp, LogTimeline).
+struct LogClockStats {
+    std::uint64_t jumps_forward = 0;
+    std::uint64_t jumps_backward = 0;
+};
+
+/// A log's clock jumps (LogTimeline), as the log's thread counts them and any thread reads them.
+class LogClockCounters {
+public:
+    /// The log's thread only: the jumps so far.
+    void set(std::uint64_t forward, std::uint64_t backward) noexcept {
+        forward_.store(forward, std::memory_order_relaxed);
+        backward_.store(backward, std::memory_order_relaxed);
+    }
+    /// Any thread.
+    [[nodiscard]] LogClockStats snapshot() const noexcept {
+        return {forward_.load(std::memory_order_relaxed),
+                backward_.load(std::memory_order_relaxed)};
+    }
+
+private:
+    std::atomic<std::uint64_t> forward_{0};
+    std::atomic<std::uint64_t> backward_{0};
+};
+
+class LogSource final : public SourceBase {
 public:
     /// `own_key_by_address`: a candump log's own-ship PGNs keyed by their sender's address.
     /// `stepped`: it plays only as advance_to() pulls it (the daemon's log clock), not by itself.
@@ -67,25 +92,18 @@ public:
     /// Opens the file (an error if it cannot be read) and starts playing it.
     [[nodiscard]] std::error_code start() override;
     void stop() noexcept override;
-    [[nodiscard]] const std::string& name() const noexcept override { return uri_; }
-    [[nodiscard]] std::string bound_uri() const override { return uri_; }
-    /// Acquire: a reader that sees `stopped` at the end of the file sees everything it queued.
-    [[nodiscard]] SourceState state() const noexcept override {
-        return state_.load(std::memory_order_acquire);
-    }
-    [[nodiscard]] std::string state_reason() const override;
-    [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
-    [[nodiscard]] codec::ais::AssemblerStats ais_stats() const noexcept override {
-        return counters_.ais();
-    }
+    /// Its clock's jumps, there at zero from the start; any thread.
+    [[nodiscard]] LogClockStats clock_jumps() const noexcept { return clock_jumps_.snapshot(); }
     [[nodiscard]] bool steppable() const noexcept override { return true; }
     /// Stepped: delivers, on the caller's thread, every line up to `log_s` seconds of the log's
     /// own clock (from its first stamp; a later play goes on from the end of the one before;
     /// unstamped lines go with the line before; a jump costs no time, see LogTimeline). False
     /// once the log has ended.
     bool advance_to(double log_s) override;
-    /// wake_log_clock_jumps_total (log_metrics.cpp).
+    /// wake_log_clock_jumps_total, every log listed whether its stamps jumped or not, and a
+    /// warning per summary when they did (log_metrics.cpp).
     void add_metrics(metrics::Registry& registry, const std::string& label) const override;
+    void log_summary(const net::LogSink& log, const std::string& name) override;
 
 private:
     enum class Read : std::uint8_t { line, too_long, end };
@@ -110,21 +128,16 @@ private:
     void finish(std::string reason);
     void rewind();
 
-    std::string uri_;
     bool own_key_by_address_ = false;
     bool stepped_ = false;
     LogPlay play_;
     LogPacer pacer_;
     asio::steady_timer timer_;
-    ObservationSink sink_;
-    Clock clock_;
     std::ifstream in_;
     codec::n2k::Decoder n2k_;
     codec::Decoder nmea_;
-    std::atomic<SourceState> state_{SourceState::stopped};
-    mutable std::mutex reason_mutex_;
-    std::string reason_;
-    SourceCounters counters_;
+    LogClockCounters clock_jumps_;
+    std::uint64_t jumps_logged_ = 0;  // at the last summary
     std::uint64_t plays_done_ = 0;
     std::uint64_t lines_this_play_ = 0;  // lines with something on them
     double last_stamp_ = 0.0;            // the last stamp, for the decoders' timeouts

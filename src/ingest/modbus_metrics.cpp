@@ -26,9 +26,7 @@ void ModbusSource::add_metrics(metrics::Registry& registry, const std::string& l
     registry.family("wake_modbus_exceptions_total", Type::counter,
                     "Exception answers, per Modbus source and exception code as sent (0..255)");
     registry.add_collector([this, label](metrics::Samples& m) {
-        const SourceStats stats = this->stats();
-        if (!stats.modbus) return;
-        const ModbusStats& s = *stats.modbus;
+        const ModbusStats s = modbus_stats();
         m.add("wake_modbus_polls_total", static_cast<double>(s.polls), label);
         m.add("wake_modbus_requests_total", static_cast<double>(s.requests), label);
         m.add("wake_modbus_responses_total", static_cast<double>(s.responses), label);

@@ -29,16 +29,16 @@
 //
 // Runs on the thread of the executor it is given, one the source has to itself: the client
 // blocks, so a slow or hung slave delays this source alone, never a tick or another source.
-// name(), bound_uri(), state(), state_reason() and stats() may be called from any thread;
-// interrupt() too, to cut a wait short at stop.
+// name(), bound_uri(), state(), state_reason(), stats() and modbus_stats() may be called from
+// any thread; interrupt() too, to cut a wait short at stop.
 #pragma once
 
 #include <asio/any_io_executor.hpp>
 #include <asio/steady_timer.hpp>
 
+#include <array>
 #include <atomic>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <random>
 #include <string>
@@ -46,7 +46,7 @@
 
 #include "codec/modbus_map.hpp"
 #include "ingest/modbus_client.hpp"
-#include "ingest/source.hpp"
+#include "ingest/source_base.hpp"
 #include "ingest/source_kind.hpp"
 
 namespace wake::ingest {
@@ -96,7 +96,57 @@ struct ModbusSourceOptions {
     std::uint64_t seed = 0;
 };
 
-class ModbusSource final : public Source {
+/// What a Modbus master (modbus-tcp:, modbus-rtu:) asked and how each request ended.
+struct ModbusStats {
+    std::uint64_t polls = 0;      ///< rounds of the map's reads
+    std::uint64_t requests = 0;   ///< read requests sent, retries included
+    std::uint64_t responses = 0;  ///< answered with data
+    std::uint64_t timeouts = 0;
+    std::uint64_t crc_errors = 0;   ///< RTU answers with a wrong CRC
+    std::uint64_t link_errors = 0;  ///< the connection or line failed under a request
+    /// Answers not to the request sent, by codec::modbus::Mismatch.
+    std::array<std::uint64_t, codec::modbus::mismatch_count> bad_responses{};
+    /// Exception answers by their code as sent, 0..255: v1.1b3 §7 defines 1..11, but a slave
+    /// may send any byte, and each is counted as what it is.
+    std::array<std::uint64_t, 256> exceptions{};
+    /// Round trips of the requests answered with data, summed.
+    std::uint64_t response_ns_sum = 0;
+};
+
+/// A Modbus master's requests and how each ended (ModbusStats), as the polling thread counts
+/// them and any thread reads them.
+class ModbusCounters {
+public:
+    /// The polling thread only.
+    enum class Event : std::uint8_t { poll, request, timeout, crc_error, link_error };
+    static constexpr std::size_t event_count = static_cast<std::size_t>(Event::link_error) + 1;
+    void add(Event e) noexcept {
+        events_[static_cast<std::size_t>(e)].fetch_add(1, std::memory_order_relaxed);
+    }
+    void add_response(std::uint64_t round_trip_ns) noexcept {
+        responses_.fetch_add(1, std::memory_order_relaxed);
+        response_ns_.fetch_add(round_trip_ns, std::memory_order_relaxed);
+    }
+    /// By the code as the slave sent it, whatever byte that is.
+    void add_exception(int code) noexcept {
+        exceptions_[static_cast<std::size_t>(code) & 0xFFU].fetch_add(1, std::memory_order_relaxed);
+    }
+    void add_bad_response(codec::modbus::Mismatch why) noexcept {
+        bad_[static_cast<std::size_t>(why)].fetch_add(1, std::memory_order_relaxed);
+    }
+    /// Any thread.
+    [[nodiscard]] ModbusStats snapshot() const noexcept;
+
+private:
+    using Counter = std::atomic<std::uint64_t>;
+    std::array<Counter, event_count> events_{};
+    Counter responses_{0};
+    Counter response_ns_{0};
+    std::array<Counter, codec::modbus::mismatch_count> bad_{};
+    std::array<Counter, 256> exceptions_{};
+};
+
+class ModbusSource final : public SourceBase {
 public:
     ModbusSource(ModbusSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
                  Clock clock);
@@ -108,11 +158,8 @@ public:
     /// On the executor's thread, or once that thread has stopped.
     void stop() noexcept override;
     void interrupt() noexcept override;
-    [[nodiscard]] const std::string& name() const noexcept override { return options_.uri; }
-    [[nodiscard]] std::string bound_uri() const override { return options_.uri; }
-    [[nodiscard]] SourceState state() const noexcept override { return state_.state(); }
-    [[nodiscard]] std::string state_reason() const override { return state_.reason(); }
-    [[nodiscard]] SourceStats stats() const override { return counters_.snapshot(); }
+    /// Its requests, zero before the first; any thread.
+    [[nodiscard]] ModbusStats modbus_stats() const { return modbus_counters_.snapshot(); }
     /// wake_modbus_*: polls, requests and how each ended (modbus_metrics.cpp).
     void add_metrics(metrics::Registry& registry, const std::string& label) const override;
 
@@ -123,22 +170,17 @@ private:
     bool read_range(const codec::modbus::Range& range, std::string& why);
     void lost(std::string reason);
     void schedule(std::chrono::steady_clock::time_point at, void (ModbusSource::*step)());
-    void set_state(SourceState s, std::string reason) { state_.set(s, std::move(reason)); }
 
     ModbusSourceOptions options_;
     std::vector<codec::modbus::Range> reads_;
     asio::steady_timer timer_;
-    ObservationSink sink_;
-    Clock clock_;
     modbus::Client client_;
     Backoff backoff_;
     codec::modbus::RegisterImage image_;
     std::vector<std::uint16_t> values_;
     std::vector<codec::Observation> decoded_;
     std::chrono::steady_clock::time_point next_poll_{};
-    StateCell state_;
-    SourceCounters counters_;
-    bool was_live_ = false;
+    ModbusCounters modbus_counters_;
     std::atomic<bool> stopping_{false};
 };
 

@@ -3,7 +3,6 @@
 
 #include <string_view>
 
-#include "ingest/log_pacer.hpp"
 #include "metrics/registry.hpp"
 
 namespace wake::ingest {
@@ -272,21 +271,8 @@ void SourceSet::log_summary() {
             logged.rejects = rejected;
             logged.not_decoded = not_decoded(s);
         }
-        // A log whose stamps jumped (log_pacer.hpp) plays on as if no time had passed: its
-        // timing is not the recording's there, which is worth a warning, once per summary.
-        if (const auto& c = s.log_clock;
-            c && c->jumps_forward + c->jumps_backward != logged.clock_jumps) {
-            const std::uint64_t jumps = c->jumps_forward + c->jumps_backward;
-            log(net::LogLevel::warn,
-                names_[i] + ": " + std::to_string(jumps) + " log clock jump" +
-                    (jumps == 1 ? "" : "s") + " since start (" +
-                    std::to_string(jumps - logged.clock_jumps) +
-                    " new; forward=" + std::to_string(c->jumps_forward) +
-                    ", backward=" + std::to_string(c->jumps_backward) + "): stamps more than " +
-                    std::to_string(static_cast<long long>(LogTimeline::max_jump_s)) +
-                    " s from the one before, played as if no time had passed");
-            logged.clock_jumps = jumps;
-        }
+        // What only its kind counts (a log's clock jumps).
+        sources_[i]->log_summary(log_, names_[i]);
         // Fields dropped while their sentence was kept (a receiver that writes 999.9 for an
         // unknown variation does so in every RMC): at info, one line per source and interval.
         std::uint64_t dropped = 0;
@@ -299,18 +285,18 @@ void SourceSet::log_summary() {
                             });
         if (dropped != logged.fields_dropped) {
             log(net::LogLevel::info, names_[i] + ": " + std::to_string(dropped) +
-                                            " fields dropped since start (" +
-                                            std::to_string(dropped - logged.fields_dropped) +
-                                            " new), their sentences kept: " + fields);
+                                         " fields dropped since start (" +
+                                         std::to_string(dropped - logged.fields_dropped) +
+                                         " new), their sentences kept: " + fields);
             logged.fields_dropped = dropped;
         }
         // Likewise for observations the tick could not take in time.
         if (const std::uint64_t q = queues_[i]->drops(); q != logged.queue_drops) {
             log(net::LogLevel::warn, names_[i] + ": " + std::to_string(q) +
-                                            " observations dropped since start (" +
-                                            std::to_string(q - logged.queue_drops) +
-                                            " new): " + std::to_string(queues_[i]->limit()) +
-                                            " were waiting for the tick (source_queue_limit)");
+                                         " observations dropped since start (" +
+                                         std::to_string(q - logged.queue_drops) +
+                                         " new): " + std::to_string(queues_[i]->limit()) +
+                                         " were waiting for the tick (source_queue_limit)");
             logged.queue_drops = q;
         }
     }

@@ -17,11 +17,11 @@
 #include <utility>
 #include <vector>
 
-#include "net/log_sink.hpp"
 #include "ingest/observation_queue.hpp"
 #include "ingest/receive_thread.hpp"
 #include "ingest/source.hpp"
 #include "ingest/source_kind.hpp"
+#include "net/log_sink.hpp"
 
 namespace wake::metrics {
 class Registry;
@@ -97,7 +97,6 @@ private:
         std::pair<SourceState, std::string> state{SourceState::live, {}};
         std::uint64_t rejects = 0;
         std::uint64_t not_decoded = 0;  // of those, what waked does not decode
-        std::uint64_t clock_jumps = 0;
         std::uint64_t fields_dropped = 0;
         std::uint64_t queue_drops = 0;
     };
