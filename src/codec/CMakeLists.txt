@@ -21,5 +21,6 @@ add_library(wake_codec
     ship_state_datagram.cpp)
 add_library(wake::codec ALIAS wake_codec)
 wake_module_include_root(wake_codec codec)
-target_link_libraries(wake_codec PRIVATE wake::common wake::proto)
+# common PUBLIC: codec/result.hpp names common::Result.
+target_link_libraries(wake_codec PUBLIC wake::common PRIVATE wake::proto)
 wake_target_defaults(wake_codec)

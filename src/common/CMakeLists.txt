@@ -1,7 +1,8 @@
 # wake::common: header-only helpers that several modules need and none of them owns, so that
 # each is written once: protobuf varints (the stream's framing and packed fields, the ShipState
 # datagrams, the bridge simulator), host:port text with IPv6 in brackets (ingest, stream,
-# daemon) and the tools' `--size WxH`. An INTERFACE target: a user, the render client's library
+# daemon), the tools' `--size WxH`, and the one expected-style Result with the SetupError that
+# every setup path returns. An INTERFACE target: a user, the render client's library
 # and the codec among them, gains no link dependency. Pure: the standard library alone
 # (tests/unit/common/purity_test enforces the include list).
 add_library(wake_common INTERFACE)

@@ -108,17 +108,15 @@ void read_class(const toml::table& t, const std::string& file, const std::string
     }
 }
 
-}  // namespace
-
-void apply_vessel_classes(const toml::table& doc, const std::string& file,
-                          std::vector<model::VesselClass>& classes) {
+void apply_classes(const toml::table& doc, const std::string& file,
+                   std::vector<model::VesselClass>& classes) {
     TableReader top{doc, file, ""};
     top.table("class", [&](const toml::table& all, const std::string& path) {
         for (const auto& [name, node] : all) {
             const toml::table* t = node.as_table();
             if (t == nullptr) {
-                throw ConfigError(file, node.source().begin.line, path + "." + std::string{name},
-                                  "expected a table");
+                fail_at(file, node.source().begin.line, path + "." + std::string{name},
+                        "expected a table");
             }
             // Captured through a reference of its own: clang 14 (the fuzz preset's compiler)
             // cannot capture a structured binding, which only C++20 allows.
@@ -137,17 +135,8 @@ void apply_vessel_classes(const toml::table& doc, const std::string& file,
     });
 }
 
-std::vector<model::VesselClass> load_vessel_classes(const std::string& file) {
-    std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
-    const toml::table doc = parse_file(file);
-    apply_vessel_classes(doc, file, classes);
-    TableReader{doc, file, ""}.known("class").finish();
-    return classes;
-}
-
-model::Scenario load_scenario(const std::string& file,
+model::Scenario read_scenario(const toml::table& doc, const std::string& file,
                               const std::vector<model::VesselClass>& classes) {
-    const toml::table doc = parse_file(file);
     model::Scenario sc;
     TableReader top{doc, file, ""};
     top.text("name", sc.name)
@@ -174,8 +163,7 @@ model::Scenario load_scenario(const std::string& file,
             for (const toml::node& e : *a) {
                 const toml::table* t = e.as_table();
                 const std::string path = std::string{key} + "[" + std::to_string(i++) + "]";
-                if (t == nullptr)
-                    throw ConfigError(file, e.source().begin.line, path, "expected a table");
+                if (t == nullptr) fail_at(file, e.source().begin.line, path, "expected a table");
                 read(*t, path);
             }
         };
@@ -238,6 +226,47 @@ model::Scenario load_scenario(const std::string& file,
         [](const model::Manoeuvre& a, const model::Manoeuvre& b) { return a.at_s < b.at_s; });
     if (sc.vessels.empty()) top.fail("vessel", "a scenario needs at least one [[vessel]]");
     return sc;
+}
+
+}  // namespace
+
+SetupResult<> apply_vessel_classes(const toml::table& doc, const std::string& file,
+                                   std::vector<model::VesselClass>& classes) {
+    return guarded([&] { apply_classes(doc, file, classes); });
+}
+
+SetupResult<std::vector<model::VesselClass>> load_vessel_classes(const std::string& file) {
+    const SetupResult<toml::table> doc = parse_file(file);
+    if (!doc) return doc.error();
+    return guarded([&] {
+        std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
+        apply_classes(*doc, file, classes);
+        TableReader{*doc, file, ""}.known("class").finish();
+        return classes;
+    });
+}
+
+SetupResult<model::Scenario> load_scenario(const std::string& file,
+                                           const std::vector<model::VesselClass>& classes) {
+    const SetupResult<toml::table> doc = parse_file(file);
+    if (!doc) return doc.error();
+    return guarded([&] { return read_scenario(*doc, file, classes); });
+}
+
+SetupResult<ClassesAndScenario> load_classes_and_scenario(const std::string& classes_file,
+                                                          const std::string& scenario_file) {
+    ClassesAndScenario out;
+    if (classes_file.empty()) {
+        out.classes = model::builtin_vessel_classes();
+    } else {
+        SetupResult<std::vector<model::VesselClass>> classes = load_vessel_classes(classes_file);
+        if (!classes) return std::move(classes).error();
+        out.classes = std::move(classes).value();
+    }
+    SetupResult<model::Scenario> scenario = load_scenario(scenario_file, out.classes);
+    if (!scenario) return std::move(scenario).error();
+    out.scenario = std::move(scenario).value();
+    return out;
 }
 
 }  // namespace wake::config

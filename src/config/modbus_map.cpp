@@ -2,6 +2,8 @@
 #include "config/modbus_map.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "config/toml_reader.hpp"
@@ -136,8 +138,7 @@ public:
                            const std::string& path) const {
         const toml::table* t = node.as_table();
         if (t == nullptr) {
-            throw ConfigError(file_, node.source().begin.line, path,
-                              "expected a table, { address = N, … }");
+            fail_at(file_, node.source().begin.line, path, "expected a table, { address = N, … }");
         }
         TableReader r{*t, file_, path};
         modbus::MapField f;
@@ -243,8 +244,7 @@ modbus::Map read_map(const std::string& name, const toml::table& t, const std::s
         const toml::node& node = *blocks->get(i);
         const std::string bpath = path + ".vessel[" + std::to_string(i) + "]";
         const toml::table* bt = node.as_table();
-        if (bt == nullptr)
-            throw ConfigError(file, node.source().begin.line, bpath, "expected a table");
+        if (bt == nullptr) fail_at(file, node.source().begin.line, bpath, "expected a table");
         TableReader br{*bt, file, bpath};
         modbus::VesselBlock block;
         br.text("key", block.key);
@@ -278,7 +278,7 @@ modbus::Map read_map(const std::string& name, const toml::table& t, const std::s
                           ? (p->validity ? block_valid_places[p->vessel] : block_places[p->vessel])
                           : field_places[p->vessel][p->field];
         if (!block && p->validity) where.path += ".valid";
-        throw ConfigError(file, where.line, where.path, p->problem);
+        fail_at(file, where.line, where.path, p->problem);
     }
     return map;
 }
@@ -287,15 +287,13 @@ void read_maps(const toml::table& doc, const std::string& file, std::vector<modb
     const toml::node* root = doc.get("modbus");
     if (root == nullptr) return;
     const toml::table* mt = root->as_table();
-    if (mt == nullptr)
-        throw ConfigError(file, root->source().begin.line, "modbus", "expected a table");
+    if (mt == nullptr) fail_at(file, root->source().begin.line, "modbus", "expected a table");
     TableReader top{*mt, file, "modbus"};
     top.table("map", [&](const toml::table& all, const std::string& path) {
         for (const auto& [name, node] : all) {
             const std::string p = path + "." + std::string{name.str()};
             const toml::table* t = node.as_table();
-            if (t == nullptr)
-                throw ConfigError(file, node.source().begin.line, p, "expected a table");
+            if (t == nullptr) fail_at(file, node.source().begin.line, p, "expected a table");
             modbus::Map m = read_map(std::string{name.str()}, *t, file, p);
             const auto same = std::find_if(maps.begin(), maps.end(),
                                            [&](const modbus::Map& x) { return x.name == m.name; });
@@ -319,21 +317,31 @@ const std::vector<modbus::Map>& builtin_modbus_maps() {
     static const std::vector<modbus::Map> maps = [] {
         const std::string file = "config/modbus/default.toml (built in)";
         std::vector<modbus::Map> m;
-        try {
-            read_maps(toml::parse(builtin_modbus_maps_text(), file), file, m);
-        } catch (const toml::parse_error& e) {
-            throw ConfigError(file, e.source().begin.line, "(syntax)",
-                              std::string{e.description()});
+        // The text is the build's own (config/modbus/default.toml, tested by modbus_map_test):
+        // a problem in it is a bug, not a setup error, so it stops the program where it is met.
+        const SetupResult<> read = guarded([&] {
+            try {
+                read_maps(toml::parse(builtin_modbus_maps_text(), file), file, m);
+            } catch (const toml::parse_error& e) {
+                fail_at(file, e.source().begin.line, "(syntax)", std::string{e.description()});
+            }
+        });
+        if (!read) {
+            std::fprintf(stderr, "%s\n", read.error().message.c_str());
+            std::abort();
         }
         return m;
     }();
     return maps;
 }
 
-std::vector<modbus::Map> load_modbus_maps(const toml::table& doc, const std::string& file) {
-    std::vector<modbus::Map> maps = builtin_modbus_maps();
-    read_maps(doc, file, maps);
-    return maps;
+SetupResult<std::vector<modbus::Map>> load_modbus_maps(const toml::table& doc,
+                                                       const std::string& file) {
+    return guarded([&] {
+        std::vector<modbus::Map> maps = builtin_modbus_maps();
+        read_maps(doc, file, maps);
+        return maps;
+    });
 }
 
 const modbus::Map* find_modbus_map(const std::vector<modbus::Map>& maps,

@@ -18,7 +18,7 @@
 // angles and positions, kn m/s for speeds, deg/min rad/s for rate of turn, m for sizes; default
 // deg, kn, deg/min, m), not_available (the raw value meaning "no value"; a negative one is
 // taken in the type's two's complement), valid; a name's: address, registers, word_order.
-// Problems are ConfigErrors (file:line: key: problem).
+// Problems are SetupErrors (file:line: key: problem).
 #pragma once
 
 #include <string>
@@ -28,13 +28,14 @@
 #include <toml++/toml.h>
 
 #include "codec/modbus_map.hpp"
+#include "config/config_error.hpp"
 
 namespace wake::config {
 
 /// The maps of `doc`'s `[modbus.map.*]` (`file` for messages) after the built-in ones: a map of
 /// the document replaces a built-in map of its name.
-[[nodiscard]] std::vector<codec::modbus::Map> load_modbus_maps(const toml::table& doc,
-                                                               const std::string& file);
+[[nodiscard]] SetupResult<std::vector<codec::modbus::Map>> load_modbus_maps(
+    const toml::table& doc, const std::string& file);
 /// The built-in maps alone (config/modbus/default.toml as built in).
 [[nodiscard]] const std::vector<codec::modbus::Map>& builtin_modbus_maps();
 /// The text of config/modbus/default.toml as built in.

@@ -40,7 +40,7 @@ std::uint32_t TableReader::line_of(std::string_view key) const {
 }
 
 void TableReader::fail(std::string_view key, const std::string& problem) const {
-    throw ConfigError(file_, line_of(key), key_path(key), problem);
+    fail_at(file_, line_of(key), key_path(key), problem);
 }
 
 TableReader& TableReader::number(std::string_view key, double& out, double min, double max,
@@ -126,24 +126,26 @@ TableReader& TableReader::known(std::string_view key) {
 void TableReader::finish() const {
     for (const auto& [key, node] : table_) {
         if (std::find(seen_.begin(), seen_.end(), key.str()) == seen_.end()) {
-            throw ConfigError(file_, node.source().begin.line, key_path(key.str()), "unknown key");
+            fail_at(file_, node.source().begin.line, key_path(key.str()), "unknown key");
         }
     }
 }
 
-toml::table parse_file(const std::string& file) {
+SetupResult<toml::table> parse_file(const std::string& file) {
     // Opened here first: toml++ says only "File could not be opened for reading", and a file
     // that cannot be read is told apart from one that does not parse (the reload metrics).
     if (std::ifstream probe{file}; !probe) {
-        throw ConfigError(file, 0, "(file)", "cannot be read: " + std::string{std::strerror(errno)},
-                          ConfigError::Kind::unreadable);
+        return config_error(file, 0, "(file)",
+                            "cannot be read: " + std::string{std::strerror(errno)},
+                            SetupError::Kind::unreadable);
     }
+    // toml++ reports syntax by exception (its default build); caught here, it goes no further.
     try {
         return toml::parse_file(file);
     } catch (const toml::parse_error& e) {
         const std::string path = e.source().path ? *e.source().path : file;
-        throw ConfigError(path, e.source().begin.line, "(syntax)", std::string{e.description()},
-                          ConfigError::Kind::syntax);
+        return config_error(path, e.source().begin.line, "(syntax)", std::string{e.description()},
+                            SetupError::Kind::syntax);
     }
 }
 

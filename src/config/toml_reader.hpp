@@ -1,6 +1,10 @@
 // Strict reading of one TOML table into typed fields: every key must be known, every value of
-// the right type and range, or a ConfigError names the file, line and key. Shared by the
-// vessel-class and scenario loaders (and, later, the daemon's configuration).
+// the right type and range, or an error names the file, line and key. Shared by the
+// vessel-class, scenario and Modbus map loaders, the daemon's configuration and the source kinds.
+//
+// A TableReader stops at the first problem by throwing ConfigFailure (config_error.hpp): use it
+// inside config::guarded(), which hands that problem back as a SetupError; no exception leaves
+// the guarded() of a function that returns a SetupResult.
 #pragma once
 
 #include <toml++/toml.h>
@@ -52,7 +56,7 @@ private:
     std::vector<std::string> seen_;
 };
 
-/// Parses a TOML file; syntax errors become ConfigError.
-[[nodiscard]] toml::table parse_file(const std::string& file);
+/// Parses a TOML file: the document, or why not (Kind::unreadable, Kind::syntax).
+[[nodiscard]] SetupResult<toml::table> parse_file(const std::string& file);
 
 }  // namespace wake::config

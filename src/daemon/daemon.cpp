@@ -28,12 +28,12 @@ std::optional<asio::ip::tcp::endpoint> tcp_endpoint(const std::string& uri, std:
     // scheme is swapped.
     std::string text = uri;
     if (text.rfind("http://", 0) == 0) text = "tcp://" + text.substr(7);
-    const stream::ParsedStreamUri parsed = stream::parse_stream_uri(text, stream::UriRole::listen);
-    if (!parsed.uri) {
-        error = uri + ": " + parsed.error;
+    const auto parsed = stream::parse_stream_uri(text, stream::UriRole::listen);
+    if (!parsed) {
+        error = uri + ": " + parsed.error().message;
         return std::nullopt;
     }
-    return asio::ip::tcp::endpoint{parsed.uri->addresses.front(), parsed.uri->port};
+    return asio::ip::tcp::endpoint{parsed->addresses.front(), parsed->port};
 }
 
 /// `f(field, reason, count)` for each kind of field a source dropped at least once.
@@ -234,7 +234,14 @@ std::string Daemon::reload_configuration() {
         return "no configuration file to reload";
     }
     try {
-        DaemonConfig fresh = load_daemon_config(config_.file);
+        SetupResult<DaemonConfig> loaded = load_daemon_config(config_.file);
+        if (!loaded) {
+            const SetupError& e = loaded.error();
+            ++reload_failures_[1 + static_cast<std::size_t>(e.kind)];
+            spdlog::error("SIGHUP: {} (keeping the running configuration)", e.message);
+            return "reload failed, running configuration kept: " + e.message;
+        }
+        DaemonConfig& fresh = *loaded;
         // Emitter parameters change in place, class by class: the fleet's vessels point at
         // them. A class the file adds only takes effect at the next start.
         for (model::VesselClass& c : classes_) {
@@ -250,14 +257,10 @@ std::string Daemon::reload_configuration() {
         spdlog::info("SIGHUP: reloaded {} ({} classes, {} known vessels)", config_.file,
                      classes_.size(), fresh.tracker.known.size());
         return "reloaded " + config_.file;
-    } catch (const config::ConfigError& e) {
-        ++reload_failures_[1 + static_cast<std::size_t>(e.kind())];
-        spdlog::error("SIGHUP: {} (keeping the running configuration)", e.what());
-        return "reload failed, running configuration kept: " + std::string{e.what()};
     } catch (const std::exception& e) {
         // Anything else a reader may throw (memory, a library's own error): the reload fails
         // as a file that does not load, and never leaves the signal's handler.
-        ++reload_failures_[1 + static_cast<std::size_t>(config::ConfigError::Kind::invalid)];
+        ++reload_failures_[1 + static_cast<std::size_t>(SetupError::Kind::invalid)];
         spdlog::error("SIGHUP: {}: {} (keeping the running configuration)", config_.file, e.what());
         return "reload failed, running configuration kept: " + config_.file + ": " + e.what();
     }
@@ -1069,9 +1072,8 @@ std::string Daemon::metrics_text() const {
     m.family("wake_config_reload_failures_total", "counter",
              "SIGHUP reloads that failed, the running configuration kept, by reason");
     constexpr std::array<const char*, 4> failure_reasons{
-        "no_file", config::kind_name(config::ConfigError::Kind::unreadable),
-        config::kind_name(config::ConfigError::Kind::syntax),
-        config::kind_name(config::ConfigError::Kind::invalid)};
+        "no_file", common::kind_name(SetupError::Kind::unreadable),
+        common::kind_name(SetupError::Kind::syntax), common::kind_name(SetupError::Kind::invalid)};
     for (std::size_t i = 0; i < failure_reasons.size(); ++i) {
         m.sample("wake_config_reload_failures_total", static_cast<double>(reload_failures_[i]),
                  std::string{"reason=\""} + failure_reasons[i] + "\"");

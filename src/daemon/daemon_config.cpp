@@ -11,18 +11,24 @@
 
 namespace wake::daemon {
 
-DaemonConfig load_daemon_config(const std::string& file) {
+namespace {
+
+using config::fail_at;
+using config::unwrap;
+
+// Inside config::guarded(): its TableReaders stop at the first problem (config_error.hpp).
+DaemonConfig read_daemon_config(const std::string& file, toml::table parsed) {
     using config::TableReader;
     DaemonConfig c;
     c.file = file;
-    c.document.document = std::make_shared<const toml::table>(config::parse_file(file));
+    c.document.document = std::make_shared<const toml::table>(std::move(parsed));
     c.document.file = file;
     const toml::table& doc = *c.document.document;
     TableReader top{doc, file, ""};
     // What the source kinds keep outside their sources' tables (the Modbus maps).
     for (const ingest::SourceKind* kind : ingest::source_kinds()) {
         for (const std::string_view key : kind->sections()) top.known(key);
-        kind->check_sections(c.document);
+        unwrap(kind->check_sections(c.document));
     }
     std::string classes_file;
     double max_vessels = static_cast<double>(c.tracker.max_vessels);
@@ -127,22 +133,14 @@ DaemonConfig load_daemon_config(const std::string& file) {
         sources_given = true;
         for (const toml::node& e : *a) {
             const auto uri = e.value_exact<std::string>();
-            if (!uri) {
-                throw config::ConfigError(file, e.source().begin.line, "sources",
-                                          "expected a string URI");
+            if (!uri) fail_at(file, e.source().begin.line, "sources", "expected a string URI");
+            // No kind takes it, or what it refers to is not there (map=NAME).
+            SetupResult<SourceConfig> s = default_source(*uri, &c.document);
+            if (!s) {
+                fail_at(file, e.source().begin.line, "sources",
+                        "\"" + *uri + "\": " + s.error().message);
             }
-            std::string why;
-            SourceConfig s;
-            try {
-                s = default_source(*uri, &why, &c.document);
-            } catch (const ingest::SettingError& err) {
-                why = err.what();  // what the URI refers to is not there (map=NAME)
-            }
-            if (s.kind == nullptr) {
-                throw config::ConfigError(file, e.source().begin.line, "sources",
-                                          "\"" + *uri + "\": " + why);
-            }
-            c.sources.push_back(std::move(s));
+            c.sources.push_back(std::move(s).value());
         }
     }
     (void)sources_given;
@@ -157,21 +155,18 @@ DaemonConfig load_daemon_config(const std::string& file) {
         for (const auto& [uri, node] : all) {
             const toml::table* t = node.as_table();
             const std::string p = path + ".\"" + std::string{uri.str()} + "\"";
-            if (t == nullptr)
-                throw config::ConfigError(file, node.source().begin.line, p, "expected a table");
+            if (t == nullptr) fail_at(file, node.source().begin.line, p, "expected a table");
             SourceConfig* s = nullptr;
             for (auto& x : c.sources) {
                 if (x.uri == uri.str()) s = &x;
             }
-            if (s == nullptr) {
-                throw config::ConfigError(file, node.source().begin.line, p, "not in sources");
-            }
+            if (s == nullptr) fail_at(file, node.source().begin.line, p, "not in sources");
             double prio = 0.0;
             TableReader r{*t, file, p};
             r.number("priority", prio, -1000.0, 1000.0)
                 .text("own_key", s->own_key)
                 .text("own_class", s->own_class);
-            s->options = s->kind->read_options({s->uri, &r, &c.document});
+            s->options = unwrap(s->kind->read_options({s->uri, &r, &c.document}));
             r.finish();
             s->priority = static_cast<int>(prio);
             if (s->own_key.empty()) r.fail("own_key", "must not be empty");
@@ -183,9 +178,9 @@ DaemonConfig load_daemon_config(const std::string& file) {
     // [class.NAME] tables here.
     if (!classes_file.empty()) {
         const std::filesystem::path p = std::filesystem::path{file}.parent_path() / classes_file;
-        c.classes = config::load_vessel_classes(p.string());
+        c.classes = unwrap(config::load_vessel_classes(p.string()));
     }
-    config::apply_vessel_classes(doc, file, c.classes);
+    unwrap(config::apply_vessel_classes(doc, file, c.classes));
     const auto known_class = [&](const std::string& name) {
         return std::any_of(c.classes.begin(), c.classes.end(),
                            [&](const model::VesselClass& vc) { return vc.name == name; });
@@ -204,8 +199,7 @@ DaemonConfig load_daemon_config(const std::string& file) {
         for (const toml::node& e : *a) {
             const toml::table* t = e.as_table();
             const std::string path = "vessel[" + std::to_string(i++) + "]";
-            if (t == nullptr)
-                throw config::ConfigError(file, e.source().begin.line, path, "expected a table");
+            if (t == nullptr) fail_at(file, e.source().begin.line, path, "expected a table");
             track::KnownVessel k;
             TableReader r{*t, file, path};
             // An MMSI is nine digits (ITU-R M.585); 0 is what AIS sends for "none", never a
@@ -229,30 +223,37 @@ DaemonConfig load_daemon_config(const std::string& file) {
     return c;
 }
 
-SourceConfig default_source(const std::string& uri, std::string* error,
-                            const ingest::ConfigDocument* config) {
+}  // namespace
+
+SetupResult<DaemonConfig> load_daemon_config(const std::string& file) {
+    SetupResult<toml::table> doc = config::parse_file(file);
+    if (!doc) return std::move(doc).error();
+    return config::guarded([&] { return read_daemon_config(file, std::move(doc).value()); });
+}
+
+SetupResult<SourceConfig> default_source(const std::string& uri,
+                                         const ingest::ConfigDocument* config) {
     SourceConfig s;
     s.uri = uri;
-    s.kind = ingest::find_source_kind(uri, error);
-    if (s.kind != nullptr) s.options = s.kind->read_options({s.uri, nullptr, config});
+    SetupResult<const ingest::SourceKind*> kind = ingest::find_source_kind(uri);
+    if (!kind) return std::move(kind).error();
+    s.kind = *kind;
+    SetupResult<std::shared_ptr<const ingest::SourceOptions>> options =
+        s.kind->read_options({s.uri, nullptr, config});
+    if (!options) return std::move(options).error();
+    s.options = std::move(options).value();
     return s;
 }
 
-std::string override_sources(DaemonConfig& config, const std::vector<std::string>& uris) {
+SetupResult<> override_sources(DaemonConfig& config, const std::vector<std::string>& uris) {
     std::vector<SourceConfig> out;
     for (const std::string& uri : uris) {
-        std::string why;
-        SourceConfig s;
-        try {
-            s = default_source(uri, &why, &config.document);
-        } catch (const ingest::SettingError& err) {
-            why = err.what();
-        }
-        if (s.kind == nullptr) return uri + ": " + why;
+        SetupResult<SourceConfig> s = default_source(uri, &config.document);
+        if (!s) return SetupError{uri + ": " + s.error().message};
         for (const SourceConfig& known : config.sources) {
-            if (known.uri == uri) s = known;
+            if (known.uri == uri) *s = known;
         }
-        out.push_back(std::move(s));
+        out.push_back(std::move(s).value());
     }
     config.sources = std::move(out);
     return {};

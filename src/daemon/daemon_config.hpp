@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/setup_error.hpp"
 #include "daemon/metrics_server.hpp"
 #include "ingest/source_kind.hpp"
 #include "model/geo_frame.hpp"
@@ -16,6 +17,9 @@
 #include "track/tracker.hpp"
 
 namespace wake::daemon {
+
+using common::SetupError;
+using common::SetupResult;
 
 /// A feed: what every source has (the daemon's keys of `[source."URI"]`) and what its kind
 /// read of the rest (ingest/source_kind.hpp).
@@ -30,9 +34,9 @@ struct SourceConfig {
 };
 
 /// `uri` as a source with the daemon's defaults and its kind's (what it refers to looked up in
-/// `config`, where given); the kind's message in `error` and an empty kind if no kind takes it.
-[[nodiscard]] SourceConfig default_source(const std::string& uri, std::string* error,
-                                          const ingest::ConfigDocument* config = nullptr);
+/// `config`, where given), or the kind's message if no kind takes it.
+[[nodiscard]] SetupResult<SourceConfig> default_source(
+    const std::string& uri, const ingest::ConfigDocument* config = nullptr);
 
 struct DaemonConfig {
     std::string file;  ///< where it was read from ("" for the built-in defaults)
@@ -67,7 +71,7 @@ struct DaemonConfig {
     /// each vessel's live particles per emitter. 0: none.
     std::uint64_t report_every_ticks = 0;
     std::optional<model::Geodetic> origin;  ///< absent: the first position heard
-    std::vector<SourceConfig> sources = {default_source("udp://127.0.0.1:10110", nullptr)};
+    std::vector<SourceConfig> sources = {default_source("udp://127.0.0.1:10110").value()};
     /// Decoded observations that may wait for the tick, per source (ingest/observation_queue.hpp);
     /// more are dropped and counted.
     std::size_t source_queue_limit = 65'536;
@@ -75,12 +79,13 @@ struct DaemonConfig {
     std::vector<model::VesselClass> classes = model::builtin_vessel_classes();
 };
 
-/// Reads `file`; throws config::ConfigError (`file:line: key: problem`).
-[[nodiscard]] DaemonConfig load_daemon_config(const std::string& file);
+/// Reads `file`: the configuration, or the first problem (`file:line: key: problem`, of kind
+/// unreadable, syntax or invalid).
+[[nodiscard]] SetupResult<DaemonConfig> load_daemon_config(const std::string& file);
 
 /// Replaces the sources with `uris` (command-line --source), keeping per-source options of
-/// URIs the file also lists; the problem with the first URI no kind takes, or empty.
-[[nodiscard]] std::string override_sources(DaemonConfig& config,
-                                           const std::vector<std::string>& uris);
+/// URIs the file also lists; the problem with the first URI no kind takes.
+[[nodiscard]] SetupResult<> override_sources(DaemonConfig& config,
+                                             const std::vector<std::string>& uris);
 
 }  // namespace wake::daemon

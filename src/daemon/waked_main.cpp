@@ -143,16 +143,16 @@ int main(int argc, char** argv) {
     // Before anything parses: libprotobuf would otherwise write a line per bad string.
     wake::daemon::install_protobuf_log_handler();
 
-    wake::daemon::DaemonConfig config;
-    try {
-        config = wake::daemon::load_daemon_config(config_file);
-    } catch (const wake::config::ConfigError& e) {
-        std::cerr << error_prefix << e.what() << '\n';
+    wake::daemon::SetupResult<wake::daemon::DaemonConfig> loaded =
+        wake::daemon::load_daemon_config(config_file);
+    if (!loaded) {
+        std::cerr << error_prefix << loaded.error().message << '\n';
         return 2;
     }
+    wake::daemon::DaemonConfig config = std::move(loaded).value();
     if (!sources.empty()) {
-        if (const std::string why = wake::daemon::override_sources(config, sources); !why.empty()) {
-            std::cerr << error_prefix << "--source: " << why << '\n';
+        if (const auto overridden = wake::daemon::override_sources(config, sources); !overridden) {
+            std::cerr << error_prefix << "--source: " << overridden.error().message << '\n';
             return 2;
         }
     }

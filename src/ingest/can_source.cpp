@@ -10,14 +10,11 @@
 
 namespace wake::ingest {
 
-std::optional<std::string> parse_can_uri(std::string_view text, std::string* error) {
-    const auto fail = [&](std::string why) -> std::optional<std::string> {
-        if (error != nullptr) *error = std::move(why);
-        return std::nullopt;
-    };
-    uri::Parsed parsed = uri::parse(text);
-    if (!parsed.uri) return fail(std::move(parsed.error));
-    const uri::Uri& u = *parsed.uri;
+common::SetupResult<std::string> parse_can_uri(std::string_view text) {
+    const auto fail = [](std::string why) { return common::SetupError{std::move(why)}; };
+    common::SetupResult<uri::Uri> parsed = uri::parse(text);
+    if (!parsed) return std::move(parsed).error();
+    const uri::Uri& u = *parsed;
     if (u.scheme != "can" || !u.has_authority) return fail("expected can://IFNAME");
     if (u.has_port || u.bracketed) return fail("expected can://IFNAME (an interface, no port)");
     if (!u.query.empty()) return fail("unexpected query after the interface");
@@ -38,22 +35,23 @@ class CanKind final : public SourceKind {
 public:
     [[nodiscard]] std::string_view scheme() const noexcept override { return "can"; }
     [[nodiscard]] std::string_view form() const noexcept override { return "can://IFNAME"; }
-    [[nodiscard]] std::string check_uri(std::string_view uri) const override {
-        std::string why;
-        return parse_can_uri(uri, &why) ? std::string{} : why;
+    [[nodiscard]] common::SetupResult<> check_uri(std::string_view uri) const override {
+        return common::checked(parse_can_uri(uri));
     }
-    [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
+    [[nodiscard]] common::SetupResult<std::shared_ptr<const SourceOptions>> read_options(
         const SourceSetting& setting) const override {
-        config::TableReader* table = setting.table;
-        auto o = std::make_shared<CanKindOptions>();
-        if (table != nullptr) {
-            double rcvbuf = 0.0;
-            table->flag("own_key_by_address", o->can.own_key_by_address)
-                .flag("kernel_filter", o->can.kernel_filter)
-                .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0);
-            o->can.receive_buffer_bytes = static_cast<int>(rcvbuf);
-        }
-        return o;
+        return config::guarded([&]() -> std::shared_ptr<const SourceOptions> {
+            config::TableReader* table = setting.table;
+            auto o = std::make_shared<CanKindOptions>();
+            if (table != nullptr) {
+                double rcvbuf = 0.0;
+                table->flag("own_key_by_address", o->can.own_key_by_address)
+                    .flag("kernel_filter", o->can.kernel_filter)
+                    .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0);
+                o->can.receive_buffer_bytes = static_cast<int>(rcvbuf);
+            }
+            return o;
+        });
     }
     [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
                                                SourceContext context) const override {
@@ -79,7 +77,7 @@ const SourceKind& can_source_kind() {
 CanSource::CanSource(CanSourceOptions options, asio::any_io_executor executor, ObservationSink sink,
                      Clock clock)
     : options_(std::move(options)),
-      interface_(parse_can_uri(options_.uri, nullptr).value_or(std::string{})),
+      interface_(parse_can_uri(options_.uri).value_or(std::string{})),
       descriptor_(executor),
       timer_(executor),
       sink_(std::move(sink)),

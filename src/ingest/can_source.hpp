@@ -41,7 +41,7 @@ namespace wake::ingest {
 [[nodiscard]] const SourceKind& can_source_kind();
 
 /// The interface of a `can://IFNAME` URI, or the problem.
-[[nodiscard]] std::optional<std::string> parse_can_uri(std::string_view uri, std::string* error);
+[[nodiscard]] common::SetupResult<std::string> parse_can_uri(std::string_view uri);
 
 struct CanSourceOptions {
     std::string uri;  ///< can://IFNAME

@@ -15,14 +15,11 @@
 
 namespace wake::ingest {
 
-std::optional<LogPlay> parse_log_uri(std::string_view text, std::string* error) {
-    const auto fail = [&](std::string why) -> std::optional<LogPlay> {
-        if (error != nullptr) *error = std::move(why);
-        return std::nullopt;
-    };
-    uri::Parsed parsed = uri::parse(text);
-    if (!parsed.uri) return fail(std::move(parsed.error));
-    const uri::Uri& u = *parsed.uri;
+common::SetupResult<LogPlay> parse_log_uri(std::string_view text) {
+    const auto fail = [](std::string why) { return common::SetupError{std::move(why)}; };
+    common::SetupResult<uri::Uri> parsed = uri::parse(text);
+    if (!parsed) return std::move(parsed).error();
+    const uri::Uri& u = *parsed;
     LogPlay p;
     if (u.scheme == "candump") {
         p.format = LogFormat::candump;
@@ -84,20 +81,21 @@ public:
     LogKind(std::string_view scheme, std::string_view form) : scheme_(scheme), form_(form) {}
     [[nodiscard]] std::string_view scheme() const noexcept override { return scheme_; }
     [[nodiscard]] std::string_view form() const noexcept override { return form_; }
-    [[nodiscard]] std::string check_uri(std::string_view uri) const override {
-        std::string why;
-        return parse_log_uri(uri, &why) ? std::string{} : why;
+    [[nodiscard]] common::SetupResult<> check_uri(std::string_view uri) const override {
+        return common::checked(parse_log_uri(uri));
     }
     /// candump: `own_key_by_address` (default false): each sender on the bus its own ship,
     /// OWN_KEY/ADDRESS, where one bus carries several (a simulator's, say). file: none.
-    [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
+    [[nodiscard]] common::SetupResult<std::shared_ptr<const SourceOptions>> read_options(
         const SourceSetting& setting) const override {
-        config::TableReader* table = setting.table;
-        auto o = std::make_shared<LogOptions>();
-        if (table != nullptr && scheme_ == "candump") {
-            table->flag("own_key_by_address", o->own_key_by_address);
-        }
-        return o;
+        return config::guarded([&]() -> std::shared_ptr<const SourceOptions> {
+            config::TableReader* table = setting.table;
+            auto o = std::make_shared<LogOptions>();
+            if (table != nullptr && scheme_ == "candump") {
+                table->flag("own_key_by_address", o->own_key_by_address);
+            }
+            return o;
+        });
     }
     [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
                                                SourceContext context) const override {
@@ -129,7 +127,7 @@ LogSource::LogSource(std::string uri, asio::any_io_executor executor, Observatio
     : uri_(std::move(uri)),
       own_key_by_address_(own_key_by_address),
       stepped_(stepped),
-      play_(parse_log_uri(uri_, nullptr).value_or(LogPlay{})),
+      play_(parse_log_uri(uri_).value_or(LogPlay{})),
       // `rate` gives stamps in seconds already: speed=max still plays without waiting.
       pacer_(play_.rate && play_.speed ? std::optional<double>{1.0} : play_.speed),
       timer_(executor),
@@ -143,7 +141,7 @@ LogSource::~LogSource() {
 }
 
 std::error_code LogSource::start() {
-    if (!parse_log_uri(uri_, nullptr)) return std::make_error_code(std::errc::invalid_argument);
+    if (!parse_log_uri(uri_)) return std::make_error_code(std::errc::invalid_argument);
     in_.open(play_.path, std::ios::binary);
     if (!in_) return std::make_error_code(std::errc::no_such_file_or_directory);
     state_ = SourceState::live;

@@ -54,7 +54,7 @@ struct LogPlay {
     std::uint64_t plays = 1;            ///< 0: without end
 };
 /// The parts of a `candump:` or `file:` URI, or the problem.
-[[nodiscard]] std::optional<LogPlay> parse_log_uri(std::string_view uri, std::string* error);
+[[nodiscard]] common::SetupResult<LogPlay> parse_log_uri(std::string_view uri);
 
 class LogSource final : public Source {
 public:

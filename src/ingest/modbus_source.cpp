@@ -27,21 +27,18 @@ std::optional<long> integer_in(std::string_view text, long lo, long hi) {
 
 }  // namespace
 
-std::optional<ModbusUri> parse_modbus_uri(std::string_view text, std::string* error) {
-    const auto fail = [&](std::string why) -> std::optional<ModbusUri> {
-        if (error != nullptr) *error = std::move(why);
-        return std::nullopt;
-    };
-    uri::Parsed parsed = uri::parse(text);
-    if (!parsed.uri) return fail(std::move(parsed.error));
-    const uri::Uri& u = *parsed.uri;
+common::SetupResult<ModbusUri> parse_modbus_uri(std::string_view text) {
+    const auto fail = [](std::string why) { return common::SetupError{std::move(why)}; };
+    common::SetupResult<uri::Uri> parsed = uri::parse(text);
+    if (!parsed) return std::move(parsed).error();
+    const uri::Uri& u = *parsed;
     ModbusUri out;
     modbus::Endpoint& e = out.endpoint;
     if (u.scheme == "modbus-tcp") {
         if (!u.has_authority) return fail("expected modbus-tcp://HOST[:PORT]?…");
         e.host = u.host;
         if (u.has_port) {
-            if (const std::string why = uri::check_port(u, 1); !why.empty()) return fail(why);
+            if (auto port = uri::check_port(u, 1); !port) return std::move(port).error();
             e.port = u.port_text;
         }
     } else if (u.scheme == "modbus-rtu") {
@@ -110,39 +107,56 @@ public:
         return rtu_ ? "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS]"
                     : "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS]";
     }
-    [[nodiscard]] std::string check_uri(std::string_view uri) const override {
-        std::string why;
-        return parse_modbus_uri(uri, &why) ? std::string{} : why;
+    [[nodiscard]] common::SetupResult<> check_uri(std::string_view uri) const override {
+        return common::checked(parse_modbus_uri(uri));
     }
     [[nodiscard]] std::span<const std::string_view> sections() const noexcept override {
         // Both kinds share the maps; one of them owns the section.
         static constexpr std::string_view keys[] = {"modbus"};
         return rtu_ ? std::span<const std::string_view>{} : std::span{keys};
     }
-    void check_sections(const ConfigDocument& config) const override {
-        if (!rtu_ && config.document) (void)config::load_modbus_maps(*config.document, config.file);
+    [[nodiscard]] common::SetupResult<> check_sections(
+        const ConfigDocument& config) const override {
+        if (rtu_ || !config.document) return {};
+        return common::checked(config::load_modbus_maps(*config.document, config.file));
     }
-    [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
+    [[nodiscard]] common::SetupResult<std::shared_ptr<const SourceOptions>> read_options(
         const SourceSetting& setting) const override {
+        using Maps = std::vector<codec::modbus::Map>;
         auto o = std::make_shared<ModbusKindOptions>();
         ModbusSourceOptions& m = o->modbus;
-        std::string why;
-        const std::optional<ModbusUri> target = parse_modbus_uri(setting.uri, &why);
-        if (!target) throw SettingError(why);
-        m.target = *target;
-        const std::vector<codec::modbus::Map> maps =
+        common::SetupResult<ModbusUri> target = parse_modbus_uri(setting.uri);
+        if (!target) return std::move(target).error();
+        m.target = std::move(target).value();
+        const common::SetupResult<Maps> maps =
             setting.config != nullptr && setting.config->document
                 ? config::load_modbus_maps(*setting.config->document, setting.config->file)
-                : config::builtin_modbus_maps();
-        const codec::modbus::Map* map = config::find_modbus_map(maps, m.target.map);
+                : common::SetupResult<Maps>{config::builtin_modbus_maps()};
+        if (!maps) return maps.error();
+        const codec::modbus::Map* map = config::find_modbus_map(*maps, m.target.map);
         if (map == nullptr) {
             std::string names;
-            for (const auto& x : maps) names += (names.empty() ? "" : ", ") + x.name;
-            throw SettingError("no register map \"" + m.target.map + "\" (maps: " + names +
-                               "; write it as [modbus.map." + m.target.map + "])");
+            for (const auto& x : *maps) names += (names.empty() ? "" : ", ") + x.name;
+            return common::SetupError{"no register map \"" + m.target.map + "\" (maps: " + names +
+                                      "; write it as [modbus.map." + m.target.map + "])"};
         }
         m.map = std::make_shared<const codec::modbus::Map>(*map);
-        if (config::TableReader* t = setting.table) {
+        const common::SetupResult<> table = config::guarded([&] { read_table(setting.table, m); });
+        if (!table) return table.error();
+        return std::shared_ptr<const SourceOptions>{std::move(o)};
+    }
+    [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
+                                               SourceContext context) const override {
+        ModbusSourceOptions o = dynamic_cast<const ModbusKindOptions&>(options).modbus;
+        o.uri = uri;
+        return std::make_unique<ModbusSource>(std::move(o), std::move(context.executor),
+                                              std::move(context.sink), std::move(context.clock));
+    }
+
+private:
+    /// The keys of `[source."URI"]` a Modbus source has, where it has a table.
+    static void read_table(config::TableReader* t, ModbusSourceOptions& m) {
+        if (t != nullptr) {
             double timeout_ms = m.response_timeout_s * 1e3;
             double first_ms = m.reconnect_first_s * 1e3;
             double max_ms = m.reconnect_max_s * 1e3;
@@ -160,17 +174,8 @@ public:
             m.reconnect_first_s = first_ms / 1e3;
             m.reconnect_max_s = max_ms / 1e3;
         }
-        return o;
-    }
-    [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
-                                               SourceContext context) const override {
-        ModbusSourceOptions o = dynamic_cast<const ModbusKindOptions&>(options).modbus;
-        o.uri = uri;
-        return std::make_unique<ModbusSource>(std::move(o), std::move(context.executor),
-                                              std::move(context.sink), std::move(context.clock));
     }
 
-private:
     bool rtu_;
 };
 

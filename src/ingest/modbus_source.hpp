@@ -62,7 +62,7 @@ struct ModbusUri {
     double interval_s = 0.1;
 };
 /// `text` read as a modbus-tcp:// or modbus-rtu: URI, or the problem.
-[[nodiscard]] std::optional<ModbusUri> parse_modbus_uri(std::string_view text, std::string* error);
+[[nodiscard]] common::SetupResult<ModbusUri> parse_modbus_uri(std::string_view text);
 
 /// Waits between attempts to reach a device: doubling from `first_s` to at most `max_s`, each
 /// drawn uniformly from half to all of the current step, so never above `max_s`.

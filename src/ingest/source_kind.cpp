@@ -18,27 +18,23 @@ std::span<const SourceKind* const> source_kinds() {
     return kinds;
 }
 
-const SourceKind* find_source_kind(std::string_view uri, std::string* error) {
+common::SetupResult<const SourceKind*> find_source_kind(std::string_view uri) {
     const std::string_view scheme = uri::scheme_of(uri);
     for (const SourceKind* kind : source_kinds()) {
         if (!scheme.empty() && scheme == kind->scheme()) {
-            std::string why = kind->check_uri(uri);
-            if (why.empty()) return kind;
-            if (error != nullptr) *error = std::move(why);
-            return nullptr;
+            common::SetupResult<> checked = kind->check_uri(uri);
+            if (!checked) return std::move(checked).error();
+            return kind;
         }
     }
-    if (error != nullptr) {
-        std::string forms;
-        for (const SourceKind* kind : source_kinds()) {
-            if (!forms.empty()) forms += ", ";
-            forms += kind->form();
-        }
-        *error = scheme.empty() ? "expected a URI (" + forms + ")"
-                                : "unsupported scheme '" + std::string{scheme} + "' (sources are " +
-                                      forms + ")";
+    std::string forms;
+    for (const SourceKind* kind : source_kinds()) {
+        if (!forms.empty()) forms += ", ";
+        forms += kind->form();
     }
-    return nullptr;
+    return common::SetupError{scheme.empty() ? "expected a URI (" + forms + ")"
+                                             : "unsupported scheme '" + std::string{scheme} +
+                                                   "' (sources are " + forms + ")"};
 }
 
 }  // namespace wake::ingest

@@ -10,13 +10,13 @@
 
 #include <memory>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include <toml++/toml.h>
 #include <asio/any_io_executor.hpp>
 
+#include "common/setup_error.hpp"
 #include "ingest/source.hpp"
 
 namespace wake::config {
@@ -36,12 +36,6 @@ struct SourceOptions {
 struct ConfigDocument {
     std::shared_ptr<const toml::table> document;
     std::string file;
-};
-
-/// A URI that refers to what the configuration does not have ("no register map \"bridge\"").
-class SettingError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
 };
 
 /// What a kind reads a source's options from: its URI, its `[source."URI"]` table (null when it
@@ -69,20 +63,23 @@ public:
     /// ("udp://HOST:PORT").
     [[nodiscard]] virtual std::string_view scheme() const noexcept = 0;
     [[nodiscard]] virtual std::string_view form() const noexcept = 0;
-    /// Empty if `uri` (of this scheme) is one this kind can open, else the problem.
-    [[nodiscard]] virtual std::string check_uri(std::string_view uri) const = 0;
+    /// Success if `uri` (of this scheme) is one this kind can open, else the problem.
+    [[nodiscard]] virtual common::SetupResult<> check_uri(std::string_view uri) const = 0;
     /// Its keys of `[source."URI"]`, read through `setting.table` (which rejects, with
     /// file:line: key: problem, keys that nobody reads once the daemon has read its own), or its
     /// defaults when that is null (a source given on the command line, or without a table);
     /// what the URI refers to elsewhere in the configuration (a register map) is looked up in
-    /// `setting.config`. Throws config::ConfigError for a problem in the table, SettingError for
-    /// a URI that refers to what is not there.
-    [[nodiscard]] virtual std::shared_ptr<const SourceOptions> read_options(
+    /// `setting.config`. The error is `file:line: key: problem` for a problem in the table, the
+    /// bare problem for a URI that refers to what is not there ("no register map \"bridge\"").
+    [[nodiscard]] virtual common::SetupResult<std::shared_ptr<const SourceOptions>> read_options(
         const SourceSetting& setting) const = 0;
     /// Top-level keys of the configuration this kind owns ("modbus"), and their check: every
     /// problem in them is a start-up error whether a source uses them or not.
     [[nodiscard]] virtual std::span<const std::string_view> sections() const noexcept { return {}; }
-    virtual void check_sections(const ConfigDocument& /*config*/) const {}
+    [[nodiscard]] virtual common::SetupResult<> check_sections(
+        const ConfigDocument& /*config*/) const {
+        return {};
+    }
     /// A stopped source for `uri`, with options this kind's read_options made.
     [[nodiscard]] virtual std::unique_ptr<Source> make(const std::string& uri,
                                                        const SourceOptions& options,
@@ -92,9 +89,8 @@ public:
 /// Every kind there is.
 [[nodiscard]] std::span<const SourceKind* const> source_kinds();
 
-/// The kind of `uri`, by its scheme, with the URI checked; null and the problem in `error`
-/// ("unsupported scheme 'tcp' (sources are udp://HOST:PORT, …)" or the kind's own) if none
-/// takes it.
-[[nodiscard]] const SourceKind* find_source_kind(std::string_view uri, std::string* error);
+/// The kind of `uri`, by its scheme, with the URI checked; the problem ("unsupported scheme
+/// 'tcp' (sources are udp://HOST:PORT, …)" or the kind's own) if none takes it.
+[[nodiscard]] common::SetupResult<const SourceKind*> find_source_kind(std::string_view uri);
 
 }  // namespace wake::ingest

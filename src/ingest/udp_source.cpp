@@ -17,19 +17,16 @@
 
 namespace wake::ingest {
 
-std::optional<UdpEndpoint> parse_udp_uri(std::string_view text, std::string* error) {
-    const auto fail = [&](std::string why) -> std::optional<UdpEndpoint> {
-        if (error != nullptr) *error = std::move(why);
-        return std::nullopt;
-    };
+common::SetupResult<UdpEndpoint> parse_udp_uri(std::string_view text) {
+    const auto fail = [](std::string why) { return common::SetupError{std::move(why)}; };
     if (uri::scheme_of(text) != "udp" || text.substr(3, 3) != "://") {
         return fail("expected udp://HOST:PORT");
     }
-    uri::Parsed parsed = uri::parse(text);
-    if (!parsed.uri) return fail(std::move(parsed.error));
-    const uri::Uri& u = *parsed.uri;
+    common::SetupResult<uri::Uri> parsed = uri::parse(text);
+    if (!parsed) return std::move(parsed).error();
+    const uri::Uri& u = *parsed;
     if (!u.query.empty()) return fail("unexpected query after the port");
-    if (std::string why = uri::check_port(u, 0); !why.empty()) return fail(std::move(why));
+    if (auto port = uri::check_port(u, 0); !port) return std::move(port).error();
     std::string host = u.host == "localhost" ? std::string{"127.0.0.1"} : u.host;
     std::error_code ec;
     const asio::ip::address address = asio::ip::make_address(host, ec);
@@ -54,24 +51,25 @@ class UdpKind final : public SourceKind {
 public:
     [[nodiscard]] std::string_view scheme() const noexcept override { return "udp"; }
     [[nodiscard]] std::string_view form() const noexcept override { return "udp://HOST:PORT"; }
-    [[nodiscard]] std::string check_uri(std::string_view uri) const override {
-        std::string why;
-        return parse_udp_uri(uri, &why) ? std::string{} : why;
+    [[nodiscard]] common::SetupResult<> check_uri(std::string_view uri) const override {
+        return common::checked(parse_udp_uri(uri));
     }
-    [[nodiscard]] std::shared_ptr<const SourceOptions> read_options(
+    [[nodiscard]] common::SetupResult<std::shared_ptr<const SourceOptions>> read_options(
         const SourceSetting& setting) const override {
-        config::TableReader* table = setting.table;
-        auto o = std::make_shared<UdpKindOptions>();
-        if (table != nullptr) {
-            double rcvbuf = 0.0;
-            auto max_length = static_cast<double>(o->udp.decoder.sentence.max_sentence_length);
-            table->flag("require_checksum", o->udp.require_checksum)
-                .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0)
-                .number("max_sentence_length", max_length, 82.0, 1024.0);
-            o->udp.receive_buffer_bytes = static_cast<int>(rcvbuf);
-            o->udp.decoder.sentence.max_sentence_length = static_cast<std::size_t>(max_length);
-        }
-        return o;
+        return config::guarded([&]() -> std::shared_ptr<const SourceOptions> {
+            config::TableReader* table = setting.table;
+            auto o = std::make_shared<UdpKindOptions>();
+            if (table != nullptr) {
+                double rcvbuf = 0.0;
+                auto max_length = static_cast<double>(o->udp.decoder.sentence.max_sentence_length);
+                table->flag("require_checksum", o->udp.require_checksum)
+                    .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0)
+                    .number("max_sentence_length", max_length, 82.0, 1024.0);
+                o->udp.receive_buffer_bytes = static_cast<int>(rcvbuf);
+                o->udp.decoder.sentence.max_sentence_length = static_cast<std::size_t>(max_length);
+            }
+            return o;
+        });
     }
     [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
                                                SourceContext context) const override {
@@ -106,7 +104,7 @@ UdpSource::~UdpSource() {
 }
 
 std::error_code UdpSource::start() {
-    const auto ep = parse_udp_uri(options_.uri, nullptr);
+    const auto ep = parse_udp_uri(options_.uri);
     if (!ep) return std::make_error_code(std::errc::invalid_argument);
     std::error_code ec;
     const asio::ip::address address = asio::ip::make_address(ep->host, ec);
@@ -168,7 +166,7 @@ std::string UdpSource::find_bound_uri() const {
     if (ec) return options_.uri;
     // A group is received on the wildcard address; the group is what identifies the source.
     asio::ip::address a = ep.address();
-    if (const auto configured = parse_udp_uri(options_.uri, nullptr)) {
+    if (const auto configured = parse_udp_uri(options_.uri)) {
         std::error_code bad;
         const auto group = asio::ip::make_address(configured->host, bad);
         if (!bad && group.is_multicast()) a = group;

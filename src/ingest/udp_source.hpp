@@ -43,7 +43,7 @@ struct UdpEndpoint {
     std::string host;
     std::uint16_t port = 0;
 };
-[[nodiscard]] std::optional<UdpEndpoint> parse_udp_uri(std::string_view uri, std::string* error);
+[[nodiscard]] common::SetupResult<UdpEndpoint> parse_udp_uri(std::string_view uri);
 
 class UdpSource final : public Source {
 public:

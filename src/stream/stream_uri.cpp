@@ -11,8 +11,8 @@ namespace {
 
 constexpr std::string_view scheme = "tcp://";
 
-ParsedStreamUri fail(std::string message) {
-    return {std::nullopt, std::move(message)};
+common::SetupError fail(std::string message) {
+    return common::SetupError{std::move(message)};
 }
 
 using uri::quoted;
@@ -24,7 +24,7 @@ std::string StreamUri::to_string() const {
     return out.append(common::host_port(host, port));
 }
 
-ParsedStreamUri parse_stream_uri(std::string_view text, UriRole role) {
+common::SetupResult<StreamUri> parse_stream_uri(std::string_view text, UriRole role) {
     const std::string_view given = uri::scheme_of(text);
     if (given.empty() || text.substr(given.size(), 3) != "://") {
         return fail("expected tcp://HOST:PORT, got " + quoted(text));
@@ -32,12 +32,12 @@ ParsedStreamUri parse_stream_uri(std::string_view text, UriRole role) {
     if (given != "tcp") {
         return fail("unsupported scheme " + quoted(given) + " (only tcp://HOST:PORT)");
     }
-    uri::Parsed parsed = uri::parse(text);
-    if (!parsed.uri) return fail(std::move(parsed.error));
-    const uri::Uri& u = *parsed.uri;
+    common::SetupResult<uri::Uri> parsed = uri::parse(text);
+    if (!parsed) return std::move(parsed).error();
+    const uri::Uri& u = *parsed;
     if (!u.query.empty()) return fail("unexpected query after the port");
-    if (std::string why = uri::check_port(u, role == UriRole::listen ? 0U : 1U); !why.empty()) {
-        return fail(std::move(why));
+    if (auto port = uri::check_port(u, role == UriRole::listen ? 0U : 1U); !port) {
+        return std::move(port).error();
     }
     const std::string_view host = u.host;
     const bool bracketed = u.bracketed;
@@ -60,7 +60,7 @@ ParsedStreamUri parse_stream_uri(std::string_view text, UriRole role) {
         }
         uri.addresses = {a};
     }
-    return {std::move(uri), {}};
+    return uri;
 }
 
 }  // namespace wake::stream

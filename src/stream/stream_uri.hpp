@@ -14,6 +14,8 @@
 
 #include <asio/ip/address.hpp>
 
+#include "common/setup_error.hpp"
+
 namespace wake::stream {
 
 struct StreamUri {
@@ -26,17 +28,12 @@ struct StreamUri {
     [[nodiscard]] std::string to_string() const;
 };
 
-/// A URI or the reason it is not one ("expected tcp://HOST:PORT, got 'x'").
-struct ParsedStreamUri {
-    std::optional<StreamUri> uri;
-    std::string error;  ///< empty when uri is set
-};
-
 /// What the URI is for: a server may listen on port 0 (the kernel picks one, as tests do); a
 /// client cannot connect to it.
 enum class UriRole : std::uint8_t { connect, listen };
 
-[[nodiscard]] ParsedStreamUri parse_stream_uri(std::string_view text,
-                                               UriRole role = UriRole::connect);
+/// A URI or the reason it is not one ("expected tcp://HOST:PORT, got 'x'").
+[[nodiscard]] common::SetupResult<StreamUri> parse_stream_uri(std::string_view text,
+                                                              UriRole role = UriRole::connect);
 
 }  // namespace wake::stream

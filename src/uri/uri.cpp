@@ -7,8 +7,8 @@ namespace wake::uri {
 
 namespace {
 
-Parsed fail(std::string message) {
-    return {std::nullopt, std::move(message)};
+common::SetupError fail(std::string message) {
+    return common::SetupError{std::move(message)};
 }
 
 // RFC 3986 §3.1: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ).
@@ -43,16 +43,17 @@ std::optional<std::string_view> Uri::param(std::string_view key) const {
     return out;
 }
 
-std::string check_port(const Uri& u, unsigned lowest) {
+common::SetupResult<> check_port(const Uri& u, unsigned lowest) {
     const std::string range = std::to_string(lowest) + "..65535";
-    if (!u.has_port) return "missing :PORT after the host";
-    if (u.port_text.empty()) return "missing port";
+    if (!u.has_port) return fail("missing :PORT after the host");
+    if (u.port_text.empty()) return fail("missing port");
     if (!u.port) {
         // A number too large for a port is out of range; anything else is not a number.
         const bool digits = u.port_text.find_first_not_of("0123456789") == std::string::npos;
-        return "port " + quoted(u.port_text) + (digits ? " out of " : " is not a number ") + range;
+        return fail("port " + quoted(u.port_text) + (digits ? " out of " : " is not a number ") +
+                    range);
     }
-    if (*u.port < lowest) return "port " + quoted(u.port_text) + " out of " + range;
+    if (*u.port < lowest) return fail("port " + quoted(u.port_text) + " out of " + range);
     return {};
 }
 
@@ -62,7 +63,7 @@ std::string_view scheme_of(std::string_view text) noexcept {
     return text.substr(0, colon);
 }
 
-Parsed parse(std::string_view text) {
+common::SetupResult<Uri> parse(std::string_view text) {
     const std::size_t colon = text.find(':');
     if (colon == std::string_view::npos || colon == 0) {
         return fail("expected SCHEME:…, got " + quoted(text));
@@ -143,7 +144,7 @@ Parsed parse(std::string_view text) {
             at = amp + 1;
         }
     }
-    return {std::move(u), {}};
+    return u;
 }
 
 }  // namespace wake::uri

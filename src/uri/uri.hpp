@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/setup_error.hpp"
+
 namespace wake::uri {
 
 struct Uri {
@@ -36,15 +38,11 @@ struct Uri {
 };
 
 /// A URI or why `text` is not one (the message quotes what it could not read).
-struct Parsed {
-    std::optional<Uri> uri;
-    std::string error;  ///< empty when uri is set
-};
-[[nodiscard]] Parsed parse(std::string_view text);
+[[nodiscard]] common::SetupResult<Uri> parse(std::string_view text);
 
-/// Empty if `u` has a port number in lowest..65535, else the problem ("missing :PORT after the
-/// host", "port 'x' is not a number 1..65535", "port '0' out of 1..65535").
-[[nodiscard]] std::string check_port(const Uri& u, unsigned lowest);
+/// Success if `u` has a port number in lowest..65535, else the problem ("missing :PORT after
+/// the host", "port 'x' is not a number 1..65535", "port '0' out of 1..65535").
+[[nodiscard]] common::SetupResult<> check_port(const Uri& u, unsigned lowest);
 
 /// `s` in single quotes, as the messages here quote what they could not read.
 [[nodiscard]] std::string quoted(std::string_view s);

@@ -574,13 +574,13 @@ int main(int argc, char** argv) {
     }
 
     if (!wanted("tick") && !wanted("hung")) return 0;
-    wake::model::Scenario scenario;
-    try {
-        scenario = wake::config::load_scenario(s.scenario, wake::model::builtin_vessel_classes());
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "wake-bench-modbus: %s\n", e.what());
+    const auto read_scenario =
+        wake::config::load_scenario(s.scenario, wake::model::builtin_vessel_classes());
+    if (!read_scenario) {
+        std::fprintf(stderr, "wake-bench-modbus: %s\n", read_scenario.error().message.c_str());
         return 1;
     }
+    const wake::model::Scenario& scenario = *read_scenario;
     char origin[128];
     std::snprintf(origin, sizeof origin, "origin = { lat = %.9g, lon = %.9g }\n",
                   scenario.origin_lat_deg, scenario.origin_lon_deg);

@@ -302,8 +302,10 @@ TEST(Waked, TracksTheBridgeSimulatorsFleetWithinAMetreAndDrawsWakesBehindIt) {
     ASSERT_EQ(WEXITSTATUS(*sim_status), 0);
 
     const auto classes = wake::model::builtin_vessel_classes();
-    const wake::model::Scenario sc =
+    const auto loaded =
         wake::config::load_scenario(source_dir + "/config/scenarios/harbour.toml", classes);
+    ASSERT_TRUE(loaded) << loaded.error().message;
+    const wake::model::Scenario& sc = *loaded;
     wake::model::ScenarioPlayer player{sc};
     for (int k = 0; k < 49; ++k) player.step(0.1);  // the last step sent: t = 4.9 s
     ASSERT_NEAR(player.time_s(), 4.9, 1e-9);

@@ -54,7 +54,7 @@ std::unique_ptr<Process> start_view(std::vector<std::string> args, const std::st
 bool wait_ticks(std::uint16_t port, std::uint64_t ticks) {
     asio::io_context io;
     stream::StreamClient client{io};
-    const auto uri = stream::parse_stream_uri("tcp://127.0.0.1:" + std::to_string(port)).uri;
+    const auto uri = stream::parse_stream_uri("tcp://127.0.0.1:" + std::to_string(port));
     if (!uri || client.connect(*uri, 2s)) return false;
     v1::Subscribe s;
     s.set_include_particles(false);

@@ -59,19 +59,19 @@ TEST(ReplayInterfaceMap, SendsAllToOneOrEachToItsOwnOrAsAssigned) {
     EXPECT_EQ(own.target(""), std::nullopt);  // candump's old form names none
 
     rt::InterfaceMap assigned;
-    std::string why;
-    ASSERT_TRUE(assigned.add_assignment("vcan0=can0", why)) << why;
-    ASSERT_TRUE(assigned.add_assignment("vcan1=can1", why)) << why;
+    ASSERT_TRUE(assigned.add_assignment("vcan0=can0"));
+    ASSERT_TRUE(assigned.add_assignment("vcan1=can1"));
     EXPECT_EQ(assigned.target("can0"), std::optional<std::string_view>{"vcan0"});
     EXPECT_EQ(assigned.target("can1"), std::optional<std::string_view>{"vcan1"});
     EXPECT_EQ(assigned.target("can2"), std::nullopt);  // not assigned: skipped
     EXPECT_EQ(assigned.targets(), (std::vector<std::string>{"vcan0", "vcan1"}));
-    EXPECT_FALSE(assigned.add_assignment("vcan2=can0", why));
-    EXPECT_EQ(why, "interface can0 is assigned twice");
-    EXPECT_FALSE(assigned.add_assignment("vcan0", why));
-    EXPECT_EQ(why, "expected TARGET=SOURCE (vcan0=can0), got 'vcan0'");
-    EXPECT_FALSE(assigned.add_assignment("a/b=can3", why));
-    EXPECT_EQ(why, "'a/b' is not an interface name");
+    const auto message = [&](std::string_view text) {
+        const auto added = assigned.add_assignment(text);
+        return added ? std::string{"accepted"} : added.error().message;
+    };
+    EXPECT_EQ(message("vcan2=can0"), "interface can0 is assigned twice");
+    EXPECT_EQ(message("vcan0"), "expected TARGET=SOURCE (vcan0=can0), got 'vcan0'");
+    EXPECT_EQ(message("a/b=can3"), "'a/b' is not an interface name");
 }
 
 TEST(ReplayDatagrams, SentencesGoTogetherUpToTheLimitWithCrlfAfterEach) {

@@ -310,10 +310,9 @@ int main(int argc, char** argv) {
     }
     std::string can_interface;
     if (!can_uri.empty()) {
-        std::string why;
-        const std::optional<std::string> name = wake::ingest::parse_can_uri(can_uri, &why);
+        const auto name = wake::ingest::parse_can_uri(can_uri);
         if (!name) {
-            std::cerr << "wake-bridge-sim: --can: " << why << '\n';
+            std::cerr << "wake-bridge-sim: --can: " << name.error().message << '\n';
             return 2;
         }
         can_interface = *name;
@@ -379,35 +378,39 @@ int main(int argc, char** argv) {
         modbus_faults = *rates;
     }
 
-    std::vector<wake::model::VesselClass> classes;
-    wake::model::Scenario scenario;
-    std::optional<wake::codec::modbus::Map> modbus_map;
-    try {
-        classes = classes_file.empty() ? wake::model::builtin_vessel_classes()
-                                       : wake::config::load_vessel_classes(classes_file);
-        scenario = wake::config::load_scenario(scenario_file, classes);
-        if (modbus) {
-            const std::vector<wake::codec::modbus::Map> maps =
-                modbus_maps_file.empty()
-                    ? wake::config::builtin_modbus_maps()
-                    : wake::config::load_modbus_maps(wake::config::parse_file(modbus_maps_file),
-                                                     modbus_maps_file);
-            const wake::codec::modbus::Map* m =
-                wake::config::find_modbus_map(maps, modbus_map_name);
-            if (m == nullptr) {
-                std::string names;
-                for (const wake::codec::modbus::Map& x : maps) {
-                    names += (names.empty() ? "" : ", ") + x.name;
-                }
-                std::cerr << "wake-bridge-sim: --modbus-map: no map '" << modbus_map_name
-                          << "' (there are: " << names << ")\n";
-                return 2;
-            }
-            modbus_map = *m;
-        }
-    } catch (const wake::config::ConfigError& e) {
-        std::cerr << e.what() << '\n';
+    auto loaded = wake::config::load_classes_and_scenario(classes_file, scenario_file);
+    if (!loaded) {
+        std::cerr << loaded.error().message << '\n';
         return 2;
+    }
+    const std::vector<wake::model::VesselClass>& classes = loaded->classes;
+    const wake::model::Scenario& scenario = loaded->scenario;
+    std::optional<wake::codec::modbus::Map> modbus_map;
+    if (modbus) {
+        using Maps = std::vector<wake::codec::modbus::Map>;
+        wake::common::SetupResult<Maps> maps = Maps{};
+        if (modbus_maps_file.empty()) {
+            maps = wake::config::builtin_modbus_maps();
+        } else if (auto doc = wake::config::parse_file(modbus_maps_file); !doc) {
+            maps = std::move(doc).error();
+        } else {
+            maps = wake::config::load_modbus_maps(*doc, modbus_maps_file);
+        }
+        if (!maps) {
+            std::cerr << maps.error().message << '\n';
+            return 2;
+        }
+        const wake::codec::modbus::Map* m = wake::config::find_modbus_map(*maps, modbus_map_name);
+        if (m == nullptr) {
+            std::string names;
+            for (const wake::codec::modbus::Map& x : *maps) {
+                names += (names.empty() ? "" : ", ") + x.name;
+            }
+            std::cerr << "wake-bridge-sim: --modbus-map: no map '" << modbus_map_name
+                      << "' (there are: " << names << ")\n";
+            return 2;
+        }
+        modbus_map = *m;
     }
 
     std::optional<bs::BridgeSim> sim;
@@ -459,18 +462,22 @@ int main(int argc, char** argv) {
         mo.seed = seed;
         mo.silenced = &modbus_silenced();
         modbus_server.emplace(*modbus_image, mo);
-        if (!modbus_tcp.empty() && !modbus_server->listen_tcp(modbus_tcp, error)) {
-            std::cerr << "wake-bridge-sim: --modbus-tcp: " << error << '\n';
-            return 2;
+        if (!modbus_tcp.empty()) {
+            if (const auto listening = modbus_server->listen_tcp(modbus_tcp); !listening) {
+                std::cerr << "wake-bridge-sim: --modbus-tcp: " << listening.error().message << '\n';
+                return 2;
+            }
         }
         bs::SerialSettings serial;
         serial.baud = modbus_baud;
         serial.parity = modbus_parity.front();
         serial.data_bits = modbus_data_bits;
         serial.stop_bits = modbus_stop_bits != 0 ? modbus_stop_bits : serial.parity == 'N' ? 2 : 1;
-        if (!modbus_rtu.empty() && !modbus_server->open_rtu(modbus_rtu, serial, error)) {
-            std::cerr << "wake-bridge-sim: --modbus-rtu: " << error << '\n';
-            return 2;
+        if (!modbus_rtu.empty()) {
+            if (const auto opened = modbus_server->open_rtu(modbus_rtu, serial); !opened) {
+                std::cerr << "wake-bridge-sim: --modbus-rtu: " << opened.error().message << '\n';
+                return 2;
+            }
         }
     }
     CandumpWriter candump;

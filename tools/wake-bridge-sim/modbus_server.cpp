@@ -35,6 +35,11 @@ namespace {
 
 using clock = ModbusServer::clock;
 
+/// What the command line names cannot be opened: a port in use, a device missing.
+common::SetupError cannot_open(std::string message) {
+    return {std::move(message), common::SetupError::Kind::unreadable};
+}
+
 /// Write functions (Modbus Application Protocol v1.1b3 §6): refused, the registers being the
 /// simulator's state.
 bool is_write(std::uint8_t function) noexcept {
@@ -104,34 +109,30 @@ public:
         }
     }
 
-    bool listen_tcp(std::string_view host_port, std::string& error) {
+    common::SetupResult<> listen_tcp(std::string_view host_port) {
         // No default address: where a gateway listens is the user's choice to make.
         if (host_port.empty() || host_port.front() == ':') {
-            error = uri::quoted(host_port) +
-                    ": give the address to listen on (127.0.0.1: this machine alone)";
-            return false;
+            return common::SetupError{uri::quoted(host_port) +
+                                      ": give the address to listen on (127.0.0.1: this machine "
+                                      "alone)"};
         }
-        const uri::Parsed parsed = uri::parse("modbus-tcp://" + std::string{host_port});
-        if (!parsed.uri) {
-            error = "expected HOST:PORT, got " + uri::quoted(host_port);
-            return false;
-        }
-        const uri::Uri& u = *parsed.uri;
-        if (const std::string why = uri::check_port(u, 0); !why.empty()) {
-            error = uri::quoted(host_port) + ": " + why;
-            return false;
+        const common::SetupResult<uri::Uri> parsed =
+            uri::parse("modbus-tcp://" + std::string{host_port});
+        if (!parsed) return common::SetupError{"expected HOST:PORT, got " + uri::quoted(host_port)};
+        const uri::Uri& u = *parsed;
+        if (const auto port = uri::check_port(u, 0); !port) {
+            return common::SetupError{uri::quoted(host_port) + ": " + port.error().message};
         }
         const std::string port_text = std::to_string(*u.port);
         tcp_ = modbus_new_tcp_pi(u.host.c_str(), port_text.c_str());
         if (tcp_ == nullptr) {
-            error = std::string{"modbus_new_tcp_pi: "} + modbus_strerror(errno);
-            return false;
+            return cannot_open(std::string{"modbus_new_tcp_pi: "} + modbus_strerror(errno));
         }
         // Room in the backlog for the refused ones too: they are accepted and closed.
         listen_fd_ = modbus_tcp_pi_listen(tcp_, static_cast<int>(2 * max_modbus_clients));
         if (listen_fd_ < 0) {
-            error = "cannot listen on " + std::string{host_port} + ": " + modbus_strerror(errno);
-            return false;
+            return cannot_open("cannot listen on " + std::string{host_port} + ": " +
+                               modbus_strerror(errno));
         }
         sockaddr_storage bound{};
         socklen_t size = sizeof bound;
@@ -140,30 +141,27 @@ public:
         if (::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&bound), &size) != 0 ||
             ::getnameinfo(reinterpret_cast<sockaddr*>(&bound), size, host, sizeof host, port,
                           sizeof port, NI_NUMERICHOST | NI_NUMERICSERV) != 0) {
-            error = "getsockname: " + std::string{std::strerror(errno)};
-            return false;
+            return cannot_open("getsockname: " + std::string{std::strerror(errno)});
         }
         tcp_endpoint_ =
             "modbus-tcp://" + common::host_port(host, static_cast<std::uint16_t>(std::stoi(port)));
         modbus_set_byte_timeout(tcp_, 0, 100000);
-        return true;
+        return {};
     }
 
-    bool open_rtu(const std::string& device, const SerialSettings& serial, std::string& error) {
+    common::SetupResult<> open_rtu(const std::string& device, const SerialSettings& serial) {
         rtu_ = modbus_new_rtu(device.c_str(), serial.baud, serial.parity, serial.data_bits,
                               serial.stop_bits);
         if (rtu_ == nullptr) {
-            error = device + ": " + modbus_strerror(errno);
-            return false;
+            return cannot_open(device + ": " + modbus_strerror(errno));
         }
         modbus_set_slave(rtu_, options_.unit.value_or(1));
         if (modbus_connect(rtu_) != 0) {
-            error = device + ": " + modbus_strerror(errno);
-            return false;
+            return cannot_open(device + ": " + modbus_strerror(errno));
         }
         line_.fd = modbus_get_socket(rtu_);
         rtu_endpoint_ = "modbus-rtu:" + device;
-        return true;
+        return {};
     }
 
     void serve_until(clock::time_point until, const std::atomic<bool>& stop) {
@@ -469,13 +467,13 @@ ModbusServer::ModbusServer(ModbusImage& image, ModbusServerOptions options)
 
 ModbusServer::~ModbusServer() = default;
 
-bool ModbusServer::listen_tcp(std::string_view host_port, std::string& error) {
-    return impl_->listen_tcp(host_port, error);
+common::SetupResult<> ModbusServer::listen_tcp(std::string_view host_port) {
+    return impl_->listen_tcp(host_port);
 }
 
-bool ModbusServer::open_rtu(const std::string& device, const SerialSettings& serial,
-                            std::string& error) {
-    return impl_->open_rtu(device, serial, error);
+common::SetupResult<> ModbusServer::open_rtu(const std::string& device,
+                                             const SerialSettings& serial) {
+    return impl_->open_rtu(device, serial);
 }
 
 std::string ModbusServer::tcp_endpoint() const {

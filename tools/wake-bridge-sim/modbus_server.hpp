@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/setup_error.hpp"
 #include "modbus_faults.hpp"
 #include "modbus_image.hpp"
 
@@ -81,11 +82,11 @@ public:
     ModbusServer& operator=(const ModbusServer&) = delete;
 
     /// Listens on `host_port` (HOST:PORT, an IPv6 address in brackets; port 0: a free one).
-    /// False, with the reason, if it cannot.
-    [[nodiscard]] bool listen_tcp(std::string_view host_port, std::string& error);
-    /// Opens `device` as an RTU slave. False, with the reason, if it cannot.
-    [[nodiscard]] bool open_rtu(const std::string& device, const SerialSettings& serial,
-                                std::string& error);
+    /// The reason if it cannot.
+    [[nodiscard]] common::SetupResult<> listen_tcp(std::string_view host_port);
+    /// Opens `device` as an RTU slave; the reason if it cannot.
+    [[nodiscard]] common::SetupResult<> open_rtu(const std::string& device,
+                                                 const SerialSettings& serial);
 
     /// `modbus-tcp://HOST:PORT` with the address and port bound; empty without TCP.
     [[nodiscard]] std::string tcp_endpoint() const;

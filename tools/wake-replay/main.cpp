@@ -406,9 +406,8 @@ int main(int argc, char** argv) {
         if (!log_path.empty() || !to.empty() || decode_only) {
             return usage("--record takes no log, --to or --decode");
         }
-        std::string why;
-        const auto interface = wake::ingest::parse_can_uri(record_uri, &why);
-        if (!interface) return usage("--record: " + why);
+        const auto interface = wake::ingest::parse_can_uri(record_uri);
+        if (!interface) return usage("--record: " + interface.error().message);
         if (out_path.empty()) return usage("--record needs --out FILE (- for stdout)");
         if (!can::kernel_has_can()) {
             say("this kernel has no SocketCAN (socket(AF_CAN) fails): tools/vcan-vm runs a "
@@ -458,10 +457,10 @@ int main(int argc, char** argv) {
         player.finish(summary);
         sent_word = "printed";
     } else if (to.rfind("udp://", 0) == 0) {
-        std::string why;
-        const auto endpoint = wake::ingest::parse_udp_uri(to, &why);
+        const auto endpoint = wake::ingest::parse_udp_uri(to);
         if (!endpoint || endpoint->port == 0) {
-            return usage("--to: " + (endpoint ? std::string{"port 0 is no destination"} : why));
+            return usage("--to: " + (endpoint ? std::string{"port 0 is no destination"}
+                                              : endpoint.error().message));
         }
         if (!assignments.empty()) return usage("--map is for --to can");
         Player player{rate > 0.0 && speed ? std::optional<double>{1.0} : speed, plays, progress};
@@ -471,15 +470,15 @@ int main(int argc, char** argv) {
     } else if (to == "can" || to.rfind("can://", 0) == 0) {
         rt::InterfaceMap map;
         if (to != "can") {
-            std::string why;
-            const auto interface = wake::ingest::parse_can_uri(to, &why);
-            if (!interface) return usage("--to: " + why);
+            const auto interface = wake::ingest::parse_can_uri(to);
+            if (!interface) return usage("--to: " + interface.error().message);
             if (!assignments.empty()) return usage("--map goes with --to can, not can://IF");
             map.send_all_to(*interface);
         }
         for (const std::string& a : assignments) {
-            std::string why;
-            if (!map.add_assignment(a, why)) return usage("--map: " + why);
+            if (const auto added = map.add_assignment(a); !added) {
+                return usage("--map: " + added.error().message);
+            }
         }
         if (!can::kernel_has_can()) {
             say("this kernel has no SocketCAN (socket(AF_CAN) fails): tools/vcan-vm runs a "

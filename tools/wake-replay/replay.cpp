@@ -90,28 +90,26 @@ bool LineReader::rewind() {
     return true;
 }
 
-bool InterfaceMap::add_assignment(std::string_view text, std::string& error) {
+common::SetupResult<> InterfaceMap::add_assignment(std::string_view text) {
     const std::size_t eq = text.find('=');
     if (eq == std::string_view::npos) {
-        error = "expected TARGET=SOURCE (vcan0=can0), got '" + std::string{text} + "'";
-        return false;
+        return common::SetupError{"expected TARGET=SOURCE (vcan0=can0), got '" + std::string{text} +
+                                  "'"};
     }
     const std::string target{text.substr(0, eq)};
     const std::string source{text.substr(eq + 1)};
     for (const std::string& name : {target, source}) {
         if (!ingest::can::valid_interface_name(name)) {
-            error = "'" + name + "' is not an interface name";
-            return false;
+            return common::SetupError{"'" + name + "' is not an interface name"};
         }
     }
     for (const auto& [t, s] : assignments_) {
         if (s == source) {
-            error = "interface " + source + " is assigned twice";
-            return false;
+            return common::SetupError{"interface " + source + " is assigned twice"};
         }
     }
     assignments_.emplace_back(target, source);
-    return true;
+    return {};
 }
 
 std::optional<std::string_view> InterfaceMap::target(std::string_view logged) const {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "codec/error.hpp"
+#include "common/setup_error.hpp"
 
 namespace wake::replay_tool {
 
@@ -59,8 +60,8 @@ class InterfaceMap {
 public:
     /// Every frame onto `interface`.
     void send_all_to(std::string interface) { all_ = std::move(interface); }
-    /// `TARGET=SOURCE`; false and `error` said if it is not one.
-    bool add_assignment(std::string_view text, std::string& error);
+    /// `TARGET=SOURCE`, or why it is not one.
+    [[nodiscard]] common::SetupResult<> add_assignment(std::string_view text);
     /// The interface for a frame logged on `logged` (empty in candump's old form), or none:
     /// skip it.
     [[nodiscard]] std::optional<std::string_view> target(std::string_view logged) const;

@@ -45,16 +45,13 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     const auto [width, height] = *wake::common::parse_picture_size(size, max_picture_side);
 
-    std::vector<wake::model::VesselClass> classes;
-    wake::model::Scenario scenario;
-    try {
-        classes = classes_file.empty() ? wake::model::builtin_vessel_classes()
-                                       : wake::config::load_vessel_classes(classes_file);
-        scenario = wake::config::load_scenario(scenario_file, classes);
-    } catch (const wake::config::ConfigError& e) {
-        std::cerr << e.what() << '\n';
+    auto loaded = wake::config::load_classes_and_scenario(classes_file, scenario_file);
+    if (!loaded) {
+        std::cerr << loaded.error().message << '\n';
         return 2;
     }
+    const std::vector<wake::model::VesselClass>& classes = loaded->classes;
+    const wake::model::Scenario& scenario = loaded->scenario;
 
     const wake::model::Fleet fleet =
         wake::snapshot::run(scenario, classes, seconds, seed, wake::model::SimClock{rate_hz});

@@ -96,12 +96,12 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     const auto [width, height] = *wake::common::parse_picture_size(size, max_picture_side);
 
-    const wake::stream::ParsedStreamUri parsed = wake::stream::parse_stream_uri(uri_text);
-    if (!parsed.uri) {
-        std::cerr << "wake-tap: " << parsed.error << '\n';
+    const auto parsed = wake::stream::parse_stream_uri(uri_text);
+    if (!parsed) {
+        std::cerr << "wake-tap: " << parsed.error().message << '\n';
         return 2;
     }
-    const wake::stream::StreamUri& uri = *parsed.uri;
+    const wake::stream::StreamUri& uri = *parsed;
     const auto timeout = std::chrono::duration_cast<wake::stream::StreamClient::Timeout>(
         std::chrono::duration<double>(timeout_s));
 

@@ -114,15 +114,18 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    const wake::stream::ParsedStreamUri parsed =
-        recording ? wake::stream::ParsedStreamUri{} : wake::stream::parse_stream_uri(uri_text);
-    if (!recording && !parsed.uri) {
-        std::cerr << "wake-view: " << parsed.error << '\n';
-        return 2;
+    std::optional<wake::stream::StreamUri> stream_uri;
+    if (!recording) {
+        auto parsed = wake::stream::parse_stream_uri(uri_text);
+        if (!parsed) {
+            std::cerr << "wake-view: " << parsed.error().message << '\n';
+            return 2;
+        }
+        stream_uri = std::move(parsed).value();
     }
 
     wake::render::ViewerOptions options;
-    options.source_label = recording ? uri_text : parsed.uri->to_string();
+    options.source_label = recording ? uri_text : stream_uri->to_string();
     options.width = width;
     options.height = height;
     options.camera = *camera;
@@ -135,6 +138,6 @@ int main(int argc, char** argv) {
     wake::common::install_stop_handlers();
     if (recording)
         return wake::render::run_viewer(options, *recording, &wake::common::stop_requested());
-    wake::view::StreamReader reader{*parsed.uri, {resolution_m, 600}};
+    wake::view::StreamReader reader{*stream_uri, {resolution_m, 600}};
     return wake::render::run_viewer(options, reader, &wake::common::stop_requested());
 }

@@ -194,16 +194,13 @@ int main(int argc, char** argv) {
         at_ticks.push_back(static_cast<std::uint32_t>(tick));
     }
 
-    std::vector<wake::model::VesselClass> classes;
-    wake::model::Scenario scenario;
-    try {
-        classes = classes_file.empty() ? wake::model::builtin_vessel_classes()
-                                       : wake::config::load_vessel_classes(classes_file);
-        scenario = wake::config::load_scenario(scenario_file, classes);
-    } catch (const wake::config::ConfigError& e) {
-        std::cerr << e.what() << '\n';
+    auto loaded = wake::config::load_classes_and_scenario(classes_file, scenario_file);
+    if (!loaded) {
+        std::cerr << loaded.error().message << '\n';
         return exit_unusable;
     }
+    const std::vector<wake::model::VesselClass>& classes = loaded->classes;
+    const wake::model::Scenario& scenario = loaded->scenario;
 
     // The header names everything the text depends on besides the model, so a golden made
     // with other arguments differs on line 1 and says why. Paths are left out: they differ

@@ -19,8 +19,10 @@ namespace wake::bridge_sim::test {
 using namespace wake::testing::sentence;
 
 inline model::Scenario load_harbour() {
-    return config::load_scenario(WAKE_SOURCE_DIR "/config/scenarios/harbour.toml",
-                                 model::builtin_vessel_classes());
+    auto loaded = config::load_scenario(WAKE_SOURCE_DIR "/config/scenarios/harbour.toml",
+                                        model::builtin_vessel_classes());
+    EXPECT_TRUE(loaded) << loaded.error().message;
+    return std::move(loaded).value_or(model::Scenario{});
 }
 
 /// Scenario, player and simulator together; the player stays at t = 0 until stepped.

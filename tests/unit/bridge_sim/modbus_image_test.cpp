@@ -32,7 +32,9 @@ const mb::Map& default_map() {
 /// The map `name` of a TOML text of [modbus.map.NAME] tables.
 mb::Map map_from(std::string_view toml_text, const std::string& name) {
     const auto maps = wake::config::load_modbus_maps(toml::parse(toml_text), "test.toml");
-    const mb::Map* m = wake::config::find_modbus_map(maps, name);
+    EXPECT_TRUE(maps) << maps.error().message;
+    if (!maps) return mb::Map{};
+    const mb::Map* m = wake::config::find_modbus_map(*maps, name);
     EXPECT_NE(m, nullptr);
     return *m;
 }

@@ -43,7 +43,9 @@ public:
     ::testing::AddGlobalTestEnvironment(new RemoveTempFiles);
 
 TEST(Config, ShippedVesselClassesRestateTheBuiltIns) {
-    const auto loaded = load_vessel_classes(source_dir + "/config/vessel-classes.toml");
+    const auto result = load_vessel_classes(source_dir + "/config/vessel-classes.toml");
+    ASSERT_TRUE(result) << result.error().message;
+    const auto& loaded = *result;
     const auto builtin = model::builtin_vessel_classes();
     ASSERT_EQ(loaded.size(), builtin.size());
     for (std::size_t i = 0; i < loaded.size(); ++i) {
@@ -67,7 +69,9 @@ TEST(Config, ShippedVesselClassesRestateTheBuiltIns) {
 }
 
 TEST(Config, PaperModeFilePutsEveryBuiltInClassInThePapersMode) {
-    const auto loaded = load_vessel_classes(source_dir + "/config/paper-mode.toml");
+    const auto result = load_vessel_classes(source_dir + "/config/paper-mode.toml");
+    ASSERT_TRUE(result) << result.error().message;
+    const auto& loaded = *result;
     ASSERT_EQ(loaded.size(), model::builtin_vessel_classes().size());
     for (const auto& c : loaded) {
         SCOPED_TRACE(c.name);
@@ -88,7 +92,9 @@ crest_mode = "paper"
 [class.pilot.ship_wave]
 extent_stern_lengths = 4
 )");
-    const auto classes = load_vessel_classes(f);
+    const auto result = load_vessel_classes(f);
+    ASSERT_TRUE(result) << result.error().message;
+    const auto& classes = *result;
     const auto find = [&](const char* n) {
         for (const auto& c : classes) {
             if (c.name == n) return c;
@@ -129,30 +135,34 @@ TEST(Config, RejectsBadVesselClassFiles) {
     for (const RejectCase& c : cases) {
         SCOPED_TRACE(c.legend);
         const std::string f = write_temp("bad.toml", c.text);
-        try {
-            (void)load_vessel_classes(f);
-            ADD_FAILURE() << "accepted";
-        } catch (const ConfigError& e) {
-            EXPECT_EQ(std::string{e.what()}, f + ":" + c.message_tail);
-        }
+        const auto result = load_vessel_classes(f);
+        ASSERT_FALSE(result) << "accepted";
+        EXPECT_EQ(result.error().message, f + ":" + c.message_tail);
+        EXPECT_EQ(result.error().kind, SetupError::Kind::invalid);
     }
 }
 
 TEST(Config, SyntaxErrorsNameTheLine) {
     const std::string f = write_temp("syntax.toml", "[class.tug]\nbeam = = 3\n");
-    try {
-        (void)load_vessel_classes(f);
-        ADD_FAILURE() << "accepted";
-    } catch (const ConfigError& e) {
-        EXPECT_EQ(e.line(), 2U);
-        EXPECT_EQ(std::string{e.what()}.rfind(f + ":2: (syntax): ", 0), 0U) << e.what();
-    }
+    const auto result = load_vessel_classes(f);
+    ASSERT_FALSE(result) << "accepted";
+    EXPECT_EQ(result.error().kind, SetupError::Kind::syntax);
+    EXPECT_EQ(result.error().message.rfind(f + ":2: (syntax): ", 0), 0U) << result.error().message;
+}
+
+TEST(Config, AMissingFileIsUnreadable) {
+    const std::string f = source_dir + "/config/no-such-classes.toml";
+    const auto result = load_vessel_classes(f);
+    ASSERT_FALSE(result) << "accepted";
+    EXPECT_EQ(result.error().kind, SetupError::Kind::unreadable);
+    EXPECT_EQ(result.error().message, f + ":0: (file): cannot be read: No such file or directory");
 }
 
 TEST(Config, LoadsTheHarbourScenario) {
     const auto classes = model::builtin_vessel_classes();
-    const model::Scenario sc =
-        load_scenario(source_dir + "/config/scenarios/harbour.toml", classes);
+    const auto result = load_scenario(source_dir + "/config/scenarios/harbour.toml", classes);
+    ASSERT_TRUE(result) << result.error().message;
+    const model::Scenario& sc = *result;
     EXPECT_EQ(sc.name, "harbour");
     ASSERT_EQ(sc.vessels.size(), 3U);
     EXPECT_EQ(sc.vessels[0].id, "container");
@@ -195,12 +205,9 @@ TEST(Config, RejectsBadScenarios) {
     for (const RejectCase& c : cases) {
         SCOPED_TRACE(c.legend);
         const std::string f = write_temp("bad-scenario.toml", c.text);
-        try {
-            (void)load_scenario(f, classes);
-            ADD_FAILURE() << "accepted";
-        } catch (const ConfigError& e) {
-            EXPECT_EQ(std::string{e.what()}, f + ":" + c.message_tail);
-        }
+        const auto result = load_scenario(f, classes);
+        ASSERT_FALSE(result) << "accepted";
+        EXPECT_EQ(result.error().message, f + ":" + c.message_tail);
     }
 }
 

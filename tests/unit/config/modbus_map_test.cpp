@@ -17,19 +17,21 @@ namespace {
 
 namespace mb = codec::modbus;
 
-std::vector<mb::Map> maps_of(const std::string& text) {
+SetupResult<std::vector<mb::Map>> load_of(const std::string& text) {
     return load_modbus_maps(toml::parse(std::string_view{text}, std::string_view{"test.toml"}),
                             "test.toml");
 }
 
-/// The message a map raises, or "" if it loads.
+std::vector<mb::Map> maps_of(const std::string& text) {
+    auto maps = load_of(text);
+    EXPECT_TRUE(maps) << maps.error().message;
+    return std::move(maps).value_or(std::vector<mb::Map>{});
+}
+
+/// The message a map's load returns, or "" if it loads.
 std::string problem_of(const std::string& text) {
-    try {
-        (void)maps_of(text);
-    } catch (const ConfigError& e) {
-        return e.what();
-    }
-    return {};
+    const auto maps = load_of(text);
+    return maps ? std::string{} : maps.error().message;
 }
 
 const mb::MapField* field(const mb::VesselBlock& b, mb::Quantity q) {

@@ -9,30 +9,29 @@
 #include "ingest/can_socket.hpp"
 #include "ingest/can_source.hpp"
 #include "ingest/source_kind.hpp"
+#include "setup_message.hpp"
 
 namespace {
 
 using namespace wake::ingest;
+using wake::testing::setup_message;
 namespace n2k = wake::codec::n2k;
 
 TEST(CanUri, NamesAnInterfaceAndNothingElse) {
-    std::string why;
-    EXPECT_EQ(parse_can_uri("can://vcan0", &why), std::optional<std::string>{"vcan0"});
-    EXPECT_EQ(parse_can_uri("can://can-usb.1", &why), std::optional<std::string>{"can-usb.1"});
-    EXPECT_FALSE(parse_can_uri("can://vcan0:1", &why));
-    EXPECT_EQ(why, "expected can://IFNAME (an interface, no port)");
-    EXPECT_FALSE(parse_can_uri("can://vcan0?x=1", &why));
-    EXPECT_EQ(why, "unexpected query after the interface");
-    EXPECT_FALSE(parse_can_uri("can:vcan0", &why));
-    EXPECT_EQ(why, "expected can://IFNAME");
-    EXPECT_FALSE(parse_can_uri("can://averyveryverylongname", &why));
-    EXPECT_EQ(why,
+    EXPECT_EQ(parse_can_uri("can://vcan0").value_or(""), "vcan0");
+    EXPECT_EQ(parse_can_uri("can://can-usb.1").value_or(""), "can-usb.1");
+    EXPECT_EQ(setup_message(parse_can_uri("can://vcan0:1")),
+              "expected can://IFNAME (an interface, no port)");
+    EXPECT_EQ(setup_message(parse_can_uri("can://vcan0?x=1")),
+              "unexpected query after the interface");
+    EXPECT_EQ(setup_message(parse_can_uri("can:vcan0")), "expected can://IFNAME");
+    EXPECT_EQ(setup_message(parse_can_uri("can://averyveryverylongname")),
               "interface 'averyveryverylongname' is not a network interface name (1 to 15 "
               "characters, no '/' or ':')");
     // Through the table of kinds, as the configuration reaches it.
-    const SourceKind* kind = find_source_kind("can://can0", &why);
-    ASSERT_NE(kind, nullptr) << why;
-    EXPECT_EQ(kind->scheme(), "can");
+    const auto kind = find_source_kind("can://can0");
+    ASSERT_TRUE(kind) << setup_message(kind);
+    EXPECT_EQ((*kind)->scheme(), "can");
 }
 
 TEST(CanSocket, InterfaceNamesAreTheKernelsOwn) {

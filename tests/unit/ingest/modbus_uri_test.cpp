@@ -6,21 +6,23 @@
 
 #include "ingest/modbus_source.hpp"
 #include "ingest/source_kind.hpp"
+#include "setup_message.hpp"
 
 namespace wake::ingest {
 namespace {
 
+using wake::testing::setup_message;
+
 ModbusUri parsed(const std::string& text) {
-    std::string why;
-    const auto u = parse_modbus_uri(text, &why);
-    EXPECT_TRUE(u) << text << ": " << why;
+    const auto u = parse_modbus_uri(text);
+    EXPECT_TRUE(u) << text << ": " << setup_message(u);
     return u.value_or(ModbusUri{});
 }
 
 std::string problem(const std::string& text) {
-    std::string why;
-    EXPECT_FALSE(parse_modbus_uri(text, &why)) << text;
-    return why;
+    const auto u = parse_modbus_uri(text);
+    EXPECT_FALSE(u) << text;
+    return setup_message(u);
 }
 
 TEST(ModbusUri, TcpWithDefaultsAndEveryKey) {
@@ -72,30 +74,26 @@ TEST(ModbusUri, ProblemsAreNamed) {
 }
 
 TEST(ModbusUri, BothKindsArePluggedIn) {
-    std::string why;
-    EXPECT_EQ(find_source_kind("modbus-tcp://127.0.0.1:502", &why), &modbus_tcp_source_kind());
-    EXPECT_EQ(find_source_kind("modbus-rtu:/dev/ttyUSB0", &why), &modbus_rtu_source_kind());
-    EXPECT_EQ(find_source_kind("modbus-rtu:/dev/ttyUSB0?stop=3", &why), nullptr);
-    EXPECT_EQ(why, "query stop='3': expected stop bits 1 or 2");
+    EXPECT_EQ(find_source_kind("modbus-tcp://127.0.0.1:502").value_or(nullptr),
+              &modbus_tcp_source_kind());
+    EXPECT_EQ(find_source_kind("modbus-rtu:/dev/ttyUSB0").value_or(nullptr),
+              &modbus_rtu_source_kind());
+    EXPECT_EQ(setup_message(find_source_kind("modbus-rtu:/dev/ttyUSB0?stop=3")),
+              "query stop='3': expected stop bits 1 or 2");
 }
 
 TEST(ModbusUri, TheMapIsLookedUpInTheConfiguration) {
     const SourceKind& kind = modbus_tcp_source_kind();
     // Without a configuration: the built-in maps only.
-    EXPECT_NE(kind.read_options({"modbus-tcp://h"}), nullptr);
-    try {
-        (void)kind.read_options({"modbus-tcp://h?map=bridge"});
-        ADD_FAILURE() << "no error for a map nobody wrote";
-    } catch (const SettingError& e) {
-        EXPECT_STREQ(e.what(),
-                     "no register map \"bridge\" (maps: default; write it as "
-                     "[modbus.map.bridge])");
-    }
+    EXPECT_NE(kind.read_options({"modbus-tcp://h"}).value_or(nullptr), nullptr);
+    EXPECT_EQ(setup_message(kind.read_options({"modbus-tcp://h?map=bridge"})),
+              "no register map \"bridge\" (maps: default; write it as [modbus.map.bridge])");
     ConfigDocument config;
     config.file = "waked.toml";
     config.document = std::make_shared<const toml::table>(
         toml::parse("[modbus.map.bridge]\n[[modbus.map.bridge.vessel]]\nsog = { address = 3 }\n"));
-    EXPECT_NE(kind.read_options({"modbus-tcp://h?map=bridge", nullptr, &config}), nullptr);
+    EXPECT_NE(kind.read_options({"modbus-tcp://h?map=bridge", nullptr, &config}).value_or(nullptr),
+              nullptr);
 }
 
 TEST(ModbusBackoff, DoublesToItsBoundWithJitterBelowEachStep) {

@@ -3,9 +3,12 @@
 
 #include "ingest/source_kind.hpp"
 #include "ingest/udp_source.hpp"
+#include "setup_message.hpp"
 
 namespace wake::ingest {
 namespace {
+
+using wake::testing::setup_message;
 
 TEST(UdpUri, ParsesTheAcceptedForms) {
     struct Case {
@@ -21,9 +24,8 @@ TEST(UdpUri, ParsesTheAcceptedForms) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.uri);
-        std::string why;
-        const auto ep = parse_udp_uri(c.uri, &why);
-        ASSERT_TRUE(ep.has_value()) << why;
+        const auto ep = parse_udp_uri(c.uri);
+        ASSERT_TRUE(ep.has_value()) << setup_message(ep);
         EXPECT_EQ(ep->host, c.host);
         EXPECT_EQ(ep->port, c.port);
     }
@@ -51,35 +53,34 @@ TEST(UdpUri, RejectsWithAReason) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.uri);
-        std::string why;
-        EXPECT_FALSE(parse_udp_uri(c.uri, &why).has_value());
-        EXPECT_EQ(why, c.why);
+        const auto ep = parse_udp_uri(c.uri);
+        ASSERT_FALSE(ep.has_value());
+        EXPECT_EQ(ep.error().message, c.why);
+        EXPECT_EQ(ep.error().kind, common::SetupError::Kind::invalid);
     }
 }
 
 TEST(SourceKinds, FindTheKindByItsSchemeAndCheckTheUri) {
-    std::string why;
-    const SourceKind* udp = find_source_kind("udp://127.0.0.1:10110", &why);
-    ASSERT_NE(udp, nullptr) << why;
+    const auto found = find_source_kind("udp://127.0.0.1:10110");
+    ASSERT_TRUE(found) << setup_message(found);
+    const SourceKind* udp = *found;
     EXPECT_EQ(udp->scheme(), "udp");
-    EXPECT_EQ(find_source_kind("udp://127.0.0.1", &why), nullptr);
-    EXPECT_EQ(why, "missing :PORT after the host");
-    EXPECT_EQ(find_source_kind("tcp://127.0.0.1:1", &why), nullptr);
-    EXPECT_EQ(why,
+    EXPECT_EQ(setup_message(find_source_kind("udp://127.0.0.1")), "missing :PORT after the host");
+    EXPECT_EQ(setup_message(find_source_kind("tcp://127.0.0.1:1")),
               "unsupported scheme 'tcp' (sources are udp://HOST:PORT, can://IFNAME, "
               "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
               "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
               "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])");
-    EXPECT_EQ(find_source_kind("127.0.0.1:10110", &why), nullptr);
     EXPECT_EQ(
-        why,
+        setup_message(find_source_kind("127.0.0.1:10110")),
         "expected a URI (udp://HOST:PORT, can://IFNAME, candump:PATH[?speed=X|max][&loop=N|i], "
         "file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
         "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
         "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])");
     // Its defaults, without a table.
     const auto options = udp->read_options(SourceSetting{"udp://127.0.0.1:10110"});
-    ASSERT_NE(options, nullptr);
+    ASSERT_TRUE(options) << setup_message(options);
+    ASSERT_NE(*options, nullptr);
 }
 
 }  // namespace

@@ -187,23 +187,22 @@ TEST(WireUri, ParsesTheAcceptedForms) {
     };
     for (const UriCase& c : cases) {
         SCOPED_TRACE(c.legend);
-        const ParsedStreamUri p = parse_stream_uri(c.text);
-        ASSERT_TRUE(p.uri.has_value()) << p.error;
-        EXPECT_EQ(p.error, "");
-        EXPECT_EQ(p.uri->host, c.host);
-        EXPECT_EQ(p.uri->port, c.port);
-        EXPECT_EQ(p.uri->addresses.size(), c.addresses);
-        EXPECT_EQ(p.uri->to_string(), c.canonical);
+        const auto p = parse_stream_uri(c.text);
+        ASSERT_TRUE(p.has_value()) << p.error().message;
+        EXPECT_EQ(p->host, c.host);
+        EXPECT_EQ(p->port, c.port);
+        EXPECT_EQ(p->addresses.size(), c.addresses);
+        EXPECT_EQ(p->to_string(), c.canonical);
     }
-    const ParsedStreamUri listen = parse_stream_uri("tcp://127.0.0.1:0", UriRole::listen);
-    ASSERT_TRUE(listen.uri) << "a server may ask the kernel for a port";
-    EXPECT_EQ(listen.uri->port, 0U);
-    EXPECT_EQ(parse_stream_uri("tcp://[::]:99999", UriRole::listen).error,
+    const auto listen = parse_stream_uri("tcp://127.0.0.1:0", UriRole::listen);
+    ASSERT_TRUE(listen) << "a server may ask the kernel for a port";
+    EXPECT_EQ(listen->port, 0U);
+    EXPECT_EQ(parse_stream_uri("tcp://[::]:99999", UriRole::listen).error().message,
               "port '99999' out of 0..65535");
-    const ParsedStreamUri local = parse_stream_uri("tcp://localhost:1");
-    ASSERT_TRUE(local.uri);
-    EXPECT_TRUE(local.uri->addresses[0].is_v4());  // most servers listen on IPv4 loopback
-    EXPECT_TRUE(local.uri->addresses[1].is_v6());
+    const auto local = parse_stream_uri("tcp://localhost:1");
+    ASSERT_TRUE(local);
+    EXPECT_TRUE(local->addresses[0].is_v4());  // most servers listen on IPv4 loopback
+    EXPECT_TRUE(local->addresses[1].is_v6());
 }
 
 struct UriRejectCase {
@@ -240,9 +239,9 @@ TEST(WireUri, RejectsWithAClearReason) {
     };
     for (const UriRejectCase& c : cases) {
         SCOPED_TRACE(c.legend);
-        const ParsedStreamUri p = parse_stream_uri(c.text);
-        EXPECT_FALSE(p.uri.has_value());
-        EXPECT_EQ(p.error, c.error);
+        const auto p = parse_stream_uri(c.text);
+        ASSERT_FALSE(p.has_value());
+        EXPECT_EQ(p.error().message, c.error);
     }
 }
 

@@ -4,55 +4,59 @@
 
 #include "uri/uri.hpp"
 
+#include "setup_message.hpp"
+
 namespace wake::uri {
 namespace {
 
+using wake::testing::setup_message;
+
 TEST(Uri, SplitsAnAuthorityWithAPort) {
-    const Parsed p = parse("udp://127.0.0.1:10110");
-    ASSERT_TRUE(p.uri) << p.error;
-    EXPECT_EQ(p.uri->scheme, "udp");
-    EXPECT_TRUE(p.uri->has_authority);
-    EXPECT_EQ(p.uri->host, "127.0.0.1");
-    EXPECT_FALSE(p.uri->bracketed);
-    ASSERT_TRUE(p.uri->port);
-    EXPECT_EQ(*p.uri->port, 10110);
-    EXPECT_EQ(p.uri->path, "");
-    EXPECT_EQ(check_port(*p.uri, 1), "");
+    const auto p = parse("udp://127.0.0.1:10110");
+    ASSERT_TRUE(p) << setup_message(p);
+    EXPECT_EQ(p->scheme, "udp");
+    EXPECT_TRUE(p->has_authority);
+    EXPECT_EQ(p->host, "127.0.0.1");
+    EXPECT_FALSE(p->bracketed);
+    ASSERT_TRUE(p->port);
+    EXPECT_EQ(*p->port, 10110);
+    EXPECT_EQ(p->path, "");
+    EXPECT_EQ(setup_message(check_port(*p, 1)), "");
 }
 
 TEST(Uri, TakesIpv6InBracketsAndTheSchemeInLowerCase) {
-    const Parsed p = parse("UDP://[ff02::1]:0");
-    ASSERT_TRUE(p.uri) << p.error;
-    EXPECT_EQ(p.uri->scheme, "udp");
-    EXPECT_EQ(p.uri->host, "ff02::1");
-    EXPECT_TRUE(p.uri->bracketed);
-    EXPECT_EQ(p.uri->port, std::optional<std::uint16_t>{0});
-    EXPECT_EQ(check_port(*p.uri, 0), "");
-    EXPECT_EQ(check_port(*p.uri, 1), "port '0' out of 1..65535");
+    const auto p = parse("UDP://[ff02::1]:0");
+    ASSERT_TRUE(p) << setup_message(p);
+    EXPECT_EQ(p->scheme, "udp");
+    EXPECT_EQ(p->host, "ff02::1");
+    EXPECT_TRUE(p->bracketed);
+    EXPECT_EQ(p->port, std::optional<std::uint16_t>{0});
+    EXPECT_EQ(setup_message(check_port(*p, 0)), "");
+    EXPECT_EQ(setup_message(check_port(*p, 1)), "port '0' out of 1..65535");
 }
 
 TEST(Uri, TakesAnInterfaceNameWithoutAPort) {
-    const Parsed p = parse("can://vcan0");
-    ASSERT_TRUE(p.uri) << p.error;
-    EXPECT_EQ(p.uri->host, "vcan0");
-    EXPECT_FALSE(p.uri->has_port);
-    EXPECT_EQ(check_port(*p.uri, 1), "missing :PORT after the host");
+    const auto p = parse("can://vcan0");
+    ASSERT_TRUE(p) << setup_message(p);
+    EXPECT_EQ(p->host, "vcan0");
+    EXPECT_FALSE(p->has_port);
+    EXPECT_EQ(setup_message(check_port(*p, 1)), "missing :PORT after the host");
 }
 
 TEST(Uri, TakesAPathWithAQuery) {
-    const Parsed p = parse("candump:../logs/bus one.log?speed=max&loop=2&speed=4");
-    ASSERT_TRUE(p.uri) << p.error;
-    EXPECT_EQ(p.uri->scheme, "candump");
-    EXPECT_FALSE(p.uri->has_authority);
-    EXPECT_EQ(p.uri->path, "../logs/bus one.log");
-    ASSERT_EQ(p.uri->query.size(), 3U);
-    EXPECT_EQ(p.uri->param("loop"), std::optional<std::string_view>{"2"});
-    EXPECT_EQ(p.uri->param("speed"), std::optional<std::string_view>{"4"});  // the last given
-    EXPECT_FALSE(p.uri->param("rate"));
-    const Parsed flag = parse("file:/var/log/nmea.txt?loop");
-    ASSERT_TRUE(flag.uri) << flag.error;
-    EXPECT_EQ(flag.uri->path, "/var/log/nmea.txt");
-    EXPECT_EQ(flag.uri->param("loop"), std::optional<std::string_view>{""});
+    const auto p = parse("candump:../logs/bus one.log?speed=max&loop=2&speed=4");
+    ASSERT_TRUE(p) << setup_message(p);
+    EXPECT_EQ(p->scheme, "candump");
+    EXPECT_FALSE(p->has_authority);
+    EXPECT_EQ(p->path, "../logs/bus one.log");
+    ASSERT_EQ(p->query.size(), 3U);
+    EXPECT_EQ(p->param("loop"), std::optional<std::string_view>{"2"});
+    EXPECT_EQ(p->param("speed"), std::optional<std::string_view>{"4"});  // the last given
+    EXPECT_FALSE(p->param("rate"));
+    const auto flag = parse("file:/var/log/nmea.txt?loop");
+    ASSERT_TRUE(flag) << setup_message(flag);
+    EXPECT_EQ(flag->path, "/var/log/nmea.txt");
+    EXPECT_EQ(flag->param("loop"), std::optional<std::string_view>{""});
 }
 
 TEST(Uri, SaysWhatIsWrong) {
@@ -76,17 +80,18 @@ TEST(Uri, SaysWhatIsWrong) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.text);
-        const Parsed p = parse(c.text);
-        EXPECT_FALSE(p.uri);
-        EXPECT_EQ(p.error, c.error);
+        const auto p = parse(c.text);
+        ASSERT_FALSE(p);
+        EXPECT_EQ(p.error().message, c.error);
+        EXPECT_EQ(p.error().kind, common::SetupError::Kind::invalid);
     }
 }
 
 TEST(Uri, ChecksPortsAgainstTheirRange) {
     const auto port_error = [](const char* text, unsigned lowest) {
-        const Parsed p = parse(text);
-        EXPECT_TRUE(p.uri) << p.error;
-        return p.uri ? check_port(*p.uri, lowest) : std::string{"unparsed"};
+        const auto p = parse(text);
+        EXPECT_TRUE(p) << setup_message(p);
+        return p ? setup_message(check_port(*p, lowest)) : std::string{"unparsed"};
     };
     EXPECT_EQ(port_error("udp://h:65535", 1), "");
     EXPECT_EQ(port_error("udp://h:65536", 0), "port '65536' out of 0..65535");
