@@ -16,17 +16,14 @@ namespace wake::daemon {
 
 namespace {
 
-std::optional<asio::ip::tcp::endpoint> http_endpoint(const std::string& uri, std::string& error) {
+SetupResult<asio::ip::tcp::endpoint> http_endpoint(const std::string& uri) {
     // http:// carries HOST:PORT as tcp:// does; the stream's parser reads it once the scheme
     // is swapped.
     std::string text = uri;
     if (text.rfind("http://", 0) == 0) text = "tcp://" + text.substr(7);
-    const stream::ParsedStreamUri parsed = stream::parse_stream_uri(text, stream::UriRole::listen);
-    if (!parsed.uri) {
-        error = uri + ": " + parsed.error;
-        return std::nullopt;
-    }
-    return asio::ip::tcp::endpoint{parsed.uri->addresses.front(), parsed.uri->port};
+    const auto parsed = stream::parse_stream_uri(text, stream::UriRole::listen);
+    if (!parsed) return SetupError{uri + ": " + parsed.error().message};
+    return asio::ip::tcp::endpoint{parsed->addresses.front(), parsed->port};
 }
 
 }  // namespace
@@ -41,27 +38,27 @@ Daemon::~Daemon() {
     pipeline_.stop();
 }
 
-bool Daemon::start(std::string& error) {
+SetupResult<> Daemon::start() {
     if (!config_.metrics.empty()) {
-        const auto metrics_ep = http_endpoint(config_.metrics, error);
-        if (!metrics_ep) return false;
+        SetupResult<asio::ip::tcp::endpoint> metrics_ep = http_endpoint(config_.metrics);
+        if (!metrics_ep) return std::move(metrics_ep).error();
         metrics_ = std::make_unique<MetricsServer>(
             io_.get_executor(), *metrics_ep, [this] { return registry_.text(); },
             config_.metrics_options, log_to_spdlog);
         if (const std::error_code ec = metrics_->start()) {
-            error = "metrics " + config_.metrics + ": cannot listen: " + ec.message();
-            return false;
+            return SetupError{"metrics " + config_.metrics + ": cannot listen: " + ec.message(),
+                              SetupError::Kind::unreadable};
         }
     }
     // The log clock's pipeline ends on its own once every log has ended, and waked with it.
-    if (!pipeline_.start(error, [this] { stop(); })) {
+    if (SetupResult<> started = pipeline_.start([this] { stop(); }); !started) {
         if (metrics_) metrics_->stop();
-        return false;
+        return started;
     }
     pipeline_.add_metrics(registry_);
     add_metrics();
     await_signal();
-    return true;
+    return {};
 }
 
 std::string Daemon::ready_line() const {
@@ -114,20 +111,23 @@ std::string Daemon::reload_configuration() {
         return "no configuration file to reload";
     }
     try {
-        const DaemonConfig fresh = load_daemon_config(config_.file);
+        SetupResult<DaemonConfig> loaded = load_daemon_config(config_.file);
+        if (!loaded) {
+            const SetupError& e = loaded.error();
+            ++reload_failures_[1 + static_cast<std::size_t>(e.kind)];
+            spdlog::error("SIGHUP: {} (keeping the running configuration)", e.message);
+            return "reload failed, running configuration kept: " + e.message;
+        }
+        const DaemonConfig& fresh = *loaded;
         pipeline_.reconfigure(fresh);
         ++reloads_;
         spdlog::info("SIGHUP: reloaded {} ({} classes, {} known vessels)", config_.file,
                      pipeline_.class_count(), fresh.tracker.known.size());
         return "reloaded " + config_.file;
-    } catch (const config::ConfigError& e) {
-        ++reload_failures_[1 + static_cast<std::size_t>(e.kind())];
-        spdlog::error("SIGHUP: {} (keeping the running configuration)", e.what());
-        return "reload failed, running configuration kept: " + std::string{e.what()};
     } catch (const std::exception& e) {
         // Anything else a reader may throw (memory, a library's own error): the reload fails
         // as a file that does not load, and never leaves the signal's handler.
-        ++reload_failures_[1 + static_cast<std::size_t>(config::ConfigError::Kind::invalid)];
+        ++reload_failures_[1 + static_cast<std::size_t>(SetupError::Kind::invalid)];
         spdlog::error("SIGHUP: {}: {} (keeping the running configuration)", config_.file, e.what());
         return "reload failed, running configuration kept: " + config_.file + ": " + e.what();
     }
@@ -143,9 +143,9 @@ void Daemon::add_metrics() {
     registry_.add_collector([this](metrics::Samples& m) {
         m.add("wake_config_reloads_total", static_cast<double>(reloads_));
         constexpr std::array<const char*, 4> failure_reasons{
-            "no_file", config::kind_name(config::ConfigError::Kind::unreadable),
-            config::kind_name(config::ConfigError::Kind::syntax),
-            config::kind_name(config::ConfigError::Kind::invalid)};
+            "no_file", common::kind_name(SetupError::Kind::unreadable),
+            common::kind_name(SetupError::Kind::syntax),
+            common::kind_name(SetupError::Kind::invalid)};
         for (std::size_t i = 0; i < failure_reasons.size(); ++i) {
             m.add("wake_config_reload_failures_total", static_cast<double>(reload_failures_[i]),
                   std::string{"reason=\""} + failure_reasons[i] + "\"");

@@ -23,8 +23,8 @@ public:
     Daemon(asio::io_context& io, DaemonConfig config);
     ~Daemon();
 
-    /// Opens every socket; on failure, says which and why in `error`.
-    [[nodiscard]] bool start(std::string& error);
+    /// Opens every socket; on failure, says which and why, and leaves nothing open.
+    [[nodiscard]] SetupResult<> start();
     /// The readiness line: `waked ready stream=… sources=… metrics=…[ outputs=…]`.
     [[nodiscard]] std::string ready_line() const;
     /// Stops the pipeline and the metrics endpoint; io.run() then returns. Says STOPPING=1 to

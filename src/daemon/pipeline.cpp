@@ -58,24 +58,25 @@ Pipeline::~Pipeline() {
     stop();
 }
 
-bool Pipeline::start(std::string& error, std::function<void()> finished) {
+SetupResult<> Pipeline::start(std::function<void()> finished) {
     finished_ = std::move(finished);
     for (std::size_t i = 0; i < outputs_.size(); ++i) {
         if (const std::error_code ec = outputs_[i]->start()) {
             const std::string& uri = i == 0 ? config_.stream : config_.outputs[i - 1].uri;
-            error = (i == 0 ? "stream " : "output ") + uri + ": cannot listen: " + ec.message();
-            return false;
+            return SetupError{
+                (i == 0 ? "stream " : "output ") + uri + ": cannot listen: " + ec.message(),
+                SetupError::Kind::unreadable};
         }
     }
-    if (!sources_.open(error)) return false;
+    if (SetupResult<> opened = sources_.open(); !opened) return opened;
     // Vessels and metrics name a source by where it really listens (an ephemeral port is only
     // known now).
     for (std::size_t i = 0; i < sources_.size(); ++i) source_info_[i].name = sources_.name(i);
     if (config_.log_clock) {
         if (const ingest::Source* src = sources_.first_unsteppable()) {
-            error = "clock = \"log\": source " + src->name() +
-                    " is not a log (the log clock needs every source a candump: or file: log)";
-            return false;
+            return SetupError{"clock = \"log\": source " + src->name() +
+                              " is not a log (the log clock needs every source a candump: or "
+                              "file: log)"};
         }
     }
     sources_.start_threads();
@@ -86,7 +87,7 @@ bool Pipeline::start(std::string& error, std::function<void()> finished) {
         schedule_tick();
     }
     schedule_summary();
-    return true;
+    return {};
 }
 
 void Pipeline::stop() noexcept {

@@ -68,9 +68,10 @@ public:
     Pipeline& operator=(const Pipeline&) = delete;
 
     /// Opens every output and source, then starts receiving and ticking; on failure, says
-    /// which and why in `error` and leaves nothing open. `finished` runs (on the tick's
-    /// thread) once the pipeline has ended on its own: the log clock at the end of every log.
-    [[nodiscard]] bool start(std::string& error, std::function<void()> finished);
+    /// which and why and leaves nothing open. `finished` runs (on the tick's thread) once the
+    /// pipeline has ended on its own: the log clock at the end of every log. It is the one
+    /// word the pipeline says to its owner; no stage calls out of it otherwise.
+    [[nodiscard]] SetupResult<> start(std::function<void()> finished);
     /// Stops ticking, joins the receive threads, closes sources and outputs.
     void stop() noexcept;
     /// `stream=… sources=…` of the readiness line, with the bound addresses.

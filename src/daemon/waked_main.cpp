@@ -132,16 +132,16 @@ int main(int argc, char** argv) {
     const wake::render::ViewOutputKind view_kind{view_queue, view_closed};
     if (view) (void)wake::stream::register_output_kind(&view_kind);
 #endif
-    wake::daemon::DaemonConfig config;
-    try {
-        config = wake::daemon::load_daemon_config(config_file);
-    } catch (const wake::config::ConfigError& e) {
-        std::cerr << error_prefix << e.what() << '\n';
+    wake::daemon::SetupResult<wake::daemon::DaemonConfig> loaded =
+        wake::daemon::load_daemon_config(config_file);
+    if (!loaded) {
+        std::cerr << error_prefix << loaded.error().message << '\n';
         return 2;
     }
+    wake::daemon::DaemonConfig config = std::move(loaded).value();
     if (!sources.empty()) {
-        if (const std::string why = wake::daemon::override_sources(config, sources); !why.empty()) {
-            std::cerr << error_prefix << "--source: " << why << '\n';
+        if (const auto overridden = wake::daemon::override_sources(config, sources); !overridden) {
+            std::cerr << error_prefix << "--source: " << overridden.error().message << '\n';
             return 2;
         }
     }
@@ -152,17 +152,16 @@ int main(int argc, char** argv) {
 
 #ifdef WAKE_HAVE_VIEW
     if (view) {
-        config.outputs.push_back({"view:", &view_kind, view_kind.read_options(nullptr)});
+        config.outputs.push_back({"view:", &view_kind, *view_kind.read_options(nullptr)});
     }
 #endif
 
     asio::io_context io{1};
     wake::daemon::Daemon daemon{io, std::move(config)};
-    std::string error;
     // A listener that cannot be had (port in use, address not local) is a start-up error
     // like a configuration error: status 2, naming the URI and why, and nothing left open.
-    if (!daemon.start(error)) {
-        spdlog::error("cannot start: {}", error);
+    if (const wake::daemon::SetupResult<> started = daemon.start(); !started) {
+        spdlog::error("cannot start: {}", started.error().message);
         return 2;
     }
     // The line first, then READY=1: whoever waits on either finds every socket open.

@@ -58,15 +58,16 @@ SourceSet::~SourceSet() {
     stop();
 }
 
-bool SourceSet::open(std::string& error) {
+common::SetupResult<> SourceSet::open() {
     for (std::size_t i = 0; i < sources_.size(); ++i) {
         if (const std::error_code ec = sources_[i]->start()) {
-            error = "source " + sources_[i]->name() + ": cannot open: " + ec.message();
-            return false;
+            return common::SetupError{
+                "source " + sources_[i]->name() + ": cannot open: " + ec.message(),
+                common::SetupError::Kind::unreadable};
         }
         names_[i] = sources_[i]->bound_uri();
     }
-    return true;
+    return {};
 }
 
 void SourceSet::start_threads() {

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/setup_error.hpp"
 #include "ingest/observation_queue.hpp"
 #include "ingest/receive_thread.hpp"
 #include "ingest/source.hpp"
@@ -47,9 +48,9 @@ public:
     SourceSet(const SourceSet&) = delete;
     SourceSet& operator=(const SourceSet&) = delete;
 
-    /// Opens every source; the first that cannot open, in `error` ("source URI: cannot open:
+    /// Opens every source; the first that cannot open says why ("source URI: cannot open:
     /// why"). Nothing receives until start_threads().
-    [[nodiscard]] bool open(std::string& error);
+    [[nodiscard]] common::SetupResult<> open();
     /// Only once every socket is open: a start-up error leaves no thread to join but the
     /// destructor's.
     void start_threads();

@@ -49,14 +49,15 @@ private:
 
 }  // namespace
 
-std::string ViewOutputKind::check_uri(std::string_view uri) const {
-    return uri == "view:" ? std::string{} : "expected view:";
+common::SetupResult<> ViewOutputKind::check_uri(std::string_view uri) const {
+    if (uri != "view:") return common::SetupError{"expected view:"};
+    return {};
 }
 
-std::shared_ptr<const stream::OutputOptions> ViewOutputKind::read_options(
+common::SetupResult<std::shared_ptr<const stream::OutputOptions>> ViewOutputKind::read_options(
     config::TableReader* /*table*/) const {
     // The view's options are waked's --view-* flags.
-    return std::make_shared<stream::OutputOptions>();
+    return std::shared_ptr<const stream::OutputOptions>{std::make_shared<stream::OutputOptions>()};
 }
 
 std::unique_ptr<stream::Output> ViewOutputKind::make(const std::string& uri,

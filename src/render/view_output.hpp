@@ -18,8 +18,8 @@ public:
         : queue_(queue), closed_(closed) {}
     [[nodiscard]] std::string_view scheme() const noexcept override { return "view"; }
     [[nodiscard]] std::string_view form() const noexcept override { return "view:"; }
-    [[nodiscard]] std::string check_uri(std::string_view uri) const override;
-    [[nodiscard]] std::shared_ptr<const stream::OutputOptions> read_options(
+    [[nodiscard]] common::SetupResult<> check_uri(std::string_view uri) const override;
+    [[nodiscard]] common::SetupResult<std::shared_ptr<const stream::OutputOptions>> read_options(
         config::TableReader* table) const override;
     [[nodiscard]] std::unique_ptr<stream::Output> make(
         const std::string& uri, const stream::OutputOptions& options,

@@ -28,28 +28,23 @@ bool register_output_kind(const OutputKind* kind) {
     return common::KindTable<OutputKind>::add(builtin_kinds(), kind);
 }
 
-const OutputKind* find_output_kind(std::string_view uri, std::string* error) {
+common::SetupResult<const OutputKind*> find_output_kind(std::string_view uri) {
     const std::string_view scheme = uri::scheme_of(uri);
     const std::vector<const OutputKind*> kinds = output_kinds();
     for (const OutputKind* kind : kinds) {
-        if (!scheme.empty() && scheme == kind->scheme()) {
-            std::string why = kind->check_uri(uri);
-            if (why.empty()) return kind;
-            if (error != nullptr) *error = std::move(why);
-            return nullptr;
-        }
+        if (scheme.empty() || scheme != kind->scheme()) continue;
+        common::SetupResult<> checked = kind->check_uri(uri);
+        if (!checked) return std::move(checked).error();
+        return kind;
     }
-    if (error != nullptr) {
-        std::string forms;
-        for (const OutputKind* kind : kinds) {
-            if (!forms.empty()) forms += ", ";
-            forms += kind->form();
-        }
-        *error = scheme.empty() ? "expected a URI (" + forms + ")"
-                                : "unsupported scheme '" + std::string{scheme} + "' (outputs are " +
-                                      forms + ")";
+    std::string forms;
+    for (const OutputKind* kind : kinds) {
+        if (!forms.empty()) forms += ", ";
+        forms += kind->form();
     }
-    return nullptr;
+    return common::SetupError{scheme.empty() ? "expected a URI (" + forms + ")"
+                                             : "unsupported scheme '" + std::string{scheme} +
+                                                   "' (outputs are " + forms + ")"};
 }
 
 }  // namespace wake::stream

@@ -17,6 +17,7 @@
 
 #include <asio/any_io_executor.hpp>
 
+#include "common/setup_error.hpp"
 #include "net/log_sink.hpp"
 #include "stream/output.hpp"
 
@@ -45,11 +46,11 @@ public:
     /// ("tcp://HOST:PORT").
     [[nodiscard]] virtual std::string_view scheme() const noexcept = 0;
     [[nodiscard]] virtual std::string_view form() const noexcept = 0;
-    /// Empty if `uri` (of this scheme) is one this kind can open, else the problem.
-    [[nodiscard]] virtual std::string check_uri(std::string_view uri) const = 0;
-    /// Its keys of `[output."URI"]` through `table` (null: none; its defaults). Throws
-    /// config::ConfigError (`file:line: key: problem`).
-    [[nodiscard]] virtual std::shared_ptr<const OutputOptions> read_options(
+    /// Success if `uri` (of this scheme) is one this kind can open, else the problem.
+    [[nodiscard]] virtual common::SetupResult<> check_uri(std::string_view uri) const = 0;
+    /// Its keys of `[output."URI"]` through `table` (null: none; its defaults); the error is
+    /// `file:line: key: problem`.
+    [[nodiscard]] virtual common::SetupResult<std::shared_ptr<const OutputOptions>> read_options(
         config::TableReader* table) const = 0;
     /// A stopped output for `uri`, with options this kind's read_options made.
     [[nodiscard]] virtual std::unique_ptr<Output> make(const std::string& uri,
@@ -62,8 +63,8 @@ public:
 /// Adds a kind (which outlives every use); one of a scheme already taken replaces nothing and
 /// is refused (false).
 bool register_output_kind(const OutputKind* kind);
-/// The kind of `uri`, by its scheme, with the URI checked; null and the problem in `error` if
-/// none takes it.
-[[nodiscard]] const OutputKind* find_output_kind(std::string_view uri, std::string* error);
+/// The kind of `uri`, by its scheme, with the URI checked; the problem ("unsupported scheme
+/// 'dds' (outputs are tcp://HOST:PORT, …)" or the kind's own) if none takes it.
+[[nodiscard]] common::SetupResult<const OutputKind*> find_output_kind(std::string_view uri);
 
 }  // namespace wake::stream

@@ -13,15 +13,14 @@ class TcpOutputKind final : public OutputKind {
 public:
     [[nodiscard]] std::string_view scheme() const noexcept override { return "tcp"; }
     [[nodiscard]] std::string_view form() const noexcept override { return "tcp://HOST:PORT"; }
-    [[nodiscard]] std::string check_uri(std::string_view uri) const override {
-        const ParsedStreamUri parsed = parse_stream_uri(uri, UriRole::listen);
-        return parsed.uri ? std::string{} : parsed.error;
+    [[nodiscard]] common::SetupResult<> check_uri(std::string_view uri) const override {
+        return common::checked(parse_stream_uri(uri, UriRole::listen));
     }
-    [[nodiscard]] std::shared_ptr<const OutputOptions> read_options(
+    [[nodiscard]] common::SetupResult<std::shared_ptr<const OutputOptions>> read_options(
         config::TableReader* /*table*/) const override {
         // The stream's limits are the configuration's top-level stream_* keys
         // (daemon/daemon_config.cpp), which the daemon hands over as these options.
-        return std::make_shared<TcpOutputOptions>();
+        return std::shared_ptr<const OutputOptions>{std::make_shared<TcpOutputOptions>()};
     }
     [[nodiscard]] std::unique_ptr<Output> make(const std::string& uri, const OutputOptions& options,
                                                OutputContext context) const override {
@@ -32,8 +31,8 @@ public:
 
 asio::ip::tcp::endpoint endpoint_of(const std::string& uri) {
     // check_uri() took it: it parses.
-    const ParsedStreamUri parsed = parse_stream_uri(uri, UriRole::listen);
-    return {parsed.uri->addresses.front(), parsed.uri->port};
+    const auto parsed = parse_stream_uri(uri, UriRole::listen);
+    return {parsed->addresses.front(), parsed->port};
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <asio/io_context.hpp>
 #include <asio/post.hpp>
 
+#include "config/config_error.hpp"
 #include "config/toml_reader.hpp"
 #include "daemon/daemon.hpp"
 #include "ingest/source_kind.hpp"
@@ -81,17 +82,20 @@ class FeedKind final : public wake::ingest::SourceKind {
 public:
     std::string_view scheme() const noexcept override { return "test-feed"; }
     std::string_view form() const noexcept override { return "test-feed:NAME"; }
-    std::string check_uri(std::string_view uri) const override {
-        return uri.size() > 10 ? std::string{} : "expected test-feed:NAME";
+    wake::common::SetupResult<> check_uri(std::string_view uri) const override {
+        if (uri.size() <= 10) return wake::common::SetupError{"expected test-feed:NAME"};
+        return {};
     }
-    std::shared_ptr<const wake::ingest::SourceOptions> read_options(
+    wake::common::SetupResult<std::shared_ptr<const wake::ingest::SourceOptions>> read_options(
         const wake::ingest::SourceSetting& setting) const override {
-        auto o = std::make_shared<FeedOptions>();
-        if (setting.table != nullptr) {
-            setting.table->number("lat", o->lat_deg, -89.0, 89.0)
-                .number("lon", o->lon_deg, -180.0, 180.0);
-        }
-        return o;
+        return wake::config::guarded([&]() -> std::shared_ptr<const wake::ingest::SourceOptions> {
+            auto o = std::make_shared<FeedOptions>();
+            if (setting.table != nullptr) {
+                setting.table->number("lat", o->lat_deg, -89.0, 89.0)
+                    .number("lon", o->lon_deg, -180.0, 180.0);
+            }
+            return o;
+        });
     }
     std::unique_ptr<wake::ingest::Source> make(const std::string& uri,
                                                const wake::ingest::SourceOptions& options,
@@ -167,14 +171,17 @@ public:
     explicit TallyKind(Seen& seen) : seen_(seen) {}
     std::string_view scheme() const noexcept override { return "test-out"; }
     std::string_view form() const noexcept override { return "test-out:NAME"; }
-    std::string check_uri(std::string_view uri) const override {
-        return uri.size() > 9 ? std::string{} : "expected test-out:NAME";
+    wake::common::SetupResult<> check_uri(std::string_view uri) const override {
+        if (uri.size() <= 9) return wake::common::SetupError{"expected test-out:NAME"};
+        return {};
     }
-    std::shared_ptr<const wake::stream::OutputOptions> read_options(
+    wake::common::SetupResult<std::shared_ptr<const wake::stream::OutputOptions>> read_options(
         wake::config::TableReader* table) const override {
-        auto o = std::make_shared<TallyOptions>();
-        if (table != nullptr) table->text("label", o->label);
-        return o;
+        return wake::config::guarded([&]() -> std::shared_ptr<const wake::stream::OutputOptions> {
+            auto o = std::make_shared<TallyOptions>();
+            if (table != nullptr) table->text("label", o->label);
+            return o;
+        });
     }
     std::unique_ptr<wake::stream::Output> make(
         const std::string& uri, const wake::stream::OutputOptions& options,
@@ -214,14 +221,17 @@ lon = -1.5
 [output."test-out:tally"]
 label = "tally-one"
 )");
-    wake::daemon::DaemonConfig config = wake::daemon::load_daemon_config(file);
+    wake::daemon::SetupResult<wake::daemon::DaemonConfig> loaded =
+        wake::daemon::load_daemon_config(file);
     std::filesystem::remove(file);
+    ASSERT_TRUE(loaded) << loaded.error().message;
+    wake::daemon::DaemonConfig config = std::move(loaded).value();
     ASSERT_EQ(config.outputs.size(), 1U);
 
     asio::io_context io{1};
     wake::daemon::Daemon daemon{io, std::move(config)};
-    std::string error;
-    ASSERT_TRUE(daemon.start(error)) << error;
+    const wake::daemon::SetupResult<> started = daemon.start();
+    ASSERT_TRUE(started) << started.error().message;
     const std::string ready = daemon.ready_line();
     EXPECT_NE(ready.find(" sources=test-feed:one"), std::string::npos) << ready;
     EXPECT_TRUE(ready.ends_with(" outputs=test-out:tally")) << ready;
@@ -258,17 +268,13 @@ label = "tally-one"
 
 TEST(PluginKinds, AnUnknownOutputSchemeIsAConfigurationErrorNamingTheKinds) {
     const std::string file = write_config("outputs = [\"nowhere:x\"]\n");
-    try {
-        (void)wake::daemon::load_daemon_config(file);
-        ADD_FAILURE() << "no error";
-    } catch (const std::exception& e) {
-        EXPECT_NE(std::string{e.what()}.find(
-                      "outputs: \"nowhere:x\": unsupported scheme 'nowhere' (outputs are "
-                      "tcp://HOST:PORT"),
-                  std::string::npos)
-            << e.what();
-    }
+    const auto loaded = wake::daemon::load_daemon_config(file);
     std::filesystem::remove(file);
+    ASSERT_FALSE(loaded);
+    EXPECT_EQ(loaded.error().message,
+              file +
+                  ":1: outputs: \"nowhere:x\": unsupported scheme 'nowhere' (outputs are "
+                  "tcp://HOST:PORT)");
 }
 
 }  // namespace

@@ -172,12 +172,12 @@ TEST(SourceKinds, EachKindsSourceIsNamedByItsUriAndReportsTheFamiliesOfItsOwn) {
     asio::io_context io;
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        std::string why;
-        const SourceKind* kind = find_source_kind(c.uri, &why);
-        ASSERT_NE(kind, nullptr) << why;
-        const auto options = kind->read_options({c.uri, nullptr, nullptr});
-        const std::unique_ptr<Source> source = kind->make(
-            c.uri, *options,
+        const auto kind = find_source_kind(c.uri);
+        ASSERT_TRUE(kind) << kind.error().message;
+        const auto options = (*kind)->read_options({c.uri, nullptr, nullptr});
+        ASSERT_TRUE(options) << options.error().message;
+        const std::unique_ptr<Source> source = (*kind)->make(
+            c.uri, **options,
             {io.get_executor(), [](codec::Observation&&, double) {}, [] { return 0.0; }});
         EXPECT_EQ(source->name(), c.uri);
         EXPECT_EQ(source->bound_uri(), c.uri);
