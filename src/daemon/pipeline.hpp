@@ -1,17 +1,6 @@
-// waked's pipeline: sources → observation queues → tracker → fleet → snapshot → outputs, one
-// tick at a time.
-//
-// Two kinds of thread. Each source receives and decodes on a thread of its own, into a bounded
-// queue of its own (ingest::SourceSet), so that a heavy tick never leaves datagrams waiting in
-// the kernel. Everything else runs on one Asio executor, the tick's: the tracker, the model,
-// the outputs and the metrics, so none of them waits on another's locks.
-//
-// The tick runs on a fixed-rate timer (or, with the log clock, as fast as it computes). It
-// takes what the sources queued before it began, oldest first across sources, and hands it to
-// the tracker; what arrives while it runs waits for the next. A tick never blocks (the queues'
-// locks are held for an append or a swap, outputs only queue). A tick that falls behind by a
-// whole period is counted as overrun and the missed ticks are skipped, not run in a burst: the
-// model's clock stays tied to time.
+// waked's pipeline: sources → observation queues → tracker → fleet → snapshot → outputs, a
+// tick at a time. Each source receives on a thread of its own; everything else runs on the
+// tick's executor, so no stage waits on another's locks (docs/daemon.md, "How it is built").
 #pragma once
 
 #include <array>
@@ -58,6 +47,12 @@ inline constexpr std::size_t tick_phase_count = 5;
     return names[static_cast<std::size_t>(p)];
 }
 
+/// The tick runs on a fixed-rate timer (or, with the log clock, as fast as it computes). It
+/// takes what the sources queued before it began, oldest first across sources; what arrives
+/// while it runs waits for the next. A tick never blocks (the queues' locks are held for an
+/// append or a swap, outputs only queue). A tick that falls a whole period behind is counted as
+/// an overrun and the missed ticks are skipped, not run in a burst: the model's clock stays
+/// tied to time.
 class Pipeline {
 public:
     /// Every stage made, nothing opened: the sources and outputs `config` names (its `stream`

@@ -29,10 +29,6 @@ void Registry::family(std::string_view name, Type type, std::string_view help) {
     families_.push_back({std::string{name}, type, std::string{help}});
 }
 
-bool Registry::has_family(std::string_view name) const {
-    return index_.contains(std::string{name});
-}
-
 std::size_t Registry::index_of(std::string_view name) const {
     const auto it = index_.find(std::string{name});
     // A sample of a family nobody declared is a component's bug: the text would carry it

@@ -77,7 +77,6 @@ public:
     void family(std::string_view name, Type type, std::string_view help);
     /// Runs at every scrape, in the order added, on the thread that asks for text().
     void add_collector(Collector collector) { collectors_.push_back(std::move(collector)); }
-    [[nodiscard]] bool has_family(std::string_view name) const;
 
     /// Every family's HELP, TYPE and samples.
     [[nodiscard]] std::string text() const;

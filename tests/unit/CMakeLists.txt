@@ -29,6 +29,7 @@ wake_unit_test(config_test SOURCES config/loaders_test.cpp config/modbus_map_tes
 wake_unit_test(uri_test SOURCES uri/uri_test.cpp LIBS wake::uri)
 
 add_subdirectory(common)
+add_subdirectory(metrics)
 add_subdirectory(version)
 add_subdirectory(codec)
 add_subdirectory(track)
