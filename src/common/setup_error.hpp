@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <system_error>
 #include <utility>
 
 #include "common/result.hpp"
@@ -35,6 +36,14 @@ using SetupResult = Result<T, SetupError>;
 template <class T>
 [[nodiscard]] SetupResult<> checked(SetupResult<T> r) {
     if (!r) return std::move(r).error();
+    return {};
+}
+
+/// An opening's std::error_code (the operating system's reason: a port in use, no such file or
+/// device) as a setup result: success, or an `unreadable` error with the system's message, to
+/// which the caller adds what it was opening.
+[[nodiscard]] inline SetupResult<> opened(std::error_code ec) {
+    if (ec) return SetupError{ec.message(), SetupError::Kind::unreadable};
     return {};
 }
 

@@ -61,11 +61,11 @@ Pipeline::~Pipeline() {
 SetupResult<> Pipeline::start(std::function<void()> finished) {
     finished_ = std::move(finished);
     for (std::size_t i = 0; i < outputs_.size(); ++i) {
-        if (const std::error_code ec = outputs_[i]->start()) {
+        if (SetupResult<> started = outputs_[i]->start(); !started) {
             const std::string& uri = i == 0 ? config_.stream : config_.outputs[i - 1].uri;
-            return SetupError{
-                (i == 0 ? "stream " : "output ") + uri + ": cannot listen: " + ec.message(),
-                SetupError::Kind::unreadable};
+            return SetupError{(i == 0 ? "stream " : "output ") + uri +
+                                  ": cannot listen: " + started.error().message,
+                              started.error().kind};
         }
     }
     if (SetupResult<> opened = sources_.open(); !opened) return opened;

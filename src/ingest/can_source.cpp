@@ -86,7 +86,7 @@ CanSource::~CanSource() {
     stop();
 }
 
-std::error_code CanSource::start() {
+std::error_code CanSource::open_feed() {
     if (interface_.empty()) return std::make_error_code(std::errc::invalid_argument);
     if (!can::kernel_has_can())
         return std::make_error_code(std::errc::address_family_not_supported);

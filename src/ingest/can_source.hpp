@@ -59,11 +59,13 @@ public:
 
     /// Opens the socket, or starts waiting for the interface; an error only where the kernel
     /// has no CAN or the URI names no possible interface.
-    [[nodiscard]] std::error_code start() override;
+    [[nodiscard]] common::SetupResult<> start() override { return common::opened(open_feed()); }
     /// On the executor's thread, or once that thread has stopped.
     void stop() noexcept override;
 
 private:
+    /// start()'s work: the operating system's reason when it cannot open.
+    [[nodiscard]] std::error_code open_feed();
     /// Opens and binds the socket if the interface is there and up; else says why not.
     bool try_open();
     void wait();

@@ -136,7 +136,7 @@ LogSource::~LogSource() {
     stop();
 }
 
-std::error_code LogSource::start() {
+std::error_code LogSource::open_feed() {
     if (!parse_log_uri(uri())) return std::make_error_code(std::errc::invalid_argument);
     in_.open(play_.path, std::ios::binary);
     if (!in_) return std::make_error_code(std::errc::no_such_file_or_directory);

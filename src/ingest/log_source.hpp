@@ -90,7 +90,7 @@ public:
     ~LogSource() override;
 
     /// Opens the file (an error if it cannot be read) and starts playing it.
-    [[nodiscard]] std::error_code start() override;
+    [[nodiscard]] common::SetupResult<> start() override { return common::opened(open_feed()); }
     void stop() noexcept override;
     /// Its clock's jumps, there at zero from the start; any thread.
     [[nodiscard]] LogClockStats clock_jumps() const noexcept { return clock_jumps_.snapshot(); }
@@ -106,6 +106,8 @@ public:
     void log_summary(const net::LogSink& log, const std::string& name) override;
 
 private:
+    /// start()'s work: the operating system's reason when it cannot open.
+    [[nodiscard]] std::error_code open_feed();
     enum class Read : std::uint8_t { line, too_long, end };
     static constexpr std::size_t max_line_bytes = 1024;
     /// One line's outcomes, decoded, with when the log says it came (its place on the log's

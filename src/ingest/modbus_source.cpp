@@ -231,7 +231,7 @@ ModbusSource::~ModbusSource() {
     stop();
 }
 
-std::error_code ModbusSource::start() {
+std::error_code ModbusSource::open_feed() {
     if (!options_.map || reads_.empty()) return std::make_error_code(std::errc::invalid_argument);
     stopping_.store(false, std::memory_order_release);
     client_.rearm();

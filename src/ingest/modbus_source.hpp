@@ -154,7 +154,7 @@ public:
 
     /// Starts connecting (on the executor's thread); an error only for a map that reads
     /// nothing.
-    [[nodiscard]] std::error_code start() override;
+    [[nodiscard]] common::SetupResult<> start() override { return common::opened(open_feed()); }
     /// On the executor's thread, or once that thread has stopped.
     void stop() noexcept override;
     void interrupt() noexcept override;
@@ -164,6 +164,8 @@ public:
     void add_metrics(metrics::Registry& registry, const std::string& label) const override;
 
 private:
+    /// start()'s work: the operating system's reason when it cannot open.
+    [[nodiscard]] std::error_code open_feed();
     void connect();
     void poll();
     /// Reads one range with its retries; false when the slave is lost (the reason in `why`).

@@ -26,6 +26,7 @@
 #include "codec/error.hpp"
 #include "codec/n2k.hpp"
 #include "codec/observation.hpp"
+#include "common/setup_error.hpp"
 #include "net/log_sink.hpp"
 
 namespace wake::metrics {
@@ -206,7 +207,7 @@ class Source {
 public:
     virtual ~Source() = default;
     /// Opens sockets. Failure here is a start-up error; later faults only change state().
-    [[nodiscard]] virtual std::error_code start() = 0;
+    [[nodiscard]] virtual common::SetupResult<> start() = 0;
     virtual void stop() noexcept = 0;
     /// Any thread, before the source's thread is stopped: a source that blocks in a call (a
     /// Modbus request waiting for its answer) cuts the wait short and starts nothing new.

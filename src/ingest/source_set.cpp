@@ -60,10 +60,10 @@ SourceSet::~SourceSet() {
 
 common::SetupResult<> SourceSet::open() {
     for (std::size_t i = 0; i < sources_.size(); ++i) {
-        if (const std::error_code ec = sources_[i]->start()) {
+        if (common::SetupResult<> started = sources_[i]->start(); !started) {
             return common::SetupError{
-                "source " + sources_[i]->name() + ": cannot open: " + ec.message(),
-                common::SetupError::Kind::unreadable};
+                "source " + sources_[i]->name() + ": cannot open: " + started.error().message,
+                started.error().kind};
         }
         names_[i] = sources_[i]->bound_uri();
     }

@@ -102,7 +102,7 @@ UdpSource::~UdpSource() {
     stop();
 }
 
-std::error_code UdpSource::start() {
+std::error_code UdpSource::open_feed() {
     const auto ep = parse_udp_uri(uri());
     if (!ep) return std::make_error_code(std::errc::invalid_argument);
     std::error_code ec;

@@ -52,13 +52,15 @@ public:
 
     /// Opens the socket and starts waiting on it. Call before the executor's thread runs, or
     /// on it.
-    [[nodiscard]] std::error_code start() override;
+    [[nodiscard]] common::SetupResult<> start() override { return common::opened(open_feed()); }
     /// Closes the socket: on the executor's thread, or once that thread has stopped.
     void stop() noexcept override;
     /// Where it listens, as found by start() (the configured URI before that).
     [[nodiscard]] std::string bound_uri() const override;
 
 private:
+    /// start()'s work: the operating system's reason when it cannot open.
+    [[nodiscard]] std::error_code open_feed();
     void receive();
     void drain();
     void handle(std::size_t bytes);

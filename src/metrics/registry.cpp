@@ -2,7 +2,7 @@
 #include "metrics/registry.hpp"
 
 #include <cassert>
-#include <cstdio>
+#include <charconv>
 #include <cstdlib>
 
 namespace wake::metrics {
@@ -41,8 +41,10 @@ std::size_t Registry::index_of(std::string_view name) const {
 void Samples::line(std::size_t family, std::string_view name, double value,
                    std::string_view labels) {
     std::string& out = bodies_[family];
+    // printf's %.17g: every digit a double has, and the exponent form where it is shorter.
     char number[64];
-    std::snprintf(number, sizeof number, "%.17g", value);
+    const auto end =
+        std::to_chars(number, number + sizeof number, value, std::chars_format::general, 17).ptr;
     out += name;
     if (!labels.empty()) {
         out += '{';
@@ -50,7 +52,7 @@ void Samples::line(std::size_t family, std::string_view name, double value,
         out += '}';
     }
     out += ' ';
-    out += number;
+    out.append(number, end);
     out += '\n';
 }
 
@@ -65,9 +67,13 @@ void Samples::histogram(std::string_view family, std::span<const double> bounds,
     std::uint64_t cumulative = 0;
     for (std::size_t b = 0; b < bounds.size(); ++b) {
         cumulative += counts[b];
-        char le[40];
-        std::snprintf(le, sizeof le, "le=\"%g\"", bounds[b]);
-        line(f, bucket, static_cast<double>(cumulative), le);
+        // printf's %g, as the bounds are written (0.00025, 0.033).
+        char bound[32];
+        const auto end =
+            std::to_chars(bound, bound + sizeof bound, bounds[b], std::chars_format::general, 6)
+                .ptr;
+        line(f, bucket, static_cast<double>(cumulative),
+             "le=\"" + std::string{bound, end} + "\"");
     }
     cumulative += counts[bounds.size()];
     line(f, bucket, static_cast<double>(cumulative), "le=\"+Inf\"");

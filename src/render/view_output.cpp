@@ -13,7 +13,7 @@ class ViewOutput final : public stream::Output {
 public:
     ViewOutput(std::string uri, MessageQueue& queue, const std::atomic<bool>& closed)
         : uri_(std::move(uri)), queue_(queue), closed_(closed) {}
-    [[nodiscard]] std::error_code start() override { return {}; }
+    [[nodiscard]] common::SetupResult<> start() override { return {}; }
     void stop() noexcept override { stopped_ = true; }
     [[nodiscard]] std::string bound_uri() const override { return uri_; }
     [[nodiscard]] bool active() const noexcept override {

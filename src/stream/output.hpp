@@ -9,6 +9,7 @@
 #include <system_error>
 #include <vector>
 
+#include "common/setup_error.hpp"
 #include "stream/encoder.hpp"
 #include "stream/frame_build.hpp"
 #include "stream/snapshot.hpp"
@@ -24,7 +25,7 @@ public:
     virtual ~Output() = default;
     /// Opens what it serves on (a listener). Failure here is a start-up error; later faults
     /// only end what they touch (a client).
-    [[nodiscard]] virtual std::error_code start() = 0;
+    [[nodiscard]] virtual common::SetupResult<> start() = 0;
     /// Closes everything it opened; after it, the tick hands it nothing.
     virtual void stop() noexcept = 0;
     /// Where it really is (the port a tcp://…:0 got), for the readiness line.

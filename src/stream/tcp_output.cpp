@@ -54,8 +54,8 @@ TcpOutput::TcpOutput(std::string uri, const TcpOutputOptions& options, OutputCon
     server_->set_deferred_frames(true);
 }
 
-std::error_code TcpOutput::start() {
-    return server_->start();
+common::SetupResult<> TcpOutput::start() {
+    return common::opened(server_->start());
 }
 
 void TcpOutput::stop() noexcept {

@@ -17,7 +17,7 @@ struct TcpOutputOptions final : OutputOptions {
 class TcpOutput final : public Output {
 public:
     TcpOutput(std::string uri, const TcpOutputOptions& options, OutputContext context);
-    [[nodiscard]] std::error_code start() override;
+    [[nodiscard]] common::SetupResult<> start() override;
     void stop() noexcept override;
     [[nodiscard]] std::string bound_uri() const override;
     [[nodiscard]] bool active() const noexcept override { return server_->client_count() > 0; }

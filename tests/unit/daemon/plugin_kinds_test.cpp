@@ -39,7 +39,7 @@ class FeedSource final : public wake::ingest::Source {
 public:
     FeedSource(std::string uri, const FeedOptions& options, wake::ingest::SourceContext context)
         : uri_(std::move(uri)), options_(options), context_(std::move(context)) {}
-    std::error_code start() override {
+    wake::common::SetupResult<> start() override {
         state_ = wake::ingest::SourceState::live;
         // On its receive thread, as a socket's handler would.
         asio::post(context_.executor, [this] {
@@ -124,7 +124,7 @@ class TallyOutput final : public wake::stream::Output {
 public:
     TallyOutput(std::string uri, std::string label, Seen& seen)
         : uri_(std::move(uri)), label_(std::move(label)), seen_(seen) {}
-    std::error_code start() override { return {}; }
+    wake::common::SetupResult<> start() override { return {}; }
     void stop() noexcept override {}
     std::string bound_uri() const override { return uri_; }
     bool active() const noexcept override { return true; }

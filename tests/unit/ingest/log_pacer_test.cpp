@@ -168,7 +168,7 @@ struct SteppedLog {
             "candump:" + path.string(), io.get_executor(),
             [this](wake::codec::Observation&&, double) { ++observations; }, [] { return 0.0; },
             false, true);
-        EXPECT_FALSE(source->start());
+        EXPECT_TRUE(source->start());
     }
     ~SteppedLog() {
         source.reset();

@@ -205,7 +205,7 @@ TEST(ReceiveThread, AUdpSourceOnItsOwnThreadFillsItsQueue) {
     UdpSource source{options, thread.executor(),
                      [&](codec::Observation&& obs, double) { (void)queue.push(std::move(obs)); },
                      [] { return 0.0; }};
-    ASSERT_FALSE(source.start());
+    ASSERT_TRUE(source.start());
     thread.start();
     const std::string uri = source.bound_uri();
     const auto port = static_cast<std::uint16_t>(std::stoi(uri.substr(uri.rfind(':') + 1)));

@@ -25,7 +25,7 @@ class BareSource final : public SourceBase {
 public:
     BareSource(std::string uri, ObservationSink sink)
         : SourceBase(std::move(uri), std::move(sink), [] { return 12.5; }) {}
-    [[nodiscard]] std::error_code start() override {
+    [[nodiscard]] common::SetupResult<> start() override {
         set_live();
         return {};
     }
@@ -115,7 +115,7 @@ TEST(SourceBase, NamesItselfByItsUriAndCountsWhatItHandsOn) {
                       }};
     EXPECT_EQ(source.name(), "test://bus?x=1");
     EXPECT_EQ(source.bound_uri(), "test://bus?x=1");
-    ASSERT_FALSE(source.start());
+    ASSERT_TRUE(source.start());
 
     codec::Observation hdt;
     hdt.sentence = "HDT";
