@@ -266,15 +266,31 @@ label = "tally-one"
     EXPECT_NE(metrics.find("wake_vessels 1\n"), std::string::npos);
 }
 
-TEST(PluginKinds, AnUnknownOutputSchemeIsAConfigurationErrorNamingTheKinds) {
-    const std::string file = write_config("outputs = [\"nowhere:x\"]\n");
-    const auto loaded = wake::daemon::load_daemon_config(file);
-    std::filesystem::remove(file);
-    ASSERT_FALSE(loaded);
-    EXPECT_EQ(loaded.error().message,
-              file +
-                  ":1: outputs: \"nowhere:x\": unsupported scheme 'nowhere' (outputs are "
-                  "tcp://HOST:PORT)");
+TEST(PluginKinds, AnOutputTheTableCannotTakeIsAConfigurationErrorWithItsLine) {
+    struct Case {
+        const char* legend;
+        const char* text;
+        const char* problem;  ///< after `FILE:`
+    };
+    const Case cases[] = {
+        {"no kind has the scheme", "outputs = [\"nowhere:x\"]\n",
+         "1: outputs: \"nowhere:x\": unsupported scheme 'nowhere' (outputs are tcp://HOST:PORT"},
+        {"the stream is not an output", "outputs = [\"tcp://127.0.0.1:0\"]\n",
+         "1: outputs: \"tcp://127.0.0.1:0\": the stream server is `stream`, not an output"},
+        {"not an array", "outputs = \"view:\"\n", "1: outputs: expected an array of URIs"},
+        {"not a string", "outputs = [1]\n", "1: outputs: expected a string URI"},
+        {"a table for an output not listed", "[output.\"tcp://x:1\"]\nlabel = \"a\"\n",
+         "1: output.\"tcp://x:1\": not in outputs"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        const std::string file = write_config(c.text);
+        const auto loaded = wake::daemon::load_daemon_config(file);
+        std::filesystem::remove(file);
+        ASSERT_FALSE(loaded);
+        EXPECT_EQ(loaded.error().message.rfind(file + ":" + c.problem, 0), 0U)
+            << loaded.error().message;
+    }
 }
 
 }  // namespace
