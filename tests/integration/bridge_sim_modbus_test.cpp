@@ -3,7 +3,8 @@
 // pair (the pty names read from socat's own lines), read by mbpoll, a Modbus master written
 // apart from this code. The registers are checked against values worked out here from the
 // scenario (and, for the floats, laid out by Python's struct), the faults by what mbpoll sees
-// and by the simulator's summary line. No sleeps: every wait is for a line, a reply or an exit.
+// and by the simulator's summary line; its start-up refusals, the other outputs' beside the
+// Modbus ones. No sleeps: every wait is for a line, a reply or an exit.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -505,9 +506,8 @@ TEST(BridgeSimModbus, ASlowReplyHoldsUpNeitherAnotherClientNorItsOwnOrder) {
     expect_tools();
     // A seed whose first three draws make the first request slow and the next two not, found
     // with the simulator's own injector (the draws are its, not this test's to guess).
-    std::string error;
-    const auto rates = wake::bridge_sim::parse_modbus_faults("slow=3000:0.5", error);
-    ASSERT_TRUE(rates.has_value()) << error;
+    const auto rates = wake::bridge_sim::parse_modbus_faults("slow=3000:0.5");
+    ASSERT_TRUE(rates.has_value()) << rates.error().message;
     std::uint64_t seed = 0;
     for (std::uint64_t s = 1; s < 1000 && seed == 0; ++s) {
         wake::bridge_sim::ModbusFaultInjector f{*rates, s};
@@ -643,6 +643,41 @@ TEST(BridgeSimModbus, StartUpErrorsStopBeforeServing) {
         {"a Modbus option without a Modbus output",
          {"--candump", "-", "--seconds", "1", "--modbus-unit", "3"},
          "need --modbus-tcp or --modbus-rtu"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        Sim sim = start_sim(dir, c.args);
+        EXPECT_NE(sim.ready.find(c.message), std::string::npos) << sim.ready;
+        const auto status = sim.process->wait_exit(10s);
+        ASSERT_TRUE(status.has_value());
+        EXPECT_EQ(WEXITSTATUS(*status), 2);
+    }
+}
+
+TEST(BridgeSimStartUp, UdpAndCandumpErrorsStopBeforeSending) {
+    TempDir dir;
+    struct Case {
+        const char* legend;
+        std::vector<std::string> args;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"bad fault spec",
+         {"--udp", "127.0.0.1:9", "--faults", "drop=2"},
+         "wake-bridge-sim: --faults: 'drop' needs a probability in [0, 1], got '2'"},
+        {"unknown fault",
+         {"--udp", "127.0.0.1:9", "--faults", "lose=0.1"},
+         "wake-bridge-sim: --faults: unknown fault 'lose' (drop, corrupt, dup, reorder)"},
+        {"no port", {"--udp", "127.0.0.1"}, "wake-bridge-sim: --udp: expected HOST:PORT, got"},
+        {"a host name",
+         {"--udp", "bridge:10110"},
+         "wake-bridge-sim: --udp: host must be an IPv4 address or localhost, got 'bridge'"},
+        {"no own ship of that id",
+         {"--udp", "127.0.0.1:9", "--own", "nobody"},
+         ": no vessel with id 'nobody' in the scenario"},
+        {"a log that cannot be made",
+         {"--candump", "/nonexistent/dir/frames.log", "--seconds", "1"},
+         "wake-bridge-sim: --candump: /nonexistent/dir/frames.log: No such file or directory"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);

@@ -14,8 +14,9 @@ add_library(wake_bridge_sim_lib
     proto_writer.cpp
     udp_sender.cpp)
 target_include_directories(wake_bridge_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model wake::codec
-                      PRIVATE wake::common wake::proto)
+# wake::common public: the parsers return its SetupResult.
+target_link_libraries(wake_bridge_sim_lib PUBLIC wake::model wake::codec wake::common
+                      PRIVATE wake::proto)
 wake_target_defaults(wake_bridge_sim_lib)
 
 add_library(wake_bridge_sim_modbus modbus_server.cpp)

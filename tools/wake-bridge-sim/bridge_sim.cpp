@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <stdexcept>
 #include <thread>
 #include <utility>
 
@@ -98,17 +97,17 @@ std::string_view format_name(Format f) noexcept {
     return "?";
 }
 
-BridgeSim::BridgeSim(const model::Scenario& scenario,
-                     const std::vector<model::VesselClass>& classes, BridgeSimOptions options)
-    : options_(std::move(options)),
-      faults_(options_.faults, options_.seed),
-      n2k_(options_.can_addresses) {
-    if (scenario.vessels.empty()) throw std::invalid_argument("the scenario has no vessels");
-    bool found = options_.own_id.empty();
+common::SetupResult<BridgeSim> BridgeSim::create(const model::Scenario& scenario,
+                                                 const std::vector<model::VesselClass>& classes,
+                                                 BridgeSimOptions options) {
+    if (scenario.vessels.empty()) return common::SetupError{"the scenario has no vessels"};
+    std::vector<SimVessel> vessels;
+    std::size_t own = 0;
+    bool found = options.own_id.empty();
     for (std::size_t i = 0; i < scenario.vessels.size(); ++i) {
         const model::ScenarioVessel& v = scenario.vessels[i];
-        if (!found && v.id == options_.own_id) {
-            own_ = i;
+        if (!found && v.id == options.own_id) {
+            own = i;
             found = true;
         }
         SimVessel s;
@@ -120,12 +119,20 @@ BridgeSim::BridgeSim(const model::Scenario& scenario,
         s.length_m = v.length_m > 0.0 ? v.length_m : (c ? c->default_length_m : 0.0);
         s.beam_m = v.beam_m > 0.0 ? v.beam_m : (c ? c->default_beam_m : 0.0);
         s.ship_type = ship_type_of_class(v.vessel_class);
-        vessels_.push_back(std::move(s));
+        vessels.push_back(std::move(s));
     }
     if (!found) {
-        throw std::invalid_argument("no vessel with id '" + options_.own_id + "' in the scenario");
+        return common::SetupError{"no vessel with id '" + options.own_id + "' in the scenario"};
     }
+    return BridgeSim{std::move(options), std::move(vessels), own};
 }
+
+BridgeSim::BridgeSim(BridgeSimOptions options, std::vector<SimVessel> vessels, std::size_t own)
+    : options_(std::move(options)),
+      vessels_(std::move(vessels)),
+      own_(own),
+      faults_(options_.faults, options_.seed),
+      n2k_(options_.can_addresses) {}
 
 codec::ais::AisPosition BridgeSim::ais_position(const model::ScenarioPlayer& player,
                                                 std::size_t i) const {

@@ -18,6 +18,7 @@
 #include "codec/n2k.hpp"
 #include "codec/n2k_writer.hpp"
 #include "codec/nmea0183_writer.hpp"
+#include "common/setup_error.hpp"
 #include "faults.hpp"
 #include "model/scenario.hpp"
 #include "model/vessel_class.hpp"
@@ -82,9 +83,11 @@ struct SimVessel {
 
 class BridgeSim {
 public:
-    /// Throws std::invalid_argument when the scenario has no vessels or no vessel `own_id`.
-    BridgeSim(const model::Scenario& scenario, const std::vector<model::VesselClass>& classes,
-              BridgeSimOptions options);
+    /// The simulator of `scenario`, its vessels' sizes filled in from `classes`; refused when
+    /// the scenario has no vessels or no vessel `options.own_id` (the message names which).
+    [[nodiscard]] static common::SetupResult<BridgeSim> create(
+        const model::Scenario& scenario, const std::vector<model::VesselClass>& classes,
+        BridgeSimOptions options);
 
     /// The datagrams of the step at `player`'s current time, faults applied. Advances the
     /// static-report schedule and the AIS sequence id, so call it once per step.
@@ -124,6 +127,8 @@ public:
     }
 
 private:
+    BridgeSim(BridgeSimOptions options, std::vector<SimVessel> vessels, std::size_t own);
+
     /// Whether the static reports are due at the player's time on the schedule `next_s`, which
     /// it then advances.
     [[nodiscard]] bool static_due(const model::ScenarioPlayer& player, double& next_s) const;

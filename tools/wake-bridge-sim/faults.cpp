@@ -6,44 +6,42 @@
 
 namespace wake::bridge_sim {
 
-std::optional<std::vector<std::pair<std::string_view, std::string_view>>> split_fault_spec(
-    std::string_view spec, std::string_view form, std::string& error) {
-    std::vector<std::pair<std::string_view, std::string_view>> items;
+common::SetupResult<FaultSpecItems> split_fault_spec(std::string_view spec, std::string_view form) {
+    FaultSpecItems items;
     while (!spec.empty()) {
         const std::size_t comma = spec.find(',');
         const std::string_view item = spec.substr(0, comma);
         spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
         const std::size_t eq = item.find('=');
         if (eq == std::string_view::npos) {
-            error = "expected " + std::string(form) + ", got '" + std::string(item) + "'";
-            return std::nullopt;
+            return common::SetupError{"expected " + std::string(form) + ", got '" +
+                                      std::string(item) + "'"};
         }
         items.emplace_back(item.substr(0, eq), item.substr(eq + 1));
     }
     return items;
 }
 
-std::optional<double> parse_probability(std::string_view name, std::string_view text,
-                                        std::string& error) {
+common::SetupResult<double> parse_probability(std::string_view name, std::string_view text) {
     // from_chars: locale-independent, and it reports where the number stopped.
     double p = -1.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), p);
     if (text.empty() || ec != std::errc{} || end != text.data() + text.size() ||
         !std::isfinite(p) || p < 0.0 || p > 1.0) {
-        error = "'" + std::string(name) + "' needs a probability in [0, 1], got '" +
-                std::string(text) + "'";
-        return std::nullopt;
+        return common::SetupError{"'" + std::string(name) +
+                                  "' needs a probability in [0, 1], got '" + std::string(text) +
+                                  "'"};
     }
     return p;
 }
 
-std::optional<FaultRates> parse_faults(std::string_view spec, std::string& error) {
-    const auto items = split_fault_spec(spec, "NAME=P", error);
-    if (!items) return std::nullopt;
+common::SetupResult<FaultRates> parse_faults(std::string_view spec) {
+    auto items = split_fault_spec(spec, "NAME=P");
+    if (!items) return std::move(items).error();
     FaultRates rates;
     for (const auto& [name, value] : *items) {
-        const std::optional<double> p = parse_probability(name, value, error);
-        if (!p) return std::nullopt;
+        auto p = parse_probability(name, value);
+        if (!p) return std::move(p).error();
         if (name == "drop") {
             rates.drop = *p;
         } else if (name == "corrupt") {
@@ -53,8 +51,8 @@ std::optional<FaultRates> parse_faults(std::string_view spec, std::string& error
         } else if (name == "reorder") {
             rates.reorder = *p;
         } else {
-            error = "unknown fault '" + std::string(name) + "' (drop, corrupt, dup, reorder)";
-            return std::nullopt;
+            return common::SetupError{"unknown fault '" + std::string(name) +
+                                      "' (drop, corrupt, dup, reorder)"};
         }
     }
     return rates;

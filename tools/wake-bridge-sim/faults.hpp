@@ -6,12 +6,12 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "common/setup_error.hpp"
 #include "model/rng.hpp"
 
 namespace wake::bridge_sim {
@@ -28,21 +28,24 @@ struct FaultRates {
     }
 };
 
-/// Parses `drop=P,corrupt=P,dup=P,reorder=P` (any subset, any order). On failure returns
-/// nothing and sets `error`.
-[[nodiscard]] std::optional<FaultRates> parse_faults(std::string_view spec, std::string& error);
+/// Parses `drop=P,corrupt=P,dup=P,reorder=P` (any subset, any order), or says which item is
+/// wrong (the message --faults prints).
+[[nodiscard]] common::SetupResult<FaultRates> parse_faults(std::string_view spec);
 
 // The pieces of a fault spec, shared with the Modbus faults' parser (modbus_faults.hpp).
 
-/// The `NAME=VALUE` items of a comma-separated spec, in order. On an item without '=' returns
-/// nothing and sets `error` ("expected `form`, got '…'").
-[[nodiscard]] std::optional<std::vector<std::pair<std::string_view, std::string_view>>>
-split_fault_spec(std::string_view spec, std::string_view form, std::string& error);
+/// A spec's `NAME=VALUE` items, views into the spec.
+using FaultSpecItems = std::vector<std::pair<std::string_view, std::string_view>>;
 
-/// A probability in [0, 1] as a spec writes it ("0.25", "1"). On anything else returns nothing
-/// and sets `error` ("'`name`' needs a probability in [0, 1], got '…'").
-[[nodiscard]] std::optional<double> parse_probability(std::string_view name, std::string_view text,
-                                                      std::string& error);
+/// The `NAME=VALUE` items of a comma-separated spec, in order; an item without '=' is refused
+/// ("expected `form`, got '…'").
+[[nodiscard]] common::SetupResult<FaultSpecItems> split_fault_spec(std::string_view spec,
+                                                                   std::string_view form);
+
+/// A probability in [0, 1] as a spec writes it ("0.25", "1"); anything else is refused
+/// ("'`name`' needs a probability in [0, 1], got '…'").
+[[nodiscard]] common::SetupResult<double> parse_probability(std::string_view name,
+                                                            std::string_view text);
 
 /// True with probability `p`: a draw in [0, 1) below p, so p = 1 always and p = 0 never. A
 /// rate of 0 draws nothing, so adding a fault at rate 0 leaves the other faults' pattern alone.

@@ -16,10 +16,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <string>
 #include <system_error>
+#include <utility>
 
 #include "bridge_sim.hpp"
 #include "codec/candump.hpp"
+#include "common/setup_error.hpp"
 #include "common/stop_signal.hpp"
 #include "config/config_error.hpp"
 #include "config/loaders.hpp"
@@ -74,37 +78,43 @@ std::string check_source_address(const std::string& text) {
 /// The frames of a run as a `candump -l` log, to a file or stdout.
 class CandumpWriter {
 public:
-    /// `path` "-" is stdout. False, with the reason, when the file cannot be made.
-    bool open(const std::string& path, std::string interface, std::string& error) {
-        interface_ = std::move(interface);
+    /// `path` "-" is stdout. Refused, with the OS's reason, when the file cannot be made.
+    static wake::common::SetupResult<CandumpWriter> open(const std::string& path,
+                                                         std::string interface) {
+        CandumpWriter w;
+        w.interface_ = std::move(interface);
         if (path == "-") {
-            out_ = &std::cout;
-            return true;
+            w.to_stdout_ = true;
+            return w;
         }
-        file_.open(path, std::ios::binary | std::ios::trunc);
-        if (!file_) {
-            error = path + ": " + std::generic_category().message(errno);
-            return false;
+        w.file_.open(path, std::ios::binary | std::ios::trunc);
+        if (!w.file_) {
+            return wake::common::SetupError{path + ": " + std::generic_category().message(errno),
+                                            wake::common::SetupError::Kind::unreadable};
         }
-        out_ = &file_;
-        return true;
+        return w;
     }
     bool write(double unix_time_s, const wake::codec::n2k::CanFrame& frame) {
-        *out_ << wake::codec::candump::format_log_line(unix_time_s, interface_, frame) << '\n';
-        return static_cast<bool>(*out_);
+        out() << wake::codec::candump::format_log_line(unix_time_s, interface_, frame) << '\n';
+        return static_cast<bool>(out());
     }
     /// Flushes; false when anything could not be written.
     bool close() {
-        out_->flush();
-        const bool ok = static_cast<bool>(*out_);
+        out().flush();
+        const bool ok = static_cast<bool>(out());
         if (file_.is_open()) file_.close();
         return ok && !file_.fail();
     }
 
 private:
+    CandumpWriter() = default;
+    // Chosen at each use rather than held as a pointer, which a move would leave aimed at the
+    // moved-from file.
+    std::ostream& out() { return to_stdout_ ? std::cout : file_; }
+
     std::string interface_;
     std::ofstream file_;
-    std::ostream* out_ = nullptr;
+    bool to_stdout_ = false;
 };
 
 /// The baud rates libmodbus 3.1 sets on Linux; it takes any other silently as 9600.
@@ -351,10 +361,9 @@ int main(int argc, char** argv) {
     options.can_addresses.own_ship = static_cast<std::uint8_t>(can_source_address);
     options.can_addresses.ais = static_cast<std::uint8_t>(can_ais_source_address);
     if (!faults_text.empty()) {
-        std::string error;
-        const std::optional<bs::FaultRates> rates = bs::parse_faults(faults_text, error);
+        const auto rates = bs::parse_faults(faults_text);
         if (!rates) {
-            std::cerr << "wake-bridge-sim: --faults: " << error << '\n';
+            std::cerr << "wake-bridge-sim: --faults: " << rates.error().message << '\n';
             return 2;
         }
         options.faults = *rates;
@@ -368,11 +377,9 @@ int main(int argc, char** argv) {
     options.start_unix_s = *start;
     bs::ModbusFaultRates modbus_faults;
     if (!modbus_faults_text.empty()) {
-        std::string error;
-        const std::optional<bs::ModbusFaultRates> rates =
-            bs::parse_modbus_faults(modbus_faults_text, error);
+        const auto rates = bs::parse_modbus_faults(modbus_faults_text);
         if (!rates) {
-            std::cerr << "wake-bridge-sim: --modbus-faults: " << error << '\n';
+            std::cerr << "wake-bridge-sim: --modbus-faults: " << rates.error().message << '\n';
             return 2;
         }
         modbus_faults = *rates;
@@ -413,23 +420,21 @@ int main(int argc, char** argv) {
         modbus_map = *m;
     }
 
-    std::optional<bs::BridgeSim> sim;
-    try {
-        sim.emplace(scenario, classes, options);
-    } catch (const std::invalid_argument& e) {
-        std::cerr << "wake-bridge-sim: " << scenario_file << ": " << e.what() << '\n';
+    auto sim = bs::BridgeSim::create(scenario, classes, options);
+    if (!sim) {
+        std::cerr << "wake-bridge-sim: " << scenario_file << ": " << sim.error().message << '\n';
         return 2;
     }
 
     // Sockets and files open only after the configuration is known to be good.
-    std::string error;
     std::optional<bs::UdpSender> sender;
     if (!endpoint.empty()) {
-        sender = bs::UdpSender::open(endpoint, error);
-        if (!sender) {
-            std::cerr << "wake-bridge-sim: --udp: " << error << '\n';
+        auto opened = bs::UdpSender::open(endpoint);
+        if (!opened) {
+            std::cerr << "wake-bridge-sim: --udp: " << opened.error().message << '\n';
             return 2;
         }
+        sender = std::move(opened).value();
     }
     can::Socket can_socket;
     if (!can_uri.empty()) {
@@ -480,10 +485,14 @@ int main(int argc, char** argv) {
             }
         }
     }
-    CandumpWriter candump;
-    if (!candump_file.empty() && !candump.open(candump_file, candump_interface, error)) {
-        std::cerr << "wake-bridge-sim: --candump: " << error << '\n';
-        return 2;
+    std::optional<CandumpWriter> candump;
+    if (!candump_file.empty()) {
+        auto opened = CandumpWriter::open(candump_file, candump_interface);
+        if (!opened) {
+            std::cerr << "wake-bridge-sim: --candump: " << opened.error().message << '\n';
+            return 2;
+        }
+        candump.emplace(std::move(opened).value());
     }
 
     wake::model::ScenarioPlayer player{scenario};
@@ -512,11 +521,11 @@ int main(int argc, char** argv) {
     std::vector<std::pair<std::size_t, bs::ModbusVesselValues>> held;
     double held_time_s = 0.0;
     if (sender) sinks.datagrams = [&](std::string_view d) { return sender->send(d); };
-    if (can_socket.is_open() || !candump_file.empty()) {
+    if (can_socket.is_open() || candump) {
         sinks.frames = [&](double unix_time_s, const wake::codec::n2k::CanFrame& f) {
             bool ok = true;
             if (can_socket.is_open()) ok = !can_socket.send(f);
-            if (!candump_file.empty()) ok = candump.write(unix_time_s, f) && ok;
+            if (candump) ok = candump->write(unix_time_s, f) && ok;
             return ok;
         };
     }
@@ -561,7 +570,7 @@ int main(int argc, char** argv) {
                                        wake::common::stop_requested());
         }
     }
-    const bool candump_ok = candump_file.empty() || candump.close();
+    const bool candump_ok = !candump || candump->close();
 
     const bs::FaultCounts& f = sim->fault_counts();
     std::cerr << "wake-bridge-sim: simulated_s=" << player.time_s() << " steps=" << stats.steps

@@ -2,6 +2,8 @@
 #include "modbus_faults.hpp"
 
 #include <charconv>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "faults.hpp"
@@ -34,54 +36,58 @@ constexpr unsigned max_exception_code = 11;
 
 }  // namespace
 
-std::optional<ModbusFaultRates> parse_modbus_faults(std::string_view spec, std::string& error) {
-    const auto items = split_fault_spec(spec, "NAME=VALUE", error);
-    if (!items) return std::nullopt;
+common::SetupResult<ModbusFaultRates> parse_modbus_faults(std::string_view spec) {
+    auto items = split_fault_spec(spec, "NAME=VALUE");
+    if (!items) return std::move(items).error();
     ModbusFaultRates rates;
-    const auto probability = [&](std::string_view name, std::string_view text, double& out) {
-        const std::optional<double> p = parse_probability(name, text, error);
-        if (p) out = *p;
-        return p.has_value();
+    // A probability into `out`, or why not: the first failure ends the parse.
+    const auto probability = [](std::string_view name, std::string_view text,
+                                double& out) -> common::SetupResult<> {
+        auto p = parse_probability(name, text);
+        if (!p) return std::move(p).error();
+        out = *p;
+        return {};
     };
     for (const auto& [name, value] : *items) {
         const auto [head, tail] = split_colon(value);
         const bool simple = name == "silent" || name == "drop" || name == "crc";
         if (simple && tail) {
-            error = "'" + std::string(name) + "' takes a probability alone, got '" +
-                    std::string(value) + "'";
-            return std::nullopt;
+            return common::SetupError{"'" + std::string(name) +
+                                      "' takes a probability alone, got '" + std::string(value) +
+                                      "'"};
         }
+        common::SetupResult<> read;
         if (name == "silent") {
-            if (!probability(name, value, rates.silent)) return std::nullopt;
+            read = probability(name, value, rates.silent);
         } else if (name == "drop") {
-            if (!probability(name, value, rates.drop)) return std::nullopt;
+            read = probability(name, value, rates.drop);
         } else if (name == "crc") {
-            if (!probability(name, value, rates.crc)) return std::nullopt;
+            read = probability(name, value, rates.crc);
         } else if (name == "exception") {
-            if (!probability(name, head, rates.exception)) return std::nullopt;
-            if (tail) {
+            read = probability(name, head, rates.exception);
+            if (read && tail) {
                 const std::optional<unsigned> code = parse_integer(*tail, 1, max_exception_code);
                 if (!code) {
-                    error = "'exception' needs an exception code 1..11 after ':', got '" +
-                            std::string(*tail) + "'";
-                    return std::nullopt;
+                    return common::SetupError{
+                        "'exception' needs an exception code 1..11 after ':', got '" +
+                        std::string(*tail) + "'"};
                 }
                 rates.exception_code = static_cast<std::uint8_t>(*code);
             }
         } else if (name == "slow") {
             const std::optional<unsigned> ms = parse_integer(head, 1, max_slow_ms);
             if (!ms) {
-                error = "'slow' needs a delay of 1..60000 ms, got '" + std::string(head) + "'";
-                return std::nullopt;
+                return common::SetupError{"'slow' needs a delay of 1..60000 ms, got '" +
+                                          std::string(head) + "'"};
             }
             rates.slow_delay = std::chrono::milliseconds{*ms};
             rates.slow = 1.0;
-            if (tail && !probability(name, *tail, rates.slow)) return std::nullopt;
+            if (tail) read = probability(name, *tail, rates.slow);
         } else {
-            error =
-                "unknown fault '" + std::string(name) + "' (silent, exception, slow, drop, crc)";
-            return std::nullopt;
+            return common::SetupError{"unknown fault '" + std::string(name) +
+                                      "' (silent, exception, slow, drop, crc)"};
         }
+        if (!read) return std::move(read).error();
     }
     return rates;
 }

@@ -9,10 +9,9 @@
 
 #include <chrono>
 #include <cstdint>
-#include <optional>
-#include <string>
 #include <string_view>
 
+#include "common/setup_error.hpp"
 #include "model/rng.hpp"
 
 namespace wake::bridge_sim {
@@ -36,9 +35,9 @@ struct ModbusFaultRates {
 
 /// Parses `silent=P,exception=P[:CODE],slow=MS[:P],drop=P,crc=P` (any subset, any order): P a
 /// probability, CODE an exception code 1..11 (default 4), MS a delay of 1..60000 ms applied to
-/// a reply with probability P (default 1). On failure returns nothing and sets `error`.
-[[nodiscard]] std::optional<ModbusFaultRates> parse_modbus_faults(std::string_view spec,
-                                                                  std::string& error);
+/// a reply with probability P (default 1); or which item is wrong (the message --modbus-faults
+/// prints).
+[[nodiscard]] common::SetupResult<ModbusFaultRates> parse_modbus_faults(std::string_view spec);
 
 /// What becomes of one request.
 enum class ModbusOutcome : std::uint8_t {

@@ -8,15 +8,15 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <string>
 #include <utility>
 
 namespace wake::bridge_sim {
 
-std::optional<sockaddr_in> parse_endpoint(std::string_view host_port, std::string& error) {
+common::SetupResult<sockaddr_in> parse_endpoint(std::string_view host_port) {
     const std::size_t colon = host_port.rfind(':');
     if (colon == std::string_view::npos || colon == 0) {
-        error = "expected HOST:PORT, got '" + std::string(host_port) + "'";
-        return std::nullopt;
+        return common::SetupError{"expected HOST:PORT, got '" + std::string(host_port) + "'"};
     }
     std::string host{host_port.substr(0, colon)};
     const std::string_view port_text = host_port.substr(colon + 1);
@@ -25,27 +25,25 @@ std::optional<sockaddr_in> parse_endpoint(std::string_view host_port, std::strin
         std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
     if (port_text.empty() || ec != std::errc{} || end != port_text.data() + port_text.size() ||
         port == 0 || port > 65535) {
-        error = "port must be 1..65535, got '" + std::string(port_text) + "'";
-        return std::nullopt;
+        return common::SetupError{"port must be 1..65535, got '" + std::string(port_text) + "'"};
     }
     if (host == "localhost") host = "127.0.0.1";
     sockaddr_in to{};
     to.sin_family = AF_INET;
     to.sin_port = htons(static_cast<std::uint16_t>(port));
     if (inet_pton(AF_INET, host.c_str(), &to.sin_addr) != 1) {
-        error = "host must be an IPv4 address or localhost, got '" + host + "'";
-        return std::nullopt;
+        return common::SetupError{"host must be an IPv4 address or localhost, got '" + host + "'"};
     }
     return to;
 }
 
-std::optional<UdpSender> UdpSender::open(std::string_view host_port, std::string& error) {
-    const std::optional<sockaddr_in> to = parse_endpoint(host_port, error);
-    if (!to) return std::nullopt;
+common::SetupResult<UdpSender> UdpSender::open(std::string_view host_port) {
+    auto to = parse_endpoint(host_port);
+    if (!to) return std::move(to).error();
     const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     if (fd < 0) {
-        error = std::string("socket: ") + std::strerror(errno);
-        return std::nullopt;
+        return common::SetupError{std::string("socket: ") + std::strerror(errno),
+                                  common::SetupError::Kind::unreadable};
     }
     // 224.0.0.0/4 is IPv4 multicast (RFC 5771).
     const bool multicast = (ntohl(to->sin_addr.s_addr) >> 28U) == 0xEU;
@@ -54,9 +52,10 @@ std::optional<UdpSender> UdpSender::open(std::string_view host_port, std::string
         const unsigned char ttl = 1;
         if (::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) != 0 ||
             ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl) != 0) {
-            error = std::string("multicast options: ") + std::strerror(errno);
+            common::SetupError refused{std::string("multicast options: ") + std::strerror(errno),
+                                       common::SetupError::Kind::unreadable};
             ::close(fd);
-            return std::nullopt;
+            return refused;
         }
     }
     return UdpSender{fd, *to, multicast};

@@ -6,24 +6,22 @@
 #include <netinet/in.h>
 
 #include <cstdint>
-#include <optional>
-#include <string>
 #include <string_view>
+
+#include "common/setup_error.hpp"
 
 namespace wake::bridge_sim {
 
-/// `HOST:PORT` with HOST an IPv4 literal or `localhost`. On failure returns nothing and sets
-/// `error`.
-[[nodiscard]] std::optional<sockaddr_in> parse_endpoint(std::string_view host_port,
-                                                        std::string& error);
+/// `HOST:PORT` with HOST an IPv4 literal or `localhost`, or why it is not one.
+[[nodiscard]] common::SetupResult<sockaddr_in> parse_endpoint(std::string_view host_port);
 
 class UdpSender {
 public:
     /// Opens the socket. A multicast group (224.0.0.0/4) gets loopback on, so listeners on
     /// this host hear it, and TTL 1, so it stays on the local network as IEC 61162-450
-    /// traffic is meant to.
-    [[nodiscard]] static std::optional<UdpSender> open(std::string_view host_port,
-                                                       std::string& error);
+    /// traffic is meant to. Refused: a bad endpoint, or a socket the kernel will not give
+    /// (kind unreadable, with the OS's reason).
+    [[nodiscard]] static common::SetupResult<UdpSender> open(std::string_view host_port);
 
     UdpSender(UdpSender&& other) noexcept;
     UdpSender& operator=(UdpSender&& other) noexcept;

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "bridge_sim.hpp"
@@ -25,12 +27,19 @@ inline model::Scenario load_harbour() {
     return std::move(loaded).value_or(model::Scenario{});
 }
 
+/// The simulator of `scenario` with the built-in classes. A refusal is a broken test (the
+/// harbour has the vessels these tests name), thrown so that gtest fails the test that made it
+/// with the message: a fixture's constructor has no ASSERT to stop with.
+inline BridgeSim create_sim(const model::Scenario& scenario, const BridgeSimOptions& options) {
+    auto made = BridgeSim::create(scenario, model::builtin_vessel_classes(), options);
+    if (!made) throw std::runtime_error("BridgeSim::create: " + made.error().message);
+    return std::move(made).value();
+}
+
 /// Scenario, player and simulator together; the player stays at t = 0 until stepped.
 struct Harbour {
     explicit Harbour(const BridgeSimOptions& options)
-        : scenario(load_harbour()),
-          player(scenario),
-          sim(scenario, model::builtin_vessel_classes(), options) {}
+        : scenario(load_harbour()), player(scenario), sim(create_sim(scenario, options)) {}
 
     /// Steps the player `steps` times by 0.1 s, the default rate's step.
     void advance(int steps) {

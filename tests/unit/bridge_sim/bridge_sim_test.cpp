@@ -11,7 +11,6 @@
 #include <atomic>
 #include <cmath>
 #include <map>
-#include <stdexcept>
 #include <string>
 
 #include "bridge_sim.hpp"
@@ -183,18 +182,35 @@ TEST(BridgeSimStep, DatagramsStayUnderTheLimit) {
     for (const std::string& line : rd::sentences_of(datagrams)) EXPECT_TRUE(rd::checksum_ok(line));
 }
 
-TEST(BridgeSimStep, UnknownOwnShipIsRejected) {
-    bs::BridgeSimOptions o;
-    o.own_id = "nobody";
-    const wake::model::Scenario scenario = rd::load_harbour();
-    EXPECT_THROW((bs::BridgeSim{scenario, wake::model::builtin_vessel_classes(), o}),
-                 std::invalid_argument);
+TEST(BridgeSimStep, ScenariosWithoutTheOwnShipAreRefusedWithTheReason) {
+    struct Case {
+        const char* legend;
+        bool empty_scenario;
+        const char* own_id;
+        const char* error;
+    };
+    const Case cases[] = {
+        {"no vessel with that id", false, "nobody", "no vessel with id 'nobody' in the scenario"},
+        {"no vessels at all", true, "", "the scenario has no vessels"},
+        {"no vessels, an own id given", true, "ferry", "the scenario has no vessels"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        const wake::model::Scenario scenario =
+            c.empty_scenario ? wake::model::Scenario{} : rd::load_harbour();
+        bs::BridgeSimOptions o;
+        o.own_id = c.own_id;
+        const auto sim = bs::BridgeSim::create(scenario, wake::model::builtin_vessel_classes(), o);
+        ASSERT_FALSE(sim.has_value());
+        EXPECT_EQ(sim.error().message, c.error);
+        EXPECT_EQ(sim.error().kind, wake::common::SetupError::Kind::invalid);
+    }
 }
 
 TEST(BridgeSimStep, MadeUpMmsiForAVesselWithout) {
     wake::model::Scenario scenario = rd::load_harbour();
     scenario.vessels[2].mmsi = 0;
-    const bs::BridgeSim sim{scenario, wake::model::builtin_vessel_classes(), {}};
+    const bs::BridgeSim sim = rd::create_sim(scenario, {});
     EXPECT_EQ(sim.vessels()[2].mmsi, bs::made_up_mmsi("tug"));
 }
 
@@ -228,6 +244,50 @@ TEST(BridgeSimStep, ProtoRecords) {
     EXPECT_DOUBLE_EQ(states[0].unix_time_s(), bs::default_start_unix_s);
 }
 
+TEST(BridgeSimUdp, EndpointsParseOrSayWhyNot) {
+    struct Case {
+        const char* legend;
+        const char* text;
+        const char* error;  ///< empty: parsed
+        std::uint32_t address_host_order;
+        std::uint16_t port;
+    };
+    const Case cases[] = {
+        {"loopback literal", "127.0.0.1:10110", "", 0x7F000001U, 10110},
+        {"localhost is loopback", "localhost:1", "", 0x7F000001U, 1},
+        {"a multicast group", "239.192.0.1:60001", "", 0xEFC00001U, 60001},
+        {"the highest port", "10.0.0.2:65535", "", 0x0A000002U, 65535},
+        {"no port", "127.0.0.1", "expected HOST:PORT, got '127.0.0.1'", 0, 0},
+        {"no host", ":10110", "expected HOST:PORT, got ':10110'", 0, 0},
+        {"empty", "", "expected HOST:PORT, got ''", 0, 0},
+        {"port 0", "127.0.0.1:0", "port must be 1..65535, got '0'", 0, 0},
+        {"port past 16 bits", "127.0.0.1:65536", "port must be 1..65535, got '65536'", 0, 0},
+        {"port with junk", "127.0.0.1:80x", "port must be 1..65535, got '80x'", 0, 0},
+        {"empty port", "127.0.0.1:", "port must be 1..65535, got ''", 0, 0},
+        {"a name other than localhost", "bridge:10110",
+         "host must be an IPv4 address or localhost, got 'bridge'", 0, 0},
+        {"IPv6 literal", "::1:10110", "host must be an IPv4 address or localhost, got '::1'", 0, 0},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        const auto to = bs::parse_endpoint(c.text);
+        if (*c.error != '\0') {
+            ASSERT_FALSE(to.has_value());
+            EXPECT_EQ(to.error().message, c.error);
+            EXPECT_EQ(to.error().kind, wake::common::SetupError::Kind::invalid);
+            // The sender refuses it with the same words, before any socket is made.
+            const auto sender = bs::UdpSender::open(c.text);
+            ASSERT_FALSE(sender.has_value());
+            EXPECT_EQ(sender.error().message, c.error);
+            continue;
+        }
+        ASSERT_TRUE(to.has_value()) << to.error().message;
+        EXPECT_EQ(to->sin_family, AF_INET);
+        EXPECT_EQ(ntohl(to->sin_addr.s_addr), c.address_host_order);
+        EXPECT_EQ(ntohs(to->sin_port), c.port);
+    }
+}
+
 TEST(BridgeSimLoopback, HarbourTwoSecondsOverUdp) {
     const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
     ASSERT_GE(fd, 0);
@@ -242,9 +302,8 @@ TEST(BridgeSimLoopback, HarbourTwoSecondsOverUdp) {
     ASSERT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len), 0);
     const std::string endpoint = "127.0.0.1:" + std::to_string(ntohs(addr.sin_port));
 
-    std::string error;
-    std::optional<bs::UdpSender> sender = bs::UdpSender::open(endpoint, error);
-    ASSERT_TRUE(sender) << error;
+    auto sender = bs::UdpSender::open(endpoint);
+    ASSERT_TRUE(sender) << sender.error().message;
     rd::Harbour h{bs::BridgeSimOptions{}};
     const std::atomic<bool> stop{false};
     bs::RunSinks sinks;

@@ -17,33 +17,51 @@ TEST(BridgeSimFaults, ParsesSpecs) {
     struct Case {
         const char* legend;
         const char* spec;
-        bool ok;
         bs::FaultRates expected;
     };
     const Case cases[] = {
-        {"all four", "drop=0.1,corrupt=0.2,dup=0.3,reorder=0.4", true, {0.1, 0.2, 0.3, 0.4}},
-        {"one, bounds", "corrupt=1", true, {0.0, 1.0, 0.0, 0.0}},
-        {"empty", "", true, {}},
-        {"unknown fault", "lose=0.1", false, {}},
-        {"above one", "drop=1.5", false, {}},
-        {"negative", "dup=-0.1", false, {}},
-        {"not a number", "reorder=x", false, {}},
-        {"trailing junk", "drop=0.1x", false, {}},
-        {"no value", "drop", false, {}},
+        {"all four", "drop=0.1,corrupt=0.2,dup=0.3,reorder=0.4", {0.1, 0.2, 0.3, 0.4}},
+        {"one, bounds", "corrupt=1", {0.0, 1.0, 0.0, 0.0}},
+        {"zero", "reorder=0", {}},
+        {"empty", "", {}},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        std::string error;
-        const std::optional<bs::FaultRates> r = bs::parse_faults(c.spec, error);
-        ASSERT_EQ(r.has_value(), c.ok) << error;
-        if (!c.ok) {
-            EXPECT_FALSE(error.empty());
-            continue;
-        }
+        const auto r = bs::parse_faults(c.spec);
+        ASSERT_TRUE(r.has_value()) << r.error().message;
         EXPECT_DOUBLE_EQ(r->drop, c.expected.drop);
         EXPECT_DOUBLE_EQ(r->corrupt, c.expected.corrupt);
         EXPECT_DOUBLE_EQ(r->dup, c.expected.dup);
         EXPECT_DOUBLE_EQ(r->reorder, c.expected.reorder);
+    }
+}
+
+TEST(BridgeSimFaults, RejectsBadSpecsWithTheReason) {
+    struct Case {
+        const char* legend;
+        const char* spec;
+        const char* error;
+    };
+    const Case cases[] = {
+        {"unknown fault", "lose=0.1", "unknown fault 'lose' (drop, corrupt, dup, reorder)"},
+        {"above one", "drop=1.5", "'drop' needs a probability in [0, 1], got '1.5'"},
+        {"negative", "dup=-0.1", "'dup' needs a probability in [0, 1], got '-0.1'"},
+        {"not a number", "reorder=x", "'reorder' needs a probability in [0, 1], got 'x'"},
+        {"trailing junk", "drop=0.1x", "'drop' needs a probability in [0, 1], got '0.1x'"},
+        {"empty value", "corrupt=", "'corrupt' needs a probability in [0, 1], got ''"},
+        {"infinite", "drop=inf", "'drop' needs a probability in [0, 1], got 'inf'"},
+        {"no value", "drop", "expected NAME=P, got 'drop'"},
+        {"a bad second item", "drop=0.1,dup", "expected NAME=P, got 'dup'"},
+        {"an empty item", "drop=0.1,,dup=0.2", "expected NAME=P, got ''"},
+        {"an unknown name's value is read first", "lose=2",
+         "'lose' needs a probability in [0, 1], got '2'"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        const auto r = bs::parse_faults(c.spec);
+        ASSERT_FALSE(r.has_value());
+        EXPECT_EQ(r.error().message, c.error);
+        EXPECT_EQ(r.error().kind, wake::common::SetupError::Kind::invalid);
     }
 }
 

@@ -40,9 +40,8 @@ TEST(BridgeSimModbusFaults, ParsesSpecs) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        std::string error;
-        const std::optional<bs::ModbusFaultRates> r = bs::parse_modbus_faults(c.spec, error);
-        ASSERT_TRUE(r.has_value()) << error;
+        const auto r = bs::parse_modbus_faults(c.spec);
+        ASSERT_TRUE(r.has_value()) << r.error().message;
         EXPECT_DOUBLE_EQ(r->silent, c.expected.silent);
         EXPECT_DOUBLE_EQ(r->exception, c.expected.exception);
         EXPECT_EQ(r->exception_code, c.expected.exception_code);
@@ -79,17 +78,16 @@ TEST(BridgeSimModbusFaults, RejectsBadSpecsWithTheReason) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.legend);
-        std::string error;
-        EXPECT_FALSE(bs::parse_modbus_faults(c.spec, error).has_value());
-        EXPECT_EQ(error, c.error);
+        const auto r = bs::parse_modbus_faults(c.spec);
+        ASSERT_FALSE(r.has_value());
+        EXPECT_EQ(r.error().message, c.error);
     }
 }
 
 TEST(BridgeSimModbusFaults, EachFaultAppliesOnlyWhereItCan) {
     const auto decide = [](const char* spec, bool can_drop, bool can_corrupt) {
-        std::string error;
-        const auto r = bs::parse_modbus_faults(spec, error);
-        EXPECT_TRUE(r.has_value()) << error;
+        const auto r = bs::parse_modbus_faults(spec);
+        EXPECT_TRUE(r.has_value()) << r.error().message;
         bs::ModbusFaultInjector f{*r, 1};
         return f.decide(can_drop, can_corrupt);
     };
@@ -127,9 +125,8 @@ TEST(BridgeSimModbusFaults, EachFaultAppliesOnlyWhereItCan) {
 }
 
 TEST(BridgeSimModbusFaults, RatesHoldAndASeedRepeatsThePattern) {
-    std::string error;
-    const auto rates = bs::parse_modbus_faults("silent=0.2,exception=0.25,slow=10:0.5", error);
-    ASSERT_TRUE(rates.has_value()) << error;
+    const auto rates = bs::parse_modbus_faults("silent=0.2,exception=0.25,slow=10:0.5");
+    ASSERT_TRUE(rates.has_value()) << rates.error().message;
     const auto run = [&](std::uint64_t seed) {
         bs::ModbusFaultInjector f{*rates, seed};
         std::vector<bs::ModbusFaultDecision> out;
