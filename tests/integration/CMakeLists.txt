@@ -82,6 +82,17 @@ endif()
 wake_target_defaults(version_option_test)
 gtest_discover_tests(version_option_test PROPERTIES LABELS integration TIMEOUT 60)
 
+# wake-view's refusals of a recording it cannot play, where it is built (no display needed).
+if(TARGET wake-view)
+    add_executable(view_recording_test view_recording_test.cpp)
+    target_link_libraries(view_recording_test PRIVATE GTest::gtest GTest::gtest_main)
+    target_compile_definitions(view_recording_test PRIVATE
+                               WAKE_VIEW_BIN="$<TARGET_FILE:wake-view>")
+    wake_target_defaults(view_recording_test)
+    add_dependencies(view_recording_test wake-view)
+    gtest_discover_tests(view_recording_test PROPERTIES LABELS integration TIMEOUT 60)
+endif()
+
 # The man pages help2man made (docs/man), where it was found: each one rendered by man -l and
 # groff without a warning, with the sections its .h2m adds.
 if(WAKE_HELP2MAN AND NOT CMAKE_CROSSCOMPILING)

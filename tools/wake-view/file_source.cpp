@@ -3,18 +3,22 @@
 
 #include <algorithm>
 #include <fstream>
+#include <utility>
 
 #include "stream/wire.hpp"
 
 namespace wake::view {
 
-FileSource::FileSource(const std::string& path, bool all_at_once)
-    : path_(path), all_at_once_(all_at_once) {
+common::SetupResult<std::unique_ptr<FileSource>> FileSource::open(const std::string& path,
+                                                                  bool all_at_once) {
     std::ifstream in{path, std::ios::binary};
-    if (!in) {
-        error_ = "cannot read " + path;
-        return;
-    }
+    if (!in) return common::SetupError{"cannot read " + path, common::SetupError::Kind::unreadable};
+    // Not make_unique: the constructor is private, so that only a recording read whole exists.
+    std::unique_ptr<FileSource> source{new FileSource{path, all_at_once}};
+    std::vector<v1::ServerMessage>& messages = source->messages_;
+    const auto refused = [&](const char* why) {
+        return common::SetupError{path + ": message " + std::to_string(messages.size() + 1) + why};
+    };
     // Read a piece at a time straight into the reader: a long recording is not held twice.
     stream::FrameReader reader{stream::max_server_message_bytes};
     for (;;) {
@@ -26,31 +30,28 @@ FileSource::FileSource(const std::string& path, bool all_at_once)
             const stream::FrameReader::Next n = reader.next();
             if (n.status == stream::FrameReader::Status::need_more) break;
             if (n.status != stream::FrameReader::Status::message) {
-                error_ = path + ": message " + std::to_string(messages_.size() + 1) +
-                         ": a size that is not a varint or too large";
-                return;
+                return refused(": a size that is not a varint or too large");
             }
             v1::ServerMessage m;
             if (!m.ParseFromArray(n.body.data(), static_cast<int>(n.body.size()))) {
-                error_ = path + ": message " + std::to_string(messages_.size() + 1) +
-                         ": not a ServerMessage";
-                return;
+                return refused(": not a ServerMessage");
             }
-            bytes_ += n.body.size();
-            messages_.push_back(std::move(m));
+            source->bytes_ += n.body.size();
+            messages.push_back(std::move(m));
         }
         if (got == 0) break;
     }
     if (reader.buffered() > 0) {
-        error_ = path + ": ends inside message " + std::to_string(messages_.size() + 1);
-        return;
+        return common::SetupError{path + ": ends inside message " +
+                                  std::to_string(messages.size() + 1)};
     }
-    for (const v1::ServerMessage& m : messages_) {
+    for (const v1::ServerMessage& m : messages) {
         if (m.has_fleet()) {
-            first_time_s_ = m.fleet().time_s();
+            source->first_time_s_ = m.fleet().time_s();
             break;
         }
     }
+    return source;
 }
 
 std::string FileSource::state() const {

@@ -9,19 +9,22 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "common/setup_error.hpp"
 #include "render/viewer.hpp"
 
 namespace wake::view {
 
 class FileSource : public render::MessageSource {
 public:
-    /// Reads the whole recording; on a bad one, ok() is false and error() says why (where).
-    FileSource(const std::string& path, bool all_at_once);
-    [[nodiscard]] bool ok() const noexcept { return error_.empty(); }
-    [[nodiscard]] const std::string& error() const noexcept { return error_; }
+    /// Reads the whole recording, or says why it cannot be played: a file that cannot be read
+    /// (kind unreadable), or the message where it stops being a recording (invalid).
+    [[nodiscard]] static common::SetupResult<std::unique_ptr<FileSource>> open(
+        const std::string& path, bool all_at_once);
     [[nodiscard]] std::size_t messages() const noexcept { return messages_.size(); }
 
     void take(std::vector<render::Incoming>& out) override;
@@ -31,12 +34,14 @@ public:
     [[nodiscard]] std::uint64_t overflows() const override { return 0; }
 
 private:
+    FileSource(std::string path, bool all_at_once)
+        : path_(std::move(path)), all_at_once_(all_at_once) {}
+
     std::string path_;
     bool all_at_once_;
     std::vector<v1::ServerMessage> messages_;
     std::size_t next_ = 0;
     std::uint64_t bytes_ = 0;
-    std::string error_;
     std::chrono::steady_clock::time_point started_{};
     double first_time_s_ = 0.0;
 };

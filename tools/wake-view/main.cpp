@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "common/picture_size.hpp"
 #include "common/stop_signal.hpp"
@@ -108,11 +109,12 @@ int main(int argc, char** argv) {
     if (uri_text.starts_with("file:")) {
         std::string path = uri_text.substr(5);
         if (path.starts_with("//")) path = path.substr(2);
-        recording = std::make_unique<wake::view::FileSource>(path, !screenshot.empty());
-        if (!recording->ok()) {
-            std::cerr << "wake-view: " << recording->error() << '\n';
+        auto opened = wake::view::FileSource::open(path, !screenshot.empty());
+        if (!opened) {
+            std::cerr << "wake-view: " << opened.error().message << '\n';
             return 2;
         }
+        recording = std::move(opened).value();
     }
     std::optional<wake::stream::StreamUri> stream_uri;
     if (!recording) {
