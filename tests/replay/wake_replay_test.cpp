@@ -31,8 +31,9 @@ fs::path scratch_file(const std::string& name, const std::string& text) {
 TEST(ReplayLineReader, ReadsLfAndCrlfLinesALastLineWithoutNewlineAndCutsEndlessOnes) {
     const std::string long_line(3'000'000, 'x');  // longer than one block (1 MiB)
     const fs::path p = scratch_file("lines", "a\r\nbb\n\n" + long_line + "\nlast");
-    rt::LineReader in{p.string()};
-    ASSERT_TRUE(in.ok());
+    auto opened = rt::LineReader::open(p.string());
+    ASSERT_TRUE(opened) << opened.error().message;
+    rt::LineReader& in = *opened;
     EXPECT_EQ(in.size(), fs::file_size(p));
     std::vector<std::string> got;
     std::string_view line;
@@ -45,7 +46,24 @@ TEST(ReplayLineReader, ReadsLfAndCrlfLinesALastLineWithoutNewlineAndCutsEndlessO
     ASSERT_TRUE(in.next(line));
     EXPECT_EQ(line, "a");
     fs::remove(p);
-    EXPECT_FALSE(rt::LineReader{"/nonexistent/log"}.ok());
+}
+
+TEST(ReplayLineReader, AFileThatCannotBeOpenedIsRefusedNamingIt) {
+    struct Case {
+        const char* legend;
+        const char* path;
+    };
+    const Case cases[] = {
+        {"no such file", "/nonexistent/log"},
+        {"an empty name", ""},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.legend);
+        const auto in = rt::LineReader::open(c.path);
+        ASSERT_FALSE(in.has_value());
+        EXPECT_EQ(in.error().message, std::string{"cannot read "} + c.path);
+        EXPECT_EQ(in.error().kind, wake::common::SetupError::Kind::unreadable);
+    }
 }
 
 TEST(ReplayInterfaceMap, SendsAllToOneOrEachToItsOwnOrAsAssigned) {

@@ -442,11 +442,12 @@ int main(int argc, char** argv) {
             return usage("--loop: expected a count from 1, or i");
         }
     }
-    rt::LineReader in{log_path};
-    if (!in.ok()) {
-        say("cannot read " + log_path);
+    auto opened = rt::LineReader::open(log_path);
+    if (!opened) {
+        say(opened.error().message);
         return 1;
     }
+    rt::LineReader& in = *opened;
     const bool progress = !quiet && ::isatty(STDERR_FILENO) == 1;
     int status = 0;
     std::string_view sent_word = "sent";

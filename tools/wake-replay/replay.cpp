@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "ingest/can_socket.hpp"
 
@@ -17,19 +18,34 @@ constexpr std::size_t block_bytes = std::size_t{1} << 20;
 
 }  // namespace
 
-LineReader::LineReader(const std::string& path) : buffer_(block_bytes) {
-    if (path == "-") {
-        file_ = stdin;
-    } else {
-        file_ = std::fopen(path.c_str(), "rb");
-        owned_ = file_ != nullptr;
+common::SetupResult<LineReader> LineReader::open(const std::string& path) {
+    if (path == "-") return LineReader{stdin, false};
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (file == nullptr) {
+        return common::SetupError{"cannot read " + path, common::SetupError::Kind::unreadable};
     }
-    if (file_ == nullptr) return;
+    return LineReader{file, true};
+}
+
+LineReader::LineReader(std::FILE* file, bool owned)
+    : file_(file), owned_(owned), buffer_(block_bytes) {
     struct stat st {};
     if (::fstat(::fileno(file_), &st) == 0 && S_ISREG(st.st_mode)) {
         size_ = static_cast<std::uint64_t>(st.st_size);
     }
 }
+
+LineReader::LineReader(LineReader&& other) noexcept
+    : file_(std::exchange(other.file_, nullptr)),
+      owned_(std::exchange(other.owned_, false)),
+      error_(other.error_),
+      eof_(other.eof_),
+      skipping_(other.skipping_),
+      buffer_(std::move(other.buffer_)),
+      begin_(other.begin_),
+      end_(other.end_),
+      position_(other.position_),
+      size_(other.size_) {}
 
 LineReader::~LineReader() {
     if (owned_) std::fclose(file_);

@@ -22,13 +22,16 @@ namespace wake::replay_tool {
 /// the file holds; no log line of candump or NMEA comes near it, and the cut one is refused.
 class LineReader {
 public:
-    /// `path` "-" is stdin. ok() is false if it cannot be opened.
-    explicit LineReader(const std::string& path);
+    /// `path` "-" is stdin; refused ("cannot read PATH", kind unreadable) when it cannot be
+    /// opened.
+    [[nodiscard]] static common::SetupResult<LineReader> open(const std::string& path);
     ~LineReader();
+    // Movable, so that open() can hand it out; the moved-from reader owns no file.
+    LineReader(LineReader&& other) noexcept;
+    LineReader& operator=(LineReader&&) = delete;
     LineReader(const LineReader&) = delete;
     LineReader& operator=(const LineReader&) = delete;
 
-    [[nodiscard]] bool ok() const noexcept { return file_ != nullptr; }
     /// The next line without its terminator (LF, CRLF) and whether there was one; the view
     /// lives until the next call. False at the end or on a read error (error() tells).
     bool next(std::string_view& line);
@@ -40,6 +43,8 @@ public:
     [[nodiscard]] std::uint64_t size() const noexcept { return size_; }
 
 private:
+    LineReader(std::FILE* file, bool owned);
+
     std::FILE* file_ = nullptr;
     bool owned_ = false;
     bool error_ = false;
