@@ -620,14 +620,31 @@ TEST(BridgeSimModbus, RtuRepliesWithABadCrcAreRejectedByTheMaster) {
     EXPECT_EQ(counter(summary, "modbus_rtu_replies"), 1) << summary;
 }
 
-TEST(BridgeSimModbus, StartUpErrorsStopBeforeServing) {
+namespace {
+
+/// A start-up the simulator refuses: its line holds `message` and it exits 2, before serving.
+struct Refusal {
+    const char* legend;
+    std::vector<std::string> args;
+    const char* message;
+};
+
+void expect_refusals(const std::vector<Refusal>& cases) {
     TempDir dir;
-    struct Case {
-        const char* legend;
-        std::vector<std::string> args;
-        const char* message;
-    };
-    const Case cases[] = {
+    for (const Refusal& c : cases) {
+        SCOPED_TRACE(c.legend);
+        Sim sim = start_sim(dir, c.args);
+        EXPECT_NE(sim.ready.find(c.message), std::string::npos) << sim.ready;
+        const auto status = sim.process->wait_exit(10s);
+        ASSERT_TRUE(status.has_value());
+        EXPECT_EQ(WEXITSTATUS(*status), 2);
+    }
+}
+
+}  // namespace
+
+TEST(BridgeSimModbus, StartUpErrorsStopBeforeServing) {
+    expect_refusals({
         {"no such map",
          {"--modbus-tcp", "127.0.0.1:0", "--modbus-map", "nope"},
          "--modbus-map: no map 'nope' (there are: default)"},
@@ -643,25 +660,11 @@ TEST(BridgeSimModbus, StartUpErrorsStopBeforeServing) {
         {"a Modbus option without a Modbus output",
          {"--candump", "-", "--seconds", "1", "--modbus-unit", "3"},
          "need --modbus-tcp or --modbus-rtu"},
-    };
-    for (const Case& c : cases) {
-        SCOPED_TRACE(c.legend);
-        Sim sim = start_sim(dir, c.args);
-        EXPECT_NE(sim.ready.find(c.message), std::string::npos) << sim.ready;
-        const auto status = sim.process->wait_exit(10s);
-        ASSERT_TRUE(status.has_value());
-        EXPECT_EQ(WEXITSTATUS(*status), 2);
-    }
+    });
 }
 
 TEST(BridgeSimStartUp, UdpAndCandumpErrorsStopBeforeSending) {
-    TempDir dir;
-    struct Case {
-        const char* legend;
-        std::vector<std::string> args;
-        const char* message;
-    };
-    const Case cases[] = {
+    expect_refusals({
         {"bad fault spec",
          {"--udp", "127.0.0.1:9", "--faults", "drop=2"},
          "wake-bridge-sim: --faults: 'drop' needs a probability in [0, 1], got '2'"},
@@ -678,13 +681,5 @@ TEST(BridgeSimStartUp, UdpAndCandumpErrorsStopBeforeSending) {
         {"a log that cannot be made",
          {"--candump", "/nonexistent/dir/frames.log", "--seconds", "1"},
          "wake-bridge-sim: --candump: /nonexistent/dir/frames.log: No such file or directory"},
-    };
-    for (const Case& c : cases) {
-        SCOPED_TRACE(c.legend);
-        Sim sim = start_sim(dir, c.args);
-        EXPECT_NE(sim.ready.find(c.message), std::string::npos) << sim.ready;
-        const auto status = sim.process->wait_exit(10s);
-        ASSERT_TRUE(status.has_value());
-        EXPECT_EQ(WEXITSTATUS(*status), 2);
-    }
+    });
 }
