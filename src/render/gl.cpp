@@ -1,6 +1,7 @@
 // GL object handles and program building; see gl.hpp.
 #include "render/gl.hpp"
 
+#include <tuple>
 #include <vector>
 
 namespace wake::render::gl {
@@ -61,32 +62,34 @@ std::string shader_log(GLuint shader) {
     return log.data();
 }
 
-bool compile(GLuint program, GLenum kind, const char* source, const char* what,
-             std::string& error) {
-    if (source == nullptr) return true;
+common::SetupResult<> compile(GLuint program, GLenum kind, const char* source, const char* what) {
+    if (source == nullptr) return {};
     const GLuint shader = glCreateShader(kind);
     glShaderSource(shader, 1, &source, nullptr);
     glCompileShader(shader);
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE) {
-        error = std::string{what} + " shader: " + shader_log(shader);
+        std::string error = std::string{what} + " shader: " + shader_log(shader);
         glDeleteShader(shader);
-        return false;
+        return common::SetupError{std::move(error)};
     }
     glAttachShader(program, shader);
     glDeleteShader(shader);  // freed with the program
-    return true;
+    return {};
 }
 
 }  // namespace
 
-Program build_program(const ShaderSources& sources, std::string& error) {
+common::SetupResult<Program> build_program(const ShaderSources& sources) {
     Program program{glCreateProgram()};
-    if (!compile(program.id(), GL_VERTEX_SHADER, sources.vertex, "vertex", error) ||
-        !compile(program.id(), GL_GEOMETRY_SHADER, sources.geometry, "geometry", error) ||
-        !compile(program.id(), GL_FRAGMENT_SHADER, sources.fragment, "fragment", error)) {
-        return {};
+    for (auto [kind, source, what] :
+         {std::tuple{GL_VERTEX_SHADER, sources.vertex, "vertex"},
+          std::tuple{GL_GEOMETRY_SHADER, sources.geometry, "geometry"},
+          std::tuple{GL_FRAGMENT_SHADER, sources.fragment, "fragment"}}) {
+        if (common::SetupResult<> compiled = compile(program.id(), kind, source, what); !compiled) {
+            return std::move(compiled).error();
+        }
     }
     if (sources.feedback_count > 0) {
         glTransformFeedbackVaryings(program.id(), sources.feedback_count, sources.feedback,
@@ -100,8 +103,7 @@ Program build_program(const ShaderSources& sources, std::string& error) {
         glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
         std::vector<char> log(static_cast<std::size_t>(length > 0 ? length : 1));
         glGetProgramInfoLog(program.id(), static_cast<GLsizei>(log.size()), nullptr, log.data());
-        error = std::string{"link: "} + log.data();
-        return {};
+        return common::SetupError{std::string{"link: "} + log.data()};
     }
     return program;
 }

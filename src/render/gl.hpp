@@ -5,10 +5,12 @@
 // current on the calling thread, from construction to destruction.
 #pragma once
 
-#include <epoxy/gl.h>
-
 #include <string>
 #include <utility>
+
+#include <epoxy/gl.h>
+
+#include "common/setup_error.hpp"
 
 namespace wake::render::gl {
 
@@ -70,8 +72,8 @@ struct ShaderSources {
     int feedback_count = 0;
 };
 
-/// Compiles and links; on failure an empty Program and the compiler's or linker's log in `error`.
-[[nodiscard]] Program build_program(const ShaderSources& sources, std::string& error);
+/// Compiles and links; on failure the compiler's or linker's log ("vertex shader: …", "link: …").
+[[nodiscard]] common::SetupResult<Program> build_program(const ShaderSources& sources);
 
 /// The uniform's location in `program` (-1 if the linker dropped it: setting it is then a no-op).
 [[nodiscard]] GLint uniform(const Program& program, const char* name);

@@ -50,8 +50,13 @@ ParticleBuffer::ParticleBuffer(std::size_t max_particles, std::size_t initial)
     const std::string vertex = with_particle_inputs(shaders::compact_vertex);
     static const char* const varyings[] = {"o_p0",    "o_v",      "o_az",     "o_birth",
                                            "o_death", "o_vessel", "o_emitter"};
-    compact_ = gl::build_program({vertex.c_str(), shaders::compact_geometry, nullptr, varyings, 7},
-                                 error_);
+    common::SetupResult<gl::Program> built =
+        gl::build_program({vertex.c_str(), shaders::compact_geometry, nullptr, varyings, 7});
+    if (built) {
+        compact_ = std::move(built).value();
+    } else {
+        error_ = std::move(built).error();
+    }
     compact_tick_ = gl::uniform(compact_, "u_tick");
     compact_generations_ = gl::uniform(compact_, "u_generations");
     written_ = gl::make_query();
@@ -62,9 +67,9 @@ ParticleBuffer::ParticleBuffer(std::size_t max_particles, std::size_t initial)
     allocate(std::min(std::max<std::size_t>(initial, 1024), max_particles_));
 }
 
-bool ParticleBuffer::ok(std::string* why) const {
-    if (why != nullptr) *why = error_;
-    return static_cast<bool>(compact_);
+common::SetupResult<> ParticleBuffer::ready() const {
+    if (error_) return *error_;
+    return {};
 }
 
 void ParticleBuffer::allocate(std::size_t capacity) {

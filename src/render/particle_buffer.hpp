@@ -11,9 +11,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
+#include "common/setup_error.hpp"
 #include "render/births_feed.hpp"
 #include "render/gl.hpp"
 
@@ -33,8 +35,8 @@ public:
     /// twice: the second buffer is the compaction's target).
     explicit ParticleBuffer(std::size_t max_particles, std::size_t initial = 65536);
 
-    /// False, with the reason, if a shader did not build.
-    [[nodiscard]] bool ok(std::string* why = nullptr) const;
+    /// Whether its shader built, or why not.
+    [[nodiscard]] common::SetupResult<> ready() const;
 
     /// The generations of every vessel slot (BirthsFeed::generations()).
     void set_generations(std::span<const std::uint32_t> generations);
@@ -74,7 +76,7 @@ private:
     gl::Query written_;
     gl::Buffer generations_buffer_;
     gl::Texture generations_texture_;
-    std::string error_;
+    std::optional<common::SetupError> error_;  // its shader did not build
     Stats stats_;
 };
 

@@ -103,8 +103,13 @@ void draw_points(GLuint vertex_array, std::size_t count) {
 
 Renderer::Renderer() {
     const auto build = [&](gl::Program& p, const gl::ShaderSources& s) {
-        if (!error_.empty()) return;
-        p = gl::build_program(s, error_);
+        if (error_) return;
+        common::SetupResult<gl::Program> built = gl::build_program(s);
+        if (built) {
+            p = std::move(built).value();
+        } else {
+            error_ = std::move(built).error();
+        }
     };
     build(sky_, {shaders::sky_vertex, nullptr, shaders::sky_fragment});
     build(sea_, {shaders::sea_vertex, nullptr, shaders::sea_fragment});
@@ -147,9 +152,9 @@ Renderer::Renderer() {
     probe_buffer_ = gl::make_buffer();
 }
 
-bool Renderer::ok(std::string* why) const {
-    if (why != nullptr) *why = error_;
-    return error_.empty();
+common::SetupResult<> Renderer::ready() const {
+    if (error_) return *error_;
+    return {};
 }
 
 void Renderer::draw_hulls(const std::vector<ViewVessel>& vessels, const CameraView& view) {

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "common/setup_error.hpp"
 #include "render/births_feed.hpp"
 #include "render/camera.hpp"
 #include "render/gl.hpp"
@@ -27,7 +29,8 @@ class Renderer {
 public:
     /// Needs a current GL 3.3 core context.
     Renderer();
-    [[nodiscard]] bool ok(std::string* why = nullptr) const;
+    /// Whether every shader built, or why not.
+    [[nodiscard]] common::SetupResult<> ready() const;
 
     /// Clears and draws the whole picture at `width` × `height` into the bound framebuffer.
     void draw(const std::vector<ViewVessel>& vessels, const ParticleBuffer& particles,
@@ -81,7 +84,7 @@ private:
     gl::VertexArray hull_vao_;
     GLsizei hull_vertices_ = 0;
     gl::Buffer probe_buffer_;
-    std::string error_;
+    std::optional<common::SetupError> error_;  // the first shader that did not build
 };
 
 /// An offscreen colour and depth target, read back as RGB rows from the top.

@@ -160,20 +160,23 @@ int run_viewer(const ViewerOptions& o, MessageSource& reader, const std::atomic<
     const std::size_t max_particles = o.max_particles;
     CameraState camera_state = o.camera;
     CameraState* camera = &camera_state;
-    std::string why;
-    GLFWwindow* window = open_gl_window(width, height, o.name.c_str(), !headless, why);
-    if (window == nullptr) {
-        std::cerr << o.name << ": " << why << '\n';
+    const common::SetupResult<GLFWwindow*> opened =
+        open_gl_window(width, height, o.name.c_str(), !headless);
+    if (!opened) {
+        std::cerr << o.name << ": " << opened.error().message << '\n';
         return 1;
     }
+    GLFWwindow* window = *opened;
     glfwSwapInterval(headless ? 0 : 1);
 
     int status = 0;
     {
         Renderer renderer;
         ParticleBuffer particles{max_particles};
-        if (!renderer.ok(&why) || !particles.ok(&why)) {
-            std::cerr << o.name << ": a shader did not build: " << why << '\n';
+        common::SetupResult<> ready = renderer.ready();
+        if (ready) ready = particles.ready();
+        if (!ready) {
+            std::cerr << o.name << ": a shader did not build: " << ready.error().message << '\n';
             close_gl_window(window);
             return 1;
         }

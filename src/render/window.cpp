@@ -17,12 +17,13 @@ std::string glfw_error(const char* otherwise) {
 
 }  // namespace
 
-GLFWwindow* open_gl_window(int width, int height, const char* title, bool visible,
-                           std::string& why) {
+common::SetupResult<GLFWwindow*> open_gl_window(int width, int height, const char* title,
+                                                bool visible) {
     if (glfwInit() != GLFW_TRUE) {
-        why = "no display: " + glfw_error("glfwInit failed") +
-              " (headless, run it under Xvfb: tests/render/xvfb.sh or xvfb-run)";
-        return nullptr;
+        return common::SetupError{"no display: " + glfw_error("glfwInit failed") +
+                                      " (headless, run it under Xvfb: tests/render/xvfb.sh or "
+                                      "xvfb-run)",
+                                  common::SetupError::Kind::unreadable};
     }
     glfwDefaultWindowHints();
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -32,9 +33,9 @@ GLFWwindow* open_gl_window(int width, int height, const char* title, bool visibl
     glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
     GLFWwindow* window = glfwCreateWindow(width, height, title, nullptr, nullptr);
     if (window == nullptr) {
-        why = "no OpenGL 3.3 core context: " + glfw_error("glfwCreateWindow failed");
+        std::string why = "no OpenGL 3.3 core context: " + glfw_error("glfwCreateWindow failed");
         glfwTerminate();
-        return nullptr;
+        return common::SetupError{std::move(why), common::SetupError::Kind::unreadable};
     }
     glfwMakeContextCurrent(window);
     return window;

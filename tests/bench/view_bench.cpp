@@ -82,12 +82,13 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
 
-    std::string why;
-    GLFWwindow* window = wake::render::open_gl_window(64, 64, "wake-bench-view", false, why);
-    if (window == nullptr) {
-        std::fprintf(stderr, "wake-bench-view: %s\n", why.c_str());
+    const wake::common::SetupResult<GLFWwindow*> opened =
+        wake::render::open_gl_window(64, 64, "wake-bench-view", false);
+    if (!opened) {
+        std::fprintf(stderr, "wake-bench-view: %s\n", opened.error().message.c_str());
         return 1;
     }
+    GLFWwindow* window = *opened;
     std::printf("renderer: %s (%s), %dx%d, median of %d frames\n",
                 reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
                 reinterpret_cast<const char*>(glGetString(GL_VERSION)), width, height, frames);
@@ -96,8 +97,8 @@ int main(int argc, char** argv) {
     {
         wake::render::Renderer renderer;
         wake::render::OffscreenTarget target{width, height};
-        if (!renderer.ok(&why)) {
-            std::fprintf(stderr, "wake-bench-view: %s\n", why.c_str());
+        if (const wake::common::SetupResult<> ready = renderer.ready(); !ready) {
+            std::fprintf(stderr, "wake-bench-view: %s\n", ready.error().message.c_str());
             return 1;
         }
         wake::render::CameraState camera;

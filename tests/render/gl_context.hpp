@@ -17,9 +17,10 @@ namespace wake::render::testing {
 class GlContext : public ::testing::Environment {
 public:
     void SetUp() override {
-        std::string why;
-        window_ = open_gl_window(64, 64, "render test", false, why);
-        ASSERT_NE(window_, nullptr) << why;
+        const common::SetupResult<GLFWwindow*> opened =
+            open_gl_window(64, 64, "render test", false);
+        ASSERT_TRUE(opened) << opened.error().message;
+        window_ = *opened;
     }
     // The window goes; GLFW stays initialised until the process exits: glfwTerminate unloads
     // Mesa's driver, which leaves 112 bytes behind that LeakSanitizer (the dev preset) then

@@ -40,8 +40,8 @@ bool same(const GpuParticle& a, const GpuParticle& b) {
 
 TEST(RenderParticleBuffer, CompactionKeepsExactlyTheParticlesStillDrawnInOrder) {
     ParticleBuffer buffer{1 << 20, 1024};
-    std::string why;
-    ASSERT_TRUE(buffer.ok(&why)) << why;
+    const auto ready = buffer.ready();
+    ASSERT_TRUE(ready) << ready.error().message;
     // Two vessel slots at generations 3 and 7.
     std::vector<std::uint32_t> generations = {3, 7};
     buffer.set_generations(generations);
@@ -103,8 +103,8 @@ TEST(RenderParticleBuffer, ItCompactsWhenMostlyDeadAndRefusesPastItsBound) {
 TEST(RenderShaders, TheSpriteShadersPositionsAreTheCpuEvaluators) {
     ParticleBuffer buffer{1 << 16};
     Renderer renderer;
-    std::string why;
-    ASSERT_TRUE(renderer.ok(&why)) << why;
+    const auto ready = renderer.ready();
+    ASSERT_TRUE(ready) << ready.error().message;
     const std::vector<std::uint32_t> generations = {1, 4};
     buffer.set_generations(generations);
     std::vector<GpuParticle> all;
@@ -160,7 +160,7 @@ TEST(RenderShaders, StaticSpritesDrawTheSpritesPicture) {
     constexpr int height = 240;
     OffscreenTarget target{width, height};
     Renderer renderer;
-    ASSERT_TRUE(renderer.ok());
+    ASSERT_TRUE(renderer.ready());
     ParticleBuffer buffer{1 << 14};
     const std::vector<std::uint32_t> generations = {1, 0};
     buffer.set_generations(generations);
