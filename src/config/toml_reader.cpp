@@ -39,21 +39,33 @@ std::uint32_t TableReader::line_of(std::string_view key) const {
     return table_.source().begin.line;
 }
 
-void TableReader::fail(std::string_view key, const std::string& problem) const {
-    fail_at(file_, line_of(key), key_path(key), problem);
+SetupError TableReader::fail(std::string_view key, const std::string& problem) {
+    return fail(config_error(file_, line_of(key), key_path(key), problem));
+}
+
+SetupError TableReader::fail(SetupError problem) {
+    if (!problem_) problem_ = std::move(problem);
+    return *problem_;
+}
+
+SetupResult<> TableReader::status() const {
+    if (problem_) return *problem_;
+    return {};
 }
 
 TableReader& TableReader::number(std::string_view key, double& out, double min, double max,
                                  double scale) {
     seen_.emplace_back(key);
     const toml::node* n = table_.get(key);
-    if (n == nullptr) return *this;
-    std::optional<double> v = n->value<double>();  // integers convert too
-    if (!n->is_number() || !v) fail(key, "expected a number");
-    if (!std::isfinite(*v) || *v < min || *v > max) {
-        fail(key, "value " + plain(*v) + " outside [" + plain(min) + ", " + plain(max) + "]");
+    if (problem_ || n == nullptr) return *this;
+    const std::optional<double> v = n->value<double>();  // integers convert too
+    if (!n->is_number() || !v) {
+        (void)fail(key, "expected a number");
+    } else if (!std::isfinite(*v) || *v < min || *v > max) {
+        (void)fail(key, "value " + plain(*v) + " outside [" + plain(min) + ", " + plain(max) + "]");
+    } else {
+        out = *v * scale;
     }
-    out = *v * scale;
     return *this;
 }
 
@@ -61,34 +73,40 @@ TableReader& TableReader::count(std::string_view key, std::uint32_t& out, std::u
                                 std::uint32_t max) {
     seen_.emplace_back(key);
     const toml::node* n = table_.get(key);
-    if (n == nullptr) return *this;
+    if (problem_ || n == nullptr) return *this;
     const auto v = n->value_exact<std::int64_t>();
-    if (!v) fail(key, "expected an integer");
-    if (*v < min || *v > max) {
-        fail(key, "value " + std::to_string(*v) + " outside [" + std::to_string(min) + ", " +
-                      std::to_string(max) + "]");
+    if (!v) {
+        (void)fail(key, "expected an integer");
+    } else if (*v < min || *v > max) {
+        (void)fail(key, "value " + std::to_string(*v) + " outside [" + std::to_string(min) + ", " +
+                            std::to_string(max) + "]");
+    } else {
+        out = static_cast<std::uint32_t>(*v);
     }
-    out = static_cast<std::uint32_t>(*v);
     return *this;
 }
 
 TableReader& TableReader::text(std::string_view key, std::string& out) {
     seen_.emplace_back(key);
     const toml::node* n = table_.get(key);
-    if (n == nullptr) return *this;
-    const auto v = n->value_exact<std::string>();
-    if (!v) fail(key, "expected a string");
-    out = *v;
+    if (problem_ || n == nullptr) return *this;
+    if (const auto v = n->value_exact<std::string>()) {
+        out = *v;
+    } else {
+        (void)fail(key, "expected a string");
+    }
     return *this;
 }
 
 TableReader& TableReader::flag(std::string_view key, bool& out) {
     seen_.emplace_back(key);
     const toml::node* n = table_.get(key);
-    if (n == nullptr) return *this;
-    const auto v = n->value_exact<bool>();
-    if (!v) fail(key, "expected true or false");
-    out = *v;
+    if (problem_ || n == nullptr) return *this;
+    if (const auto v = n->value_exact<bool>()) {
+        out = *v;
+    } else {
+        (void)fail(key, "expected true or false");
+    }
     return *this;
 }
 
@@ -96,25 +114,29 @@ TableReader& TableReader::choice(std::string_view key, const std::vector<std::st
                                  std::function<void(std::size_t)> set) {
     std::string value;
     text(key, value);
-    if (!has(key)) return *this;
+    if (problem_ || !has(key)) return *this;
     const auto it = std::find(allowed.begin(), allowed.end(), value);
     if (it == allowed.end()) {
         std::string list;
         for (const auto a : allowed) list += (list.empty() ? "" : ", ") + std::string{a};
-        fail(key, "\"" + value + "\" is not one of " + list);
+        (void)fail(key, "\"" + value + "\" is not one of " + list);
+    } else {
+        set(static_cast<std::size_t>(it - allowed.begin()));
     }
-    set(static_cast<std::size_t>(it - allowed.begin()));
     return *this;
 }
 
 TableReader& TableReader::table(
-    std::string_view key, const std::function<void(const toml::table&, const std::string&)>& read) {
+    std::string_view key,
+    const std::function<SetupResult<>(const toml::table&, const std::string&)>& read) {
     seen_.emplace_back(key);
     const toml::node* n = table_.get(key);
-    if (n == nullptr) return *this;
-    const toml::table* t = n->as_table();
-    if (t == nullptr) fail(key, "expected a table");
-    read(*t, key_path(key));
+    if (problem_ || n == nullptr) return *this;
+    if (const toml::table* t = n->as_table()) {
+        if (SetupResult<> r = read(*t, key_path(key)); !r) (void)fail(std::move(r).error());
+    } else {
+        (void)fail(key, "expected a table");
+    }
     return *this;
 }
 
@@ -123,12 +145,15 @@ TableReader& TableReader::known(std::string_view key) {
     return *this;
 }
 
-void TableReader::finish() const {
+SetupResult<> TableReader::finish() {
+    if (problem_) return *problem_;
     for (const auto& [key, node] : table_) {
         if (std::find(seen_.begin(), seen_.end(), key.str()) == seen_.end()) {
-            fail_at(file_, node.source().begin.line, key_path(key.str()), "unknown key");
+            return fail(
+                config_error(file_, node.source().begin.line, key_path(key.str()), "unknown key"));
         }
     }
+    return {};
 }
 
 SetupResult<toml::table> parse_file(const std::string& file) {

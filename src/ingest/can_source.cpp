@@ -40,18 +40,21 @@ public:
     }
     [[nodiscard]] common::SetupResult<std::shared_ptr<const SourceOptions>> read_options(
         const SourceSetting& setting) const override {
-        return config::guarded([&]() -> std::shared_ptr<const SourceOptions> {
-            config::TableReader* table = setting.table;
-            auto o = std::make_shared<CanKindOptions>();
-            if (table != nullptr) {
-                double rcvbuf = 0.0;
-                table->flag("own_key_by_address", o->can.own_key_by_address)
-                    .flag("kernel_filter", o->can.kernel_filter)
-                    .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0);
-                o->can.receive_buffer_bytes = static_cast<int>(rcvbuf);
+        config::TableReader* table = setting.table;
+        auto o = std::make_shared<CanKindOptions>();
+        if (table != nullptr) {
+            double rcvbuf = 0.0;
+            if (common::SetupResult<> read =
+                    table->flag("own_key_by_address", o->can.own_key_by_address)
+                        .flag("kernel_filter", o->can.kernel_filter)
+                        .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0)
+                        .status();
+                !read) {
+                return std::move(read).error();
             }
-            return o;
-        });
+            o->can.receive_buffer_bytes = static_cast<int>(rcvbuf);
+        }
+        return std::shared_ptr<const SourceOptions>{std::move(o)};
     }
     [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
                                                SourceContext context) const override {

@@ -88,14 +88,16 @@ public:
     /// OWN_KEY/ADDRESS, where one bus carries several (a simulator's, say). file: none.
     [[nodiscard]] common::SetupResult<std::shared_ptr<const SourceOptions>> read_options(
         const SourceSetting& setting) const override {
-        return config::guarded([&]() -> std::shared_ptr<const SourceOptions> {
-            config::TableReader* table = setting.table;
-            auto o = std::make_shared<LogOptions>();
-            if (table != nullptr && scheme_ == "candump") {
-                table->flag("own_key_by_address", o->own_key_by_address);
+        config::TableReader* table = setting.table;
+        auto o = std::make_shared<LogOptions>();
+        if (table != nullptr && scheme_ == "candump") {
+            if (common::SetupResult<> read =
+                    table->flag("own_key_by_address", o->own_key_by_address).status();
+                !read) {
+                return std::move(read).error();
             }
-            return o;
-        });
+        }
+        return std::shared_ptr<const SourceOptions>{std::move(o)};
     }
     [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
                                                SourceContext context) const override {

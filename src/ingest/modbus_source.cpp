@@ -141,8 +141,9 @@ public:
                                       "; write it as [modbus.map." + m.target.map + "])"};
         }
         m.map = std::make_shared<const codec::modbus::Map>(*map);
-        const common::SetupResult<> table = config::guarded([&] { read_table(setting.table, m); });
-        if (!table) return table.error();
+        if (common::SetupResult<> table = read_table(setting.table, m); !table) {
+            return std::move(table).error();
+        }
         return std::shared_ptr<const SourceOptions>{std::move(o)};
     }
     [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
@@ -155,25 +156,30 @@ public:
 
 private:
     /// The keys of `[source."URI"]` a Modbus source has, where it has a table.
-    static void read_table(config::TableReader* t, ModbusSourceOptions& m) {
-        if (t != nullptr) {
-            double timeout_ms = m.response_timeout_s * 1e3;
-            double first_ms = m.reconnect_first_s * 1e3;
-            double max_ms = m.reconnect_max_s * 1e3;
-            std::uint32_t retries = static_cast<std::uint32_t>(m.retries);
-            t->number("response_timeout_ms", timeout_ms, 10.0, 60000.0)
-                .count("retries", retries, 0, 10)
-                .number("reconnect_first_ms", first_ms, 10.0, 600000.0)
-                .number("reconnect_max_ms", max_ms, 10.0, 3600000.0);
-            if (max_ms < first_ms) {
-                t->fail("reconnect_max_ms", "below reconnect_first_ms (" +
-                                                std::to_string(static_cast<long>(first_ms)) + ")");
-            }
-            m.response_timeout_s = timeout_ms / 1e3;
-            m.retries = static_cast<int>(retries);
-            m.reconnect_first_s = first_ms / 1e3;
-            m.reconnect_max_s = max_ms / 1e3;
+    static common::SetupResult<> read_table(config::TableReader* t, ModbusSourceOptions& m) {
+        if (t == nullptr) return {};
+        double timeout_ms = m.response_timeout_s * 1e3;
+        double first_ms = m.reconnect_first_s * 1e3;
+        double max_ms = m.reconnect_max_s * 1e3;
+        std::uint32_t retries = static_cast<std::uint32_t>(m.retries);
+        if (common::SetupResult<> read = t->number("response_timeout_ms", timeout_ms, 10.0, 60000.0)
+                                             .count("retries", retries, 0, 10)
+                                             .number("reconnect_first_ms", first_ms, 10.0, 600000.0)
+                                             .number("reconnect_max_ms", max_ms, 10.0, 3600000.0)
+                                             .status();
+            !read) {
+            return read;
         }
+        if (max_ms < first_ms) {
+            return t->fail(
+                "reconnect_max_ms",
+                "below reconnect_first_ms (" + std::to_string(static_cast<long>(first_ms)) + ")");
+        }
+        m.response_timeout_s = timeout_ms / 1e3;
+        m.retries = static_cast<int>(retries);
+        m.reconnect_first_s = first_ms / 1e3;
+        m.reconnect_max_s = max_ms / 1e3;
+        return {};
     }
 
     bool rtu_;

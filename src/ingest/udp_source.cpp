@@ -56,20 +56,23 @@ public:
     }
     [[nodiscard]] common::SetupResult<std::shared_ptr<const SourceOptions>> read_options(
         const SourceSetting& setting) const override {
-        return config::guarded([&]() -> std::shared_ptr<const SourceOptions> {
-            config::TableReader* table = setting.table;
-            auto o = std::make_shared<UdpKindOptions>();
-            if (table != nullptr) {
-                double rcvbuf = 0.0;
-                auto max_length = static_cast<double>(o->udp.decoder.sentence.max_sentence_length);
-                table->flag("require_checksum", o->udp.require_checksum)
-                    .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0)
-                    .number("max_sentence_length", max_length, 82.0, 1024.0);
-                o->udp.receive_buffer_bytes = static_cast<int>(rcvbuf);
-                o->udp.decoder.sentence.max_sentence_length = static_cast<std::size_t>(max_length);
+        config::TableReader* table = setting.table;
+        auto o = std::make_shared<UdpKindOptions>();
+        if (table != nullptr) {
+            double rcvbuf = 0.0;
+            auto max_length = static_cast<double>(o->udp.decoder.sentence.max_sentence_length);
+            if (common::SetupResult<> read =
+                    table->flag("require_checksum", o->udp.require_checksum)
+                        .number("receive_buffer_bytes", rcvbuf, 0.0, 1073741824.0)
+                        .number("max_sentence_length", max_length, 82.0, 1024.0)
+                        .status();
+                !read) {
+                return std::move(read).error();
             }
-            return o;
-        });
+            o->udp.receive_buffer_bytes = static_cast<int>(rcvbuf);
+            o->udp.decoder.sentence.max_sentence_length = static_cast<std::size_t>(max_length);
+        }
+        return std::shared_ptr<const SourceOptions>{std::move(o)};
     }
     [[nodiscard]] std::unique_ptr<Source> make(const std::string& uri, const SourceOptions& options,
                                                SourceContext context) const override {

@@ -88,14 +88,17 @@ public:
     }
     wake::common::SetupResult<std::shared_ptr<const wake::ingest::SourceOptions>> read_options(
         const wake::ingest::SourceSetting& setting) const override {
-        return wake::config::guarded([&]() -> std::shared_ptr<const wake::ingest::SourceOptions> {
-            auto o = std::make_shared<FeedOptions>();
-            if (setting.table != nullptr) {
-                setting.table->number("lat", o->lat_deg, -89.0, 89.0)
-                    .number("lon", o->lon_deg, -180.0, 180.0);
+        auto o = std::make_shared<FeedOptions>();
+        if (setting.table != nullptr) {
+            if (wake::common::SetupResult<> read =
+                    setting.table->number("lat", o->lat_deg, -89.0, 89.0)
+                        .number("lon", o->lon_deg, -180.0, 180.0)
+                        .status();
+                !read) {
+                return std::move(read).error();
             }
-            return o;
-        });
+        }
+        return std::shared_ptr<const wake::ingest::SourceOptions>{std::move(o)};
     }
     std::unique_ptr<wake::ingest::Source> make(const std::string& uri,
                                                const wake::ingest::SourceOptions& options,
@@ -177,11 +180,13 @@ public:
     }
     wake::common::SetupResult<std::shared_ptr<const wake::stream::OutputOptions>> read_options(
         wake::config::TableReader* table) const override {
-        return wake::config::guarded([&]() -> std::shared_ptr<const wake::stream::OutputOptions> {
-            auto o = std::make_shared<TallyOptions>();
-            if (table != nullptr) table->text("label", o->label);
-            return o;
-        });
+        auto o = std::make_shared<TallyOptions>();
+        if (table != nullptr) {
+            if (wake::common::SetupResult<> read = table->text("label", o->label).status(); !read) {
+                return std::move(read).error();
+            }
+        }
+        return std::shared_ptr<const wake::stream::OutputOptions>{std::move(o)};
     }
     std::unique_ptr<wake::stream::Output> make(
         const std::string& uri, const wake::stream::OutputOptions& options,
