@@ -24,7 +24,7 @@ wake_unit_test(model_alloc_test SOURCES model/allocation_test.cpp LIBS wake::mod
 wake_unit_test(model_purity_test SOURCES model/purity_test.cpp LIBS wake::model)
 
 wake_unit_test(config_test SOURCES config/loaders_test.cpp config/modbus_map_test.cpp
-               LIBS wake::config)
+               config/toml_reader_test.cpp LIBS wake::config)
 
 wake_unit_test(uri_test SOURCES uri/uri_test.cpp LIBS wake::uri)
 
