@@ -17,7 +17,6 @@
 #include <asio/io_context.hpp>
 #include <asio/post.hpp>
 
-#include "config/config_error.hpp"
 #include "config/toml_reader.hpp"
 #include "daemon/daemon.hpp"
 #include "ingest/source_kind.hpp"
