@@ -1,7 +1,7 @@
 // Observations on their way from a source's receive thread to the tick's thread.
 //
 // Receiving and decoding run on threads of their own so that a heavy tick never keeps a
-// datagram waiting in the kernel (issue 8: with both on one thread, a flood of 20,000 MMSIs
+// datagram waiting in the kernel (with both on one thread, a flood of 20,000 MMSIs
 // grew the fleet by about a dozen vessels a second while the kernel dropped the rest). The
 // tracker stays on the tick's thread, so what a source decodes waits here until the next tick
 // takes it.

@@ -1,7 +1,7 @@
 // A thread of its own for a source's I/O: an io_context that only receives and decodes.
 //
 // The tick's thread runs the model, the tracker, the stream and the metrics; a source on it
-// waits whenever a tick is long (issue 8). Here the source's sockets are served by their own
+// waits whenever a tick is long. Here the source's sockets are served by their own
 // io_context, run by one thread, and what they decode goes to an ObservationQueue for the tick
 // to take. Signals are blocked on this thread, so SIGINT, SIGTERM and SIGHUP reach the daemon's
 // own (asio's signal_set) and never interrupt a receive.

@@ -1,4 +1,4 @@
-// waked end to end with a busy port's AIS feed (issue 8's benchmark, docs/performance.md,
+// waked end to end with a busy port's AIS feed (docs/performance.md,
 // "A thousand moving vessels, end to end").
 //
 // The real waked runs on ephemeral loopback ports, started as tests/integration/ starts it
@@ -26,7 +26,7 @@
 // measures for `--duration` seconds: skipped ticks and overruns, the tick's duration
 // (wake_tick_duration_seconds: its p99 read off the histogram, the bucket it falls in), RSS
 // (VmRSS sampled every 200 ms, and VmHWM), the latency samples, and what the clients got.
-// Each target of issue 8 is printed with its figure and "met" or "NOT met".
+// Each target is printed with its figure and "met" or "NOT met".
 //
 // Run: build/release/tests/bench/wake-bench-fleet [--vessels 1000] [--duration 60] [--warm 30]
 //      [--probe-hz 5] [--threads auto|N] [--budget N] [--births-budget N] [--realtime N]

@@ -1,4 +1,4 @@
-// Fleet fill time under a flood of new MMSIs (issue 8, "ingest never starves"), through the
+// Fleet fill time under a flood of new MMSIs ("ingest never starves"), through the
 // real waked (docs/performance.md, "Ingest under a flood").
 //
 // When the UDP sources shared the tick's thread, a tick made heavy by a full fleet left little

@@ -1,4 +1,4 @@
-// Modbus polling, timed (issue 6's benchmark, docs/performance.md, "Modbus polling").
+// Modbus polling, timed (docs/performance.md, "Modbus polling").
 //
 // Every measurement is against the real wake-bridge-sim playing config/scenarios/harbour.toml
 // as a gateway in the default register map (config/modbus/default.toml: four vessel blocks of

@@ -1,5 +1,5 @@
 // A flood of AIS position reports from many distinct vessels, as the flood test and the flood
-// benchmark send it to waked: the case of issue 8, where a fleet of thousands of MMSIs (a busy
+// benchmark send it to waked: the case where a fleet of thousands of MMSIs (a busy
 // AIS feed, or a replay sped up) arrives faster than one thread could both receive it and tick.
 //
 // Every vessel is a class A position report (message 1, one `!AIVDM` sentence per datagram, as

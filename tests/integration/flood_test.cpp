@@ -1,4 +1,4 @@
-// waked under a flood of new MMSIs (issue 8, "ingest never starves"): the real daemon on
+// waked under a flood of new MMSIs ("ingest never starves"): the real daemon on
 // ephemeral loopback ports, readiness line, stopped by PID, fed by a sender thread as fast as
 // one socket goes. With the sources on the tick's thread a full fleet's heavy tick left them
 // no time: the fleet grew by about a dozen vessels a second. Now each source receives on a
