@@ -4,12 +4,18 @@
 #pragma once
 
 #include <span>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
+
+#include "common/setup_error.hpp"
 
 namespace wake::common {
 
-/// `Kind` has `scheme()`. One table per Kind, for the whole process; kinds are registered at
-/// start-up, before the configuration is read and before any thread reads the table.
+/// `Kind` has `scheme()`, `form()` and `check_uri()`. One table per Kind, for the whole process;
+/// kinds are registered at start-up, before the configuration is read and before any thread reads
+/// the table.
 template <class Kind>
 class KindTable {
 public:
@@ -28,6 +34,29 @@ public:
         }
         state().kinds.push_back(kind);
         return true;
+    }
+
+    /// The kind of `uri` (whose scheme is `scheme`, empty if it has none), with the URI checked
+    /// by it; else the problem, the kinds' forms listed as what `noun` are ("sources").
+    [[nodiscard]] static SetupResult<const Kind*> find(std::span<const Kind* const> builtin,
+                                                       std::string_view scheme,
+                                                       std::string_view uri,
+                                                       std::string_view noun) {
+        const std::vector<const Kind*> kinds = all(builtin);
+        for (const Kind* kind : kinds) {
+            if (scheme.empty() || scheme != kind->scheme()) continue;
+            SetupResult<> checked = kind->check_uri(uri);
+            if (!checked) return std::move(checked).error();
+            return kind;
+        }
+        std::string forms;
+        for (const Kind* kind : kinds) {
+            if (!forms.empty()) forms += ", ";
+            forms += kind->form();
+        }
+        if (scheme.empty()) return SetupError{"expected a URI (" + forms + ")"};
+        return SetupError{"unsupported scheme '" + std::string{scheme} + "' (" + std::string{noun} +
+                          " are " + forms + ")"};
     }
 
 private:

@@ -357,9 +357,13 @@ void Pipeline::tick() {
         snapshot_.tick = fleet_.tick_count();
         snapshot_.step_s = fleet_.clock().dt_s();
     }
-    // Every output's FleetStates go out now; what they need of the second half, together.
-    stream::SnapshotContent content{
-        .positions = false, .births = false, .live_sets = false, .births_encodings = {}};
+    // Every output's FleetStates go out now; what they need of the second half, together (in
+    // a member, whose encodings keep their memory from tick to tick).
+    stream::SnapshotContent& content = content_;
+    content.positions = false;
+    content.births = false;
+    content.live_sets = false;
+    content.births_encodings.clear();
     for (const auto& o : outputs_) {
         const stream::SnapshotContent c = o->publish_fleet(snapshot_);
         content.positions = content.positions || c.positions;

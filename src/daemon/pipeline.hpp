@@ -117,6 +117,7 @@ private:
     // "<emitter>:<vessel key>" of the stores whose refused births have been logged (once each).
     std::unordered_set<std::string> refusals_logged_;
     stream::Snapshot snapshot_;
+    stream::SnapshotContent content_;  // what this tick's outputs asked for, merged
     asio::steady_timer tick_timer_;
     asio::steady_timer log_timer_;
     std::chrono::steady_clock::time_point next_tick_;

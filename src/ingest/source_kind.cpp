@@ -33,22 +33,8 @@ bool register_source_kind(const SourceKind* kind) {
 }
 
 common::SetupResult<const SourceKind*> find_source_kind(std::string_view uri) {
-    const std::string_view scheme = uri::scheme_of(uri);
-    for (const SourceKind* kind : source_kinds()) {
-        if (!scheme.empty() && scheme == kind->scheme()) {
-            common::SetupResult<> checked = kind->check_uri(uri);
-            if (!checked) return std::move(checked).error();
-            return kind;
-        }
-    }
-    std::string forms;
-    for (const SourceKind* kind : source_kinds()) {
-        if (!forms.empty()) forms += ", ";
-        forms += kind->form();
-    }
-    return common::SetupError{scheme.empty() ? "expected a URI (" + forms + ")"
-                                             : "unsupported scheme '" + std::string{scheme} +
-                                                   "' (sources are " + forms + ")"};
+    return common::KindTable<SourceKind>::find(builtin_kinds(), uri::scheme_of(uri), uri,
+                                               "sources");
 }
 
 }  // namespace wake::ingest

@@ -72,8 +72,7 @@ void Samples::histogram(std::string_view family, std::span<const double> bounds,
         const auto end =
             std::to_chars(bound, bound + sizeof bound, bounds[b], std::chars_format::general, 6)
                 .ptr;
-        line(f, bucket, static_cast<double>(cumulative),
-             "le=\"" + std::string{bound, end} + "\"");
+        line(f, bucket, static_cast<double>(cumulative), "le=\"" + std::string{bound, end} + "\"");
     }
     cumulative += counts[bounds.size()];
     line(f, bucket, static_cast<double>(cumulative), "le=\"+Inf\"");

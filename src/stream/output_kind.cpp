@@ -4,7 +4,6 @@
 #include <array>
 
 #include "common/kind_table.hpp"
-
 #include "stream/tcp_output.hpp"
 #include "uri/uri.hpp"
 
@@ -29,22 +28,8 @@ bool register_output_kind(const OutputKind* kind) {
 }
 
 common::SetupResult<const OutputKind*> find_output_kind(std::string_view uri) {
-    const std::string_view scheme = uri::scheme_of(uri);
-    const std::vector<const OutputKind*> kinds = output_kinds();
-    for (const OutputKind* kind : kinds) {
-        if (scheme.empty() || scheme != kind->scheme()) continue;
-        common::SetupResult<> checked = kind->check_uri(uri);
-        if (!checked) return std::move(checked).error();
-        return kind;
-    }
-    std::string forms;
-    for (const OutputKind* kind : kinds) {
-        if (!forms.empty()) forms += ", ";
-        forms += kind->form();
-    }
-    return common::SetupError{scheme.empty() ? "expected a URI (" + forms + ")"
-                                             : "unsupported scheme '" + std::string{scheme} +
-                                                   "' (outputs are " + forms + ")"};
+    return common::KindTable<OutputKind>::find(builtin_kinds(), uri::scheme_of(uri), uri,
+                                               "outputs");
 }
 
 }  // namespace wake::stream
