@@ -58,6 +58,9 @@ packages=(
     # waked under systemd: sd_notify and the journal's priorities (libsystemd); the unit's
     # tests: systemd-analyze verify and security, strace for the system calls it makes
     libsystemd-dev systemd strace
+    # DDS (the dds:// output, source and clients): Fast DDS and its IDL compiler, which runs on
+    # Java; Cyclone DDS, a second vendor, reads and writes the same topics in the interop tests
+    libfastrtps-dev fastddsgen default-jre-headless cyclonedds-dev cyclonedds-tools
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.

@@ -12,7 +12,9 @@ namespace {
 // A record's length is a 32-bit size, as protobuf's delimited reader (ReadVarint32) reads it.
 constexpr std::size_t max_varint_bytes = 5;
 
-Result<Observation> to_observation(const v1::ShipState& s) {
+}  // namespace
+
+Result<Observation> ship_state_observation(const v1::ShipState& s) {
     // Key and name end up in every FleetState: bounded, the record refused whole past that.
     if (s.key().size() > max_name_bytes || s.name().size() > max_name_bytes) {
         return Error::string_too_long;
@@ -42,8 +44,6 @@ Result<Observation> to_observation(const v1::ShipState& s) {
     return o;
 }
 
-}  // namespace
-
 bool is_ship_state_datagram(std::string_view datagram) noexcept {
     return datagram.starts_with(ship_state_magic);
 }
@@ -63,7 +63,7 @@ void decode_ship_state_datagram(std::string_view datagram,
             sink(Error::bad_record);
             return;
         }
-        sink(to_observation(state));
+        sink(ship_state_observation(state));
         rest.remove_prefix(used + length);
     }
 }

@@ -11,11 +11,19 @@
 #include "codec/observation.hpp"
 #include "codec/result.hpp"
 
+namespace wake::v1 {
+class ShipState;
+}  // namespace wake::v1
+
 namespace wake::codec {
 
 /// First bytes of every ShipState datagram (proto/wake/v1/ship_state.proto): what the UDP
 /// sources tell them from NMEA by, and what wake-bridge-sim writes.
 inline constexpr std::string_view ship_state_magic = "WKS1";
+
+/// One ShipState as an observation (every field present set; the position the hull's centre);
+/// a key or name over max_name_bytes refuses it whole. The dds:// source's too.
+[[nodiscard]] Result<Observation> ship_state_observation(const v1::ShipState& state);
 
 /// True if the datagram starts with the ShipState magic.
 [[nodiscard]] bool is_ship_state_datagram(std::string_view datagram) noexcept;

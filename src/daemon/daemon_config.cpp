@@ -355,4 +355,27 @@ SetupResult<> override_sources(DaemonConfig& config, const std::vector<std::stri
     return {};
 }
 
+SetupResult<> override_outputs(DaemonConfig& config, const std::vector<std::string>& uris) {
+    std::vector<OutputConfig> out;
+    for (const std::string& uri : uris) {
+        SetupResult<const stream::OutputKind*> kind = stream::find_output_kind(uri);
+        if (!kind) return SetupError{uri + ": " + kind.error().message};
+        if (*kind == &stream::tcp_output_kind()) {
+            return SetupError{uri + ": the stream server is --stream, not an output"};
+        }
+        const auto known = std::find_if(config.outputs.begin(), config.outputs.end(),
+                                        [&](const OutputConfig& o) { return o.uri == uri; });
+        if (known != config.outputs.end()) {
+            out.push_back(*known);
+            continue;
+        }
+        SetupResult<std::shared_ptr<const stream::OutputOptions>> options =
+            (*kind)->read_options(nullptr);
+        if (!options) return SetupError{uri + ": " + options.error().message};
+        out.push_back({uri, *kind, std::move(options).value()});
+    }
+    config.outputs = std::move(out);
+    return {};
+}
+
 }  // namespace wake::daemon

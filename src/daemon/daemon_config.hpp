@@ -100,4 +100,10 @@ struct DaemonConfig {
 [[nodiscard]] SetupResult<> override_sources(DaemonConfig& config,
                                              const std::vector<std::string>& uris);
 
+/// Replaces the outputs with `uris` (command-line --output), keeping the options of URIs the
+/// file also lists; the problem with the first URI no kind takes (or the stream server's
+/// tcp://, which is --stream).
+[[nodiscard]] SetupResult<> override_outputs(DaemonConfig& config,
+                                             const std::vector<std::string>& uris);
+
 }  // namespace wake::daemon

@@ -364,11 +364,18 @@ void Pipeline::tick() {
     content.births = false;
     content.live_sets = false;
     content.births_encodings.clear();
+    content.live_set_every = 0;
+    content.live_parts = false;
     for (const auto& o : outputs_) {
         const stream::SnapshotContent c = o->publish_fleet(snapshot_);
         content.positions = content.positions || c.positions;
         content.births = content.births || c.births;
         content.live_sets = content.live_sets || c.live_sets;
+        content.live_parts = content.live_parts || c.live_parts;
+        if (c.live_set_every != 0 &&
+            (content.live_set_every == 0 || c.live_set_every < content.live_set_every)) {
+            content.live_set_every = c.live_set_every;
+        }
         for (const stream::ParticleEncoding& e : c.births_encodings) {
             if (std::find(content.births_encodings.begin(), content.births_encodings.end(), e) ==
                 content.births_encodings.end()) {

@@ -18,6 +18,8 @@
 #include "daemon/journal_log.hpp"
 #include "daemon/protobuf_log.hpp"
 #include "daemon/service_notify.hpp"
+#include "dds/dds_output.hpp"
+#include "dds/dds_source.hpp"
 #include "version/version.hpp"
 #ifdef WAKE_HAVE_VIEW
 #include <asio/post.hpp>
@@ -49,6 +51,10 @@ int main(int argc, char** argv) {
     app.add_option("-c,--config", config_file, "configuration file (TOML)");
     app.add_option("--source", sources, "source URI, repeatable; replaces the file's list");
     app.add_option("--stream", stream, "stream endpoint, tcp://HOST:PORT");
+    std::vector<std::string> outputs;
+    app.add_option("--output", outputs,
+                   "output URI, repeatable (dds://DOMAIN[?partition=NAME]); replaces the file's "
+                   "list");
     app.add_option("--metrics", metrics, "metrics endpoint, http://HOST:PORT, or \"\" for none");
     app.add_option("--log-level", log_level, "debug, info, warn or error");
     std::string clock;
@@ -124,6 +130,9 @@ int main(int argc, char** argv) {
     // Before anything parses: libprotobuf would otherwise write a line per bad string.
     wake::daemon::install_protobuf_log_handler();
 
+    // DDS (docs/daemon.md, "Distribution"): an output and a source, both dds://.
+    (void)wake::stream::register_output_kind(&wake::dds::dds_output_kind());
+    (void)wake::ingest::register_source_kind(&wake::dds::dds_source_kind());
 #ifdef WAKE_HAVE_VIEW
     // The view is an output of the daemon's like any other (view:), its kind known to waked
     // alone: the window lives on this thread, the ticks on the daemon's.
@@ -142,6 +151,12 @@ int main(int argc, char** argv) {
     if (!sources.empty()) {
         if (const auto overridden = wake::daemon::override_sources(config, sources); !overridden) {
             std::cerr << error_prefix << "--source: " << overridden.error().message << '\n';
+            return 2;
+        }
+    }
+    if (!outputs.empty()) {
+        if (const auto overridden = wake::daemon::override_outputs(config, outputs); !overridden) {
+            std::cerr << error_prefix << "--output: " << overridden.error().message << '\n';
             return 2;
         }
     }

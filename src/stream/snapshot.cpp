@@ -281,7 +281,8 @@ void WakesFill::vessel(std::size_t i) const {
     // Only vessels of this tick are remembered: a key gone for a tick and back starts again.
     sv.births_key = sv.key;
     sv.births_seen = {tick_, wv.vessel().hull_revision(), spawned(wv)};
-    if (content_.live_sets || !sv.births_continue) {
+    if (content_.live_sets || !sv.births_continue ||
+        live_set_turn(sv.key, tick_, content_.live_set_every)) {
         fill_live(wv, tick_, sv.live);
         sv.has_live = true;
     }
@@ -301,6 +302,27 @@ void WakesFill::vessel(std::size_t i) const {
                              *scratch.add_vessels());
         scratch.AppendToString(&part);  // only field 5 is set: the vessel's entry
     }
+    sv.live_parts.resize(content_.live_parts ? content_.births_encodings.size() : 0);
+    for (std::size_t k = 0; k < sv.live_parts.size(); ++k) {
+        std::string& part = sv.live_parts[k];
+        part.clear();
+        if (!sv.has_live) continue;
+        scratch.clear_vessels();
+        encode_vessel_births(sv.key, sv.live, tick_, out_.step_s, true,
+                             content_.births_encodings[k], *scratch.add_vessels());
+        scratch.AppendToString(&part);
+    }
+}
+
+bool live_set_turn(std::string_view key, std::uint64_t tick, std::uint32_t every) noexcept {
+    if (every == 0) return false;
+    // FNV-1a, 64 bits (its offset basis and prime).
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (const char c : key) {
+        h ^= static_cast<unsigned char>(c);
+        h *= 0x100000001b3ULL;
+    }
+    return (tick + h) % every == 0;
 }
 
 void WakesFill::finish() {

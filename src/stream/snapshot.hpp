@@ -19,6 +19,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -112,6 +113,10 @@ struct SnapshotVessel {
     /// Only the first births_part_encodings.size() are this tick's: a fill without births
     /// leaves what an earlier one wrote (its memory is reused).
     std::vector<std::string> births_parts;
+    /// Per Snapshot::births_part_encodings, where has_live and the fill was asked for live
+    /// parts (SnapshotContent::live_parts): the live set as a VesselBirths of its own
+    /// (live_set set), serialized; empty otherwise (for this tick: the memory is reused).
+    std::vector<std::string> live_parts;
     /// Where Snapshot::has_fleet_parts: this vessel's entry of the tick's FleetState,
     /// serialized (encode_fleet_part).
     std::string fleet_part;
@@ -131,7 +136,20 @@ struct SnapshotContent {
     /// Births layouts (births_encoding()) whose per-vessel parts the fill encodes with the
     /// births, on the fill's threads, so that the BirthsFrame is only put together after.
     std::vector<ParticleEncoding> births_encodings;
+    /// With births, also the live set of each vessel whose turn it is: every `live_set_every`
+    /// ticks per vessel, the vessels spread over those ticks by key (live_set_turn), so that
+    /// refreshing every live set costs each tick the same share. 0: none.
+    std::uint32_t live_set_every = 0;
+    /// Every live set filled (has_live) is also encoded whole in each of births_encodings, on
+    /// the fill's threads, into SnapshotVessel::live_parts.
+    bool live_parts = false;
 };
+
+/// Whether `key`'s live set is due at `tick` when each is refreshed every `every` ticks: at one
+/// tick in `every`, the same for a key from tick to tick and from run to run (FNV-1a of the
+/// key), so that the keys' turns spread evenly over the period.
+[[nodiscard]] bool live_set_turn(std::string_view key, std::uint64_t tick,
+                                 std::uint32_t every) noexcept;
 
 /// One tick of the whole fleet. Vessel slots are kept between ticks so that their buffers are
 /// reused; only vessels()[0, size) are current.

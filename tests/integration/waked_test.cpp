@@ -564,7 +564,8 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
          "udp://HOST:PORT, can://IFNAME, candump:PATH[?speed=X|max][&loop=N|i], "
          "file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
          "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
-         "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])\n"},
+         "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS], "
+         "dds://DOMAIN[?partition=NAME])\n"},
         {"sources = [\"udp://127.0.0.1\"]\n",
          ":1: sources: \"udp://127.0.0.1\": missing :PORT after the host\n"},
     };
@@ -583,7 +584,8 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
               "--source: can0: expected a URI (udp://HOST:PORT, can://IFNAME, "
               "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
               "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
-              "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])\n");
+              "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS], "
+              "dds://DOMAIN[?partition=NAME])\n");
     fs::remove_all(dir);
 }
 

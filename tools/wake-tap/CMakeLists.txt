@@ -11,6 +11,6 @@ target_link_libraries(wake_tap_lib PUBLIC wake::client wake::raster
 wake_target_defaults(wake_tap_lib)
 
 add_executable(wake-tap main.cpp)
-target_link_libraries(wake-tap PRIVATE wake_tap_lib wake::stream_client wake::common wake::version
+target_link_libraries(wake-tap PRIVATE wake_tap_lib wake::stream_client wake::dds_client wake::common wake::version
                       CLI11::CLI11)
 wake_target_defaults(wake-tap)

@@ -2,19 +2,25 @@
 // or JSON with --json), optionally with every particle, and a top-view PNG of the last frame.
 // For checking a running server from a shell, and for the integration tests. With --births it
 // subscribes in births mode and shows the frames it rebuilds from the births (client::LiveSet),
-// in the same form.
+// in the same form. A dds://DOMAIN URI reads the wakes a DDS domain carries instead
+// (dds::DdsFeed: the same births and fleet messages, rebuilt from the samples), births mode
+// always.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <asio/io_context.hpp>
 
 #include "common/picture_size.hpp"
+#include "dds/dds_feed.hpp"
+#include "dds/dds_uri.hpp"
 #include "raster/views.hpp"
 #include "stream/stream_client.hpp"
 #include "stream/stream_uri.hpp"
@@ -35,6 +41,23 @@ std::size_t particle_count(const wake::v1::ParticleFrame& frame) {
         for (const auto& run : vp.runs()) n += run.count();
     }
     return n;
+}
+
+// Only the vessels asked for, in a message from a source that cannot filter (a DDS domain).
+void keep_only(const std::set<std::string>& keys, wake::v1::ServerMessage& msg) {
+    if (keys.empty()) return;
+    if (msg.has_fleet()) {
+        auto* v = msg.mutable_fleet()->mutable_vessels();
+        for (int i = v->size() - 1; i >= 0; --i) {
+            if (!keys.contains(v->Get(i).key())) v->DeleteSubrange(i, 1);
+        }
+    }
+    if (msg.has_births()) {
+        auto* v = msg.mutable_births()->mutable_vessels();
+        for (int i = v->size() - 1; i >= 0; --i) {
+            if (!keys.contains(v->Get(i).key())) v->DeleteSubrange(i, 1);
+        }
+    }
 }
 
 bool write_png(const wake::tap::FramePairer& pairer, const std::string& path, int width,
@@ -64,7 +87,10 @@ int main(int argc, char** argv) {
     float resolution_m = 0.0F;
     double rate_hz = 0.0;
     double timeout_s = 5.0;
-    app.add_option("uri", uri_text, "server, tcp://HOST:PORT (HOST: IPv4, [IPv6] or localhost)")
+    app.add_option("uri", uri_text,
+                   "server, tcp://HOST:PORT (HOST: IPv4, [IPv6] or localhost), or a DDS domain, "
+                   "dds://DOMAIN[?partition=NAME] (births mode; --encoding, --resolution and "
+                   "--rate are the publisher's there)")
         ->required();
     app.add_flag("--json", json, "one JSON line per frame instead of a summary line");
     app.add_option("--frames", frames, "stop after this many particle frames (0: never)");
@@ -93,37 +119,71 @@ int main(int argc, char** argv) {
     app.add_option("--record", record,
                    "write every message received to this file, as the stream frames them "
                    "(wake-view plays it back: wake-view file:FILE)");
+    bool dds_stats = false;
+    app.add_flag("--dds-stats", dds_stats,
+                 "with dds://, one line of the feed's counts on stderr at exit (samples, births "
+                 "late and lost, refused)");
     CLI11_PARSE(app, argc, argv);
     const auto [width, height] = *wake::common::parse_picture_size(size, max_picture_side);
-
-    const auto parsed = wake::stream::parse_stream_uri(uri_text);
-    if (!parsed) {
-        std::cerr << "wake-tap: " << parsed.error().message << '\n';
-        return 2;
-    }
-    const wake::stream::StreamUri& uri = *parsed;
     const auto timeout = std::chrono::duration_cast<wake::stream::StreamClient::Timeout>(
         std::chrono::duration<double>(timeout_s));
 
+    std::function<std::error_code(wake::v1::ServerMessage&)> read;
+    std::function<std::uint64_t()> bytes_received;
+    std::string where = uri_text;
+    std::unique_ptr<wake::dds::DdsFeed> feed;
     asio::io_context io;
-    wake::stream::StreamClient client{io};
-    if (const std::error_code ec = client.connect(uri, timeout)) {
-        return fail("cannot connect to " + uri.to_string() + ": " + ec.message());
-    }
-    wake::v1::Subscribe subscribe;
-    for (const std::string& v : vessels) subscribe.add_vessel_keys(v);
-    subscribe.set_max_rate_hz(rate_hz);
-    if (encoding.empty()) encoding = births ? "int16" : "float32";
-    subscribe.set_encoding(encoding == "int16"         ? wake::v1::ENCODING_INT16
-                           : encoding == "int16-delta" ? wake::v1::ENCODING_INT16_DELTA
-                                                       : wake::v1::ENCODING_FLOAT32);
-    if (resolution_m > 0.0F) subscribe.set_resolution_m(resolution_m);
-    // Also in births mode: a server that predates it ignores the mode and sends full frames,
-    // which the pairer shows as well.
-    subscribe.set_include_particles(true);
-    if (births) subscribe.set_mode(wake::v1::MODE_BIRTHS);
-    if (const std::error_code ec = client.subscribe(subscribe, timeout)) {
-        return fail("cannot subscribe at " + uri.to_string() + ": " + ec.message());
+    std::unique_ptr<wake::stream::StreamClient> client;
+    const std::set<std::string> only(vessels.begin(), vessels.end());
+    if (uri_text.starts_with("dds:")) {
+        if (!encoding.empty() || resolution_m > 0.0F || rate_hz > 0.0) {
+            std::cerr << "wake-tap: --encoding, --resolution and --rate are the publisher's "
+                         "with dds://\n";
+            return 2;
+        }
+        auto dds_uri = wake::dds::parse_dds_uri(uri_text);
+        if (!dds_uri) {
+            std::cerr << "wake-tap: " << dds_uri.error().message << '\n';
+            return 2;
+        }
+        auto opened = wake::dds::DdsFeed::open(*dds_uri);
+        if (!opened) return fail(opened.error().message);
+        feed = std::move(*opened);
+        read = [&](wake::v1::ServerMessage& m) {
+            const std::error_code ec = feed->read(m, timeout);
+            if (!ec) keep_only(only, m);
+            return ec == std::errc::timed_out ? asio::error::timed_out : ec;
+        };
+        bytes_received = [] { return std::uint64_t{0}; };
+    } else {
+        const auto parsed = wake::stream::parse_stream_uri(uri_text);
+        if (!parsed) {
+            std::cerr << "wake-tap: " << parsed.error().message << '\n';
+            return 2;
+        }
+        const wake::stream::StreamUri& uri = *parsed;
+        where = where;
+        client = std::make_unique<wake::stream::StreamClient>(io);
+        if (const std::error_code ec = client->connect(uri, timeout)) {
+            return fail("cannot connect to " + where + ": " + ec.message());
+        }
+        wake::v1::Subscribe subscribe;
+        for (const std::string& v : vessels) subscribe.add_vessel_keys(v);
+        subscribe.set_max_rate_hz(rate_hz);
+        if (encoding.empty()) encoding = births ? "int16" : "float32";
+        subscribe.set_encoding(encoding == "int16"         ? wake::v1::ENCODING_INT16
+                               : encoding == "int16-delta" ? wake::v1::ENCODING_INT16_DELTA
+                                                           : wake::v1::ENCODING_FLOAT32);
+        if (resolution_m > 0.0F) subscribe.set_resolution_m(resolution_m);
+        // Also in births mode: a server that predates it ignores the mode and sends full
+        // frames, which the pairer shows as well.
+        subscribe.set_include_particles(true);
+        if (births) subscribe.set_mode(wake::v1::MODE_BIRTHS);
+        if (const std::error_code ec = client->subscribe(subscribe, timeout)) {
+            return fail("cannot subscribe at " + where + ": " + ec.message());
+        }
+        read = [&](wake::v1::ServerMessage& m) { return client->read(m, timeout); };
+        bytes_received = [&] { return client->bytes_received(); };
     }
 
     std::ofstream recording;
@@ -136,16 +196,16 @@ int main(int argc, char** argv) {
     int status = 0;
     std::uint64_t bytes_before = 0;
     while (frames == 0 || pairer.frames() < frames) {
-        if (const std::error_code ec = client.read(msg, timeout)) {
+        if (const std::error_code ec = read(msg)) {
             if (ec == asio::error::timed_out) {
                 char seconds[32];
                 std::snprintf(seconds, sizeof seconds, "%g", timeout_s);
-                status = fail("no message from " + uri.to_string() + " within " + seconds + " s");
+                status = fail("no message from " + where + " within " + seconds + " s");
             } else if (ec == asio::error::eof) {
-                status = fail(uri.to_string() + " closed the connection after " +
+                status = fail(where + " closed the connection after " +
                               std::to_string(pairer.frames()) + " frame(s)");
             } else {
-                status = fail("reading from " + uri.to_string() + ": " + ec.message());
+                status = fail("reading from " + where + ": " + ec.message());
             }
             break;
         }
@@ -156,7 +216,7 @@ int main(int argc, char** argv) {
         if (!pairer.take(msg)) {
             if (msg.has_births() &&
                 pairer.last_births() == wake::client::LiveSet::Outcome::bad_message) {
-                status = fail(std::string{"undecodable births from "} + uri.to_string() + ": " +
+                status = fail(std::string{"undecodable births from "} + where + ": " +
                               wake::client::births_error_name(pairer.live_set().last_error()));
                 break;
             }
@@ -166,14 +226,32 @@ int main(int argc, char** argv) {
             std::cout << wake::tap::json_line(pairer.fleet(), pairer.particles(), dump_particles)
                       << std::endl;
         } else {
-            const std::uint64_t bytes = client.bytes_received() - bytes_before;
+            const std::uint64_t bytes = bytes_received() - bytes_before;
             std::printf("tick %llu  t=%.3f s  %d vessel(s)  %zu particles  %.1f kB\n",
                         static_cast<unsigned long long>(pairer.particles().tick()),
                         pairer.particles().time_s(), pairer.fleet().vessels_size(),
                         particle_count(pairer.particles()), static_cast<double>(bytes) / 1000.0);
             std::fflush(stdout);
         }
-        bytes_before = client.bytes_received();
+        bytes_before = bytes_received();
+    }
+    if (feed != nullptr && dds_stats) {
+        const wake::dds::DdsFeed::Stats& st = feed->stats();
+        std::fprintf(stderr,
+                     "wake-tap: dds fleet_samples=%llu births_samples=%llu live_sets=%llu "
+                     "births_late=%llu births_stale=%llu births_lost=%llu bad_samples=%llu "
+                     "foreign_samples=%llu clocks=%llu vessels_gone=%llu ticks=%llu\n",
+                     static_cast<unsigned long long>(st.fleet_samples),
+                     static_cast<unsigned long long>(st.births_samples),
+                     static_cast<unsigned long long>(st.live_sets),
+                     static_cast<unsigned long long>(st.births_late),
+                     static_cast<unsigned long long>(st.births_stale),
+                     static_cast<unsigned long long>(st.births_lost),
+                     static_cast<unsigned long long>(st.bad_samples),
+                     static_cast<unsigned long long>(st.foreign_samples),
+                     static_cast<unsigned long long>(st.clocks),
+                     static_cast<unsigned long long>(st.vessels_gone),
+                     static_cast<unsigned long long>(st.ticks));
     }
     if (recording.is_open() && !recording.flush()) return fail("cannot write " + record);
     if (!png.empty()) {

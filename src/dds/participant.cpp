@@ -1,0 +1,277 @@
+// Participants, topics and QoS; see participant.hpp.
+#include "dds/participant.hpp"
+
+#include <cstdlib>
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "wake/v1/wakePubSubTypes.h"
+
+namespace wake::dds {
+
+namespace {
+
+using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+namespace msgs = wake_msgs::msg::dds_;
+
+constexpr const char* profile_prefix = "wake.";
+
+Locator_t udp_locator(const std::string& address, std::uint32_t port) {
+    Locator_t l;
+    l.kind = LOCATOR_KIND_UDPv4;
+    IPLocator::setIPv4(l, address);
+    l.port = port;
+    return l;
+}
+
+// The generated type, counting the samples that do not deserialize (a rogue writer's bytes
+// under our type's name): Fast DDS drops those without a word.
+template <class Base>
+class Counted final : public Base {
+public:
+    explicit Counted(std::atomic<std::uint64_t>& failures) : failures_(failures) {}
+    bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+        const bool ok = Base::deserialize(payload, data);
+        if (!ok) failures_.fetch_add(1, std::memory_order_relaxed);
+        return ok;
+    }
+
+private:
+    std::atomic<std::uint64_t>& failures_;
+};
+
+fdds::TypeSupport type_of(Channel c, std::atomic<std::uint64_t>& failures) {
+    switch (c) {
+        case Channel::fleet:
+            return fdds::TypeSupport{new Counted<msgs::FleetState_PubSubType>(failures)};
+        case Channel::births:
+            return fdds::TypeSupport{new Counted<msgs::Births_PubSubType>(failures)};
+        case Channel::live_set:
+            return fdds::TypeSupport{new Counted<msgs::LiveSet_PubSubType>(failures)};
+        case Channel::ship_state:
+            return fdds::TypeSupport{new Counted<msgs::ShipState_PubSubType>(failures)};
+    }
+    return {};
+}
+
+std::string profile_name(Channel c, const char* role) {
+    return std::string{profile_prefix} + channel_name(c) + "." + role;
+}
+
+// Instances and samples a history holds: a whole fleet, keep-last `depth` each.
+void limit(fdds::ResourceLimitsQosPolicy& r, std::int32_t instances, std::int32_t depth) {
+    r.max_instances = instances;
+    r.max_samples_per_instance = depth;
+    r.max_samples = instances * depth;
+    r.allocated_samples = 64;
+}
+
+}  // namespace
+
+const char* channel_name(Channel c) noexcept {
+    switch (c) {
+        case Channel::fleet:
+            return "fleet";
+        case Channel::births:
+            return "births";
+        case Channel::live_set:
+            return "live_set";
+        case Channel::ship_state:
+            return "ship_state";
+    }
+    return "?";
+}
+
+const char* topic_name(Channel c) noexcept {
+    switch (c) {
+        case Channel::fleet:
+            return "rt/wake/fleet";
+        case Channel::births:
+            return "rt/wake/births";
+        case Channel::live_set:
+            return "rt/wake/live_set";
+        case Channel::ship_state:
+            return "rt/wake/ship_state";
+    }
+    return "?";
+}
+
+const char* type_name(Channel c) noexcept {
+    switch (c) {
+        case Channel::fleet:
+            return "wake_msgs::msg::dds_::FleetState_";
+        case Channel::births:
+            return "wake_msgs::msg::dds_::Births_";
+        case Channel::live_set:
+            return "wake_msgs::msg::dds_::LiveSet_";
+        case Channel::ship_state:
+            return "wake_msgs::msg::dds_::ShipState_";
+    }
+    return "?";
+}
+
+common::SetupResult<std::unique_ptr<Participant>> Participant::open(
+    const DdsUri& uri, std::string_view name, const std::string& profiles_file) {
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    // Fast DDS reads FASTRTPS_DEFAULT_PROFILES_FILE (or DEFAULT_FASTRTPS_PROFILES.xml) only
+    // when asked, and only before the first default QoS is taken.
+    (void)factory->load_profiles();
+    if (!profiles_file.empty() &&
+        factory->load_XML_profiles_file(profiles_file) != ReturnCode_t::RETCODE_OK) {
+        return common::SetupError{
+            "cannot load the DDS profiles " + profiles_file + " (Fast DDS logs why on stderr)",
+            common::SetupError::Kind::unreadable};
+    }
+    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    const bool from_profile =
+        factory->get_participant_qos_from_profile(std::string{profile_prefix} + "participant",
+                                                  qos) == ReturnCode_t::RETCODE_OK;
+    qos.name(std::string{name});
+    if (!from_profile) {
+        // UDPv4 alone (no shared memory: its segments outlive a process killed with -9), on
+        // the interfaces the URI names, or on loopback with unicast discovery to 127.0.0.1.
+        auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+        qos.transport().use_builtin_transports = false;
+        qos.transport().user_transports.clear();
+        auto& builtin = qos.wire_protocol().builtin;
+        if (uri.loopback_only()) {
+            udp->interfaceWhiteList.emplace_back("127.0.0.1");
+            builtin.metatrafficUnicastLocatorList.clear();
+            builtin.metatrafficUnicastLocatorList.push_back(udp_locator("127.0.0.1", 0));
+            builtin.initialPeersList.push_back(udp_locator("127.0.0.1", 0));
+        } else {
+            for (const std::string& a : uri.interfaces) udp->interfaceWhiteList.push_back(a);
+        }
+        for (const std::string& p : uri.peers)
+            builtin.initialPeersList.push_back(udp_locator(p, 0));
+        qos.transport().user_transports.push_back(udp);
+    }
+    std::unique_ptr<Participant> p{new Participant{uri}};
+    p->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(uri.domain), qos);
+    if (p->participant_ == nullptr) {
+        return common::SetupError{"cannot join DDS domain " + std::to_string(uri.domain) +
+                                  " (Fast DDS logs why on stderr)"};
+    }
+    return p;
+}
+
+Participant::~Participant() {
+    if (participant_ == nullptr) return;
+    (void)participant_->delete_contained_entities();
+    (void)fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Publisher& Participant::publisher() {
+    if (publisher_ == nullptr) {
+        fdds::PublisherQos q = participant_->get_default_publisher_qos();
+        if (!uri_.partition.empty()) q.partition().push_back(uri_.partition.c_str());
+        publisher_ = participant_->create_publisher(q);
+    }
+    return *publisher_;
+}
+
+fdds::Subscriber& Participant::subscriber() {
+    if (subscriber_ == nullptr) {
+        fdds::SubscriberQos q = participant_->get_default_subscriber_qos();
+        if (!uri_.partition.empty()) q.partition().push_back(uri_.partition.c_str());
+        subscriber_ = participant_->create_subscriber(q);
+    }
+    return *subscriber_;
+}
+
+fdds::Topic& Participant::topic(Channel c) {
+    fdds::Topic*& t = topics_[static_cast<int>(c)];
+    if (t == nullptr) {
+        fdds::TypeSupport type = type_of(c, malformed_[static_cast<int>(c)]);
+        (void)type.register_type(participant_, type_name(c));
+        t = participant_->create_topic(topic_name(c), type_name(c),
+                                       participant_->get_default_topic_qos());
+    }
+    return *t;
+}
+
+fdds::DataWriterQos Participant::writer_qos(Channel c, const WriterTuning& tuning) {
+    fdds::DataWriterQos q = publisher().get_default_datawriter_qos();
+    if (publisher().get_datawriter_qos_from_profile(profile_name(c, "writer"), q) !=
+        ReturnCode_t::RETCODE_OK) {
+        q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+        q.history().depth = 1;
+        limit(q.resource_limits(), 100000, 1);
+        switch (c) {
+            case Channel::births:
+                q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+                q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+                q.deadline().period = Duration_t{tuning.births_deadline_s};
+                break;
+            case Channel::fleet:
+            case Channel::live_set:
+            case Channel::ship_state:
+                q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+                // A write never waits long for a reader's acknowledgements: keep-last 1 per
+                // vessel replaces what a slow reader has not taken.
+                q.reliability().max_blocking_time = Duration_t{0.01};
+                q.durability().kind = c == Channel::ship_state
+                                          ? fdds::VOLATILE_DURABILITY_QOS
+                                          : fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+                // Fast DDS's default heartbeat is 3 s: a late reader (Cyclone DDS's above all)
+                // would wait that long for what the writer holds.
+                q.reliable_writer_qos().times.heartbeatPeriod = Duration_t{0.1};
+                break;
+        }
+        if (c != Channel::ship_state) {
+            q.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+            q.liveliness().lease_duration = Duration_t{tuning.lease_s};
+            q.liveliness().announcement_period = Duration_t{tuning.lease_s / 3.0};
+        }
+    }
+    if (tuning.exclusive) {
+        q.ownership().kind = fdds::EXCLUSIVE_OWNERSHIP_QOS;
+        q.ownership_strength().value = tuning.strength;
+        q.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+        q.liveliness().lease_duration = Duration_t{tuning.lease_s};
+        q.liveliness().announcement_period = Duration_t{tuning.lease_s / 3.0};
+    }
+    return q;
+}
+
+fdds::DataReaderQos Participant::reader_qos(Channel c, const ReaderTuning& tuning) {
+    fdds::DataReaderQos q = subscriber().get_default_datareader_qos();
+    if (subscriber().get_datareader_qos_from_profile(profile_name(c, "reader"), q) !=
+        ReturnCode_t::RETCODE_OK) {
+        q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+        switch (c) {
+            case Channel::births:
+            case Channel::ship_state:
+                // Best-effort takes any writer; a few samples a vessel wait to be taken.
+                q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+                q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+                q.history().depth = 8;
+                break;
+            case Channel::fleet:
+            case Channel::live_set:
+                q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+                q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+                q.history().depth = 1;
+                break;
+        }
+        limit(q.resource_limits(), tuning.max_instances, q.history().depth);
+        if (c == Channel::births && !uri_.multicast.empty()) {
+            q.endpoint().multicast_locator_list.push_back(
+                udp_locator(uri_.multicast, user_multicast_port(uri_.domain)));
+        }
+    }
+    q.ownership().kind =
+        tuning.exclusive ? fdds::EXCLUSIVE_OWNERSHIP_QOS : fdds::SHARED_OWNERSHIP_QOS;
+    return q;
+}
+
+}  // namespace wake::dds
