@@ -15,6 +15,7 @@
 
 #include "dds/participant.hpp"
 #include "dds/samples.hpp"
+#include "stream/client/births.hpp"
 #include "wake/v1/wake.h"
 
 namespace wake::dds {
@@ -64,6 +65,14 @@ void age_into(const v1::BirthsFrame_VesselBirths& in, std::uint64_t age,
 }
 
 }  // namespace
+
+bool DdsFeed::decodes(const v1::BirthsFrame_VesselBirths& vb, std::uint64_t tick, double step_s) {
+    // Decoded once here, so that a rogue writer's bytes are refused as one sample's and never
+    // reach the births sync, which would take the whole feed for out of step.
+    particles_.clear();
+    runs_.clear();
+    return client::decode_births(vb, tick, step_s, particles_, runs_) == client::BirthsError::none;
+}
 
 struct DdsFeed::Impl {
     std::unique_ptr<Participant> participant;
@@ -217,7 +226,8 @@ void DdsFeed::drain() {
         while (r->take_next_sample(&births, &info) == ReturnCode_t::RETCODE_OK) {
             if (!info.valid_data) continue;
             v1::BirthsFrame_VesselBirths vb;
-            if (to_vessel_births(births, 0, vb) != SampleError::none) {
+            if (to_vessel_births(births, 0, vb) != SampleError::none ||
+                !decodes(vb, births.tick(), births.step_s())) {
                 ++stats_.bad_samples;
                 continue;
             }
@@ -242,7 +252,8 @@ void DdsFeed::drain() {
         while (r->take_next_sample(&live, &info) == ReturnCode_t::RETCODE_OK) {
             if (!info.valid_data) continue;
             v1::BirthsFrame_VesselBirths vb;
-            if (to_vessel_births(live, 0, vb) != SampleError::none) {
+            if (to_vessel_births(live, 0, vb) != SampleError::none ||
+                !decodes(vb, live.tick(), live.step_s())) {
                 ++stats_.bad_samples;
                 continue;
             }

@@ -33,6 +33,7 @@
 
 #include "common/setup_error.hpp"
 #include "dds/dds_uri.hpp"
+#include "stream/client/births.hpp"
 #include "wake/v1/stream.pb.h"
 
 namespace wake::dds {
@@ -82,6 +83,8 @@ private:
     struct Impl;
     explicit DdsFeed(std::unique_ptr<Impl> impl);
     void drain();
+    [[nodiscard]] bool decodes(const v1::BirthsFrame_VesselBirths& vb, std::uint64_t tick,
+                               double step_s);
     void flush(std::chrono::steady_clock::time_point now);
     void emit(std::uint64_t tick);
     [[nodiscard]] bool rebase(std::uint64_t clock_id, std::uint64_t tick, double step_s,
@@ -121,6 +124,8 @@ private:
     std::chrono::steady_clock::time_point next_first_seen_{};
     bool next_seen_ = false;
     std::deque<v1::ServerMessage> out_;
+    std::vector<client::Particle> particles_;  // decodes()'s scratch
+    std::vector<client::BirthRun> runs_;
 };
 
 }  // namespace wake::dds

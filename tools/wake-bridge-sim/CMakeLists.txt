@@ -24,9 +24,15 @@ target_link_libraries(wake_bridge_sim_modbus PUBLIC wake_bridge_sim_lib
                       PRIVATE PkgConfig::MODBUS wake::uri wake::common)
 wake_target_defaults(wake_bridge_sim_modbus)
 
+# --dds: ShipState_ samples through the DDS client library's participant (Fast DDS).
+add_library(wake_bridge_sim_dds dds_writer.cpp)
+target_link_libraries(wake_bridge_sim_dds PUBLIC wake::common PRIVATE wake::dds_client)
+target_include_directories(wake_bridge_sim_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+wake_target_defaults(wake_bridge_sim_dds)
+
 add_executable(wake-bridge-sim main.cpp)
 # wake::ingest for its SocketCAN socket and can:// URI parsing (--can).
-target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake_bridge_sim_modbus
+target_link_libraries(wake-bridge-sim PRIVATE wake_bridge_sim_lib wake_bridge_sim_modbus wake_bridge_sim_dds
                       wake::config wake::ingest wake::common wake::version
                       CLI11::CLI11)
 wake_target_defaults(wake-bridge-sim)

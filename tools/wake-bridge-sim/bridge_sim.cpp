@@ -262,29 +262,37 @@ void BridgeSim::pack(const std::vector<std::string>& items, std::string_view hea
     if (datagram.size() > header.size()) out.push_back(std::move(datagram));
 }
 
+std::vector<ShipStateFields> BridgeSim::ship_states(const model::ScenarioPlayer& player) const {
+    std::vector<ShipStateFields> out;
+    out.reserve(vessels_.size());
+    for (std::size_t i = 0; i < vessels_.size(); ++i) {
+        const model::TruthState& t = player.truth(i);
+        const model::Geodetic g = player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
+        ShipStateFields& f = out.emplace_back();
+        f.key = vessels_[i].id;
+        f.mmsi = vessels_[i].mmsi;
+        f.name = vessels_[i].name;
+        f.lat_deg = g.lat_deg;
+        f.lon_deg = g.lon_deg;
+        f.heading_deg = heading_deg_of(t);
+        f.speed_kn = speed_kn_of(t);
+        f.cog_deg = f.heading_deg;
+        f.sog_kn = f.speed_kn;
+        f.rate_of_turn_deg_min = rate_deg_min_of(t);
+        f.length_m = vessels_[i].length_m;
+        f.beam_m = vessels_[i].beam_m;
+        f.unix_time_s = unix_time(player);
+    }
+    return out;
+}
+
 std::vector<std::string> BridgeSim::datagrams(const model::ScenarioPlayer& player) {
     const bool with_static = static_due(player, next_static_s_);
     std::vector<std::string> out;
 
     if (options_.format == Format::proto) {
         std::vector<std::string> records;
-        for (std::size_t i = 0; i < vessels_.size(); ++i) {
-            const model::TruthState& t = player.truth(i);
-            const model::Geodetic g = player.frame().to_geodetic({t.east_m, t.north_m, 0.0});
-            ShipStateFields f;
-            f.key = vessels_[i].id;
-            f.mmsi = vessels_[i].mmsi;
-            f.name = vessels_[i].name;
-            f.lat_deg = g.lat_deg;
-            f.lon_deg = g.lon_deg;
-            f.heading_deg = heading_deg_of(t);
-            f.speed_kn = speed_kn_of(t);
-            f.cog_deg = f.heading_deg;
-            f.sog_kn = f.speed_kn;
-            f.rate_of_turn_deg_min = rate_deg_min_of(t);
-            f.length_m = vessels_[i].length_m;
-            f.beam_m = vessels_[i].beam_m;
-            f.unix_time_s = unix_time(player);
+        for (const ShipStateFields& f : ship_states(player)) {
             records.push_back(encode_ship_state_record(f));
         }
         pack(faults_.apply(std::move(records)), codec::ship_state_magic, out);

@@ -23,6 +23,8 @@
 #include "model/scenario.hpp"
 #include "model/vessel_class.hpp"
 
+#include "proto_writer.hpp"
+
 namespace wake::bridge_sim {
 
 /// Simulated UTC: 2026-01-01T00:00:00Z, a fixed start so that runs compare byte for byte.
@@ -92,6 +94,11 @@ public:
     /// The datagrams of the step at `player`'s current time, faults applied. Advances the
     /// static-report schedule and the AIS sequence id, so call it once per step.
     [[nodiscard]] std::vector<std::string> datagrams(const model::ScenarioPlayer& player);
+
+    /// Every vessel's state at the player's time, as a ShipState says it (the proto format's
+    /// records, and the DDS ShipState_ samples of --dds).
+    [[nodiscard]] std::vector<ShipStateFields> ship_states(
+        const model::ScenarioPlayer& player) const;
 
     /// What the own ship's sensors measure at the player's time (NMEA 0183 and 2000 alike).
     [[nodiscard]] codec::n2k::OwnShipFix own_ship_fix(const model::ScenarioPlayer& player) const;

@@ -29,6 +29,7 @@
 #include "config/loaders.hpp"
 #include "config/modbus_map.hpp"
 #include "config/toml_reader.hpp"
+#include "dds_writer.hpp"
 #include "ingest/can_socket.hpp"
 #include "ingest/can_source.hpp"
 #include "modbus_image.hpp"
@@ -275,6 +276,10 @@ int main(int argc, char** argv) {
                  "(a scenario frozen at a known time), printing what each block holds");
     app.add_option("--seconds", seconds, "simulated seconds to run; 0: until SIGINT/SIGTERM")
         ->check(CLI::Range(0.0, 31.0 * 86400.0));
+    std::string dds_uri;
+    app.add_option("--dds", dds_uri,
+                   "publish every vessel's ShipState_ each step into a DDS domain, "
+                   "dds://DOMAIN[?partition=NAME] (what waked's dds:// source reads)");
     app.add_option("--format", format_text, "nmea | iec61162-450 | proto (--udp)")
         ->check(CLI::IsMember({"nmea", "iec61162-450", "proto"}));
     app.add_option("--faults", faults_text,
@@ -297,9 +302,9 @@ int main(int argc, char** argv) {
     }
 
     const bool modbus = !modbus_tcp.empty() || !modbus_rtu.empty();
-    if (endpoint.empty() && can_uri.empty() && candump_file.empty() && !modbus) {
+    if (endpoint.empty() && can_uri.empty() && candump_file.empty() && !modbus && dds_uri.empty()) {
         std::cerr << "wake-bridge-sim: give at least one output: --udp, --can, --candump, "
-                     "--modbus-tcp or --modbus-rtu\n";
+                     "--modbus-tcp, --modbus-rtu or --dds\n";
         return 2;
     }
     if (modbus_hold && (!modbus || seconds <= 0.0)) {
@@ -342,7 +347,7 @@ int main(int argc, char** argv) {
                   << modbus_unit << '\n';
         return 2;
     }
-    const bool log_only = endpoint.empty() && can_uri.empty() && !modbus;
+    const bool log_only = endpoint.empty() && can_uri.empty() && !modbus && dds_uri.empty();
     if (log_only && speedup_option->count() == 0) speedup = 0.0;
     if (log_only && seconds <= 0.0 && !(speedup > 0.0 && std::isfinite(speedup))) {
         std::cerr << "wake-bridge-sim: --candump alone runs as fast as it computes: give "
@@ -436,6 +441,15 @@ int main(int argc, char** argv) {
         }
         sender = std::move(opened).value();
     }
+    std::unique_ptr<bs::DdsShipWriter> dds_writer;
+    if (!dds_uri.empty()) {
+        auto opened = bs::DdsShipWriter::open(dds_uri);
+        if (!opened) {
+            std::cerr << "wake-bridge-sim: --dds: " << opened.error().message << '\n';
+            return 2;
+        }
+        dds_writer = std::move(opened).value();
+    }
     can::Socket can_socket;
     if (!can_uri.empty()) {
         std::error_code ec = can_socket.open(can_interface, {});
@@ -504,6 +518,7 @@ int main(int argc, char** argv) {
     if (!endpoint.empty()) std::cerr << " udp:" << endpoint;
     if (!can_uri.empty()) std::cerr << ' ' << can_uri;
     if (!candump_file.empty()) std::cerr << " candump:" << candump_file;
+    if (dds_writer) std::cerr << ' ' << dds_uri;
     if (modbus_server) {
         if (!modbus_tcp.empty()) std::cerr << ' ' << modbus_server->tcp_endpoint();
         if (!modbus_rtu.empty()) std::cerr << ' ' << modbus_server->rtu_endpoint();
@@ -544,6 +559,12 @@ int main(int argc, char** argv) {
         };
         sinks.wait = [&](std::chrono::steady_clock::time_point due) {
             modbus_server->serve_until(due, wake::common::stop_requested());
+        };
+    }
+    if (dds_writer) {
+        sinks.state = [&, then = std::move(sinks.state)](const wake::model::ScenarioPlayer& p) {
+            for (const bs::ShipStateFields& f : sim->ship_states(p)) (void)dds_writer->write(f);
+            if (then) then(p);
         };
     }
     const bs::RunStats stats =
