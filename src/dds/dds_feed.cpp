@@ -96,6 +96,7 @@ struct DdsFeed::Impl {
     double anchor_time_s = 0.0;
     double sample_time_s = 0.0;  // the source timestamp of the sample being rebased
     Clock::time_point head_seen_at{};
+    Clock::time_point first_sample_at{};
 };
 
 DdsFeed::DdsFeed(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -177,6 +178,7 @@ void DdsFeed::drain() {
             head_ = t;
             next_tick_ = t;
             m.head_seen_at = now;
+            m.first_sample_at = now;
         } else if (t > head_) {
             head_ = t;
             m.head_seen_at = now;
@@ -276,9 +278,25 @@ void DdsFeed::drain() {
 
 void DdsFeed::flush(Clock::time_point now) {
     if (!started_) return;
+    if (!snapshot_sent_) {
+        // The first frame waits for every vessel's live set (transient-local: the publisher
+        // sends what it holds once the reliable handshake is done, a heartbeat after the
+        // best-effort births began to come), or join_wait at most.
+        bool every = false;
+        for (const auto& [key, v] : vessels_) {
+            if (!v.has_fleet) continue;
+            every = v.live_pending;
+            if (!every) break;
+        }
+        if (!every && now - impl_->first_sample_at < options_.join_wait) return;
+        next_tick_ = head_;
+        emit(next_tick_);
+        ++next_tick_;
+    }
     if (head_ > next_tick_ + max_catch_up_ticks) {
         next_tick_ = head_;
         snapshot_sent_ = false;
+        return;
     }
     while (head_ > next_tick_ ||
            (head_ == next_tick_ && now - impl_->head_seen_at >= options_.flush_after)) {
@@ -317,11 +335,13 @@ void DdsFeed::emit(std::uint64_t tick) {
                               (snapshot || !v.live_taken || v.pending_live_tick > v.live_tick);
         if (snapshot) {
             // One entry a vessel (a snapshot's entries are whole sets): its live set, else
-            // what it had born at this tick.
+            // what it had born at this tick. Births after an older live set's tick come in the
+            // next frame, aged.
             v.recent.clear();
             if (live_due) {
                 age_into(v.pending_live, tick - v.pending_live_tick, *bf.add_vessels());
                 v.live_tick = v.pending_live_tick;
+                v.live_pending = false;
             } else if (const auto b = v.births.find(tick); b != v.births.end()) {
                 v1::BirthsFrame_VesselBirths& e = *bf.add_vessels();
                 e = b->second;
@@ -331,10 +351,9 @@ void DdsFeed::emit(std::uint64_t tick) {
                 v.live_tick = tick;
             }
             v.live_taken = true;
-            v.live_pending = v.live_pending && !live_due;
             v.births_seen = true;
-            v.last_births = std::max(v.last_births, v.live_tick);
-            v.births.erase(v.births.begin(), v.births.upper_bound(tick));
+            v.last_births = v.live_tick;
+            v.births.erase(v.births.begin(), v.births.upper_bound(v.live_tick));
             ++it;
             continue;
         }
@@ -391,7 +410,9 @@ std::error_code DdsFeed::read(v1::ServerMessage& out, Timeout timeout) {
         if (!out_.empty()) continue;
         if (now >= deadline) return std::make_error_code(std::errc::timed_out);
         auto until = deadline;
-        if (started_ && head_ == next_tick_) {
+        if (started_ && !snapshot_sent_) {
+            until = std::min(until, impl_->first_sample_at + options_.join_wait);
+        } else if (started_ && head_ == next_tick_) {
             until = std::min(until, impl_->head_seen_at + options_.flush_after);
         }
         std::unique_lock lock{w.mutex};

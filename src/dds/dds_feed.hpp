@@ -44,6 +44,8 @@ struct DdsFeedOptions {
     std::string profiles_file;
     /// A tick with no later sample goes out this long after its first.
     std::chrono::milliseconds flush_after{50};
+    /// The first frame waits at most this for every vessel's live set.
+    std::chrono::milliseconds join_wait{1000};
     /// Ticks of a vessel's births kept to hand over again after a late live set.
     std::size_t recent_ticks = 32;
 };

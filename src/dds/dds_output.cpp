@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <mutex>
 #include <random>
@@ -149,6 +150,15 @@ common::SetupResult<> DdsOutput::start() {
         static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
     running_ = true;
     writer_ = std::thread{[this] { run(); }};
+    if (log_) {
+        char clock[17];
+        std::snprintf(clock, sizeof clock, "%016llx", static_cast<unsigned long long>(clock_id_));
+        log_(net::LogLevel::info,
+             "dds: " + uri_ + ": publishing, clock " + clock +
+                 (options_.tuning.exclusive ? ", exclusive ownership, strength " +
+                                                  std::to_string(options_.tuning.strength)
+                                            : std::string{", shared ownership"}));
+    }
     return {};
 }
 

@@ -67,9 +67,17 @@ common::SetupResult<DdsUri> parse_dds_uri(std::string_view text) {
             } else {
                 out.multicast = value;
             }
+        } else if (key == "lease") {
+            const char* value_end = value.data() + value.size();
+            double v = 0.0;
+            const auto read = std::from_chars(value.data(), value_end, v);
+            if (read.ec != std::errc{} || read.ptr != value_end || !(v >= 0.01 && v <= 3600.0)) {
+                return problem("lease " + uri::quoted(value) + " is not 0.01..3600 seconds");
+            }
+            out.lease_s = v;
         } else {
             return problem("unknown key " + uri::quoted(key) +
-                           " (partition, interface, peer, multicast)");
+                           " (partition, interface, peer, multicast, lease)");
         }
     }
     if (!multicast_given && !out.interfaces.empty()) {

@@ -1,7 +1,7 @@
 // dds://DOMAIN URIs: which DDS domain, partition and network a participant joins, for the
 // daemon's dds:// output and source and for the clients (wake-view, wake-tap).
 //
-//     dds://DOMAIN[?partition=NAME][&interface=ADDR][&peer=ADDR][&multicast=GROUP|off]
+//     dds://DOMAIN[?partition=NAME][&interface=ADDR][&peer=ADDR][&multicast=GROUP|off][&lease=S]
 //
 // DOMAIN is a DDS domain id, 0..232 (RTPS's port mapping ends there). Without `interface`, a
 // participant speaks on the loopback interface alone and finds its peers by unicast to
@@ -9,7 +9,10 @@
 // those interfaces instead, with RTPS's multicast discovery; `peer=ADDR` (repeatable) adds a
 // unicast discovery peer (a network without multicast). `multicast` is a reader's: the group
 // births are sent to, one datagram for every reader of the group (default 239.255.0.1 where an
-// interface is named, none on loopback); `off` asks for unicast.
+// interface is named, none on loopback); `off` asks for unicast. `lease` is a reader's too: how
+// long a writer may stay silent before the reader takes it for dead (and an exclusive vessel
+// passes to the next strongest writer); at least the writers' liveliness_lease_s, which a
+// reader with a shorter one does not match (default 0.25 s, the writers' default).
 #pragma once
 
 #include <cstdint>
@@ -27,6 +30,7 @@ struct DdsUri {
     std::vector<std::string> interfaces;  ///< empty: loopback alone
     std::vector<std::string> peers;
     std::string multicast;  ///< empty: none
+    double lease_s = 0.25;  ///< readers' liveliness lease
     /// The URI as written.
     std::string text;
 

@@ -140,6 +140,11 @@ common::SetupResult<std::unique_ptr<Participant>> Participant::open(
         // UDPv4 alone (no shared memory: its segments outlive a process killed with -9), on
         // the interfaces the URI names, or on loopback with unicast discovery to 127.0.0.1.
         auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+        // Unicast discovery reaches the participants of one domain and host by their
+        // well-known ports, participant id by id: Fast DDS probes ids 0..3 by default, so the
+        // fifth participant on a host (a standby, a second reader) would find nobody beyond
+        // them. At most max_participants_per_host find each other.
+        udp->maxInitialPeersRange = max_participants_per_host;
         qos.transport().use_builtin_transports = false;
         qos.transport().user_transports.clear();
         auto& builtin = qos.wire_protocol().builtin;
@@ -271,6 +276,14 @@ fdds::DataReaderQos Participant::reader_qos(Channel c, const ReaderTuning& tunin
     }
     q.ownership().kind =
         tuning.exclusive ? fdds::EXCLUSIVE_OWNERSHIP_QOS : fdds::SHARED_OWNERSHIP_QOS;
+    // A finite lease: Fast DDS watches a writer's liveliness (and passes an exclusive instance
+    // on when it dies) only for a reader that asks for one, and of the reader's kind:
+    // MANUAL_BY_TOPIC, what waked's writers assert with every tick (Fast DDS 2.9 notices an
+    // AUTOMATIC writer's death only with its participant's, 20 s on: eProsima/Fast-DDS#4373).
+    if (c != Channel::ship_state) {
+        q.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+        q.liveliness().lease_duration = Duration_t{uri_.lease_s};
+    }
     return q;
 }
 

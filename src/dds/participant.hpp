@@ -42,6 +42,10 @@ inline constexpr int channel_count = 4;
 /// "wake_msgs::msg::dds_::FleetState_", …
 [[nodiscard]] const char* type_name(Channel c) noexcept;
 
+/// Participants of one domain on one host that find each other by unicast discovery (the
+/// loopback default, and `peer=`): the ids Fast DDS probes at each peer address.
+inline constexpr std::uint32_t max_participants_per_host = 32;
+
 /// What waked's configuration sets of its writers' QoS.
 struct WriterTuning {
     /// EXCLUSIVE ownership with this strength (hot standby, shards); unset: SHARED.

@@ -20,6 +20,17 @@ wake_target_defaults(waked_test)
 add_dependencies(waked_test waked wake-bridge-sim wake-tap)
 gtest_discover_tests(waked_test PROPERTIES LABELS integration TIMEOUT 120)
 
+# DDS: waked's dds:// output and source, the client library's feed, standby and shards.
+add_executable(dds_test dds_test.cpp)
+target_link_libraries(dds_test PRIVATE GTest::gtest GTest::gtest_main wake::dds_client
+                      wake::stream_client wake::codec)
+target_compile_definitions(dds_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(dds_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+wake_target_defaults(dds_test)
+add_dependencies(dds_test waked wake-bridge-sim)
+gtest_discover_tests(dds_test PROPERTIES LABELS integration TIMEOUT 120)
+
 # A flood of 20,000 MMSIs: the codec's AIS writer makes it.
 add_executable(waked_flood_test flood_test.cpp)
 target_link_libraries(waked_flood_test PRIVATE GTest::gtest GTest::gtest_main wake::stream

@@ -183,7 +183,7 @@ inline bool read_ready(WakedProcess& w, std::chrono::milliseconds timeout) {
     const auto line = w.proc->read_line(timeout);
     if (!line) return false;
     const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=(\S+) )"
-                           R"(metrics=http://127\.0\.0\.1:(\d+)$)"};
+                           R"(metrics=http://127\.0\.0\.1:(\d+)(?: outputs=\S+)?$)"};
     const std::regex udp{R"((?:^|,)udp://127\.0\.0\.1:(\d+)(?:,|$))"};
     std::smatch m;
     if (!std::regex_match(*line, m, ready)) return false;
