@@ -217,6 +217,7 @@ void DdsFeed::drain() {
                 continue;
             }
             ++stats_.fleet_samples;
+            stats_.payload_bytes += msgs::FleetState_::getCdrSerializedSize(fleet);
             VesselState& v = vessels_[fleet.key()];
             v.fleet = std::move(vessel);
             v.has_fleet = true;
@@ -240,6 +241,7 @@ void DdsFeed::drain() {
                 continue;
             }
             ++stats_.births_samples;
+            stats_.payload_bytes += msgs::Births_::getCdrSerializedSize(births);
             VesselState& v = vessels_[births.key()];
             if (v.live_taken && t <= v.live_tick) {
                 ++stats_.births_stale;
@@ -266,6 +268,7 @@ void DdsFeed::drain() {
                 continue;
             }
             ++stats_.live_sets;
+            stats_.payload_bytes += msgs::LiveSet_::getCdrSerializedSize(live);
             VesselState& v = vessels_[live.key()];
             if (v.live_pending && t <= v.pending_live_tick) continue;
             v.live_pending = true;

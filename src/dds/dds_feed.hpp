@@ -66,6 +66,9 @@ public:
         std::uint64_t clocks = 0;           ///< publishers' clocks heard
         std::uint64_t vessels_gone = 0;     ///< instances with no writer left
         std::uint64_t ticks = 0;            ///< ticks handed out
+        /// What the samples taken held, as CDR serializes it (about what came over the wire,
+        /// less RTPS's headers and any repairs).
+        std::uint64_t payload_bytes = 0;
     };
 
     [[nodiscard]] static common::SetupResult<std::unique_ptr<DdsFeed>> open(

@@ -16,6 +16,7 @@
 
 #include "common/picture_size.hpp"
 #include "common/stop_signal.hpp"
+#include "dds_reader.hpp"
 #include "file_source.hpp"
 #include "render/camera.hpp"
 #include "render/hud.hpp"
@@ -65,7 +66,10 @@ int main(int argc, char** argv) {
     bool plain = false;
     double top_half_m = 0.0;
     std::size_t max_particles = 16U << 20U;
-    app.add_option("uri", uri_text, "the daemon's stream, or file:PATH, a wake-tap --record")
+    app.add_option(
+           "uri", uri_text,
+           "the daemon's stream, tcp://HOST:PORT; a DDS domain, dds://DOMAIN[?partition=NAME]; "
+           "or file:PATH, a wake-tap --record")
         ->capture_default_str();
     app.add_option("--screenshot", screenshot,
                    "render headless (no window shown), write this PNG and exit");
@@ -116,8 +120,18 @@ int main(int argc, char** argv) {
         }
         recording = std::move(opened).value();
     }
+    // A DDS domain: whichever waked publish there.
+    std::optional<wake::dds::DdsUri> dds_uri;
+    if (uri_text.starts_with("dds:")) {
+        auto parsed = wake::dds::parse_dds_uri(uri_text);
+        if (!parsed) {
+            std::cerr << "wake-view: " << parsed.error().message << '\n';
+            return 2;
+        }
+        dds_uri = std::move(parsed).value();
+    }
     std::optional<wake::stream::StreamUri> stream_uri;
-    if (!recording) {
+    if (!recording && !dds_uri) {
         auto parsed = wake::stream::parse_stream_uri(uri_text);
         if (!parsed) {
             std::cerr << "wake-view: " << parsed.error().message << '\n';
@@ -127,7 +141,7 @@ int main(int argc, char** argv) {
     }
 
     wake::render::ViewerOptions options;
-    options.source_label = recording ? uri_text : stream_uri->to_string();
+    options.source_label = recording || dds_uri ? uri_text : stream_uri->to_string();
     options.width = width;
     options.height = height;
     options.camera = *camera;
@@ -140,6 +154,10 @@ int main(int argc, char** argv) {
     wake::common::install_stop_handlers();
     if (recording)
         return wake::render::run_viewer(options, *recording, &wake::common::stop_requested());
+    if (dds_uri) {
+        wake::view::DdsReader reader{*dds_uri, 600};
+        return wake::render::run_viewer(options, reader, &wake::common::stop_requested());
+    }
     wake::view::StreamReader reader{*stream_uri, {resolution_m, 600}};
     return wake::render::run_viewer(options, reader, &wake::common::stop_requested());
 }
