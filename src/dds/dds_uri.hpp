@@ -41,10 +41,16 @@ inline constexpr std::string_view default_multicast_group = "239.255.0.1";
 /// The URI or what is wrong with it ("dds://DOMAIN: domain 'x' is not a number 0..232").
 [[nodiscard]] common::SetupResult<DdsUri> parse_dds_uri(std::string_view text);
 
+/// RTPS's discovery (SPDP) multicast port of `domain`: 7400 + 250 × domain + 0 (RTPS 2.2
+/// §9.6.1.1, PB 7400, DG 250, d0 0).
+[[nodiscard]] constexpr std::uint32_t discovery_multicast_port(std::uint32_t domain) noexcept {
+    return 7400 + 250 * domain;
+}
+
 /// RTPS's user-traffic multicast port of `domain`: 7400 + 250 × domain + 1 (RTPS 2.2 §9.6.1.1,
 /// PB 7400, DG 250, d2 1).
 [[nodiscard]] constexpr std::uint32_t user_multicast_port(std::uint32_t domain) noexcept {
-    return 7400 + 250 * domain + 1;
+    return discovery_multicast_port(domain) + 1;
 }
 
 }  // namespace wake::dds

@@ -1,7 +1,15 @@
 // Participants, topics and QoS; see participant.hpp.
 #include "dds/participant.hpp"
 
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <vector>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -75,6 +83,38 @@ void limit(fdds::ResourceLimitsQosPolicy& r, std::int32_t instances, std::int32_
     r.allocated_samples = 64;
 }
 
+// The IPv4 addresses of this host's interfaces (of this network namespace), as text.
+std::vector<std::string> local_ipv4_addresses() {
+    std::vector<std::string> out;
+    ifaddrs* list = nullptr;
+    if (getifaddrs(&list) != 0) return out;
+    for (const ifaddrs* i = list; i != nullptr; i = i->ifa_next) {
+        if (i->ifa_addr == nullptr || i->ifa_addr->sa_family != AF_INET) continue;
+        char text[INET_ADDRSTRLEN] = {};
+        sockaddr_in a{};
+        std::memcpy(&a, i->ifa_addr, sizeof a);
+        if (inet_ntop(AF_INET, &a.sin_addr, text, sizeof text) != nullptr) out.emplace_back(text);
+    }
+    freeifaddrs(list);
+    return out;
+}
+
+// Fast DDS 2.9 (UDPv4Transport's constructor) drops whitelist entries that match no local
+// address, logs an error and, when none is left, opens no socket at all: the participant is
+// deaf and mute while waked reports itself ready. A named interface that is not here (a typo,
+// an address not yet configured) is refused at start-up instead.
+common::SetupResult<> check_interfaces(const DdsUri& uri) {
+    if (uri.interfaces.empty()) return {};
+    const std::vector<std::string> local = local_ipv4_addresses();
+    for (const std::string& a : uri.interfaces) {
+        if (std::find(local.begin(), local.end(), a) == local.end()) {
+            return common::SetupError{uri.text + ": interface " + a +
+                                      " is no IPv4 address of this host"};
+        }
+    }
+    return {};
+}
+
 }  // namespace
 
 const char* channel_name(Channel c) noexcept {
@@ -121,6 +161,7 @@ const char* type_name(Channel c) noexcept {
 
 common::SetupResult<std::unique_ptr<Participant>> Participant::open(
     const DdsUri& uri, std::string_view name, const std::string& profiles_file) {
+    if (auto checked = check_interfaces(uri); !checked) return std::move(checked).error();
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     // Fast DDS reads FASTRTPS_DEFAULT_PROFILES_FILE (or DEFAULT_FASTRTPS_PROFILES.xml) only
     // when asked, and only before the first default QoS is taken.
@@ -150,6 +191,14 @@ common::SetupResult<std::unique_ptr<Participant>> Participant::open(
             builtin.initialPeersList.push_back(udp_locator("127.0.0.1", 0));
         } else {
             for (const std::string& a : uri.interfaces) udp->interfaceWhiteList.push_back(a);
+            // Fast DDS announces itself to its initial peers alone, and takes the discovery
+            // multicast group for them only while the list is empty: a `peer` would silence
+            // the announcements to the group (BuiltinProtocols::initBuiltinProtocols, 2.9).
+            // `peer` adds a peer, so the group stays in the list.
+            if (!uri.peers.empty()) {
+                builtin.initialPeersList.push_back(udp_locator(
+                    std::string{default_multicast_group}, discovery_multicast_port(uri.domain)));
+            }
         }
         for (const std::string& p : uri.peers)
             builtin.initialPeersList.push_back(udp_locator(p, 0));

@@ -35,6 +35,12 @@ add_test(NAME Waked.JoinsAMulticastGroupInANetworkNamespace
 set_tests_properties(Waked.JoinsAMulticastGroupInANetworkNamespace PROPERTIES
                      LABELS integration TIMEOUT 60)
 
+# waked's DDS output read from another network namespace over a veth pair, births by multicast.
+add_test(NAME Waked.DdsAcrossNetworkNamespaces
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_netns_test.sh $<TARGET_FILE:waked>
+                 $<TARGET_FILE:wake-bridge-sim> $<TARGET_FILE:wake-tap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Waked.DdsAcrossNetworkNamespaces PROPERTIES LABELS integration TIMEOUT 120)
+
 # socat's pty pairs: the RTU tests' serial line.
 find_program(WAKE_SOCAT socat)
 
