@@ -85,13 +85,6 @@ private:
     void drain() {
         posted_.store(false);
         if (stopped_.load() || participant_ == nullptr) return;
-        // Samples that never deserialized, counted as records that did not parse.
-        const std::uint64_t malformed = participant_->malformed(Channel::ship_state);
-        for (; malformed_seen_ < malformed; ++malformed_seen_) {
-            counters().add_datagram(0);
-            counters().add_reject(codec::Error::bad_record);
-            counters().add_line();
-        }
         msgs::ShipState_ sample;
         fdds::SampleInfo info;
         for (fdds::DataReader* r : readers_) {
@@ -108,6 +101,15 @@ private:
                 }
                 counters().add_line();
             }
+        }
+        // Samples that never deserialized, counted as records that did not parse: after the
+        // takes, which deserialize them, so that a rogue burst with nothing after it is
+        // counted too.
+        const std::uint64_t malformed = participant_->malformed(Channel::ship_state);
+        for (; malformed_seen_ < malformed; ++malformed_seen_) {
+            counters().add_datagram(0);
+            counters().add_reject(codec::Error::bad_record);
+            counters().add_line();
         }
     }
 

@@ -3,6 +3,8 @@
 
 #include <cstdlib>
 
+#include <fastcdr/exceptions/Exception.h>
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -34,13 +36,23 @@ Locator_t udp_locator(const std::string& address, std::uint32_t port) {
 }
 
 // The generated type, counting the samples that do not deserialize (a rogue writer's bytes
-// under our type's name): Fast DDS drops those without a word.
+// under our type's name): Fast DDS drops those without a word. fastddsgen 2's deserialize
+// catches Fast CDR's NotEnoughMemoryException alone; a boolean byte other than 0 or 1 (or an
+// unknown encapsulation) throws BadParamException through it, out of take_next_sample or, for
+// a writer that sends no key hash (Cyclone DDS), out of the receive thread computing the key,
+// and that ended the process (tests/interop, DdsInterop.RogueSamplesAreCountedAndSurvived).
+// Every Fast CDR exception is a sample that did not deserialize.
 template <class Base>
 class Counted final : public Base {
 public:
     explicit Counted(std::atomic<std::uint64_t>& failures) : failures_(failures) {}
     bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
-        const bool ok = Base::deserialize(payload, data);
+        bool ok = false;
+        try {
+            ok = Base::deserialize(payload, data);
+        } catch (const eprosima::fastcdr::exception::Exception&) {
+            ok = false;
+        }
         if (!ok) failures_.fetch_add(1, std::memory_order_relaxed);
         return ok;
     }
