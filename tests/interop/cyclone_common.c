@@ -2,6 +2,7 @@
 #include "cyclone_common.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,6 +55,22 @@ dds_entity_t wake_cyclone_publisher(dds_entity_t participant, const char* partit
     return p;
 }
 
+static volatile sig_atomic_t stop_signal = 0;
+
+static void on_stop_signal(int signo) {
+    (void)signo;
+    stop_signal = 1;
+}
+
+void wake_cyclone_catch_stop_signals(void) {
+    signal(SIGINT, on_stop_signal);
+    signal(SIGTERM, on_stop_signal);
+}
+
+bool wake_cyclone_stop_requested(void) {
+    return stop_signal != 0;
+}
+
 bool wake_cyclone_text_arg(const char* program, int argc, char** argv, int* i, const char** out) {
     if (*i + 1 >= argc) {
         fprintf(stderr, "%s: %s needs a value\n", program, argv[*i]);
@@ -90,7 +107,7 @@ bool wake_cyclone_uint_arg(const char* program, int argc, char** argv, int* i, u
     return true;
 }
 
-bool wake_cyclone_wait_matched(dds_entity_t writer, dds_duration_t timeout) {
+static bool wake_cyclone_wait_matched(dds_entity_t writer, dds_duration_t timeout) {
     const dds_entity_t participant = dds_get_participant(writer);
     const dds_entity_t ws = dds_create_waitset(participant);
     (void)dds_set_status_mask(writer, DDS_PUBLICATION_MATCHED_STATUS);
@@ -110,4 +127,41 @@ bool wake_cyclone_wait_matched(dds_entity_t writer, dds_duration_t timeout) {
     }
     (void)dds_delete(ws);
     return matched;
+}
+
+bool wake_cyclone_domain_option(const char* program, int argc, char** argv, int* i,
+                                uint64_t* domain, bool* have_domain, const char** partition,
+                                bool* ok) {
+    if (strcmp(argv[*i], "--domain") == 0) {
+        *ok = *have_domain = wake_cyclone_uint_arg(program, argc, argv, i, domain);
+        return true;
+    }
+    if (strcmp(argv[*i], "--partition") == 0) {
+        *ok = wake_cyclone_text_arg(program, argc, argv, i, partition);
+        return true;
+    }
+    return false;
+}
+
+dds_entity_t wake_cyclone_matched_writer(const char* program, dds_entity_t participant,
+                                         uint32_t domain, const char* partition,
+                                         const dds_topic_descriptor_t* type,
+                                         const char* topic_name) {
+    const dds_entity_t publisher = wake_cyclone_publisher(participant, partition);
+    const dds_entity_t topic = dds_create_topic(participant, type, topic_name, NULL, NULL);
+    // Reliable (Cyclone's default) matches a best-effort reader as well as a reliable one.
+    const dds_entity_t writer =
+        publisher < 0 || topic < 0 ? -1 : dds_create_writer(publisher, topic, NULL, NULL);
+    if (writer < 0) {
+        fprintf(stderr, "%s: cannot make the writer of %s: %s\n", program, topic_name,
+                dds_strretcode(writer));
+        return writer;
+    }
+    if (!wake_cyclone_wait_matched(writer, DDS_SECS(30))) {
+        fprintf(stderr, "%s: no reader of %s matched within 30 s\n", program, topic_name);
+        return DDS_RETCODE_TIMEOUT;
+    }
+    printf("{\"ready\":\"%s\",\"domain\":%u}\n", program, domain);
+    fflush(stdout);
+    return writer;
 }

@@ -25,7 +25,22 @@ bool wake_cyclone_uint_arg(const char* program, int argc, char** argv, int* i, u
 /// argv[*i + 1] as text, or false if missing.
 bool wake_cyclone_text_arg(const char* program, int argc, char** argv, int* i, const char** out);
 
-/// Waits until `writer` has matched at least one reader, up to `timeout`; false if none did.
-bool wake_cyclone_wait_matched(dds_entity_t writer, dds_duration_t timeout);
+/// The options every tool has: --domain N (sets *have_domain) and --partition P. True if
+/// argv[*i] was one of them (*ok false where its value was bad).
+bool wake_cyclone_domain_option(const char* program, int argc, char** argv, int* i,
+                                uint64_t* domain, bool* have_domain, const char** partition,
+                                bool* ok);
+
+/// SIGINT and SIGTERM ask the tool to stop (wake_cyclone_stop_requested), as the tests end it.
+void wake_cyclone_catch_stop_signals(void);
+bool wake_cyclone_stop_requested(void);
+
+/// A writer of `type` on `topic_name` in `partition` that has matched a reader (within 30 s),
+/// and the readiness line {"ready":program,"domain":N} printed; negative, with a line on
+/// stderr, if it could not be made or matched nothing.
+dds_entity_t wake_cyclone_matched_writer(const char* program, dds_entity_t participant,
+                                         uint32_t domain, const char* partition,
+                                         const dds_topic_descriptor_t* type,
+                                         const char* topic_name);
 
 #endif

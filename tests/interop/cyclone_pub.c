@@ -11,7 +11,6 @@
 // Values are written as given: "nan", "inf" and out-of-range numbers included. Prints
 // {"ready":...} once its writer matched a reader (none within 30 s: exit 1), writes --count
 // samples (0: until SIGINT/SIGTERM) at --rate-hz, then {"written":N}.
-#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -19,13 +18,6 @@
 #include "wake.h"
 
 static const char program[] = "wake-cyclone-pub";
-static volatile sig_atomic_t stop_requested = 0;
-
-static void on_signal(int signo) {
-    (void)signo;
-    stop_requested = 1;
-}
-
 struct options {
     uint64_t domain;
     const char* partition;
@@ -47,10 +39,9 @@ static bool parse(int argc, char** argv, struct options* o) {
     for (int i = 1; i < argc; ++i) {
         const char* a = argv[i];
         bool ok = true;
-        if (strcmp(a, "--domain") == 0) {
-            ok = have_domain = wake_cyclone_uint_arg(program, argc, argv, &i, &o->domain);
-        } else if (strcmp(a, "--partition") == 0) {
-            ok = wake_cyclone_text_arg(program, argc, argv, &i, &o->partition);
+        if (wake_cyclone_domain_option(program, argc, argv, &i, &o->domain, &have_domain,
+                                       &o->partition, &ok)) {
+            // --domain or --partition, taken
         } else if (strcmp(a, "--key") == 0) {
             ok = wake_cyclone_text_arg(program, argc, argv, &i, &o->key);
         } else if (strcmp(a, "--name") == 0) {
@@ -148,36 +139,25 @@ int main(int argc, char** argv) {
     struct options o = {
         .partition = "", .key = "cyclone:1", .name = "", .rate_hz = 10.0, .count = 0};
     if (!parse(argc, argv, &o)) return 2;
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
+    wake_cyclone_catch_stop_signals();
 
     const dds_entity_t participant = wake_cyclone_participant((uint32_t)o.domain);
     if (participant < 0) return 1;
-    const dds_entity_t publisher = wake_cyclone_publisher(participant, o.partition);
-    const dds_entity_t topic =
-        o.births ? dds_create_topic(participant, &wake_msgs_msg_dds__Births__desc, "rt/wake/births",
-                                    NULL, NULL)
-                 : dds_create_topic(participant, &wake_msgs_msg_dds__ShipState__desc,
-                                    "rt/wake/ship_state", NULL, NULL);
-    // Reliable (Cyclone's default) matches the best-effort readers of both topics.
     const dds_entity_t writer =
-        publisher < 0 || topic < 0 ? -1 : dds_create_writer(publisher, topic, NULL, NULL);
+        o.births
+            ? wake_cyclone_matched_writer(program, participant, (uint32_t)o.domain, o.partition,
+                                          &wake_msgs_msg_dds__Births__desc, "rt/wake/births")
+            : wake_cyclone_matched_writer(program, participant, (uint32_t)o.domain, o.partition,
+                                          &wake_msgs_msg_dds__ShipState__desc,
+                                          "rt/wake/ship_state");
     if (writer < 0) {
-        fprintf(stderr, "%s: cannot make the writer: %s\n", program, dds_strretcode(writer));
         (void)dds_delete(participant);
         return 1;
     }
-    if (!wake_cyclone_wait_matched(writer, DDS_SECS(30))) {
-        fprintf(stderr, "%s: no reader matched within 30 s\n", program);
-        (void)dds_delete(participant);
-        return 1;
-    }
-    printf("{\"ready\":\"%s\",\"domain\":%llu}\n", program, (unsigned long long)o.domain);
-    fflush(stdout);
 
     const dds_duration_t period = (dds_duration_t)(1e9 / o.rate_hz);
     uint64_t written = 0;
-    while (!stop_requested && (o.count == 0 || written < o.count)) {
+    while (!wake_cyclone_stop_requested() && (o.count == 0 || written < o.count)) {
         dds_return_t rc;
         if (o.births) {
             wake_msgs_msg_dds__Births_ b;

@@ -12,7 +12,6 @@
 // first boolean, `junk`'s length (not 0 or 1 unless asked). Prints {"ready":...} once its
 // writer matched a reader, writes --count samples (0: until SIGINT/SIGTERM), then
 // {"written":N}.
-#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -20,13 +19,6 @@
 #include "rogue.h"
 
 static const char program[] = "wake-cyclone-rogue";
-static volatile sig_atomic_t stop_requested = 0;
-
-static void on_signal(int signo) {
-    (void)signo;
-    stop_requested = 1;
-}
-
 int main(int argc, char** argv) {
     uint64_t domain = 0;
     bool have_domain = false;
@@ -37,10 +29,9 @@ int main(int argc, char** argv) {
     uint64_t count = 0;
     for (int i = 1; i < argc; ++i) {
         bool ok = true;
-        if (strcmp(argv[i], "--domain") == 0) {
-            ok = have_domain = wake_cyclone_uint_arg(program, argc, argv, &i, &domain);
-        } else if (strcmp(argv[i], "--partition") == 0) {
-            ok = wake_cyclone_text_arg(program, argc, argv, &i, &partition);
+        if (wake_cyclone_domain_option(program, argc, argv, &i, &domain, &have_domain, &partition,
+                                       &ok)) {
+            // --domain or --partition, taken
         } else if (strcmp(argv[i], "--word") == 0) {
             ok = wake_cyclone_uint_arg(program, argc, argv, &i, &word);
         } else if (strcmp(argv[i], "--junk-bytes") == 0) {
@@ -63,34 +54,23 @@ int main(int argc, char** argv) {
                 program);
         return 2;
     }
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
+    wake_cyclone_catch_stop_signals();
 
     const dds_entity_t participant = wake_cyclone_participant((uint32_t)domain);
     if (participant < 0) return 1;
-    const dds_entity_t publisher = wake_cyclone_publisher(participant, partition);
-    const dds_entity_t topic = dds_create_topic(participant, &wake_msgs_msg_dds__ShipState__desc,
-                                                "rt/wake/ship_state", NULL, NULL);
     const dds_entity_t writer =
-        publisher < 0 || topic < 0 ? -1 : dds_create_writer(publisher, topic, NULL, NULL);
+        wake_cyclone_matched_writer(program, participant, (uint32_t)domain, partition,
+                                    &wake_msgs_msg_dds__ShipState__desc, "rt/wake/ship_state");
     if (writer < 0) {
-        fprintf(stderr, "%s: cannot make the writer: %s\n", program, dds_strretcode(writer));
         (void)dds_delete(participant);
         return 1;
     }
-    if (!wake_cyclone_wait_matched(writer, DDS_SECS(30))) {
-        fprintf(stderr, "%s: no reader matched within 30 s\n", program);
-        (void)dds_delete(participant);
-        return 1;
-    }
-    printf("{\"ready\":\"%s\",\"domain\":%llu}\n", program, (unsigned long long)domain);
-    fflush(stdout);
 
     static uint8_t junk[4096];
     for (size_t i = 0; i < sizeof junk; ++i) junk[i] = (uint8_t)(0x5au + i * 131u);
     const dds_duration_t period = (dds_duration_t)(1e9 / rate_hz);
     uint64_t written = 0;
-    while (!stop_requested && (count == 0 || written < count)) {
+    while (!wake_cyclone_stop_requested() && (count == 0 || written < count)) {
         wake_msgs_msg_dds__ShipState_ s;
         memset(&s, 0, sizeof s);
         s.word = word;

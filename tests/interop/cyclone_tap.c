@@ -10,7 +10,6 @@
 // bytes as their length and 64-bit FNV-1a hash. Stops after --samples samples (0: no limit) or
 // --seconds (0: none), or on SIGINT/SIGTERM.
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -18,13 +17,6 @@
 #include "wake.h"
 
 static const char program[] = "wake-cyclone-tap";
-static volatile sig_atomic_t stop_requested = 0;
-
-static void on_signal(int signo) {
-    (void)signo;
-    stop_requested = 1;
-}
-
 // JSON text of a string: quotes, backslashes and control characters escaped (RFC 8259 §7),
 // other bytes as they are.
 static void put_string(const char* s) {
@@ -210,11 +202,9 @@ int main(int argc, char** argv) {
     bool have_domain = false;
     for (int i = 1; i < argc; ++i) {
         bool ok = true;
-        if (strcmp(argv[i], "--domain") == 0) {
-            ok = wake_cyclone_uint_arg(program, argc, argv, &i, &domain);
-            have_domain = ok;
-        } else if (strcmp(argv[i], "--partition") == 0) {
-            ok = wake_cyclone_text_arg(program, argc, argv, &i, &partition);
+        if (wake_cyclone_domain_option(program, argc, argv, &i, &domain, &have_domain, &partition,
+                                       &ok)) {
+            // --domain or --partition, taken
         } else if (strcmp(argv[i], "--samples") == 0) {
             ok = wake_cyclone_uint_arg(program, argc, argv, &i, &max_samples);
         } else if (strcmp(argv[i], "--seconds") == 0) {
@@ -231,8 +221,7 @@ int main(int argc, char** argv) {
                 program);
         return 2;
     }
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
+    wake_cyclone_catch_stop_signals();
 
     const dds_entity_t participant = wake_cyclone_participant((uint32_t)domain);
     if (participant < 0) return 1;
@@ -262,7 +251,7 @@ int main(int argc, char** argv) {
     const dds_time_t deadline =
         seconds > 0.0 ? dds_time() + (dds_duration_t)(seconds * 1e9) : DDS_NEVER;
     uint64_t printed = 0;
-    while (!stop_requested && (max_samples == 0 || printed < max_samples)) {
+    while (!wake_cyclone_stop_requested() && (max_samples == 0 || printed < max_samples)) {
         // A bounded wait, so that a signal is seen within it.
         dds_time_t until = dds_time() + DDS_MSECS(100);
         if (until > deadline) until = deadline;

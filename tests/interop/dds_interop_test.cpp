@@ -199,6 +199,36 @@ TEST(DdsInterop, CycloneReadsWhatFastDdsReadersRead) {
     if (HasFailure()) waked.w.keep_dir = true;
 }
 
+// wake-cyclone-pub's command line for the well-formed vessel both tests publish: 51.951 N
+// 4.052 E, 45°, 8 kn, 50 × 10 m, 20 samples a second; `extra` options after it.
+std::vector<std::string> good_vessel_pub(int domain, const std::string& partition,
+                                         const std::string& key,
+                                         const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> argv{WAKE_CYCLONE_PUB_BIN,
+                                  "--domain",
+                                  std::to_string(domain),
+                                  "--partition",
+                                  partition,
+                                  "--key",
+                                  key,
+                                  "--lat",
+                                  "51.951",
+                                  "--lon",
+                                  "4.052",
+                                  "--heading",
+                                  "45",
+                                  "--speed",
+                                  "8",
+                                  "--length",
+                                  "50",
+                                  "--beam",
+                                  "10",
+                                  "--rate-hz",
+                                  "20"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+}
+
 // A vessel of wake-tap's JSON frame (tools/wake-tap/tap.cpp) by key, or null.
 json vessel_in(const json& frame, const std::string& key) {
     if (!frame.is_object() || !frame.contains("vessels")) return nullptr;
@@ -231,34 +261,9 @@ TEST(DdsInterop, WakedTracksACycloneShipStatePublisher) {
     const Domains d = domains_of_this_test();
     Waked waked = start_waked("", {dds_uri(d.source, d.partition)});
     ASSERT_TRUE(waked.ready) << "see " << waked.w.dir / "stderr.log";
-    Process pub{{WAKE_CYCLONE_PUB_BIN,
-                 "--domain",
-                 std::to_string(d.source),
-                 "--partition",
-                 d.partition,
-                 "--key",
-                 "cyclone:1",
-                 "--mmsi",
-                 "244000001",
-                 "--name",
-                 "CYCLONE",
-                 "--lat",
-                 "51.951",
-                 "--lon",
-                 "4.052",
-                 "--heading",
-                 "45",
-                 "--speed",
-                 "8",
-                 "--length",
-                 "50",
-                 "--beam",
-                 "10",
-                 "--rate-hz",
-                 "20"},
-                (waked.w.dir / "pub.log").string(),
-                wake::testing::Read::stdout_lines,
-                cyclone_env};
+    Process pub{good_vessel_pub(d.source, d.partition, "cyclone:1",
+                                {"--mmsi", "244000001", "--name", "CYCLONE"}),
+                (waked.w.dir / "pub.log").string(), wake::testing::Read::stdout_lines, cyclone_env};
     ASSERT_TRUE(read_ready_line(pub)) << "see " << waked.w.dir / "pub.log";
     const json v = wait_tracked(waked.w.stream_port, "cyclone:1");
     ASSERT_TRUE(v.is_object()) << "waked never tracked the Cyclone DDS publisher's vessel";
@@ -315,28 +320,7 @@ TEST(DdsInterop, RogueSamplesAreCountedAndSurvived) {
                                          wake::testing::Read::stdout_lines, cyclone_env);
     };
     const std::string domain = std::to_string(d.source);
-    auto good = cyclone({WAKE_CYCLONE_PUB_BIN,
-                         "--domain",
-                         domain,
-                         "--partition",
-                         d.partition,
-                         "--key",
-                         "good:1",
-                         "--lat",
-                         "51.951",
-                         "--lon",
-                         "4.052",
-                         "--heading",
-                         "45",
-                         "--speed",
-                         "8",
-                         "--length",
-                         "50",
-                         "--beam",
-                         "10",
-                         "--rate-hz",
-                         "20"},
-                        "good.log");
+    auto good = cyclone(good_vessel_pub(d.source, d.partition, "good:1"), "good.log");
     ASSERT_TRUE(read_ready_line(*good));
     ASSERT_TRUE(wait_tracked(waked.w.stream_port, "good:1").is_object());
 
