@@ -150,8 +150,16 @@ dds_entity_t wake_cyclone_matched_writer(const char* program, dds_entity_t parti
     const dds_entity_t publisher = wake_cyclone_publisher(participant, partition);
     const dds_entity_t topic = dds_create_topic(participant, type, topic_name, NULL, NULL);
     // Reliable (Cyclone's default) matches a best-effort reader as well as a reliable one.
+    // wake's own topics are read with a MANUAL_BY_TOPIC liveliness lease of 0.25 s (what waked's
+    // writers offer, src/dds/participant.cpp): a writer of them offers as much, asserted by
+    // each write, or no reader of waked's matches it.
+    dds_qos_t* q = dds_create_qos();
+    if (strcmp(topic_name, "rt/wake/ship_state") != 0) {
+        dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(200));
+    }
     const dds_entity_t writer =
-        publisher < 0 || topic < 0 ? -1 : dds_create_writer(publisher, topic, NULL, NULL);
+        publisher < 0 || topic < 0 ? -1 : dds_create_writer(publisher, topic, q, NULL);
+    dds_delete_qos(q);
     if (writer < 0) {
         fprintf(stderr, "%s: cannot make the writer of %s: %s\n", program, topic_name,
                 dds_strretcode(writer));
