@@ -28,7 +28,7 @@ bool is_ipv4(const std::string& s, std::uint32_t& host_order) {
 
 common::SetupResult<DdsUri> parse_dds_uri(std::string_view text) {
     auto parsed = uri::parse(text);
-    if (!parsed) return parsed.error();
+    if (!parsed) return problem(parsed.error().message);
     const uri::Uri& u = *parsed;
     if (u.scheme != "dds") return problem("not a dds:// URI");
     if (!u.has_authority || u.host.empty()) return problem("missing the domain after dds://");

@@ -6,6 +6,8 @@
 // squeeze; a stalled births client loses whole ticks and starts again from a live set.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -233,6 +235,62 @@ TEST(StreamBirths, BirthsContinueOnlyFromTheTickBeforeWithTheSameStores) {
     EXPECT_FALSE(continues("a")) << "a new vessel under the old key";
     step(204, true);
     EXPECT_TRUE(continues("a"));
+}
+
+// Live sets in turn (SnapshotContent::live_set_every): each vessel's once every `every` ticks,
+// the vessels spread over the period by key, and each encoded whole beside its births where
+// the fill is asked for live parts.
+TEST(StreamBirths, LiveSetsInTurnComeOncePerPeriodPerVessel) {
+    constexpr std::uint32_t every = 7;
+    std::map<std::uint64_t, int> due;  // tick mod every → keys due then
+    for (int k = 0; k < 70; ++k) {
+        const std::string key = "mmsi:" + std::to_string(244000000 + k);
+        int turns = 0;
+        for (std::uint64_t tick = 1000; tick < 1000 + 3 * every; ++tick) {
+            if (live_set_turn(key, tick, every)) {
+                ++turns;
+                ++due[tick % every];
+            }
+        }
+        EXPECT_EQ(turns, 3) << key << ": once in each of three periods";
+    }
+    EXPECT_EQ(due.size(), every) << "the keys' turns spread over the whole period";
+    EXPECT_FALSE(live_set_turn("a", 0, 0)) << "0: none";
+
+    const std::vector<model::VesselClass> classes = quick_classes();
+    model::Fleet fleet{classes, 5};
+    Snapshot snap;
+    SnapshotContent content;
+    content.positions = false;
+    content.births = true;
+    content.births_encodings = {births_encoding({Encoding::int16, 0.05F})};
+    content.live_set_every = every;
+    content.live_parts = true;
+    int live_ticks = 0;
+    for (int k = 0; k < 40; ++k) {
+        script(fleet, k);
+        fleet.tick();
+        fill_snapshot(fleet, nullptr, snap, content);
+        const SnapshotVessel& a = snap.vessels()[0];
+        ASSERT_EQ(a.key, "a");
+        ASSERT_EQ(a.live_parts.size(), 1U);
+        const bool turn = live_set_turn("a", snap.tick, every);
+        if (k > 0 && a.births_continue) {
+            EXPECT_EQ(a.has_live, turn) << "tick " << snap.tick;
+        }
+        EXPECT_EQ(a.live_parts[0].empty(), !a.has_live);
+        if (a.has_live && a.births_continue) {
+            ++live_ticks;
+            v1::BirthsFrame whole;
+            ASSERT_TRUE(whole.ParseFromString(a.live_parts[0]));
+            ASSERT_EQ(whole.vessels_size(), 1);
+            EXPECT_TRUE(whole.vessels(0).live_set());
+            std::uint32_t n = 0;
+            for (const std::uint32_t c : whole.vessels(0).run_counts()) n += c;
+            EXPECT_EQ(n, a.live.particles.size()) << "the whole live set";
+        }
+    }
+    EXPECT_GE(live_ticks, 4) << "40 ticks hold five or six turns";
 }
 
 TEST(StreamBirths, ARecreatedVesselIsSentWhole) {
