@@ -3,3 +3,4 @@
 wake_unit_test(dds_unit_test
     SOURCES dds_uri_test.cpp samples_test.cpp interface_files_test.cpp participant_test.cpp
     LIBS wake::dds_client)
+wake_unit_test(dds_profiles_test SOURCES shipped_profiles_test.cpp LIBS wake::dds_client)
