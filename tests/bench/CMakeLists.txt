@@ -75,3 +75,12 @@ if(TARGET wake_render)
     target_link_libraries(wake-bench-view PRIVATE wake::render CLI11::CLI11)
     wake_target_defaults(wake-bench-view)
 endif()
+
+# DDS distribution against the TCP births stream: fan-out cost, latency, failover, through the
+# real waked.
+add_executable(wake-bench-dds dds_bench.cpp)
+target_link_libraries(wake-bench-dds PRIVATE wake::dds_client wake::stream wake::codec CLI11::CLI11)
+target_include_directories(wake-bench-dds PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+target_compile_definitions(wake-bench-dds PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
+add_dependencies(wake-bench-dds waked)
+wake_target_defaults(wake-bench-dds)

@@ -57,9 +57,8 @@
 #include <thread>
 #include <vector>
 
-#include "ais_flood.hpp"
-#include "codec/ais_writer.hpp"
 #include "figures.hpp"
+#include "moving_fleet.hpp"
 #include "stream/stream_client.hpp"
 #include "wake/v1/stream.pb.h"
 #include "waked_harness.hpp"
@@ -68,114 +67,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-using Clock = std::chrono::steady_clock;
-namespace ais = wake::codec::ais;
 using wake::bench::bucket_delta;
 using wake::bench::bucket_quantile;
+using wake::bench::Clock;
 using wake::bench::percentile;
+using wake::bench::seconds_since;
 using wake::bench::tick_histogram;
-
-double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-constexpr double origin_lat = 51.95;
-constexpr double origin_lon = 4.05;
-constexpr double metres_per_deg_lat = 111'320.0;
-
-/// One vessel of the fleet as the sender moves it.
-struct Ship {
-    std::uint32_t mmsi = 0;
-    int ship_type = 70;
-    int length_m = 100;
-    int beam_m = 16;
-    double lat = 0.0;
-    double lon = 0.0;
-    double heading = 0.0;
-    double speed_kn = 10.0;
-    double turn_deg_s = 0.0;
-};
-
-/// A port's mix: many small craft, tugs and workboats, cargo ships, a few large ones. Sizes,
-/// speeds and turns are drawn from a fixed seed, so every run plays the same fleet.
-std::vector<Ship> make_fleet(std::size_t n) {
-    std::mt19937 rng{20081};
-    std::uniform_real_distribution<double> u{0.0, 1.0};
-    std::vector<Ship> fleet(n);
-    const auto side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
-    for (std::size_t i = 0; i < n; ++i) {
-        Ship& s = fleet[i];
-        s.mmsi = wake::testing::flood_first_mmsi + 7'000'000 + static_cast<std::uint32_t>(i);
-        const double kind = u(rng);
-        if (i == 0 || (kind >= 0.40 && kind < 0.80)) {  // cargo, 80-200 m
-            s.ship_type = 70;
-            s.length_m = i == 0 ? 150 : 80 + static_cast<int>(120 * u(rng));
-            s.beam_m = s.length_m / 7;
-            s.speed_kn = i == 0 ? 12.0 : 10.0 + 6.0 * u(rng);
-        } else if (kind < 0.25) {  // pleasure craft and fishing, 8-25 m
-            s.ship_type = kind < 0.15 ? 37 : 30;
-            s.length_m = 8 + static_cast<int>(17 * u(rng));
-            s.beam_m = std::max(3, s.length_m / 3);
-            s.speed_kn = 6.0 + 14.0 * u(rng);
-        } else if (kind < 0.40) {  // tugs, 25-35 m
-            s.ship_type = 52;
-            s.length_m = 25 + static_cast<int>(10 * u(rng));
-            s.beam_m = 10;
-            s.speed_kn = 8.0 + 4.0 * u(rng);
-        } else {  // tankers and ferries, 200-300 m
-            s.ship_type = kind < 0.9 ? 80 : 60;
-            s.length_m = 200 + static_cast<int>(100 * u(rng));
-            s.beam_m = s.length_m / 6;
-            s.speed_kn = 12.0 + 6.0 * u(rng);
-        }
-        const auto row = static_cast<double>(i / side);
-        const auto column = static_cast<double>(i % side);
-        const double half = static_cast<double>(side) / 2.0;
-        s.lat = origin_lat + (row - half) * 500.0 / metres_per_deg_lat;
-        s.lon = origin_lon + (column - half) * 500.0 /
-                                 (metres_per_deg_lat * std::cos(origin_lat * M_PI / 180.0));
-        s.heading = i == 0 ? 90.0 : std::floor(360.0 * u(rng));
-        // A fifth of them turning, up to 1°/s either way.
-        s.turn_deg_s = i != 0 && u(rng) < 0.2 ? (u(rng) - 0.5) * 2.0 : 0.0;
-    }
-    return fleet;
-}
-
-void advance(Ship& s, double dt) {
-    const double v = s.speed_kn * 1852.0 / 3600.0;
-    const double h = s.heading * M_PI / 180.0;
-    s.lat += v * std::cos(h) * dt / metres_per_deg_lat;
-    s.lon += v * std::sin(h) * dt / (metres_per_deg_lat * std::cos(s.lat * M_PI / 180.0));
-    s.heading = std::fmod(s.heading + s.turn_deg_s * dt + 360.0, 360.0);
-}
-
-std::string position_report(const Ship& s) {
-    ais::AisPosition p;
-    p.mmsi = s.mmsi;
-    p.lat_deg = s.lat;
-    p.lon_deg = s.lon;
-    p.sog_kn = s.speed_kn;
-    p.heading_deg = std::round(s.heading);
-    if (p.heading_deg >= 360.0) p.heading_deg -= 360.0;
-    p.cog_deg = p.heading_deg;
-    p.rate_deg_min = s.turn_deg_s * 60.0;
-    return ais::write_ais_type1(p, 'A');
-}
-
-std::string static_report(const Ship& s, int sequence) {
-    ais::AisStatic st;
-    st.mmsi = s.mmsi;
-    st.name = "FLEET " + std::to_string(s.mmsi % 10'000);
-    st.callsign = "F" + std::to_string(s.mmsi % 100'000);
-    st.ship_type = s.ship_type;
-    st.to_bow_m = s.length_m / 2;
-    st.to_stern_m = s.length_m - s.length_m / 2;
-    st.to_port_m = s.beam_m / 2;
-    st.to_starboard_m = s.beam_m - s.beam_m / 2;
-    std::string datagram;
-    for (const std::string& line : ais::write_ais_type5(st, sequence % 10, 'A')) datagram += line;
-    return datagram;
-}
 
 struct ProcStatus {
     double rss_mib = 0.0;
@@ -192,70 +89,6 @@ ProcStatus proc_status(pid_t pid) {
         if (key == "VmHWM:" && in >> kib) s.hwm_mib = kib / 1024.0;
     }
     return s;
-}
-
-/// A client reading on its own thread until told to stop.
-struct ClientCounts {
-    std::atomic<std::uint64_t> messages{0};
-    std::atomic<std::uint64_t> frames{0};     ///< ParticleFrames or BirthsFrames
-    std::atomic<std::uint64_t> live_sets{0};  ///< births: frames carrying the live set
-    std::atomic<std::uint64_t> tick_gaps{0};  ///< births: ticks missing between frames
-    std::atomic<std::uint64_t> particles{0};  ///< particles or births received
-    std::atomic<std::uint64_t> bytes{0};
-    std::atomic<bool> failed{false};
-};
-
-void read_stream(std::uint16_t port, const wake::v1::Subscribe& sub, ClientCounts& counts,
-                 const std::atomic<bool>& stop) {
-    // Render clients run on machines of their own; here they share waked's two cores, so they
-    // take what waked leaves (nice 19): a client that cannot keep up still loses ticks, and
-    // those are counted.
-    (void)::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19);
-    asio::io_context io;
-    wake::stream::StreamClientOptions options;
-    options.receive_buffer_bytes = 8 << 20;
-    wake::stream::StreamClient c{io, options};
-    if (c.connect(asio::ip::tcp::endpoint{asio::ip::address_v4::loopback(), port}, 30s) ||
-        c.subscribe(sub, 30s)) {
-        counts.failed = true;
-        return;
-    }
-    wake::v1::ServerMessage m;
-    std::uint64_t last_tick = 0;
-    bool any = false;
-    while (!stop.load(std::memory_order_relaxed)) {
-        const std::error_code ec = c.read(m, 200ms);
-        if (ec == asio::error::timed_out) continue;
-        if (ec) {
-            counts.failed = true;
-            return;
-        }
-        ++counts.messages;
-        counts.bytes = c.bytes_received();
-        if (m.has_particles()) {
-            ++counts.frames;
-            std::uint64_t n = 0;
-            for (const auto& v : m.particles().vessels()) {
-                for (const auto& r : v.runs()) n += r.count();
-            }
-            counts.particles += n;
-        } else if (m.has_births()) {
-            ++counts.frames;
-            const auto& b = m.births();
-            if (b.live_set()) {
-                ++counts.live_sets;
-            } else if (any && b.tick() != last_tick + 1) {
-                counts.tick_gaps += b.tick() - last_tick - 1;
-            }
-            any = true;
-            last_tick = b.tick();
-            std::uint64_t n = 0;
-            for (const auto& v : b.vessels()) {
-                for (const std::uint32_t r : v.run_counts()) n += r;
-            }
-            counts.particles += n;
-        }
-    }
 }
 
 }  // namespace
@@ -332,30 +165,15 @@ int main(int argc, char** argv) {
         return 1;
     }
     const pid_t pid = w.proc->pid();
-    std::vector<Ship> fleet = make_fleet(vessels);
-    const std::string probe_key = std::to_string(fleet[0].mmsi);
 
-    // The probe: the heading last sent and when, and the latencies measured.
-    std::mutex probe_mutex;
-    double probe_heading = -1.0;
-    Clock::time_point probe_sent{};
-    bool probe_pending = false;
-    std::vector<double> latencies_ms;
-    std::atomic<bool> measuring{false};
-    std::uint64_t probe_missed = 0;  // a heading superseded before it was seen
+    std::vector<wake::bench::Ship> fleet = wake::bench::make_fleet(vessels);
+    const std::string probe_key = std::to_string(fleet[0].mmsi);
+    wake::bench::Probe probe{1};
 
     std::atomic<bool> stop{false};
     std::atomic<bool> instrument_fifo{instrument_realtime};
-    // The instrument (the probe's reader and the sender, which stamps each probe report) above
-    // everything else where permitted, so that the latency measured is waked's, not the time
-    // this process waited for a core beside the load it makes itself.
     const auto instrument = [&] {
-        if (!instrument_realtime) return;
-        sched_param param{};
-        param.sched_priority = 50;
-        if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) != 0) {
-            instrument_fifo.store(false);
-        }
+        if (instrument_realtime && !wake::bench::make_realtime()) instrument_fifo.store(false);
     };
     std::thread probe_thread{[&] {
         instrument();
@@ -375,87 +193,37 @@ int main(int argc, char** argv) {
             if (c.read(m, 200ms) || !m.has_fleet()) continue;
             const auto now = Clock::now();
             for (const auto& v : m.fleet().vessels()) {
-                if (v.key() != probe_key || !v.has_heading_deg()) continue;
-                const std::lock_guard lock{probe_mutex};
-                if (probe_pending && std::abs(v.heading_deg() - probe_heading) < 1.0) {
-                    probe_pending = false;
-                    if (measuring.load()) {
-                        latencies_ms.push_back(
-                            std::chrono::duration<double, std::milli>(now - probe_sent).count());
-                    }
-                }
+                if (v.key() == probe_key && v.has_heading_deg())
+                    probe.seen(0, v.heading_deg(), now);
             }
         }
     }};
 
-    ClientCounts births_counts;
-    ClientCounts frames_counts;
+    wake::bench::ClientCounts births_counts;
+    wake::bench::ClientCounts frames_counts;
     std::thread births_thread;
     std::thread frames_thread;
     if (!no_clients) {
         wake::v1::Subscribe births;
         births.set_mode(wake::v1::MODE_BIRTHS);
         births.set_encoding(wake::v1::ENCODING_INT16);
-        births_thread =
-            std::thread{[&, births] { read_stream(w.stream_port, births, births_counts, stop); }};
+        births_thread = std::thread{
+            [&, births] { wake::bench::read_stream(w.stream_port, births, births_counts, stop); }};
         wake::v1::Subscribe frames;
         frames.set_include_particles(true);
         frames.set_encoding(wake::v1::ENCODING_INT16);
         frames.set_max_rate_hz(2.0);
-        frames_thread =
-            std::thread{[&, frames] { read_stream(w.stream_port, frames, frames_counts, stop); }};
+        frames_thread = std::thread{
+            [&, frames] { wake::bench::read_stream(w.stream_port, frames, frames_counts, stop); }};
     }
 
     // The feed: statics over the first second, then every vessel once a second, spread evenly;
     // the probe `probe_hz` times a second between them.
-    const wake::testing::UdpSender udp{w.source_port};
+    wake::bench::FeedTargets udp{w.source_port};
     std::atomic<std::uint64_t> sent{0};
     std::thread sender{[&] {
         instrument();
-        const auto t0 = Clock::now();
-        const auto slot = std::chrono::duration<double>(1.0 / static_cast<double>(vessels));
-        for (std::size_t i = 0; i < fleet.size(); ++i) {
-            if (!burst) {
-                std::this_thread::sleep_until(
-                    t0 + std::chrono::duration_cast<Clock::duration>(slot * i));
-            }
-            udp.send(static_report(fleet[i], static_cast<int>(i)));
-        }
-        const auto probe_period = std::chrono::duration<double>(1.0 / probe_hz);
-        std::mt19937 jitter_rng{7};
-        std::uniform_real_distribution<double> jitter{0.0, 1.0};
-        auto next_probe = Clock::now();
-        std::uint64_t second = 0;
-        while (!stop.load(std::memory_order_relaxed)) {
-            const auto start = t0 + std::chrono::seconds(second + 1);
-            for (std::size_t i = 1; i < fleet.size() && !stop.load(); ++i) {
-                const auto at = start + std::chrono::duration_cast<Clock::duration>(slot * i);
-                while (next_probe <= at) {
-                    std::this_thread::sleep_until(next_probe);
-                    Ship& p = fleet[0];
-                    advance(p, probe_period.count());
-                    p.heading = p.heading == 90.0 ? 110.0 : 90.0;
-                    const std::string d = position_report(p);
-                    const std::lock_guard lock{probe_mutex};
-                    if (probe_pending && measuring.load()) ++probe_missed;
-                    probe_heading = p.heading;
-                    probe_sent = Clock::now();
-                    probe_pending = true;
-                    udp.send(d);
-                    sent.fetch_add(1, std::memory_order_relaxed);
-                    // A random interval about the mean: a fixed one that divides the tick's
-                    // period would meet every tick at the same phase.
-                    next_probe += std::chrono::duration_cast<Clock::duration>(
-                        probe_period * (0.5 + jitter(jitter_rng)));
-                }
-                std::this_thread::sleep_until(at);
-                advance(fleet[i], 1.0);
-                if (udp.send(position_report(fleet[i]))) {
-                    sent.fetch_add(1, std::memory_order_relaxed);
-                }
-            }
-            ++second;
-        }
+        wake::bench::play_feed(fleet, udp, probe_hz, burst, probe, sent, stop);
     }};
 
     std::printf(
@@ -492,7 +260,7 @@ int main(int argc, char** argv) {
     const auto gaps_before = births_counts.tick_gaps.load();
     const auto resyncs_before = births_counts.live_sets.load();
     const auto sent_before = sent.load();
-    measuring = true;
+    probe.measuring = true;
     const auto m0 = Clock::now();
     double rss_max = 0.0;
     double rss_sum = 0.0;
@@ -504,7 +272,7 @@ int main(int argc, char** argv) {
         ++rss_samples;
         std::this_thread::sleep_for(200ms);  // a benchmark's sampling period, not a wait
     }
-    measuring = false;
+    probe.measuring = false;
     const double measured_s = seconds_since(m0);
     const std::string after = wake::testing::http_get(w.metrics_port, "/metrics");
     const ProcStatus end_status = proc_status(pid);
@@ -547,6 +315,7 @@ int main(int argc, char** argv) {
     // The pool's memory (36-byte records) is what the budget bounds.
     const double budget_mib = budget_particles * 36.0 / (1024.0 * 1024.0);
     const double period_ms = 1e3 / 60.0;
+    const std::vector<double> latencies_ms = probe.latencies_ms(0);
     const double latency_p50 = percentile(latencies_ms, 0.50);
     const double latency_p99 = percentile(latencies_ms, 0.99);
 
@@ -604,7 +373,7 @@ int main(int argc, char** argv) {
         latencies_ms.size(), latency_p50, latency_p99,
         latencies_ms.empty() ? std::nan("")
                              : *std::max_element(latencies_ms.begin(), latencies_ms.end()),
-        static_cast<unsigned long long>(probe_missed));
+        static_cast<unsigned long long>(probe.missed(0)));
     if (l1.empty()) {
         std::printf("waked: observation to stream not exported (an older waked)\n");
     } else {
