@@ -545,13 +545,20 @@ void print_ratio(const char* name, const std::vector<Step>& steps, bool target) 
     if (one == nullptr || steps.empty() || steps.back().readers <= 1) return;
     const Step& most = steps.back();
     const double ratio = most.cpu_per_tick_ms / one->cpu_per_tick_ms;
+    // A ratio means nothing where the readers did not get the ticks (starved, not matched).
+    const auto served = [](const Step& s) { return s.frames_per_reader_s >= 0.9 * s.ticks_per_s; };
     std::printf("  %-22s %2d readers / 1: %.2f× CPU per tick", name, most.readers, ratio);
     if (none != nullptr) {
         std::printf(" (above no reader: %.3f ms/tick per reader at %d, %.3f at 1)",
                     (most.cpu_per_tick_ms - none->cpu_per_tick_ms) / most.readers, most.readers,
                     one->cpu_per_tick_ms - none->cpu_per_tick_ms);
     }
-    if (target) std::printf("   target ≤ 1.3×: %s", verdict(ratio <= 1.3));
+    if (!served(*one) || !served(most)) {
+        std::printf("; the readers were not served (%.1f and %.1f frames/s each)",
+                    one->frames_per_reader_s, most.frames_per_reader_s);
+    }
+    if (target)
+        std::printf("   target ≤ 1.3×: %s", verdict(ratio <= 1.3 && served(*one) && served(most)));
     std::printf("\n");
 }
 
@@ -591,26 +598,8 @@ void latency(const Options& o, const wake::dds::DdsUri& uri) {
     std::atomic<bool> stop{false};
     std::thread tcp_probe{[&] {
         if (o.realtime) (void)wake::bench::make_realtime();
-        asio::io_context io;
-        wake::stream::StreamClient c{io};
-        wake::v1::Subscribe sub;
-        sub.add_vessel_keys(probe_key);
-        sub.set_max_rate_hz(0.0);
-        if (c.connect(asio::ip::tcp::endpoint{asio::ip::address_v4::loopback(), w->stream_port},
-                      30s) ||
-            c.subscribe(sub, 30s)) {
+        if (!wake::bench::read_probe(w->stream_port, probe_key, feed.probe, 0, stop)) {
             std::fprintf(stderr, "wake-bench-dds: the TCP probe cannot subscribe\n");
-            return;
-        }
-        wake::v1::ServerMessage m;
-        while (!stop.load(std::memory_order_relaxed)) {
-            if (c.read(m, 200ms) || !m.has_fleet()) continue;
-            const auto now = Clock::now();
-            for (const auto& v : m.fleet().vessels()) {
-                if (v.key() == probe_key && v.has_heading_deg()) {
-                    feed.probe.seen(0, v.heading_deg(), now);
-                }
-            }
         }
     }};
     feed.targets.set({w->source_port});

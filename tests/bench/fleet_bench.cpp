@@ -177,25 +177,8 @@ int main(int argc, char** argv) {
     };
     std::thread probe_thread{[&] {
         instrument();
-        asio::io_context io;
-        wake::stream::StreamClient c{io};
-        wake::v1::Subscribe sub;
-        sub.add_vessel_keys(probe_key);
-        sub.set_max_rate_hz(0.0);
-        if (c.connect(asio::ip::tcp::endpoint{asio::ip::address_v4::loopback(), w.stream_port},
-                      30s) ||
-            c.subscribe(sub, 30s)) {
+        if (!wake::bench::read_probe(w.stream_port, probe_key, probe, 0, stop)) {
             std::fprintf(stderr, "wake-bench-fleet: the probe cannot subscribe\n");
-            return;
-        }
-        wake::v1::ServerMessage m;
-        while (!stop.load(std::memory_order_relaxed)) {
-            if (c.read(m, 200ms) || !m.has_fleet()) continue;
-            const auto now = Clock::now();
-            for (const auto& v : m.fleet().vessels()) {
-                if (v.key() == probe_key && v.has_heading_deg())
-                    probe.seen(0, v.heading_deg(), now);
-            }
         }
     }};
 

@@ -232,6 +232,32 @@ private:
     std::vector<Watcher> watchers_;
 };
 
+/// The probe's client: subscribed to the vessel `key`'s FleetState alone, every tick, on the
+/// stream at loopback `port`; every heading it shows goes to `probe` as `watcher`'s, until
+/// `stop`. False if it could not subscribe.
+inline bool read_probe(std::uint16_t port, const std::string& key, Probe& probe,
+                       std::size_t watcher, const std::atomic<bool>& stop) {
+    using namespace std::chrono_literals;
+    asio::io_context io;
+    stream::StreamClient c{io};
+    v1::Subscribe sub;
+    sub.add_vessel_keys(key);
+    sub.set_max_rate_hz(0.0);
+    if (c.connect(asio::ip::tcp::endpoint{asio::ip::address_v4::loopback(), port}, 30s) ||
+        c.subscribe(sub, 30s)) {
+        return false;
+    }
+    v1::ServerMessage m;
+    while (!stop.load(std::memory_order_relaxed)) {
+        if (c.read(m, 200ms) || !m.has_fleet()) continue;
+        const auto now = Clock::now();
+        for (const auto& v : m.fleet().vessels()) {
+            if (v.key() == key && v.has_heading_deg()) probe.seen(watcher, v.heading_deg(), now);
+        }
+    }
+    return true;
+}
+
 /// Plays `fleet` until `stop`: message 5 of each vessel over the first second (all at once
 /// with `burst`: an AIS receiver passing on the picture it holds), then a message 1 from each
 /// every second, spread evenly over the second; between them the probe (fleet[0]) `probe_hz`
