@@ -322,25 +322,36 @@ void DdsOutput::write_fleet(const Batch& b) {
 }
 
 void DdsOutput::write_births(const Batch& b) {
+    // Births are volatile: with no reader matched they would reach nobody, now or later, so
+    // they are not written (the lease is asserted all the same). Live sets are, for readers
+    // to come.
+    fdds::PublicationMatchedStatus matched;
+    const bool births_read =
+        births_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
+        matched.current_count > 0;
+    if (!births_read) (void)births_->assert_liveliness();
     for (const Batch::VesselParts& p : b.parts) {
-        births_sample_.key(p.key);
-        births_sample_.clock_id(clock_id_);
-        births_sample_.tick(b.tick);
-        births_sample_.time_s(b.time_s);
-        births_sample_.step_s(b.step_s);
-        births_sample_.continues(p.continues);
-        births_sample_.run_emitters().clear();
-        births_sample_.run_counts().clear();
-        births_sample_.particles().clear();
-        births_sample_.encoding(0);
-        births_sample_.resolution_m(static_cast<float>(options_.resolution_m));
-        if (!p.births.empty() && parse_.ParseFromString(p.births) && parse_.vessels_size() == 1) {
-            from_vessel_births(parse_.vessels(0), births_sample_);
-        }
-        if (births_->write(&births_sample_)) {
-            count(births_written);
-        } else {
-            count(write_failures);
+        if (births_read) {
+            births_sample_.key(p.key);
+            births_sample_.clock_id(clock_id_);
+            births_sample_.tick(b.tick);
+            births_sample_.time_s(b.time_s);
+            births_sample_.step_s(b.step_s);
+            births_sample_.continues(p.continues);
+            births_sample_.run_emitters().clear();
+            births_sample_.run_counts().clear();
+            births_sample_.particles().clear();
+            births_sample_.encoding(0);
+            births_sample_.resolution_m(static_cast<float>(options_.resolution_m));
+            if (!p.births.empty() && parse_.ParseFromString(p.births) &&
+                parse_.vessels_size() == 1) {
+                from_vessel_births(parse_.vessels(0), births_sample_);
+            }
+            if (births_->write(&births_sample_)) {
+                count(births_written);
+            } else {
+                count(write_failures);
+            }
         }
         if (p.live.empty() || !parse_.ParseFromString(p.live) || parse_.vessels_size() != 1) {
             continue;
