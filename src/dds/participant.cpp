@@ -272,6 +272,14 @@ fdds::DataWriterQos Participant::writer_qos(Channel c, const WriterTuning& tunin
         q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
         q.history().depth = 1;
         limit(q.resource_limits(), 100000, 1);
+        // The per-tick samples of every vessel are written from a thread of Fast DDS's own,
+        // which puts every sample queued since its last pass into as few datagrams as they fit
+        // (a tick's vessels in a few dozen, not one each): the datagrams, not the bytes, are
+        // what costs the sender and overflows a reader's socket. Live sets, large and rare,
+        // go at once.
+        if (c == Channel::fleet || c == Channel::births) {
+            q.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+        }
         switch (c) {
             case Channel::births:
                 q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
