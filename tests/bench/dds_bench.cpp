@@ -187,8 +187,9 @@ public:
     /// the QoS a client gets (Participant::reader_qos) but for a liveliness lease of its own
     /// where `lease_s` > 0. Fast DDS 2.9.1 watches a writer's liveliness with the reader's
     /// lease, not the writer's (RTPSReader's liveliness_lease_duration_, StatefulReader::
-    /// matched_writer_add): an infinite one, the default, never takes a killed writer for dead
-    /// before its participant's lease (20 s by default) runs out.
+    /// matched_writer_add): an infinite one never takes a killed writer for dead before its
+    /// participant's lease (20 s by default) runs out; reader_qos asks for the URI's (0.25 s
+    /// by default).
     bool open(const wake::dds::DdsUri& uri, bool exclusive, double lease_s = 0.0) {
         auto p = wake::dds::Participant::open(uri, "wake-bench-watch");
         if (!p) {
@@ -685,7 +686,7 @@ void failover(const Options& o, const wake::dds::DdsUri& uri, double reader_leas
         "lease %s; %d rounds\n",
         vessels, o.base_uri.c_str(),
         reader_lease_s > 0.0 ? (std::to_string(reader_lease_s) + " s").c_str()
-                             : "as Participant::reader_qos gives it (infinite)",
+                             : "as Participant::reader_qos gives it (the URI's, 0.25 s by default)",
         rounds);
     const auto config = [&](int strength) {
         return common_config(vessels) +
