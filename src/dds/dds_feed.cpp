@@ -90,10 +90,6 @@ struct DdsFeed::Impl {
         }
     };
     std::unordered_map<fdds::InstanceHandle_t, std::string, HandleHash> keys;
-    // The feed's clock: the first publisher clock heard, its tick at a source time.
-    bool anchored = false;
-    std::uint64_t anchor_tick = 0;
-    double anchor_time_s = 0.0;
     double sample_time_s = 0.0;  // the source timestamp of the sample being rebased
     Clock::time_point head_seen_at{};
     Clock::time_point first_sample_at{};
@@ -132,6 +128,18 @@ common::SetupResult<std::unique_ptr<DdsFeed>> DdsFeed::open(const DdsUri& uri,
     return feed;
 }
 
+std::optional<std::int64_t> DdsFeed::clock_offset(std::uint64_t clock_id) const {
+    const auto it = clock_offsets_.find(clock_id);
+    if (it == clock_offsets_.end()) return std::nullopt;
+    return it->second;
+}
+
+std::vector<std::uint64_t> DdsFeed::clocks() const {
+    std::vector<std::uint64_t> out;
+    for (const auto& [id, offset] : clock_offsets_) out.push_back(id);
+    return out;
+}
+
 int DdsFeed::matched_publishers() const noexcept {
     int n = 0;
     for (fdds::DataReader* r : impl_->fleet) {
@@ -150,16 +158,11 @@ bool DdsFeed::rebase(std::uint64_t clock_id, std::uint64_t tick, double step_s,
     Impl& m = *impl_;
     auto it = clock_offsets_.find(clock_id);
     if (it == clock_offsets_.end()) {
-        // A clock first heard: lined up with the feed's by the samples' source times (the
-        // publishers' wall clocks), to the nearest tick.
-        if (!m.anchored) {
-            m.anchored = true;
-            m.anchor_tick = tick;
-            m.anchor_time_s = m.sample_time_s;
-        }
-        const double ticks = std::round((m.sample_time_s - m.anchor_time_s) / step_s_);
-        const auto mapped =
-            static_cast<std::int64_t>(m.anchor_tick) + static_cast<std::int64_t>(ticks);
+        // A clock first heard: lined up with the feed's, the wall clock's ticks since 1970, by
+        // the sample's source time (the publisher's wall clock), to the nearest tick. Every
+        // publisher's ticks, and every particle's birth, are then far from 0 whichever was
+        // heard first and however young it is.
+        const auto mapped = static_cast<std::int64_t>(std::llround(m.sample_time_s / step_s_));
         it = clock_offsets_.emplace(clock_id, mapped - static_cast<std::int64_t>(tick)).first;
         ++stats_.clocks;
     }

@@ -7,10 +7,10 @@
 // DDS delivers per vessel, not per tick, and a best-effort births sample may be lost or come
 // late; a publisher may die and its standby take over with a clock of its own. So the feed
 // keeps its own tick, and:
-// - Each publisher's ticks are mapped onto it (clock_id → offset, set when that clock is first
-//   heard, from the feed's newest tick): shards and a standby that started at other times line
-//   up within a tick. A publisher of another step, or a vessel in another world frame (a shard
-//   with another origin), is refused and counted.
+// - Each publisher's ticks are mapped onto the feed's, the wall clock's ticks since 1970
+//   (clock_id → offset, set by the source time of the first sample of that clock): shards and
+//   a standby that started at other times line up within a tick. A publisher of another step, or a
+//   vessel in another world frame (a shard with another origin), is refused and counted.
 // - Tick T goes out once a sample of tick T + 1 or later has come, or `flush_after` after T's
 //   first sample: a births sample that comes later still is handed over in a later frame with
 //   its age, and is not lost. One already inside the vessel's live set is dropped.
@@ -26,6 +26,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <unordered_map>
@@ -81,6 +82,9 @@ public:
     /// std::errc::timed_out when nothing came.
     [[nodiscard]] std::error_code read(v1::ServerMessage& out, Timeout timeout);
     [[nodiscard]] const Stats& stats() const noexcept { return stats_; }
+    /// The publishers' clocks heard, and what each adds to its ticks to make the feed's.
+    [[nodiscard]] std::vector<std::uint64_t> clocks() const;
+    [[nodiscard]] std::optional<std::int64_t> clock_offset(std::uint64_t clock_id) const;
     /// Publishers of FleetState_ matched now, of either ownership kind.
     [[nodiscard]] int matched_publishers() const noexcept;
 

@@ -239,11 +239,20 @@ TEST(Dds, FeedRebuildsExactlyWhatTheTcpBirthsStreamCarries) {
     std::string last_difference;
     const auto deadline = Clock::now() + 40s;
     while (Clock::now() < deadline && equal_run < 60) {
-        // Whichever is behind reads; at a common tick, both frames are compared.
+        // Whichever is behind reads; at a common tick, both frames are compared. The feed's
+        // ticks are the wall clock's: waked's own plus its clock's offset.
+        const std::vector<std::uint64_t> clocks = dds.feed->clocks();
+        const std::int64_t offset = clocks.size() == 1 ? *dds.feed->clock_offset(clocks[0]) : 0;
+        const auto dds_tick = static_cast<std::int64_t>(dds.live.tick()) - offset;
+        const auto tcp_tick = static_cast<std::int64_t>(tcp.live.tick());
         const bool tcp_behind =
-            tcp.frames == 0 || (dds.frames > 0 && tcp.live.tick() < dds.live.tick());
+            tcp.frames == 0 || (dds.frames > 0 && clocks.size() == 1 && tcp_tick < dds_tick);
         ASSERT_TRUE(tcp_behind ? tcp.read(5s) : dds.read(5s)) << (tcp_behind ? "tcp" : "dds");
-        if (tcp.frames == 0 || dds.frames == 0 || tcp.live.tick() != dds.live.tick()) continue;
+        if (tcp.frames == 0 || dds.frames == 0 || dds.feed->clocks().size() != 1) continue;
+        if (static_cast<std::int64_t>(tcp.live.tick()) !=
+            static_cast<std::int64_t>(dds.live.tick()) - offset) {
+            continue;
+        }
         wake::v1::ParticleFrame a;
         wake::v1::ParticleFrame b;
         tcp.live.frame(a);
@@ -342,9 +351,13 @@ TEST(Dds, StalledReaderLosesBirthsNeverTheTick) {
 // the stronger's samples alone, and when it is killed (-9), the standby's, within a few leases.
 TEST(Dds, StandbyTakesOverWhenThePrimaryIsKilled) {
     const std::string in = dds_uri("standby-in");
-    const std::string out = dds_uri("standby-out");
-    const std::string lease = "liveliness_lease_s = 0.25\n";
-    WakedProcess primary = start_publisher({in}, out, "ownership_strength = 10\n" + lease);
+    // A lease of 1 s, writers and readers (a reader's must be at least the writers'): on a
+    // loaded machine a primary whose writer thread stalls for longer than 0.25 s is taken for
+    // dead, rightly, and the standby's samples would come before the kill.
+    const std::string out = dds_uri("standby-out") + "&lease=1";
+    const std::string lease = "liveliness_lease_s = 1\n";
+    const std::string table = lease + "live_set_period_s = 1\n";
+    WakedProcess primary = start_publisher({in}, out, "ownership_strength = 10\n" + table);
     ASSERT_NE(primary.stream_port, 0);
     const auto sim = start_sim("harbour.toml", 0, in);
     FleetReader reader{out, true};
@@ -355,7 +368,7 @@ TEST(Dds, StandbyTakesOverWhenThePrimaryIsKilled) {
         for (const auto& s : reader.take(1s)) primary_clock = s.clock_id();
     }
     ASSERT_NE(primary_clock, 0U) << "no FleetState_ from the primary";
-    WakedProcess standby = start_publisher({in}, out, "ownership_strength = 5\n" + lease);
+    WakedProcess standby = start_publisher({in}, out, "ownership_strength = 5\n" + table);
     ASSERT_NE(standby.stream_port, 0);
     // The standby publishes too (its writers' counts move), yet the reader hears the primary
     // alone.
@@ -394,14 +407,36 @@ TEST(Dds, StandbyTakesOverWhenThePrimaryIsKilled) {
     EXPECT_NE(standby_clock, 0U) << "the standby never took over";
     EXPECT_EQ(keys.size(), 3U) << "vessels taken over";
     // The feed follows without being told: its frames go on, on what only the standby writes
-    // now (a second of FleetStates for the three).
-    const std::uint64_t frames = feed.frames;
-    while (feed.frames < frames + 60) ASSERT_TRUE(feed.read(10s)) << "the feed stopped";
-    EXPECT_GE(feed.feed->stats().fleet_samples, fleet_before + 120);
+    // now (FleetStates of the three for a second; the frames alone would not say it, since the
+    // feed fills the gap's ticks at once when the standby's clock comes in).
+    const auto until = Clock::now() + 20s;
+    while (feed.feed->stats().fleet_samples < fleet_before + 180 && Clock::now() < until) {
+        ASSERT_TRUE(feed.read(10s)) << "the feed stopped";
+    }
+    EXPECT_GE(feed.feed->stats().fleet_samples, fleet_before + 180);
     EXPECT_EQ(feed.fleet.vessels_size(), 3);
-    std::size_t with_wake = 0;
-    for (const auto& v : feed.live.vessels()) with_wake += v.live() > 100 ? 1 : 0;
-    EXPECT_EQ(with_wake, 3U);
+    // Every wake whole again by the standby's live sets (one a vessel each second here): the
+    // primary's particles, on a clock of its own that may have run behind the wall's, can look
+    // older on the standby's than they were.
+    const auto wakes = [&] {
+        std::size_t n = 0;
+        for (const auto& v : feed.live.vessels()) n += v.live() > 100 ? 1 : 0;
+        return n;
+    };
+    while (wakes() < 3 && Clock::now() < until) ASSERT_TRUE(feed.read(10s));
+    std::string live;
+    for (const auto& v : feed.live.vessels()) live += " " + v.key + "=" + std::to_string(v.live());
+    const auto& st = feed.feed->stats();
+    EXPECT_EQ(wakes(), 3U) << "live particles:" << live << "; births " << st.births_samples
+                           << ", stale " << st.births_stale << ", late " << st.births_late
+                           << ", live sets " << st.live_sets << ", foreign " << st.foreign_samples
+                           << ", clocks " << st.clocks << "; set at tick " << feed.live.tick()
+                           << " in step " << feed.live.in_step() << ", out of step "
+                           << feed.live.stats().out_of_step << ", bad "
+                           << feed.live.stats().bad_messages << ", resyncs "
+                           << feed.live.stats().resyncs << ", vessel sets "
+                           << feed.live.stats().vessel_sets << ", error "
+                           << wake::client::births_error_name(feed.live.last_error());
 }
 
 // Shards: two waked with sources of their own publish into one domain and partition; a reader
