@@ -6,6 +6,8 @@
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
+#include <type_traits>
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -227,31 +229,39 @@ void DdsFeed::drain() {
             m.keys[info.instance_handle] = fleet.key();
         }
     }
+    // A births or live-set sample checked, decoded once (decodes()) and put on the feed's
+    // clock: its tick there, or none, counted, where it is refused.
+    const auto on_clock = [&](const auto& sample,
+                              v1::BirthsFrame_VesselBirths& vb) -> std::optional<std::uint64_t> {
+        if (to_vessel_births(sample, 0, vb) != SampleError::none ||
+            !decodes(vb, sample.tick(), sample.step_s())) {
+            ++stats_.bad_samples;
+            return std::nullopt;
+        }
+        m.sample_time_s = seconds_of(info.source_timestamp);
+        std::uint64_t t = 0;
+        if (!rebase(sample.clock_id(), sample.tick(), sample.step_s(), t)) {
+            ++stats_.foreign_samples;
+            return std::nullopt;
+        }
+        stats_.payload_bytes += std::decay_t<decltype(sample)>::getCdrSerializedSize(sample);
+        return t;
+    };
     msgs::Births_ births;
     for (fdds::DataReader* r : m.births) {
         while (r->take_next_sample(&births, &info) == ReturnCode_t::RETCODE_OK) {
             if (!info.valid_data) continue;
             v1::BirthsFrame_VesselBirths vb;
-            if (to_vessel_births(births, 0, vb) != SampleError::none ||
-                !decodes(vb, births.tick(), births.step_s())) {
-                ++stats_.bad_samples;
-                continue;
-            }
-            m.sample_time_s = seconds_of(info.source_timestamp);
-            std::uint64_t t = 0;
-            if (!rebase(births.clock_id(), births.tick(), births.step_s(), t)) {
-                ++stats_.foreign_samples;
-                continue;
-            }
+            const std::optional<std::uint64_t> t = on_clock(births, vb);
+            if (!t) continue;
             ++stats_.births_samples;
-            stats_.payload_bytes += msgs::Births_::getCdrSerializedSize(births);
             VesselState& v = vessels_[births.key()];
-            if (v.live_taken && t <= v.live_tick) {
+            if (v.live_taken && *t <= v.live_tick) {
                 ++stats_.births_stale;
                 continue;
             }
-            v.births[t] = std::move(vb);
-            saw(t);
+            v.births[*t] = std::move(vb);
+            saw(*t);
         }
     }
     msgs::LiveSet_ live;
@@ -259,25 +269,15 @@ void DdsFeed::drain() {
         while (r->take_next_sample(&live, &info) == ReturnCode_t::RETCODE_OK) {
             if (!info.valid_data) continue;
             v1::BirthsFrame_VesselBirths vb;
-            if (to_vessel_births(live, 0, vb) != SampleError::none ||
-                !decodes(vb, live.tick(), live.step_s())) {
-                ++stats_.bad_samples;
-                continue;
-            }
-            m.sample_time_s = seconds_of(info.source_timestamp);
-            std::uint64_t t = 0;
-            if (!rebase(live.clock_id(), live.tick(), live.step_s(), t)) {
-                ++stats_.foreign_samples;
-                continue;
-            }
+            const std::optional<std::uint64_t> t = on_clock(live, vb);
+            if (!t) continue;
             ++stats_.live_sets;
-            stats_.payload_bytes += msgs::LiveSet_::getCdrSerializedSize(live);
             VesselState& v = vessels_[live.key()];
-            if (v.live_pending && t <= v.pending_live_tick) continue;
+            if (v.live_pending && *t <= v.pending_live_tick) continue;
             v.live_pending = true;
-            v.pending_live_tick = t;
+            v.pending_live_tick = *t;
             v.pending_live = std::move(vb);
-            saw(t);
+            saw(*t);
         }
     }
 }

@@ -412,13 +412,9 @@ void DdsOutput::add_metrics(metrics::Registry& registry) const {
 class DdsOutputKind final : public stream::OutputKind {
 public:
     [[nodiscard]] std::string_view scheme() const noexcept override { return "dds"; }
-    [[nodiscard]] std::string_view form() const noexcept override {
-        return "dds://DOMAIN[?partition=NAME]";
-    }
+    [[nodiscard]] std::string_view form() const noexcept override { return dds_uri_form; }
     [[nodiscard]] common::SetupResult<> check_uri(std::string_view uri) const override {
-        auto parsed = parse_dds_uri(uri);
-        if (!parsed) return parsed.error();
-        return {};
+        return check_dds_uri(uri);
     }
     [[nodiscard]] common::SetupResult<std::shared_ptr<const stream::OutputOptions>> read_options(
         config::TableReader* table) const override {

@@ -86,4 +86,10 @@ common::SetupResult<DdsUri> parse_dds_uri(std::string_view text) {
     return out;
 }
 
+common::SetupResult<> check_dds_uri(std::string_view text) {
+    auto parsed = parse_dds_uri(text);
+    if (!parsed) return parsed.error();
+    return {};
+}
+
 }  // namespace wake::dds

@@ -42,8 +42,13 @@ inline constexpr std::uint32_t max_domain = 232;
 /// RTPS's default discovery multicast group, used for births where an interface is named.
 inline constexpr std::string_view default_multicast_group = "239.255.0.1";
 
+/// How the kinds of the output and source tables name their URIs in messages.
+inline constexpr std::string_view dds_uri_form = "dds://DOMAIN[?partition=NAME]";
+
 /// The URI or what is wrong with it ("dds://DOMAIN: domain 'x' is not a number 0..232").
 [[nodiscard]] common::SetupResult<DdsUri> parse_dds_uri(std::string_view text);
+/// Success if `text` parses, else parse_dds_uri's problem: the kinds' check_uri.
+[[nodiscard]] common::SetupResult<> check_dds_uri(std::string_view text);
 
 /// RTPS's discovery (SPDP) multicast port of `domain`: 7400 + 250 × domain + 0 (RTPS 2.2
 /// §9.6.1.1, PB 7400, DG 250, d0 0).

@@ -301,18 +301,16 @@ fdds::DataWriterQos Participant::writer_qos(Channel c, const WriterTuning& tunin
                 q.reliable_writer_qos().times.heartbeatPeriod = Duration_t{0.1};
                 break;
         }
-        if (c != Channel::ship_state) {
-            q.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-            q.liveliness().lease_duration = Duration_t{tuning.lease_s};
-            q.liveliness().announcement_period = Duration_t{tuning.lease_s / 3.0};
-        }
+    }
+    // waked's own, over a profile too: the lease its writes assert, and the ownership.
+    if (c != Channel::ship_state) {
+        q.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+        q.liveliness().lease_duration = Duration_t{tuning.lease_s};
+        q.liveliness().announcement_period = Duration_t{tuning.lease_s / 3.0};
     }
     if (tuning.exclusive) {
         q.ownership().kind = fdds::EXCLUSIVE_OWNERSHIP_QOS;
         q.ownership_strength().value = tuning.strength;
-        q.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-        q.liveliness().lease_duration = Duration_t{tuning.lease_s};
-        q.liveliness().announcement_period = Duration_t{tuning.lease_s / 3.0};
     }
     return q;
 }

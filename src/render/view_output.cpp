@@ -24,9 +24,12 @@ public:
         // overflowed); nothing at all before the origin, or once the window is gone.
         taking_ = active() && snap.has_fleet_parts;
         live_set_ = taking_ && queue_.take_live_set_request();
-        return {
-            .positions = false, .births = taking_, .live_sets = live_set_, .births_encodings = {},
-            .live_set_every = 0, .live_parts = false};
+        return {.positions = false,
+                .births = taking_,
+                .live_sets = live_set_,
+                .births_encodings = {},
+                .live_set_every = 0,
+                .live_parts = false};
     }
     void publish_particles(const stream::Snapshot& snap) override {
         if (!taking_) return;

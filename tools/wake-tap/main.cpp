@@ -46,18 +46,13 @@ std::size_t particle_count(const wake::v1::ParticleFrame& frame) {
 // Only the vessels asked for, in a message from a source that cannot filter (a DDS domain).
 void keep_only(const std::set<std::string>& keys, wake::v1::ServerMessage& msg) {
     if (keys.empty()) return;
-    if (msg.has_fleet()) {
-        auto* v = msg.mutable_fleet()->mutable_vessels();
-        for (int i = v->size() - 1; i >= 0; --i) {
-            if (!keys.contains(v->Get(i).key())) v->DeleteSubrange(i, 1);
+    const auto filter = [&](auto* vessels) {
+        for (int i = vessels->size() - 1; i >= 0; --i) {
+            if (!keys.contains(vessels->Get(i).key())) vessels->DeleteSubrange(i, 1);
         }
-    }
-    if (msg.has_births()) {
-        auto* v = msg.mutable_births()->mutable_vessels();
-        for (int i = v->size() - 1; i >= 0; --i) {
-            if (!keys.contains(v->Get(i).key())) v->DeleteSubrange(i, 1);
-        }
-    }
+    };
+    if (msg.has_fleet()) filter(msg.mutable_fleet()->mutable_vessels());
+    if (msg.has_births()) filter(msg.mutable_births()->mutable_vessels());
 }
 
 bool write_png(const wake::tap::FramePairer& pairer, const std::string& path, int width,

@@ -139,8 +139,12 @@ public:
             seen_.lat_deg = v.lat_deg;
         }
         seen_.changed.notify_all();
-        return {.positions = false, .births = true, .live_sets = true, .births_encodings = {},
-                .live_set_every = 0, .live_parts = false};
+        return {.positions = false,
+                .births = true,
+                .live_sets = true,
+                .births_encodings = {},
+                .live_set_every = 0,
+                .live_parts = false};
     }
     void publish_particles(const wake::stream::Snapshot& snap) override {
         if (!snap.has_births) return;
