@@ -41,11 +41,11 @@
     </data_writer>
     <data_writer profile_name="wake.births.writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>100000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples>32768</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>32</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -100,11 +100,11 @@
     </data_reader>
     <data_reader profile_name="wake.births.reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>800000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>8</max_samples_per_instance>
+          <max_samples>65536</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>

@@ -6,6 +6,7 @@ find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/FleetState.msg"
+  "msg/VesselBirths.msg"
   "msg/Births.msg"
   "msg/LiveSet.msg"
   "msg/ShipState.msg")

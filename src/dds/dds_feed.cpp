@@ -226,42 +226,76 @@ void DdsFeed::drain() {
             VesselState& v = vessels_[fleet.key()];
             v.fleet = std::move(vessel);
             v.has_fleet = true;
+            v.record_tick = t;
+            v.shard = fleet.shard();
             m.keys[info.instance_handle] = fleet.key();
         }
     }
-    // A births or live-set sample checked, decoded once (decodes()) and put on the feed's
-    // clock: its tick there, or none, counted, where it is refused.
-    const auto on_clock = [&](const auto& sample,
-                              v1::BirthsFrame_VesselBirths& vb) -> std::optional<std::uint64_t> {
-        if (to_vessel_births(sample, 0, vb) != SampleError::none ||
-            !decodes(vb, sample.tick(), sample.step_s())) {
-            ++stats_.bad_samples;
-            return std::nullopt;
-        }
+    // A sample's tick on the feed's clock (its source time, the sample's clock), or none,
+    // counted, where it is foreign.
+    const auto rebased = [&](std::uint64_t clock_id, std::uint64_t tick,
+                             double step_s) -> std::optional<std::uint64_t> {
         m.sample_time_s = seconds_of(info.source_timestamp);
         std::uint64_t t = 0;
-        if (!rebase(sample.clock_id(), sample.tick(), sample.step_s(), t)) {
+        if (!rebase(clock_id, tick, step_s, t)) {
             ++stats_.foreign_samples;
             return std::nullopt;
         }
-        stats_.payload_bytes += std::decay_t<decltype(sample)>::getCdrSerializedSize(sample);
         return t;
     };
     msgs::Births_ births;
+    std::vector<std::pair<std::size_t, v1::BirthsFrame_VesselBirths>> valid;
     for (fdds::DataReader* r : m.births) {
         while (r->take_next_sample(&births, &info) == ReturnCode_t::RETCODE_OK) {
             if (!info.valid_data) continue;
-            v1::BirthsFrame_VesselBirths vb;
-            const std::optional<std::uint64_t> t = on_clock(births, vb);
-            if (!t) continue;
-            ++stats_.births_samples;
-            VesselState& v = vessels_[births.key()];
-            if (v.live_taken && *t <= v.live_tick) {
-                ++stats_.births_stale;
+            if (check_births(births) != SampleError::none) {
+                ++stats_.bad_samples;
                 continue;
             }
-            v.births[*t] = std::move(vb);
-            saw(*t);
+            // Each entry checked and decoded once (decodes()): a rogue writer's entry is
+            // refused alone, and never reaches the births sync.
+            valid.clear();
+            for (std::size_t k = 0; k < births.vessels().size(); ++k) {
+                v1::BirthsFrame_VesselBirths vb;
+                if (to_vessel_births(births.vessels()[k], 0, vb) != SampleError::none ||
+                    !decodes(vb, births.tick(), births.step_s())) {
+                    ++stats_.bad_samples;
+                    continue;
+                }
+                valid.emplace_back(k, std::move(vb));
+            }
+            if (has_origin_ && (births.origin_lat_deg() != origin_lat_deg_ ||
+                                births.origin_lon_deg() != origin_lon_deg_)) {
+                ++stats_.foreign_samples;
+                continue;
+            }
+            const std::optional<std::uint64_t> t =
+                rebased(births.clock_id(), births.tick(), births.step_s());
+            if (!t) continue;
+            ++stats_.births_parts;
+            stats_.payload_bytes += msgs::Births_::getCdrSerializedSize(births);
+            for (auto& [k, vb] : valid) {
+                const msgs::VesselBirths_& e = births.vessels()[k];
+                ++stats_.births_samples;
+                VesselState& v = vessels_[e.key()];
+                if (v.has_fleet && births.shard() != v.shard) {
+                    ++stats_.other_shard;
+                    continue;
+                }
+                if (v.live_taken && *t <= v.live_tick) {
+                    ++stats_.births_stale;
+                    continue;
+                }
+                // Before its record, the first shard's entry of a tick is kept.
+                const auto [slot, fresh] = v.births.try_emplace(*t);
+                if (!fresh && !v.has_fleet) continue;
+                Entry& entry = slot->second;
+                entry.shard = births.shard();
+                entry.births = std::move(vb);
+                entry.pose.Clear();
+                pose_into(e, entry.pose);
+                saw(*t);
+            }
         }
     }
     msgs::LiveSet_ live;
@@ -269,8 +303,15 @@ void DdsFeed::drain() {
         while (r->take_next_sample(&live, &info) == ReturnCode_t::RETCODE_OK) {
             if (!info.valid_data) continue;
             v1::BirthsFrame_VesselBirths vb;
-            const std::optional<std::uint64_t> t = on_clock(live, vb);
+            if (to_vessel_births(live, 0, vb) != SampleError::none ||
+                !decodes(vb, live.tick(), live.step_s())) {
+                ++stats_.bad_samples;
+                continue;
+            }
+            const std::optional<std::uint64_t> t =
+                rebased(live.clock_id(), live.tick(), live.step_s());
             if (!t) continue;
+            stats_.payload_bytes += msgs::LiveSet_::getCdrSerializedSize(live);
             ++stats_.live_sets;
             VesselState& v = vessels_[live.key()];
             if (v.live_pending && *t <= v.pending_live_tick) continue;
@@ -336,7 +377,32 @@ void DdsFeed::emit(std::uint64_t tick) {
             it = v.births.empty() && !v.live_pending ? vessels_.erase(it) : std::next(it);
             continue;
         }
-        *fs.add_vessels() = v.fleet;
+        // Entries of another shard than the record's go; the newest pose up to the tick is
+        // where the vessel is in this frame.
+        for (auto b = v.births.begin(); b != v.births.end() && b->first <= tick;) {
+            if (b->second.shard != v.shard) {
+                ++stats_.other_shard;
+                b = v.births.erase(b);
+                continue;
+            }
+            if (!v.has_pose || b->first > v.pose_tick) {
+                v.pose = b->second.pose;
+                v.has_pose = true;
+                v.pose_tick = b->first;
+            }
+            ++b;
+        }
+        v1::FleetState_Vessel& vessel = *fs.add_vessels();
+        // The record where it is newer than the pose and not of a later tick than this one.
+        if (v.has_pose && (v.pose_tick >= v.record_tick || v.record_tick > tick)) {
+            vessel = v.pose;
+            vessel.set_key(v.fleet.key());
+            vessel.set_mmsi(v.fleet.mmsi());
+            vessel.set_name(v.fleet.name());
+            *vessel.mutable_sources() = v.fleet.sources();
+        } else {
+            vessel = v.fleet;
+        }
         const bool live_due = v.live_pending && v.pending_live_tick <= tick &&
                               (snapshot || !v.live_taken || v.pending_live_tick > v.live_tick);
         if (snapshot) {
@@ -350,7 +416,7 @@ void DdsFeed::emit(std::uint64_t tick) {
                 v.live_pending = false;
             } else if (const auto b = v.births.find(tick); b != v.births.end()) {
                 v1::BirthsFrame_VesselBirths& e = *bf.add_vessels();
-                e = b->second;
+                e = b->second.births;
                 e.set_live_set(true);
                 v.live_tick = tick;
             } else {
@@ -383,8 +449,8 @@ void DdsFeed::emit(std::uint64_t tick) {
                 }
                 if (!v.births_seen || t > v.last_births) v.last_births = t;
                 v.births_seen = true;
-                age_into(b->second, tick - t, *bf.add_vessels());
-                v.recent.push_back({t, std::move(b->second)});
+                age_into(b->second.births, tick - t, *bf.add_vessels());
+                v.recent.push_back({t, std::move(b->second.births)});
                 while (v.recent.size() > options_.recent_ticks) v.recent.pop_front();
             }
             b = v.births.erase(b);

@@ -57,13 +57,15 @@ public:
 
     struct Stats {
         std::uint64_t fleet_samples = 0;
-        std::uint64_t births_samples = 0;
+        std::uint64_t births_parts = 0;    ///< Births_ samples taken
+        std::uint64_t births_samples = 0;  ///< their vessel entries
         std::uint64_t live_sets = 0;
         std::uint64_t births_late = 0;      ///< handed over in a later tick's frame, aged
         std::uint64_t births_stale = 0;     ///< dropped: inside a live set already taken
         std::uint64_t births_lost = 0;      ///< ticks of a vessel's births never received
         std::uint64_t bad_samples = 0;      ///< refused (SampleError), any topic
         std::uint64_t foreign_samples = 0;  ///< another step, or another world frame
+        std::uint64_t other_shard = 0;      ///< entries of a vessel another shard publishes
         std::uint64_t clocks = 0;           ///< publishers' clocks heard
         std::uint64_t vessels_gone = 0;     ///< instances with no writer left
         std::uint64_t ticks = 0;            ///< ticks handed out
@@ -103,15 +105,26 @@ private:
         std::uint64_t tick = 0;
         v1::BirthsFrame_VesselBirths births;  // with no ages: born at `tick`
     };
+    // A vessel's entry of a Births_ tick, not handed out yet.
+    struct Entry {
+        std::string shard;
+        v1::BirthsFrame_VesselBirths births;
+        v1::FleetState_Vessel pose;  // where it was then (no key, MMSI, name or sources)
+    };
     struct VesselState {
-        v1::FleetState_Vessel fleet;
+        v1::FleetState_Vessel fleet;  // its record (FleetState_), as of record_tick
         bool has_fleet = false;
+        std::uint64_t record_tick = 0;
+        std::string shard;  // the record's: whose entries are taken
+        v1::FleetState_Vessel pose;  // the newest pose handed out, as of pose_tick
+        bool has_pose = false;
+        std::uint64_t pose_tick = 0;
         bool live_taken = false;
         std::uint64_t live_tick = 0;  // of the live set handed over last
         bool births_seen = false;
         std::uint64_t last_births = 0;  // the newest births tick taken
         std::deque<Recent> recent;
-        std::map<std::uint64_t, v1::BirthsFrame_VesselBirths> births;  // by tick, not out yet
+        std::map<std::uint64_t, Entry> births;  // by tick, not out yet
         bool live_pending = false;
         std::uint64_t pending_live_tick = 0;
         v1::BirthsFrame_VesselBirths pending_live;  // its own ages, at pending_live_tick

@@ -32,7 +32,10 @@ namespace {
 struct DdsOutputOptions final : stream::OutputOptions {
     WriterTuning tuning;
     double live_set_period_s = 4.0;
+    double fleet_period_s = 1.0;
     double resolution_m = 0.05;
+    std::uint32_t births_part_bytes = 16000;
+    std::string shard;
     std::string profiles_file;
 };
 
@@ -45,14 +48,34 @@ struct Batch {
     double origin_lat_deg = 0.0;
     double origin_lon_deg = 0.0;
     bool has_fleet = false;  // the tick had vessels to describe (an origin)
-    std::vector<msgs::FleetState_> fleet;
+    std::vector<msgs::FleetState_> fleet;  // the records due this tick
+    std::vector<std::string> gone;         // vessels the fleet no longer has
     struct VesselParts {
-        std::string key;
-        bool continues = false;
+        msgs::VesselBirths_ entry;  // the pose and `continues`; runs from `births`
         std::string births;  // a BirthsFrame holding the vessel's entry (empty: none born)
         std::string live;    // the same for its whole live set, if one is due
     };
     std::vector<VesselParts> parts;
+};
+
+// What the tick thread wrote of a vessel's record last: a new record is due when any of it
+// changed otherwise than by the tick's dead reckoning.
+struct Record {
+    std::uint64_t tick = 0;  // of the record written last
+    std::uint64_t seen = 0;  // the last tick the fleet had the vessel
+    double age_s = 0.0;
+    std::uint32_t slot = 0;  // its tick in each fleet period
+    std::uint32_t mmsi = 0;
+    std::string name;
+    std::vector<std::string> sources;
+    bool has_position = false;
+    bool has_heading = false;
+    bool has_speed = false;
+    double length_m = 0.0;
+    double beam_m = 0.0;
+    bool stale = false;
+    bool emitting = false;
+    bool position_is_antenna = false;
 };
 
 enum Counter : std::size_t {
@@ -83,7 +106,12 @@ private:
     void push(Batch&& batch);
     void run();
     void write_fleet(const Batch& b);
-    void write_births(const Batch& b);
+    void write_births(Batch& b);
+    [[nodiscard]] bool record_due(const stream::SnapshotVessel& v, std::uint64_t tick,
+                                  double step_s);
+    // The lease: a writer that wrote nothing for a while asserts its liveliness.
+    void keep_alive(fdds::DataWriter* w, std::chrono::steady_clock::time_point& last,
+                    bool wrote);
     void count(Counter c, std::uint64_t n = 1) {
         counters_[c].fetch_add(n, std::memory_order_relaxed);
     }
@@ -97,6 +125,9 @@ private:
     fdds::DataWriter* live_ = nullptr;
     std::uint64_t clock_id_ = 0;
     std::uint32_t live_every_ = 0;
+    std::uint32_t fleet_every_ = 1;
+    // The tick thread's own: every vessel's last record.
+    std::unordered_map<std::string, Record> records_;
     bool running_ = false;
     bool taking_ = false;  // this tick's births are wanted
 
@@ -106,13 +137,12 @@ private:
     bool stopping_ = false;
     std::thread writer_;
     std::array<std::atomic<std::uint64_t>, counter_count> counters_{};
-    // The writer thread's own: the keys it wrote last tick, to unregister those gone.
-    std::unordered_set<std::string> written_;
-    std::unordered_set<std::string> seen_;
+    // The writer thread's own.
     msgs::FleetState_ fleet_sample_;
-    msgs::Births_ births_sample_;
+    std::vector<msgs::Births_> births_samples_;  // a tick's parts
     msgs::LiveSet_ live_sample_;
     v1::BirthsFrame parse_;
+    std::chrono::steady_clock::time_point fleet_alive_{}, births_alive_{}, live_alive_{};
 };
 
 stream::SnapshotContent nothing() {
@@ -123,6 +153,10 @@ stream::SnapshotContent nothing() {
 
 // Ticks queued for the writer thread at most: beyond, the oldest births go.
 constexpr std::size_t max_queued_batches = 16;
+// Births_ samples a tick at most (the writer's and readers' history depth per shard), and
+// what an entry holds beside its key and runs (its pose, flags and sequence lengths).
+constexpr std::size_t max_births_parts = births_depth;
+constexpr std::size_t entry_overhead_bytes = 112;
 
 common::SetupResult<> DdsOutput::start() {
     auto uri = parse_dds_uri(uri_);
@@ -174,8 +208,45 @@ void DdsOutput::stop() noexcept {
     participant_.reset();
 }
 
+bool DdsOutput::record_due(const stream::SnapshotVessel& v, std::uint64_t tick,
+                           double step_s) {
+    auto [it, fresh] = records_.try_emplace(v.key);
+    Record& r = it->second;
+    r.seen = tick;
+    if (fresh) r.slot = static_cast<std::uint32_t>(std::hash<std::string>{}(v.key) % fleet_every_);
+    // An observation since the last record: its age went back.
+    const double aged = r.age_s + static_cast<double>(tick - r.tick) * step_s;
+    const bool due = fresh || tick % fleet_every_ == r.slot % fleet_every_ ||
+                     v.age_s < aged - 0.5 * step_s || v.mmsi != r.mmsi || v.name != r.name ||
+                     v.sources != r.sources || v.has_position != r.has_position ||
+                     v.has_heading != r.has_heading || v.has_speed != r.has_speed ||
+                     v.length_m != r.length_m || v.beam_m != r.beam_m || v.stale != r.stale ||
+                     v.emitting != r.emitting || v.position_is_antenna != r.position_is_antenna;
+    if (!due) return false;
+    r.tick = tick;
+    r.age_s = v.age_s;
+    r.mmsi = v.mmsi;
+    r.name = v.name;
+    r.sources = v.sources;
+    r.has_position = v.has_position;
+    r.has_heading = v.has_heading;
+    r.has_speed = v.has_speed;
+    r.length_m = v.length_m;
+    r.beam_m = v.beam_m;
+    r.stale = v.stale;
+    r.emitting = v.emitting;
+    r.position_is_antenna = v.position_is_antenna;
+    return true;
+}
+
 stream::SnapshotContent DdsOutput::publish_fleet(const stream::Snapshot& snap) {
     if (!running_) return nothing();
+    if (snap.step_s > 0.0) {
+        live_every_ = static_cast<std::uint32_t>(
+            std::max(1.0, std::round(options_.live_set_period_s / snap.step_s)));
+        fleet_every_ = static_cast<std::uint32_t>(
+            std::max(1.0, std::round(options_.fleet_period_s / snap.step_s)));
+    }
     Batch b;
     b.tick = snap.tick;
     b.time_s = snap.time_s;
@@ -184,11 +255,11 @@ stream::SnapshotContent DdsOutput::publish_fleet(const stream::Snapshot& snap) {
     b.origin_lon_deg = snap.origin_lon_deg;
     b.has_fleet = snap.has_fleet_parts;
     if (b.has_fleet) {
-        b.fleet.resize(snap.vessels().size());
-        for (std::size_t i = 0; i < snap.vessels().size(); ++i) {
-            const stream::SnapshotVessel& v = snap.vessels()[i];
-            msgs::FleetState_& s = b.fleet[i];
+        for (const stream::SnapshotVessel& v : snap.vessels()) {
+            if (!record_due(v, snap.tick, snap.step_s)) continue;
+            msgs::FleetState_& s = b.fleet.emplace_back();
             s.key(v.key);
+            s.shard(options_.shard);
             s.clock_id(clock_id_);
             s.tick(snap.tick);
             s.time_s(snap.time_s);
@@ -214,13 +285,17 @@ stream::SnapshotContent DdsOutput::publish_fleet(const stream::Snapshot& snap) {
             s.position_is_antenna(v.position_is_antenna);
             s.sources(v.sources);
         }
+        for (auto it = records_.begin(); it != records_.end();) {
+            if (it->second.seen == snap.tick) {
+                ++it;
+                continue;
+            }
+            b.gone.push_back(it->first);
+            it = records_.erase(it);
+        }
     }
     push(std::move(b));
     taking_ = snap.has_fleet_parts;
-    if (snap.step_s > 0.0) {
-        live_every_ = static_cast<std::uint32_t>(
-            std::max(1.0, std::round(options_.live_set_period_s / snap.step_s)));
-    }
     if (!taking_) return nothing();
     return {.positions = false,
             .births = true,
@@ -239,12 +314,30 @@ void DdsOutput::publish_particles(const stream::Snapshot& snap) {
     b.time_s = snap.time_s;
     b.step_s = snap.step_s;
     b.has_fleet = true;
+    b.origin_lat_deg = snap.origin_lat_deg;
+    b.origin_lon_deg = snap.origin_lon_deg;
     b.parts.resize(snap.vessels().size());
     for (std::size_t i = 0; i < snap.vessels().size(); ++i) {
         const stream::SnapshotVessel& v = snap.vessels()[i];
         Batch::VesselParts& p = b.parts[i];
-        p.key = v.key;
-        p.continues = v.births_continue;
+        msgs::VesselBirths_& e = p.entry;
+        e.key(v.key);
+        e.has_position(v.has_position);
+        e.lat_deg(v.lat_deg);
+        e.lon_deg(v.lon_deg);
+        e.east_m(v.east_m);
+        e.north_m(v.north_m);
+        e.has_heading(v.has_heading);
+        e.heading_deg(v.heading_deg);
+        e.has_speed(v.has_speed);
+        e.speed_kn(v.speed_kn);
+        e.length_m(v.length_m);
+        e.beam_m(v.beam_m);
+        e.age_s(v.age_s);
+        e.stale(v.stale);
+        e.emitting(v.emitting);
+        e.position_is_antenna(v.position_is_antenna);
+        e.continues(v.births_continue);
         if (v.births_continue && !v.births_parts.empty()) p.births = v.births_parts.front();
         if (v.has_live && !v.live_parts.empty()) p.live = v.live_parts.front();
     }
@@ -286,42 +379,47 @@ void DdsOutput::run() {
     }
 }
 
+void DdsOutput::keep_alive(fdds::DataWriter* w, std::chrono::steady_clock::time_point& last,
+                           bool wrote) {
+    const auto now = std::chrono::steady_clock::now();
+    if (wrote) {
+        last = now;
+        return;
+    }
+    // MANUAL_BY_TOPIC: every write asserts the lease; a writer with nothing to write asserts
+    // it a few times a lease, so that a quiet fleet's writer is not taken for dead (and an
+    // exclusive instance handed to the standby) between two records.
+    if (now - last < std::chrono::duration<double>(options_.tuning.lease_s / 4.0)) return;
+    (void)w->assert_liveliness();
+    last = now;
+}
+
 void DdsOutput::write_fleet(const Batch& b) {
-    seen_.clear();
     for (const msgs::FleetState_& s : b.fleet) {
         if (fleet_->write(const_cast<msgs::FleetState_*>(&s))) {
             count(fleet_written);
         } else {
             count(write_failures);
         }
-        seen_.insert(s.key());
     }
+    keep_alive(fleet_, fleet_alive_, !b.fleet.empty());
     if (!b.has_fleet) {
         // No world yet: nothing to say, but alive (the lease) all the same.
-        (void)fleet_->assert_liveliness();
-        (void)births_->assert_liveliness();
-        (void)live_->assert_liveliness();
+        keep_alive(births_, births_alive_, false);
+        keep_alive(live_, live_alive_, false);
     }
     // Vessels the fleet no longer has: no writer of theirs left here (an exclusive instance
     // passes to the next strongest writer that has it; with none, readers drop it).
-    for (auto it = written_.begin(); it != written_.end();) {
-        if (seen_.contains(*it)) {
-            ++it;
-            continue;
-        }
-        fleet_sample_.key(*it);
-        births_sample_.key(*it);
-        live_sample_.key(*it);
+    for (const std::string& key : b.gone) {
+        fleet_sample_.key(key);
+        live_sample_.key(key);
         (void)fleet_->unregister_instance(&fleet_sample_, fdds::HANDLE_NIL);
-        (void)births_->unregister_instance(&births_sample_, fdds::HANDLE_NIL);
         (void)live_->unregister_instance(&live_sample_, fdds::HANDLE_NIL);
         count(unregistered);
-        it = written_.erase(it);
     }
-    written_.insert(seen_.begin(), seen_.end());
 }
 
-void DdsOutput::write_births(const Batch& b) {
+void DdsOutput::write_births(Batch& b) {
     // Births are volatile: with no reader matched they would reach nobody, now or later, so
     // they are not written (the lease is asserted all the same). Live sets are, for readers
     // to come.
@@ -329,34 +427,25 @@ void DdsOutput::write_births(const Batch& b) {
     const bool births_read =
         births_->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
         matched.current_count > 0;
-    if (!births_read) (void)births_->assert_liveliness();
-    for (const Batch::VesselParts& p : b.parts) {
-        if (births_read) {
-            births_sample_.key(p.key);
-            births_sample_.clock_id(clock_id_);
-            births_sample_.tick(b.tick);
-            births_sample_.time_s(b.time_s);
-            births_sample_.step_s(b.step_s);
-            births_sample_.continues(p.continues);
-            births_sample_.run_emitters().clear();
-            births_sample_.run_counts().clear();
-            births_sample_.particles().clear();
-            births_sample_.encoding(0);
-            births_sample_.resolution_m(static_cast<float>(options_.resolution_m));
-            if (!p.births.empty() && parse_.ParseFromString(p.births) &&
-                parse_.vessels_size() == 1) {
-                from_vessel_births(parse_.vessels(0), births_sample_);
-            }
-            if (births_->write(&births_sample_)) {
-                count(births_written);
-            } else {
-                count(write_failures);
-            }
+    bool wrote_live = false;
+    std::size_t bytes = 0;  // of the entries, about as CDR serializes them
+    for (Batch::VesselParts& p : b.parts) {
+        msgs::VesselBirths_& e = p.entry;
+        e.encoding(0);
+        e.resolution_m(static_cast<float>(options_.resolution_m));
+        e.run_emitters().clear();
+        e.run_counts().clear();
+        e.particles().clear();
+        if (births_read && !p.births.empty() && parse_.ParseFromString(p.births) &&
+            parse_.vessels_size() == 1) {
+            from_vessel_births(parse_.vessels(0), e);
         }
+        bytes += entry_overhead_bytes + e.key().size() + e.run_emitters().size() +
+                 4 * e.run_counts().size() + e.particles().size();
         if (p.live.empty() || !parse_.ParseFromString(p.live) || parse_.vessels_size() != 1) {
             continue;
         }
-        live_sample_.key(p.key);
+        live_sample_.key(e.key());
         live_sample_.clock_id(clock_id_);
         live_sample_.tick(b.tick);
         live_sample_.time_s(b.time_s);
@@ -367,7 +456,52 @@ void DdsOutput::write_births(const Batch& b) {
         } else {
             count(write_failures);
         }
+        wrote_live = true;
     }
+    keep_alive(live_, live_alive_, wrote_live);
+    if (!births_read) {
+        keep_alive(births_, births_alive_, false);
+        return;
+    }
+    // The tick in parts of about births_part_bytes, max_births_parts at most, vessels in order.
+    const std::size_t part_bytes =
+        std::max<std::size_t>(options_.births_part_bytes, bytes / max_births_parts + 1);
+    const std::size_t parts =
+        std::max<std::size_t>(1, std::min(max_births_parts, (bytes + part_bytes - 1) / part_bytes));
+    if (births_samples_.size() < parts) births_samples_.resize(parts);
+    std::size_t part = 0;
+    std::size_t filled = 0;
+    for (std::size_t k = 0; k < parts; ++k) births_samples_[k].vessels().clear();
+    for (Batch::VesselParts& p : b.parts) {
+        const std::size_t n = entry_overhead_bytes + p.entry.key().size() +
+                              p.entry.run_emitters().size() + 4 * p.entry.run_counts().size() +
+                              p.entry.particles().size();
+        if (filled > 0 && filled + n > part_bytes && part + 1 < parts) {
+            ++part;
+            filled = 0;
+        }
+        births_samples_[part].vessels().push_back(std::move(p.entry));
+        filled += n;
+    }
+    const std::size_t used = part + 1;
+    for (std::size_t k = 0; k < used; ++k) {
+        msgs::Births_& s = births_samples_[k];
+        s.shard(options_.shard);
+        s.clock_id(clock_id_);
+        s.tick(b.tick);
+        s.time_s(b.time_s);
+        s.step_s(b.step_s);
+        s.origin_lat_deg(b.origin_lat_deg);
+        s.origin_lon_deg(b.origin_lon_deg);
+        s.part(static_cast<std::uint16_t>(k));
+        s.parts(static_cast<std::uint16_t>(used));
+        if (births_->write(&s)) {
+            count(births_written);
+        } else {
+            count(write_failures);
+        }
+    }
+    births_alive_ = std::chrono::steady_clock::now();
 }
 
 void DdsOutput::add_metrics(metrics::Registry& registry) const {
@@ -427,9 +561,16 @@ public:
             table->number("liveliness_lease_s", o->tuning.lease_s, 0.02, 60.0)
                 .number("births_deadline_s", o->tuning.births_deadline_s, 0.02, 60.0)
                 .number("live_set_period_s", o->live_set_period_s, 0.1, 3600.0)
+                .number("fleet_period_s", o->fleet_period_s, 0.02, 3600.0)
+                .count("births_part_bytes", o->births_part_bytes, 1000, 60000)
+                .text("shard", o->shard)
                 .number("resolution_m", o->resolution_m, 0.001, 1.0)
                 .text("profiles", o->profiles_file);
             if (auto s = table->status(); !s) return s.error();
+            if (o->shard.size() > max_text_bytes) {
+                return common::SetupError{"shard: at most " + std::to_string(max_text_bytes) +
+                                          " bytes"};
+            }
         }
         return std::shared_ptr<const stream::OutputOptions>{std::move(o)};
     }

@@ -272,6 +272,11 @@ fdds::DataWriterQos Participant::writer_qos(Channel c, const WriterTuning& tunin
         q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
         q.history().depth = 1;
         limit(q.resource_limits(), 100000, 1);
+        if (c == Channel::births) {
+            // One instance a shard, a tick's parts each.
+            q.history().depth = births_depth;
+            limit(q.resource_limits(), max_shards, births_depth);
+        }
         // The per-tick samples of every vessel are written from a thread of Fast DDS's own,
         // which puts every sample queued since its last pass into as few datagrams as they fit
         // (a tick's vessels in a few dozen, not one each): the datagrams, not the bytes, are
@@ -323,10 +328,11 @@ fdds::DataReaderQos Participant::reader_qos(Channel c, const ReaderTuning& tunin
         switch (c) {
             case Channel::births:
             case Channel::ship_state:
-                // Best-effort takes any writer; a few samples a vessel wait to be taken.
+                // Best-effort takes any writer; a few samples a vessel (a few ticks' parts a
+                // shard) wait to be taken.
                 q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
                 q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
-                q.history().depth = 8;
+                q.history().depth = c == Channel::births ? 2 * births_depth : 8;
                 break;
             case Channel::fleet:
             case Channel::live_set:
@@ -335,7 +341,10 @@ fdds::DataReaderQos Participant::reader_qos(Channel c, const ReaderTuning& tunin
                 q.history().depth = 1;
                 break;
         }
-        limit(q.resource_limits(), tuning.max_instances, q.history().depth);
+        limit(q.resource_limits(),
+              c == Channel::births ? std::min(tuning.max_instances, max_shards)
+                                   : tuning.max_instances,
+              q.history().depth);
         if (c == Channel::births && !uri_.multicast.empty()) {
             q.endpoint().multicast_locator_list.push_back(
                 udp_locator(uri_.multicast, user_multicast_port(uri_.domain)));

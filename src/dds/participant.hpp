@@ -46,6 +46,11 @@ inline constexpr int channel_count = 4;
 /// loopback default, and `peer=`): the ids Fast DDS probes at each peer address.
 inline constexpr std::uint32_t max_participants_per_host = 32;
 
+/// Births_ instances (shards) a reader keeps at most, and the samples (a tick's parts) the
+/// writer keeps of its own.
+inline constexpr std::int32_t max_shards = 1024;
+inline constexpr std::int32_t births_depth = 32;
+
 /// What waked's configuration sets of its writers' QoS.
 struct WriterTuning {
     /// EXCLUSIVE ownership with this strength (hot standby, shards); unset: SHARED.
@@ -55,7 +60,7 @@ struct WriterTuning {
     /// for dead this long after its last tick, and an exclusive instance passes to the next
     /// strongest.
     double lease_s = 0.25;
-    /// Births' deadline: at most this between two samples of a vessel.
+    /// Births' deadline: at most this between two samples of a shard.
     double births_deadline_s = 0.5;
 };
 

@@ -16,17 +16,20 @@ bool finite(double v) {
     return std::isfinite(v);
 }
 
+// A vessel's runs: a Births_ entry's or a LiveSet_'s.
 template <class Sample>
-SampleError check_births(const Sample& in) {
+SampleError check_runs(const Sample& in) {
     if (in.key().empty() || in.key().size() > max_text_bytes) return SampleError::bad_key;
-    if (!finite(in.time_s()) || !finite(in.step_s()) || in.step_s() <= 0.0 ||
-        !std::isfinite(in.resolution_m())) {
-        return SampleError::bad_number;
-    }
+    if (!std::isfinite(in.resolution_m())) return SampleError::bad_number;
     if (in.run_emitters().size() > max_runs || in.run_counts().size() > max_runs ||
         in.particles().size() > max_particle_bytes) {
         return SampleError::too_large;
     }
+    return SampleError::none;
+}
+
+SampleError check_clock(double time_s, double step_s) {
+    if (!finite(time_s) || !finite(step_s) || step_s <= 0.0) return SampleError::bad_number;
     return SampleError::none;
 }
 
@@ -73,7 +76,8 @@ const char* sample_error_name(SampleError e) noexcept {
 
 SampleError to_vessel(const msgs::FleetState_& in, v1::FleetState_Vessel& out) {
     if (in.key().empty() || in.key().size() > max_text_bytes) return SampleError::bad_key;
-    if (in.name().size() > max_text_bytes || in.sources().size() > max_sources) {
+    if (in.name().size() > max_text_bytes || in.shard().size() > max_text_bytes ||
+        in.sources().size() > max_sources) {
         return SampleError::bad_text;
     }
     for (const std::string& s : in.sources()) {
@@ -107,9 +111,29 @@ SampleError to_vessel(const msgs::FleetState_& in, v1::FleetState_Vessel& out) {
     return SampleError::none;
 }
 
-SampleError to_vessel_births(const msgs::Births_& in, std::uint64_t age,
+SampleError check_births(const msgs::Births_& in) {
+    if (in.shard().size() > max_text_bytes) return SampleError::bad_key;
+    if (const SampleError e = check_clock(in.time_s(), in.step_s()); e != SampleError::none) {
+        return e;
+    }
+    if (!finite(in.origin_lat_deg()) || !finite(in.origin_lon_deg())) {
+        return SampleError::bad_number;
+    }
+    if (in.parts() == 0 || in.part() >= in.parts() || in.parts() > max_parts) {
+        return SampleError::bad_number;
+    }
+    if (in.vessels().size() > max_part_vessels) return SampleError::too_large;
+    return SampleError::none;
+}
+
+SampleError to_vessel_births(const msgs::VesselBirths_& in, std::uint64_t age,
                              v1::BirthsFrame_VesselBirths& out) {
-    if (const SampleError e = check_births(in); e != SampleError::none) return e;
+    if (const SampleError e = check_runs(in); e != SampleError::none) return e;
+    for (const double v : {in.lat_deg(), in.lon_deg(), in.east_m(), in.north_m(),
+                           in.heading_deg(), in.speed_kn(), in.length_m(), in.beam_m(),
+                           in.age_s()}) {
+        if (!finite(v)) return SampleError::bad_number;
+    }
     out.Clear();
     copy_runs(in, out);
     out.set_live_set(false);
@@ -121,9 +145,35 @@ SampleError to_vessel_births(const msgs::Births_& in, std::uint64_t age,
     return SampleError::none;
 }
 
+void pose_into(const msgs::VesselBirths_& in, v1::FleetState_Vessel& out) {
+    out.clear_lat_deg();
+    out.clear_lon_deg();
+    out.clear_east_m();
+    out.clear_north_m();
+    out.clear_heading_deg();
+    out.clear_speed_kn();
+    if (in.has_position()) {
+        out.set_lat_deg(in.lat_deg());
+        out.set_lon_deg(in.lon_deg());
+        out.set_east_m(in.east_m());
+        out.set_north_m(in.north_m());
+    }
+    if (in.has_heading()) out.set_heading_deg(in.heading_deg());
+    if (in.has_speed()) out.set_speed_kn(in.speed_kn());
+    out.set_length_m(in.length_m());
+    out.set_beam_m(in.beam_m());
+    out.set_age_s(in.age_s());
+    out.set_stale(in.stale());
+    out.set_emitting(in.emitting());
+    out.set_position_is_antenna(in.position_is_antenna());
+}
+
 SampleError to_vessel_births(const msgs::LiveSet_& in, std::uint64_t age,
                              v1::BirthsFrame_VesselBirths& out) {
-    if (const SampleError e = check_births(in); e != SampleError::none) return e;
+    if (const SampleError e = check_runs(in); e != SampleError::none) return e;
+    if (const SampleError e = check_clock(in.time_s(), in.step_s()); e != SampleError::none) {
+        return e;
+    }
     if (in.run_ages().size() > max_runs) return SampleError::too_large;
     out.Clear();
     copy_runs(in, out);
@@ -134,7 +184,7 @@ SampleError to_vessel_births(const msgs::LiveSet_& in, std::uint64_t age,
     return SampleError::none;
 }
 
-void from_vessel_births(const v1::BirthsFrame_VesselBirths& in, msgs::Births_& out) {
+void from_vessel_births(const v1::BirthsFrame_VesselBirths& in, msgs::VesselBirths_& out) {
     copy_from(in, out);
 }
 

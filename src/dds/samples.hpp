@@ -11,6 +11,7 @@
 
 namespace wake_msgs::msg::dds_ {
 class FleetState_;
+class VesselBirths_;
 class Births_;
 class LiveSet_;
 class ShipState_;
@@ -32,6 +33,9 @@ inline constexpr std::size_t max_text_bytes = 256;
 inline constexpr std::size_t max_sources = 64;
 inline constexpr std::size_t max_runs = 1u << 16;
 inline constexpr std::size_t max_particle_bytes = 64u << 20;
+/// Vessels one Births_ sample may carry, and parts a tick.
+inline constexpr std::size_t max_part_vessels = 1u << 16;
+inline constexpr std::size_t max_parts = 256;
 
 /// Why a sample was refused, or none.
 enum class SampleError : std::uint8_t {
@@ -45,10 +49,15 @@ enum class SampleError : std::uint8_t {
 
 /// A FleetState_ → the stream's FleetState.Vessel (the presence flags → optional fields).
 [[nodiscard]] SampleError to_vessel(const msgs::FleetState_& in, v1::FleetState_Vessel& out);
-/// A Births_ → VesselBirths of a frame `age` ticks after the sample's tick (run ages `age`:
-/// born then), live_set false.
-[[nodiscard]] SampleError to_vessel_births(const msgs::Births_& in, std::uint64_t age,
+/// A Births_'s own fields (shard, clock, tick, part of parts, vessels), not its entries.
+[[nodiscard]] SampleError check_births(const msgs::Births_& in);
+/// An entry of a Births_ → VesselBirths of a frame `age` ticks after the sample's tick (run
+/// ages `age`: born then), live_set false.
+[[nodiscard]] SampleError to_vessel_births(const msgs::VesselBirths_& in, std::uint64_t age,
                                            v1::BirthsFrame_VesselBirths& out);
+/// An entry's pose (where the vessel was at the sample's tick) over `out`'s, which keeps its
+/// key, MMSI, name and sources. The entry is checked by to_vessel_births first.
+void pose_into(const msgs::VesselBirths_& in, v1::FleetState_Vessel& out);
 /// A LiveSet_ → VesselBirths of a frame `age` ticks after its tick (each run `age` older),
 /// live_set true.
 [[nodiscard]] SampleError to_vessel_births(const msgs::LiveSet_& in, std::uint64_t age,
@@ -56,7 +65,7 @@ enum class SampleError : std::uint8_t {
 
 /// The other way, for the daemon: a VesselBirths (the tick's encoded part) → the sample's
 /// runs and bytes (key, clock and tick are the caller's).
-void from_vessel_births(const v1::BirthsFrame_VesselBirths& in, msgs::Births_& out);
+void from_vessel_births(const v1::BirthsFrame_VesselBirths& in, msgs::VesselBirths_& out);
 void from_vessel_births(const v1::BirthsFrame_VesselBirths& in, msgs::LiveSet_& out);
 
 /// A ShipState_ → the protobuf ShipState the UDP datagrams carry, presence for presence (the

@@ -138,7 +138,10 @@ struct TcpBirthsClient {
     bool read(Clock::duration timeout) {
         wake::v1::ServerMessage m;
         if (client.read(m, timeout)) return false;
-        if (m.has_fleet()) live.take(m.fleet());
+        if (m.has_fleet()) {
+            fleet = m.fleet();
+            live.take(m.fleet());
+        }
         if (m.has_births()) {
             if (live.take(m.births()) == wake::client::LiveSet::Outcome::out_of_step) ++out_of_step;
             if (frames > 0 && m.births().tick() != last_tick + 1) ++gaps;
@@ -150,11 +153,32 @@ struct TcpBirthsClient {
     asio::io_context io;
     wake::stream::StreamClient client;
     wake::client::LiveSet live;
+    wake::v1::FleetState fleet;
     std::uint64_t frames = 0;
     std::uint64_t last_tick = 0;
     std::uint64_t gaps = 0;
     std::uint64_t out_of_step = 0;
 };
+
+// Where `a`'s vessels are differs from `b`'s (position, heading, speed, size, flags: what
+// changes from tick to tick), vessel by vessel by key, or is the same: empty.
+std::string pose_difference(const wake::v1::FleetState& a, const wake::v1::FleetState& b) {
+    std::map<std::string, const wake::v1::FleetState_Vessel*> by;
+    for (const auto& v : b.vessels()) by[v.key()] = &v;
+    if (by.size() != static_cast<std::size_t>(a.vessels_size())) return "vessel counts differ";
+    for (const auto& v : a.vessels()) {
+        const auto it = by.find(v.key());
+        if (it == by.end()) return v.key() + " missing";
+        wake::v1::FleetState_Vessel x = v;
+        wake::v1::FleetState_Vessel y = *it->second;
+        x.clear_sources();
+        y.clear_sources();
+        if (x.SerializeAsString() != y.SerializeAsString()) {
+            return v.key() + ": " + x.ShortDebugString() + " against " + y.ShortDebugString();
+        }
+    }
+    return {};
+}
 
 // `f` with its vessels in key order (the feed lists them so; the stream in the fleet's order).
 wake::v1::ParticleFrame by_key(wake::v1::ParticleFrame f) {
@@ -250,8 +274,9 @@ TEST(Dds, FeedRebuildsExactlyWhatTheTcpBirthsStreamCarries) {
         ASSERT_TRUE(tcp_behind ? tcp.read(5s) : dds.read(5s)) << (tcp_behind ? "tcp" : "dds");
         if (tcp.frames == 0 || dds.frames == 0 || dds.feed->clocks().size() != 1) continue;
         if (static_cast<std::int64_t>(tcp.live.tick()) !=
-            static_cast<std::int64_t>(dds.live.tick()) - offset) {
-            continue;
+                static_cast<std::int64_t>(dds.live.tick()) - offset ||
+            tcp.fleet.tick() != tcp.live.tick() || dds.fleet.tick() != dds.live.tick()) {
+            continue;  // not the same tick, or a FleetState ahead of its births
         }
         wake::v1::ParticleFrame a;
         wake::v1::ParticleFrame b;
@@ -260,13 +285,17 @@ TEST(Dds, FeedRebuildsExactlyWhatTheTcpBirthsStreamCarries) {
         a = by_key(a);
         b = by_key(b);
         const auto same = wake::testing::same_particles(b, a, 0.0F);
+        // Where the vessels are at that tick: the records' fields, moved by the tick's
+        // Births_ entries, exactly as the stream's FleetState has them.
+        const std::string poses = pose_difference(dds.fleet, tcp.fleet);
         bool wakes_everywhere = a.vessels_size() == 3;
         for (const auto& v : a.vessels()) wakes_everywhere = wakes_everywhere && v.runs_size() > 0;
-        if (same && wakes_everywhere) {
+        if (same && poses.empty() && wakes_everywhere) {
             ++equal_run;
             compared_particles = particles(a);
         } else {
             if (!same) last_difference = same.message();
+            if (!poses.empty()) last_difference = "poses: " + poses;
             equal_run = 0;
         }
         best_run = std::max(best_run, equal_run);
@@ -446,8 +475,8 @@ TEST(Dds, TwoShardsMakeOneFleet) {
     const std::string in_a = dds_uri("shard-a");
     const std::string in_b = dds_uri("shard-b");
     const std::string out = dds_uri("shards");
-    WakedProcess a = start_publisher({in_a}, out, "ownership_strength = 10\n");
-    WakedProcess b = start_publisher({in_b}, out, "ownership_strength = 5\n");
+    WakedProcess a = start_publisher({in_a}, out, "ownership_strength = 10\nshard = \"a\"\n");
+    WakedProcess b = start_publisher({in_b}, out, "ownership_strength = 5\nshard = \"b\"\n");
     ASSERT_NE(a.stream_port, 0);
     ASSERT_NE(b.stream_port, 0);
     const auto harbour_a = start_sim("harbour.toml", 0, in_a);
@@ -479,9 +508,13 @@ TEST(Dds, TwoShardsMakeOneFleet) {
     settle(feed, 2, 60);
     EXPECT_EQ(feed.fleet.vessels_size(), 4);
     EXPECT_EQ(feed.feed->stats().clocks, 2U);
-    std::size_t with_wake = 0;
-    for (const auto& v : feed.live.vessels()) with_wake += v.live() > 0 ? 1 : 0;
-    EXPECT_GE(with_wake, 3U);
+    // Every vessel's wake, the turner's from B's births, the others' from A's alone.
+    std::set<std::string> with_wake;
+    for (const auto& v : feed.live.vessels()) {
+        if (v.live() > 0) with_wake.insert(v.key);
+    }
+    EXPECT_EQ(with_wake, (std::set<std::string>{"container", "ferry", "tug", "turner"}));
+    EXPECT_GT(feed.feed->stats().other_shard, 0U) << "B's births of A's vessels were taken";
 }
 
 }  // namespace

@@ -107,32 +107,41 @@ static void fill_ship_state(const struct options* o, wake_msgs_msg_dds__ShipStat
     s->unix_time_s = 0.0;
 }
 
-// A Births_ whose CDR is well-formed but whose content is not: one run of 4e9 particles over
-// 37 bytes that hold no whole particle of either encoding (docs/daemon.md, "Distribution").
+// A Births_ whose CDR is well-formed but whose content is not: one vessel entry with one run
+// of 4e9 particles over 37 bytes that hold no whole particle of either encoding
+// (docs/daemon.md, "Distribution").
 static uint8_t rogue_emitters[1] = {0};
 static uint32_t rogue_counts[1] = {4000000000u};
 static uint8_t rogue_particles[37];
+static wake_msgs_msg_dds__VesselBirths_ rogue_entry;
 
 static void fill_rogue_births(const struct options* o, uint64_t tick,
                               wake_msgs_msg_dds__Births_* s) {
     memset(s, 0, sizeof *s);
+    memset(&rogue_entry, 0, sizeof rogue_entry);
     for (size_t i = 0; i < sizeof rogue_particles; ++i) {
         rogue_particles[i] = (uint8_t)(0xA5u ^ (uint8_t)(i * 37u + tick));
     }
-    s->key = (char*)o->key;
+    s->shard = (char*)"rogue";
     s->clock_id = 0x726f677565ULL;  // "rogue"
     s->tick = tick;
     s->step_s = 1.0 / 60.0;
     s->time_s = (double)tick * s->step_s;
-    s->continues = true;
-    s->encoding = 0;
-    s->resolution_m = 0.05f;
-    s->run_emitters._length = s->run_emitters._maximum = 1;
-    s->run_emitters._buffer = rogue_emitters;
-    s->run_counts._length = s->run_counts._maximum = 1;
-    s->run_counts._buffer = rogue_counts;
-    s->particles._length = s->particles._maximum = (uint32_t)sizeof rogue_particles;
-    s->particles._buffer = rogue_particles;
+    s->part = 0;
+    s->parts = 1;
+    rogue_entry.key = (char*)o->key;
+    rogue_entry.continues = true;
+    rogue_entry.encoding = 0;
+    rogue_entry.resolution_m = 0.05f;
+    rogue_entry.run_emitters._length = rogue_entry.run_emitters._maximum = 1;
+    rogue_entry.run_emitters._buffer = rogue_emitters;
+    rogue_entry.run_counts._length = rogue_entry.run_counts._maximum = 1;
+    rogue_entry.run_counts._buffer = rogue_counts;
+    rogue_entry.particles._length = rogue_entry.particles._maximum =
+        (uint32_t)sizeof rogue_particles;
+    rogue_entry.particles._buffer = rogue_particles;
+    s->vessels._length = s->vessels._maximum = 1;
+    s->vessels._buffer = &rogue_entry;
 }
 
 int main(int argc, char** argv) {

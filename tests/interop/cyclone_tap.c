@@ -85,6 +85,8 @@ static void put_head(const char* topic, const char* key, uint64_t clock_id, uint
 
 static void print_fleet(const wake_msgs_msg_dds__FleetState_* s) {
     put_head("rt/wake/fleet", s->key, s->clock_id, s->tick);
+    printf(",\"shard\":");
+    put_string(s->shard);
     put_double("time_s", s->time_s);
     put_double("step_s", s->step_s);
     put_double("origin_lat_deg", s->origin_lat_deg);
@@ -115,17 +117,42 @@ static void print_fleet(const wake_msgs_msg_dds__FleetState_* s) {
     printf("]}\n");
 }
 
+// One line per vessel entry of a Births_ part, headed by the entry's key and the part's tick.
 static void print_births(const wake_msgs_msg_dds__Births_* s) {
-    put_head("rt/wake/births", s->key, s->clock_id, s->tick);
-    put_double("time_s", s->time_s);
-    put_double("step_s", s->step_s);
-    put_bool("continues", s->continues);
-    put_uint("encoding", s->encoding);
-    put_double("resolution_m", (double)s->resolution_m);
-    put_octets("run_emitters", &s->run_emitters);
-    put_ulongs("run_counts", &s->run_counts);
-    put_particles(&s->particles);
-    printf("}\n");
+    for (uint32_t i = 0; i < s->vessels._length; ++i) {
+        const wake_msgs_msg_dds__VesselBirths_* e = &s->vessels._buffer[i];
+        put_head("rt/wake/births", e->key, s->clock_id, s->tick);
+        printf(",\"shard\":");
+        put_string(s->shard);
+        put_double("time_s", s->time_s);
+        put_double("step_s", s->step_s);
+        put_double("origin_lat_deg", s->origin_lat_deg);
+        put_double("origin_lon_deg", s->origin_lon_deg);
+        put_uint("part", s->part);
+        put_uint("parts", s->parts);
+        put_bool("has_position", e->has_position);
+        put_double("lat_deg", e->lat_deg);
+        put_double("lon_deg", e->lon_deg);
+        put_double("east_m", e->east_m);
+        put_double("north_m", e->north_m);
+        put_bool("has_heading", e->has_heading);
+        put_double("heading_deg", e->heading_deg);
+        put_bool("has_speed", e->has_speed);
+        put_double("speed_kn", e->speed_kn);
+        put_double("length_m", e->length_m);
+        put_double("beam_m", e->beam_m);
+        put_double("age_s", e->age_s);
+        put_bool("stale", e->stale);
+        put_bool("emitting", e->emitting);
+        put_bool("position_is_antenna", e->position_is_antenna);
+        put_bool("continues", e->continues);
+        put_uint("encoding", e->encoding);
+        put_double("resolution_m", (double)e->resolution_m);
+        put_octets("run_emitters", &e->run_emitters);
+        put_ulongs("run_counts", &e->run_counts);
+        put_particles(&e->particles);
+        printf("}\n");
+    }
 }
 
 static void print_live_set(const wake_msgs_msg_dds__LiveSet_* s) {

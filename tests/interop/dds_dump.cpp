@@ -137,6 +137,7 @@ private:
 
 void print(const msgs::FleetState_& s) {
     Line l{"rt/wake/fleet", s.key(), s.clock_id(), s.tick()};
+    l.text("shard", s.shard());
     l.real("time_s", s.time_s());
     l.real("step_s", s.step_s());
     l.real("origin_lat_deg", s.origin_lat_deg());
@@ -162,17 +163,40 @@ void print(const msgs::FleetState_& s) {
     l.print();
 }
 
+// One line per vessel entry, as wake-cyclone-tap prints them.
 void print(const msgs::Births_& s) {
-    Line l{"rt/wake/births", s.key(), s.clock_id(), s.tick()};
-    l.real("time_s", s.time_s());
-    l.real("step_s", s.step_s());
-    l.flag("continues", s.continues());
-    l.number("encoding", s.encoding());
-    l.real("resolution_m", static_cast<double>(s.resolution_m()));
-    l.list("run_emitters", s.run_emitters());
-    l.list("run_counts", s.run_counts());
-    l.particles(s.particles());
-    l.print();
+    for (const msgs::VesselBirths_& e : s.vessels()) {
+        Line l{"rt/wake/births", e.key(), s.clock_id(), s.tick()};
+        l.text("shard", s.shard());
+        l.real("time_s", s.time_s());
+        l.real("step_s", s.step_s());
+        l.real("origin_lat_deg", s.origin_lat_deg());
+        l.real("origin_lon_deg", s.origin_lon_deg());
+        l.number("part", s.part());
+        l.number("parts", s.parts());
+        l.flag("has_position", e.has_position());
+        l.real("lat_deg", e.lat_deg());
+        l.real("lon_deg", e.lon_deg());
+        l.real("east_m", e.east_m());
+        l.real("north_m", e.north_m());
+        l.flag("has_heading", e.has_heading());
+        l.real("heading_deg", e.heading_deg());
+        l.flag("has_speed", e.has_speed());
+        l.real("speed_kn", e.speed_kn());
+        l.real("length_m", e.length_m());
+        l.real("beam_m", e.beam_m());
+        l.real("age_s", e.age_s());
+        l.flag("stale", e.stale());
+        l.flag("emitting", e.emitting());
+        l.flag("position_is_antenna", e.position_is_antenna());
+        l.flag("continues", e.continues());
+        l.number("encoding", e.encoding());
+        l.real("resolution_m", static_cast<double>(e.resolution_m()));
+        l.list("run_emitters", e.run_emitters());
+        l.list("run_counts", e.run_counts());
+        l.particles(e.particles());
+        l.print();
+    }
 }
 
 void print(const msgs::LiveSet_& s) {

@@ -233,10 +233,12 @@ int main(int argc, char** argv) {
     if (feed != nullptr && dds_stats) {
         const wake::dds::DdsFeed::Stats& st = feed->stats();
         std::fprintf(stderr,
-                     "wake-tap: dds fleet_samples=%llu births_samples=%llu live_sets=%llu "
-                     "births_late=%llu births_stale=%llu births_lost=%llu bad_samples=%llu "
-                     "foreign_samples=%llu clocks=%llu vessels_gone=%llu ticks=%llu\n",
+                     "wake-tap: dds fleet_samples=%llu births_parts=%llu births_samples=%llu "
+                     "live_sets=%llu births_late=%llu births_stale=%llu births_lost=%llu "
+                     "bad_samples=%llu foreign_samples=%llu other_shard=%llu clocks=%llu "
+                     "vessels_gone=%llu ticks=%llu\n",
                      static_cast<unsigned long long>(st.fleet_samples),
+                     static_cast<unsigned long long>(st.births_parts),
                      static_cast<unsigned long long>(st.births_samples),
                      static_cast<unsigned long long>(st.live_sets),
                      static_cast<unsigned long long>(st.births_late),
@@ -244,6 +246,7 @@ int main(int argc, char** argv) {
                      static_cast<unsigned long long>(st.births_lost),
                      static_cast<unsigned long long>(st.bad_samples),
                      static_cast<unsigned long long>(st.foreign_samples),
+                     static_cast<unsigned long long>(st.other_shard),
                      static_cast<unsigned long long>(st.clocks),
                      static_cast<unsigned long long>(st.vessels_gone),
                      static_cast<unsigned long long>(st.ticks));

@@ -1,7 +1,8 @@
-# One vessel of waked's fleet at one tick: DDS topic rt/wake/fleet (ROS 2 topic /wake/fleet),
+# One vessel's record in waked's fleet, as of one tick: DDS topic rt/wake/fleet (ROS 2 topic /wake/fleet),
 # type wake_msgs::msg::dds_::FleetState_. Keyed by `key` in proto/wake/v1/wake.idl, which is
 # the authority on every field; units and frames as there.
 string key
+string shard
 uint64 clock_id
 uint64 tick
 float64 time_s

@@ -4,6 +4,7 @@
 // T[] → sequence<T>, …), so that a ROS 2 node built from them reads and writes the same CDR.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -49,6 +50,7 @@ std::string idl_type_of(const std::string& msg_type) {
     static const std::map<std::string, std::string> scalars = {{"string", "string"},
                                                                {"bool", "boolean"},
                                                                {"uint8", "octet"},
+                                                               {"uint16", "unsigned short"},
                                                                {"uint32", "unsigned long"},
                                                                {"uint64", "unsigned long long"},
                                                                {"float32", "float"},
@@ -57,7 +59,12 @@ std::string idl_type_of(const std::string& msg_type) {
         return "sequence<" + idl_type_of(msg_type.substr(0, msg_type.size() - 2)) + ">";
     }
     const auto it = scalars.find(msg_type);
-    return it == scalars.end() ? "?" + msg_type : it->second;
+    if (it != scalars.end()) return it->second;
+    // A message of the same package, M: the DDS type M_ beside it.
+    if (!msg_type.empty() && std::isupper(static_cast<unsigned char>(msg_type[0])) != 0) {
+        return msg_type + "_";
+    }
+    return "?" + msg_type;
 }
 
 Members msg_members(const std::string& msg) {
@@ -78,7 +85,7 @@ TEST(DdsInterfaceFiles, MsgFilesMatchTheIdl) {
     ASSERT_FALSE(idl.empty());
     EXPECT_NE(idl.find("module wake_msgs {\nmodule msg {\nmodule dds_ {"), std::string::npos)
         << "ROS 2's DDS name of a message: wake_msgs::msg::dds_::M_";
-    for (const char* m : {"FleetState", "Births", "LiveSet", "ShipState"}) {
+    for (const char* m : {"FleetState", "VesselBirths", "Births", "LiveSet", "ShipState"}) {
         SCOPED_TRACE(m);
         const Members want = idl_members(idl, std::string{m} + "_");
         const Members got = msg_members(read(src + "/proto/wake_msgs/msg/" + m + ".msg"));

@@ -37,11 +37,14 @@ TEST(DdsQos, DefaultsAreTheDocumentedOnes) {
     EXPECT_EQ(births.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
     EXPECT_EQ(births.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
     EXPECT_EQ(births.deadline().period, eprosima::fastrtps::Duration_t{0.5});
+    EXPECT_EQ(births.history().depth, wake::dds::births_depth) << "a tick's parts, a shard";
+    EXPECT_EQ(births.resource_limits().max_instances, wake::dds::max_shards);
     const fdds::DataWriterQos live = p->writer_qos(Channel::live_set, {});
     EXPECT_EQ(live.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
     const fdds::DataReaderQos reader = p->reader_qos(Channel::births, {});
     EXPECT_EQ(reader.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
-    EXPECT_EQ(reader.history().depth, 8);
+    EXPECT_EQ(reader.history().depth, 2 * wake::dds::births_depth) << "two ticks' parts";
+    EXPECT_EQ(reader.resource_limits().max_instances, wake::dds::max_shards);
     EXPECT_EQ(reader.liveliness().lease_duration, eprosima::fastrtps::Duration_t{0.25});
     EXPECT_TRUE(reader.endpoint().multicast_locator_list.empty()) << "loopback: unicast";
 }

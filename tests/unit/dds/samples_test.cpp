@@ -94,12 +94,12 @@ wake::v1::BirthsFrame_VesselBirths some_births() {
 }
 
 TEST(DdsSamples, BirthsKeepTheirBytesAndAgeWhenLate) {
-    msgs::Births_ b;
+    msgs::VesselBirths_ b;
     wake::dds::from_vessel_births(some_births(), b);
     b.key("own");
-    b.step_s(1.0 / 60.0);
     wake::v1::BirthsFrame_VesselBirths back;
     ASSERT_EQ(wake::dds::to_vessel_births(b, 0, back), SampleError::none);
+    EXPECT_EQ(back.key(), "own");
     EXPECT_EQ(back.particles(), some_births().particles());
     EXPECT_EQ(back.run_counts_size(), 2);
     EXPECT_EQ(back.run_emitters(1), wake::v1::EMITTER_STERN);
@@ -110,6 +110,60 @@ TEST(DdsSamples, BirthsKeepTheirBytesAndAgeWhenLate) {
     ASSERT_EQ(back.run_ages_size(), 2);
     EXPECT_EQ(back.run_ages(0), 3U);
     EXPECT_EQ(back.run_ages(1), 3U);
+}
+
+// An entry's pose replaces every field of the vessel that changes from tick to tick, presence
+// included, and leaves its labels (key, MMSI, name, sources) alone.
+TEST(DdsSamples, AnEntrysPoseIsWhereTheVesselWas) {
+    wake::v1::FleetState_Vessel v;
+    v.set_key("mmsi:244123000");
+    v.set_mmsi(244123000);
+    v.set_name("ALPHA");
+    v.add_sources("udp://127.0.0.1:10110");
+    v.set_lat_deg(1.0);
+    v.set_lon_deg(2.0);
+    v.set_east_m(3.0);
+    v.set_north_m(4.0);
+    v.set_heading_deg(10.0);
+    v.set_speed_kn(5.0);
+    msgs::VesselBirths_ e;
+    e.key("mmsi:244123000");
+    e.has_position(true);
+    e.lat_deg(51.95);
+    e.lon_deg(4.05);
+    e.east_m(-12.5);
+    e.north_m(40.25);
+    e.has_heading(false);
+    e.heading_deg(99.0);
+    e.has_speed(true);
+    e.speed_kn(11.5);
+    e.length_m(120.0);
+    e.beam_m(18.0);
+    e.age_s(0.75);
+    e.stale(true);
+    e.emitting(true);
+    e.position_is_antenna(true);
+    wake::dds::pose_into(e, v);
+    EXPECT_EQ(v.key(), "mmsi:244123000");
+    EXPECT_EQ(v.mmsi(), 244123000U);
+    EXPECT_EQ(v.name(), "ALPHA");
+    ASSERT_EQ(v.sources_size(), 1);
+    EXPECT_EQ(v.lat_deg(), 51.95);
+    EXPECT_EQ(v.lon_deg(), 4.05);
+    EXPECT_EQ(v.east_m(), -12.5);
+    EXPECT_EQ(v.north_m(), 40.25);
+    EXPECT_FALSE(v.has_heading_deg()) << "a heading no longer known is absent";
+    EXPECT_EQ(v.speed_kn(), 11.5);
+    EXPECT_EQ(v.length_m(), 120.0);
+    EXPECT_EQ(v.beam_m(), 18.0);
+    EXPECT_EQ(v.age_s(), 0.75);
+    EXPECT_TRUE(v.stale());
+    EXPECT_TRUE(v.emitting());
+    EXPECT_TRUE(v.position_is_antenna());
+    e.has_position(false);
+    wake::dds::pose_into(e, v);
+    EXPECT_FALSE(v.has_lat_deg());
+    EXPECT_FALSE(v.has_east_m());
 }
 
 TEST(DdsSamples, LiveSetsAgeEveryRun) {
@@ -129,16 +183,15 @@ TEST(DdsSamples, LiveSetsAgeEveryRun) {
 }
 
 TEST(DdsSamples, RogueBirthsAreRefusedByReason) {
-    msgs::Births_ b;
+    msgs::VesselBirths_ b;
     wake::dds::from_vessel_births(some_births(), b);
     b.key("own");
-    b.step_s(1.0 / 60.0);
     wake::v1::BirthsFrame_VesselBirths out;
-    msgs::Births_ spoilt = b;
+    msgs::VesselBirths_ spoilt = b;
     spoilt.key("");
     EXPECT_EQ(wake::dds::to_vessel_births(spoilt, 0, out), SampleError::bad_key);
     spoilt = b;
-    spoilt.step_s(-1.0);
+    spoilt.east_m(std::numeric_limits<double>::infinity());
     EXPECT_EQ(wake::dds::to_vessel_births(spoilt, 0, out), SampleError::bad_number);
     spoilt = b;
     spoilt.resolution_m(std::numeric_limits<float>::quiet_NaN());
@@ -146,6 +199,30 @@ TEST(DdsSamples, RogueBirthsAreRefusedByReason) {
     spoilt = b;
     spoilt.run_counts(std::vector<std::uint32_t>(wake::dds::max_runs + 1, 1));
     EXPECT_EQ(wake::dds::to_vessel_births(spoilt, 0, out), SampleError::too_large);
+
+    // The tick's own fields.
+    msgs::Births_ tick;
+    tick.step_s(1.0 / 60.0);
+    tick.parts(2);
+    tick.part(1);
+    tick.vessels().push_back(b);
+    EXPECT_EQ(wake::dds::check_births(tick), SampleError::none);
+    msgs::Births_ bad = tick;
+    bad.step_s(-1.0);
+    EXPECT_EQ(wake::dds::check_births(bad), SampleError::bad_number);
+    bad = tick;
+    bad.part(2);
+    EXPECT_EQ(wake::dds::check_births(bad), SampleError::bad_number) << "part 2 of 2";
+    bad = tick;
+    bad.parts(0);
+    bad.part(0);
+    EXPECT_EQ(wake::dds::check_births(bad), SampleError::bad_number) << "a tick of no parts";
+    bad = tick;
+    bad.origin_lat_deg(std::numeric_limits<double>::quiet_NaN());
+    EXPECT_EQ(wake::dds::check_births(bad), SampleError::bad_number);
+    bad = tick;
+    bad.shard(std::string(wake::dds::max_text_bytes + 1, 's'));
+    EXPECT_EQ(wake::dds::check_births(bad), SampleError::bad_key);
 }
 
 TEST(DdsSamples, ShipStateKeepsPresence) {
