@@ -434,6 +434,9 @@ void DdsFeed::emit(std::uint64_t tick) {
             v.live_tick = v.pending_live_tick;
             v.live_taken = true;
             v.live_pending = false;
+            // Its births up to the live set's tick are in it: none of them is lost.
+            if (!v.births_seen || v.last_births < v.live_tick) v.last_births = v.live_tick;
+            v.births_seen = true;
             // What it had taken since the live set's tick, again after it.
             while (!v.recent.empty() && v.recent.front().tick <= v.live_tick) v.recent.pop_front();
             for (const Recent& r : v.recent) age_into(r.births, tick - r.tick, *bf.add_vessels());

@@ -115,7 +115,7 @@ private:
         v1::FleetState_Vessel fleet;  // its record (FleetState_), as of record_tick
         bool has_fleet = false;
         std::uint64_t record_tick = 0;
-        std::string shard;  // the record's: whose entries are taken
+        std::string shard;           // the record's: whose entries are taken
         v1::FleetState_Vessel pose;  // the newest pose handed out, as of pose_tick
         bool has_pose = false;
         std::uint64_t pose_tick = 0;

@@ -39,21 +39,22 @@ struct DdsOutputOptions final : stream::OutputOptions {
     std::string profiles_file;
 };
 
-// What the writer thread writes for one tick's first or second half.
+// A tick's records, written at once from the tick (publish_fleet), or its births and live
+// sets, written from the output's thread (publish_particles).
 struct Batch {
-    bool births = false;  // else fleet
     std::uint64_t tick = 0;
     double time_s = 0.0;
     double step_s = 0.0;
     double origin_lat_deg = 0.0;
     double origin_lon_deg = 0.0;
-    bool has_fleet = false;  // the tick had vessels to describe (an origin)
-    std::vector<msgs::FleetState_> fleet;  // the records due this tick
-    std::vector<std::string> gone;         // vessels the fleet no longer has
+    bool has_fleet = false;                  // the tick had vessels to describe (an origin)
+    std::vector<msgs::FleetState_> fleet;    // records of vessels that changed, at once
+    std::vector<msgs::FleetState_> refresh;  // records due by fleet_period_s, in turn
+    std::vector<std::string> gone;           // vessels the fleet no longer has
     struct VesselParts {
         msgs::VesselBirths_ entry;  // the pose and `continues`; runs from `births`
-        std::string births;  // a BirthsFrame holding the vessel's entry (empty: none born)
-        std::string live;    // the same for its whole live set, if one is due
+        std::string births;         // a BirthsFrame holding the vessel's entry (empty: none born)
+        std::string live;           // the same for its whole live set, if one is due
     };
     std::vector<VesselParts> parts;
 };
@@ -107,11 +108,13 @@ private:
     void run();
     void write_fleet(const Batch& b);
     void write_births(Batch& b);
-    [[nodiscard]] bool record_due(const stream::SnapshotVessel& v, std::uint64_t tick,
-                                  double step_s);
+    /// Whether `v`'s record is due this tick: it changed (an observation, its labels, size or
+    /// flags), or it is its turn in the fleet period.
+    enum class Due : std::uint8_t { no, changed, turn };
+    [[nodiscard]] Due record_due(const stream::SnapshotVessel& v, std::uint64_t tick,
+                                 double step_s);
     // The lease: a writer that wrote nothing for a while asserts its liveliness.
-    void keep_alive(fdds::DataWriter* w, std::chrono::steady_clock::time_point& last,
-                    bool wrote);
+    void keep_alive(fdds::DataWriter* w, std::atomic<std::int64_t>& last, bool wrote);
     void count(Counter c, std::uint64_t n = 1) {
         counters_[c].fetch_add(n, std::memory_order_relaxed);
     }
@@ -126,8 +129,10 @@ private:
     std::uint64_t clock_id_ = 0;
     std::uint32_t live_every_ = 0;
     std::uint32_t fleet_every_ = 1;
-    // The tick thread's own: every vessel's last record.
+    // The tick thread's own: every vessel's last record, and the records due in turn, for
+    // the writer thread with the tick's births.
     std::unordered_map<std::string, Record> records_;
+    std::vector<msgs::FleetState_> refresh_;
     bool running_ = false;
     bool taking_ = false;  // this tick's births are wanted
 
@@ -142,7 +147,8 @@ private:
     std::vector<msgs::Births_> births_samples_;  // a tick's parts
     msgs::LiveSet_ live_sample_;
     v1::BirthsFrame parse_;
-    std::chrono::steady_clock::time_point fleet_alive_{}, births_alive_{}, live_alive_{};
+    // When each writer last wrote or asserted its liveliness (steady clock, ns).
+    std::atomic<std::int64_t> fleet_alive_{0}, births_alive_{0}, live_alive_{0};
 };
 
 stream::SnapshotContent nothing() {
@@ -208,21 +214,22 @@ void DdsOutput::stop() noexcept {
     participant_.reset();
 }
 
-bool DdsOutput::record_due(const stream::SnapshotVessel& v, std::uint64_t tick,
-                           double step_s) {
+DdsOutput::Due DdsOutput::record_due(const stream::SnapshotVessel& v, std::uint64_t tick,
+                                     double step_s) {
     auto [it, fresh] = records_.try_emplace(v.key);
     Record& r = it->second;
     r.seen = tick;
     if (fresh) r.slot = static_cast<std::uint32_t>(std::hash<std::string>{}(v.key) % fleet_every_);
     // An observation since the last record: its age went back.
     const double aged = r.age_s + static_cast<double>(tick - r.tick) * step_s;
-    const bool due = fresh || tick % fleet_every_ == r.slot % fleet_every_ ||
-                     v.age_s < aged - 0.5 * step_s || v.mmsi != r.mmsi || v.name != r.name ||
-                     v.sources != r.sources || v.has_position != r.has_position ||
-                     v.has_heading != r.has_heading || v.has_speed != r.has_speed ||
-                     v.length_m != r.length_m || v.beam_m != r.beam_m || v.stale != r.stale ||
-                     v.emitting != r.emitting || v.position_is_antenna != r.position_is_antenna;
-    if (!due) return false;
+    const bool changed = fresh || v.age_s < aged - 0.5 * step_s || v.mmsi != r.mmsi ||
+                         v.name != r.name || v.sources != r.sources ||
+                         v.has_position != r.has_position || v.has_heading != r.has_heading ||
+                         v.has_speed != r.has_speed || v.length_m != r.length_m ||
+                         v.beam_m != r.beam_m || v.stale != r.stale || v.emitting != r.emitting ||
+                         v.position_is_antenna != r.position_is_antenna;
+    const bool turn = tick % fleet_every_ == r.slot % fleet_every_;
+    if (!changed && !turn) return Due::no;
     r.tick = tick;
     r.age_s = v.age_s;
     r.mmsi = v.mmsi;
@@ -236,7 +243,7 @@ bool DdsOutput::record_due(const stream::SnapshotVessel& v, std::uint64_t tick,
     r.stale = v.stale;
     r.emitting = v.emitting;
     r.position_is_antenna = v.position_is_antenna;
-    return true;
+    return changed ? Due::changed : Due::turn;
 }
 
 stream::SnapshotContent DdsOutput::publish_fleet(const stream::Snapshot& snap) {
@@ -256,8 +263,10 @@ stream::SnapshotContent DdsOutput::publish_fleet(const stream::Snapshot& snap) {
     b.has_fleet = snap.has_fleet_parts;
     if (b.has_fleet) {
         for (const stream::SnapshotVessel& v : snap.vessels()) {
-            if (!record_due(v, snap.tick, snap.step_s)) continue;
-            msgs::FleetState_& s = b.fleet.emplace_back();
+            const Due due = record_due(v, snap.tick, snap.step_s);
+            if (due == Due::no) continue;
+            msgs::FleetState_& s =
+                due == Due::changed ? b.fleet.emplace_back() : b.refresh.emplace_back();
             s.key(v.key);
             s.shard(options_.shard);
             s.clock_id(clock_id_);
@@ -294,7 +303,14 @@ stream::SnapshotContent DdsOutput::publish_fleet(const stream::Snapshot& snap) {
             it = records_.erase(it);
         }
     }
-    push(std::move(b));
+    // The records of the vessels that changed go at once, from the tick, before its births
+    // are even made, as the TCP stream sends its FleetState (each write costs some tens of
+    // microseconds: a tick of a thousand vessels heard once a second has a few dozen). Writes
+    // never wait: keep-last histories, and sockets that drop what does not fit
+    // (non_blocking_send) as a network would; a reliable reader has it repaired. The records
+    // due in turn go from the writer thread, with the births.
+    write_fleet(b);
+    refresh_ = std::move(b.refresh);
     taking_ = snap.has_fleet_parts;
     if (!taking_) return nothing();
     return {.positions = false,
@@ -309,11 +325,12 @@ stream::SnapshotContent DdsOutput::publish_fleet(const stream::Snapshot& snap) {
 void DdsOutput::publish_particles(const stream::Snapshot& snap) {
     if (!running_ || !taking_) return;
     Batch b;
-    b.births = true;
     b.tick = snap.tick;
     b.time_s = snap.time_s;
     b.step_s = snap.step_s;
     b.has_fleet = true;
+    b.refresh = std::move(refresh_);
+    refresh_.clear();
     b.origin_lat_deg = snap.origin_lat_deg;
     b.origin_lon_deg = snap.origin_lon_deg;
     b.parts.resize(snap.vessels().size());
@@ -348,13 +365,9 @@ void DdsOutput::push(Batch&& batch) {
     {
         const std::lock_guard lock{mutex_};
         if (queue_.size() >= max_queued_batches) {
-            // Behind: the oldest births go first, then the oldest FleetStates (a newer one of
-            // every vessel is queued behind them).
-            auto it =
-                std::find_if(queue_.begin(), queue_.end(), [](const Batch& b) { return b.births; });
-            if (it == queue_.end()) it = queue_.begin();
-            if (it->births) count(ticks_dropped);
-            queue_.erase(it);
+            // Behind: the oldest births go.
+            count(ticks_dropped);
+            queue_.pop_front();
         }
         queue_.push_back(std::move(batch));
     }
@@ -371,17 +384,14 @@ void DdsOutput::run() {
             b = std::move(queue_.front());
             queue_.pop_front();
         }
-        if (b.births) {
-            write_births(b);
-        } else {
-            write_fleet(b);
-        }
+        write_births(b);
     }
 }
 
-void DdsOutput::keep_alive(fdds::DataWriter* w, std::chrono::steady_clock::time_point& last,
-                           bool wrote) {
-    const auto now = std::chrono::steady_clock::now();
+void DdsOutput::keep_alive(fdds::DataWriter* w, std::atomic<std::int64_t>& last, bool wrote) {
+    const std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                 std::chrono::steady_clock::now().time_since_epoch())
+                                 .count();
     if (wrote) {
         last = now;
         return;
@@ -389,7 +399,7 @@ void DdsOutput::keep_alive(fdds::DataWriter* w, std::chrono::steady_clock::time_
     // MANUAL_BY_TOPIC: every write asserts the lease; a writer with nothing to write asserts
     // it a few times a lease, so that a quiet fleet's writer is not taken for dead (and an
     // exclusive instance handed to the standby) between two records.
-    if (now - last < std::chrono::duration<double>(options_.tuning.lease_s / 4.0)) return;
+    if (static_cast<double>(now - last.load()) < options_.tuning.lease_s / 4.0 * 1e9) return;
     (void)w->assert_liveliness();
     last = now;
 }
@@ -420,6 +430,13 @@ void DdsOutput::write_fleet(const Batch& b) {
 }
 
 void DdsOutput::write_births(Batch& b) {
+    for (msgs::FleetState_& s : b.refresh) {
+        if (fleet_->write(&s)) {
+            count(fleet_written);
+        } else {
+            count(write_failures);
+        }
+    }
     // Births are volatile: with no reader matched they would reach nobody, now or later, so
     // they are not written (the lease is asserted all the same). Live sets are, for readers
     // to come.
@@ -501,7 +518,7 @@ void DdsOutput::write_births(Batch& b) {
             count(write_failures);
         }
     }
-    births_alive_ = std::chrono::steady_clock::now();
+    keep_alive(births_, births_alive_, true);
 }
 
 void DdsOutput::add_metrics(metrics::Registry& registry) const {

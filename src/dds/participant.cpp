@@ -34,6 +34,7 @@ using eprosima::fastrtps::rtps::Locator_t;
 namespace msgs = wake_msgs::msg::dds_;
 
 constexpr const char* profile_prefix = "wake.";
+constexpr std::uint32_t socket_buffer_bytes = 4U << 20;
 
 Locator_t udp_locator(const std::string& address, std::uint32_t port) {
     Locator_t l;
@@ -193,6 +194,15 @@ common::SetupResult<std::unique_ptr<Participant>> Participant::open(
         // UDPv4 alone (no shared memory: its segments outlive a process killed with -9), on
         // the interfaces the URI names, or on loopback with unicast discovery to 127.0.0.1.
         auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+        // A tick's births come as a burst of parts (about 200 kB at 1,000 vessels): room for
+        // a few ticks, so that a reader busy for a moment does not lose them to a full socket.
+        // Linux caps it at net.core.rmem_max / wmem_max (docs/daemon.md, "Distribution").
+        udp->receiveBufferSize = socket_buffer_bytes;
+        udp->sendBufferSize = socket_buffer_bytes;
+        // A send never waits for room in the socket: what does not fit is dropped, as a
+        // network drops it (best-effort births lost, reliable samples repaired), and waked's
+        // tick, which writes the records itself, goes on.
+        udp->non_blocking_send = true;
         // Unicast discovery reaches the participants of one domain and host by their
         // well-known ports, participant id by id: Fast DDS probes ids 0..3 by default, so the
         // fifth participant on a host (a standby, a second reader) would find nobody beyond
@@ -277,14 +287,10 @@ fdds::DataWriterQos Participant::writer_qos(Channel c, const WriterTuning& tunin
             q.history().depth = births_depth;
             limit(q.resource_limits(), max_shards, births_depth);
         }
-        // The per-tick samples of every vessel are written from a thread of Fast DDS's own,
-        // which puts every sample queued since its last pass into as few datagrams as they fit
-        // (a tick's vessels in a few dozen, not one each): the datagrams, not the bytes, are
-        // what costs the sender and overflows a reader's socket. Live sets, large and rare,
-        // go at once.
-        if (c == Channel::fleet || c == Channel::births) {
-            q.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
-        }
+        // Every write goes at once, from the writing thread (SYNCHRONOUS, Fast DDS's
+        // default): a tick is a few Births_ parts of kilobytes and the records that changed,
+        // so there is nothing for an asynchronous writer's thread to gather into fewer
+        // datagrams, only a hop that adds to the latency.
         switch (c) {
             case Channel::births:
                 q.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;

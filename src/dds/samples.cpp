@@ -129,9 +129,8 @@ SampleError check_births(const msgs::Births_& in) {
 SampleError to_vessel_births(const msgs::VesselBirths_& in, std::uint64_t age,
                              v1::BirthsFrame_VesselBirths& out) {
     if (const SampleError e = check_runs(in); e != SampleError::none) return e;
-    for (const double v : {in.lat_deg(), in.lon_deg(), in.east_m(), in.north_m(),
-                           in.heading_deg(), in.speed_kn(), in.length_m(), in.beam_m(),
-                           in.age_s()}) {
+    for (const double v : {in.lat_deg(), in.lon_deg(), in.east_m(), in.north_m(), in.heading_deg(),
+                           in.speed_kn(), in.length_m(), in.beam_m(), in.age_s()}) {
         if (!finite(v)) return SampleError::bad_number;
     }
     out.Clear();

@@ -34,11 +34,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -176,9 +178,15 @@ double ticks_of(const wake::testing::WakedProcess& w) {
 class FleetWatch final : public fdds::DataReaderListener {
 public:
     using OnSample = std::function<void(const msgs::FleetState_&, Clock::time_point)>;
+    /// A Births_ part that carries the vessel: its clock.
+    using OnBirths = std::function<void(std::uint64_t, Clock::time_point)>;
 
-    FleetWatch(std::uint32_t mmsi, bool realtime, OnSample on_sample)
-        : mmsi_(mmsi), realtime_(realtime), on_sample_(std::move(on_sample)) {}
+    FleetWatch(std::uint32_t mmsi, bool realtime, OnSample on_sample, OnBirths on_births = {})
+        : mmsi_(mmsi),
+          key_(std::to_string(mmsi)),
+          realtime_(realtime),
+          on_sample_(std::move(on_sample)),
+          on_births_(std::move(on_births)) {}
     ~FleetWatch() override { participant_.reset(); }
     FleetWatch(const FleetWatch&) = delete;
     FleetWatch& operator=(const FleetWatch&) = delete;
@@ -206,6 +214,13 @@ public:
         }
         reader_ = part.subscriber().create_datareader(&part.topic(Channel::fleet), qos, this,
                                                       fdds::StatusMask::data_available());
+        if (on_births_) {
+            fdds::DataReaderQos bq = part.reader_qos(Channel::births, {.exclusive = exclusive});
+            bq.liveliness() = qos.liveliness();
+            births_ = part.subscriber().create_datareader(&part.topic(Channel::births), bq, this,
+                                                          fdds::StatusMask::data_available());
+            if (births_ == nullptr) return false;
+        }
         return reader_ != nullptr;
     }
 
@@ -216,8 +231,19 @@ public:
             (void)wake::bench::make_realtime();
         }
         // A sample of the listener's own: Fast DDS may call it from several receive threads.
-        msgs::FleetState_ sample;
         fdds::SampleInfo info;
+        if (r == births_) {
+            msgs::Births_ births;
+            while (r->take_next_sample(&births, &info) == ReturnCode_t::RETCODE_OK) {
+                if (!info.valid_data) continue;
+                const auto& vs = births.vessels();
+                if (std::any_of(vs.begin(), vs.end(), [&](auto& e) { return e.key() == key_; })) {
+                    on_births_(births.clock_id(), Clock::now());
+                }
+            }
+            return;
+        }
+        msgs::FleetState_ sample;
         while (r->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
             if (info.valid_data && sample.mmsi() == mmsi_) on_sample_(sample, Clock::now());
         }
@@ -225,10 +251,13 @@ public:
 
 private:
     std::uint32_t mmsi_;
+    std::string key_;
     bool realtime_;
     OnSample on_sample_;
+    OnBirths on_births_;
     std::unique_ptr<wake::dds::Participant> participant_;
     fdds::DataReader* reader_ = nullptr;
+    fdds::DataReader* births_ = nullptr;
 };
 
 /// The feed playing on a thread of its own (at SCHED_FIFO where permitted), to ports that may
@@ -271,6 +300,7 @@ struct Options {
     bool multicast = true;
     bool client_round = true;
     std::string base_uri;  // dds://D?partition=P
+    bool raw_readers = true;
 };
 
 std::string common_config(std::size_t vessels) {
@@ -316,20 +346,103 @@ int run_reader(const std::string& uri_text) {
     }
 }
 
+/// A raw DDS reader in a process of its own (this program with --raw-reader): takes every
+/// FleetState_, Births_ and LiveSet_ sample of the client's QoS and counts, as the TCP arm's
+/// clients take and count their messages, with nothing decoded: what a reader that keeps up
+/// costs waked. Its counts on stdout every 200 ms: whole ticks (every part came), ticks lost
+/// (a part or all of them missing), 0, live sets.
+int run_raw_reader(const std::string& uri_text) {
+    wake::bench::make_background();
+    auto uri = wake::dds::parse_dds_uri(uri_text);
+    if (!uri) {
+        std::fprintf(stderr, "wake-bench-dds: %s\n", uri.error().message.c_str());
+        return 2;
+    }
+    auto p = wake::dds::Participant::open(*uri, "wake-bench-raw");
+    if (!p) {
+        std::fprintf(stderr, "wake-bench-dds: %s\n", p.error().message.c_str());
+        return 1;
+    }
+    using wake::dds::Channel;
+    wake::dds::Participant& part = **p;
+    struct Wake final : fdds::DataReaderListener {
+        std::mutex mutex;
+        std::condition_variable cv;
+        bool ready = false;
+        void on_data_available(fdds::DataReader* /*r*/) override {
+            {
+                const std::lock_guard lock{mutex};
+                ready = true;
+            }
+            cv.notify_one();
+        }
+    } wake;
+    fdds::DataReader* readers[3] = {};
+    const Channel channels[3] = {Channel::fleet, Channel::births, Channel::live_set};
+    for (int k = 0; k < 3; ++k) {
+        readers[k] = part.subscriber().create_datareader(&part.topic(channels[k]),
+                                                         part.reader_qos(channels[k], {}), &wake,
+                                                         fdds::StatusMask::data_available());
+        if (readers[k] == nullptr) return 1;
+    }
+    std::map<std::uint64_t, std::pair<unsigned, unsigned>> open;  // tick → parts got, parts
+    std::uint64_t ticks = 0, lost = 0, live = 0, last = 0;
+    msgs::FleetState_ fleet;
+    msgs::Births_ births;
+    msgs::LiveSet_ live_set;
+    fdds::SampleInfo info;
+    auto next = Clock::now();
+    for (;;) {
+        {
+            std::unique_lock lock{wake.mutex};
+            wake.cv.wait_for(lock, 200ms, [&] { return wake.ready; });
+            wake.ready = false;
+        }
+        while (readers[0]->take_next_sample(&fleet, &info) == ReturnCode_t::RETCODE_OK) {
+        }
+        while (readers[1]->take_next_sample(&births, &info) == ReturnCode_t::RETCODE_OK) {
+            if (!info.valid_data || births.tick() <= last) continue;
+            auto& [got, parts] = open[births.tick()];
+            ++got;
+            parts = births.parts();
+        }
+        while (readers[2]->take_next_sample(&live_set, &info) == ReturnCode_t::RETCODE_OK) {
+            if (info.valid_data) ++live;
+        }
+        // A tick is done once four newer have begun to come.
+        while (open.size() > 4) {
+            const auto [tick, counts] = *open.begin();
+            open.erase(open.begin());
+            if (last != 0 && tick > last + 1) lost += tick - last - 1;
+            if (counts.first >= counts.second) {
+                ++ticks;
+            } else {
+                ++lost;
+            }
+            last = tick;
+        }
+        if (Clock::now() < next) continue;
+        next += 200ms;
+        std::printf("%llu %llu 0 %llu\n", static_cast<unsigned long long>(ticks),
+                    static_cast<unsigned long long>(lost), static_cast<unsigned long long>(live));
+        std::fflush(stdout);
+    }
+}
+
 struct DdsReader {
     std::unique_ptr<wake::testing::Process> proc;
     std::string log;
     wake::dds::DdsFeed::Stats stats;  // the last it printed
     bool ended = false;
 
-    DdsReader(const std::string& uri, std::size_t index) {
+    DdsReader(const std::string& uri, std::size_t index, bool raw) {
         log = (std::filesystem::temp_directory_path() /
                ("wake-bench-dds-" + std::to_string(::getpid()) + "-" + std::to_string(index) +
                 ".log"))
                   .string();
         proc = std::make_unique<wake::testing::Process>(
             std::vector<std::string>{std::filesystem::read_symlink("/proc/self/exe").string(),
-                                     "--reader", uri},
+                                     raw ? "--raw-reader" : "--reader", uri},
             log);
     }
     ~DdsReader() {
@@ -367,6 +480,7 @@ struct DdsReader {
 /// One arm's readers: DDS feeds or TCP births clients.
 struct Readers {
     enum class Kind { dds, tcp } kind;
+    bool raw = false;    // dds: raw readers, not DdsFeeds
     std::string uri;     // dds
     std::uint16_t port;  // tcp
     std::atomic<bool> stop{false};
@@ -385,7 +499,7 @@ struct Readers {
     [[nodiscard]] std::size_t size() const { return kind == Kind::dds ? dds.size() : tcp.size(); }
     void add() {
         if (kind == Kind::dds) {
-            dds.push_back(std::make_unique<DdsReader>(uri, dds.size()));
+            dds.push_back(std::make_unique<DdsReader>(uri, dds.size(), raw));
             return;
         }
         tcp.push_back(std::make_unique<wake::bench::ClientCounts>());
@@ -409,7 +523,7 @@ struct Readers {
     /// Summed over the readers: ticks (frames) handed out, births lost, resyncs, failures.
     struct Sum {
         double ticks = 0.0;
-        double lost = 0.0;     // DDS: vessel-ticks of births never received; TCP: ticks
+        double lost = 0.0;     // DdsFeed: vessel-ticks of births never received; raw, TCP: ticks
         double resyncs = 0.0;  // DDS: live sets; TCP: live sets after the first
         double late = 0.0;     // DDS: births handed over in a later tick
         double bytes = 0.0;    // TCP: bytes received
@@ -458,9 +572,13 @@ struct Step {
 /// One arm: a fresh waked, its readers added step by step, each step measured.
 std::vector<Step> run_arm(const Options& o, const char* name, Readers::Kind kind,
                           const std::string& reader_uri) {
+    const bool raw = kind == Readers::Kind::dds && o.raw_readers;
     std::printf("\n%s: waked with %zu vessels%s; readers at nice 19\n", name, o.vessels,
-                kind == Readers::Kind::dds ? (", --output " + o.base_uri).c_str()
-                                           : ", births-mode TCP clients (INT16)");
+                kind == Readers::Kind::dds
+                    ? (", --output " + o.base_uri +
+                       (raw ? "; raw readers (samples taken and counted)" : "; DdsFeed readers"))
+                          .c_str()
+                    : ", births-mode TCP clients (INT16)");
     std::fflush(stdout);
     std::vector<Step> steps;
     auto w = start_waked(
@@ -472,6 +590,7 @@ std::vector<Step> run_arm(const Options& o, const char* name, Readers::Kind kind
     feed.targets.set({w->source_port});
     std::this_thread::sleep_for(std::chrono::duration<double>(o.warm_s));  // the wakes grow
     Readers readers{kind, reader_uri, w->stream_port};
+    readers.raw = raw;
     for (const int n : o.readers) {
         while (readers.size() < static_cast<std::size_t>(n)) readers.add();
         const auto deadline = Clock::now() + 30s;
@@ -499,8 +618,8 @@ std::vector<Step> run_arm(const Options& o, const char* name, Readers::Kind kind
         s.udp_drops_s = (drops1 - drops0) / dt;
         s.frames_per_reader_s = n > 0 ? (r1.ticks - r0.ticks) / n / dt : 0.0;
         s.lost = r1.lost - r0.lost;
-        // DDS counts a vessel's tick lost, TCP a whole tick.
-        const double chances = kind == Readers::Kind::dds
+        // A DdsFeed counts a vessel's tick lost, a raw reader and TCP a whole tick.
+        const double chances = kind == Readers::Kind::dds && !raw
                                    ? ticks * static_cast<double>(n) * static_cast<double>(o.vessels)
                                    : ticks * static_cast<double>(n);
         s.lost_share = chances > 0 ? s.lost / chances : 0.0;
@@ -512,8 +631,8 @@ std::vector<Step> run_arm(const Options& o, const char* name, Readers::Kind kind
             "  %2d readers: waked %.3f CPU ms/tick (%.1f ticks/s), lo %.1f MB/s, %.1f frames/s "
             "per reader, births lost %.0f (%.3f %% of %s), resyncs %.0f, late %.0f",
             n, s.cpu_per_tick_ms, s.ticks_per_s, s.wire_mb_s, s.frames_per_reader_s, s.lost,
-            100.0 * s.lost_share, kind == Readers::Kind::dds ? "vessel-ticks" : "ticks", s.resyncs,
-            s.late);
+            100.0 * s.lost_share, kind == Readers::Kind::dds && !raw ? "vessel-ticks" : "ticks",
+            s.resyncs, s.late);
         if (kind == Readers::Kind::tcp) std::printf(", received %.1f MB/s", s.received_mb_s);
         std::printf(", UDP receive-buffer drops %.0f/s", s.udp_drops_s);
         if (s.failed > 0) std::printf(" (%d readers ended or failed)", s.failed);
@@ -694,10 +813,15 @@ void failover(const Options& o, const wake::dds::DdsUri& uri, double reader_leas
                                                  "\nliveliness_lease_s = 0.25\n");
     };
     Feed feed{vessels, o.probe_hz, o.realtime};
+    // The probe vessel in the ticks' Births_ parts (what a renderer follows), and in its
+    // FleetState_ records (written when it changes: at the probe's rate, and every
+    // fleet_period_s).
     Ownership own;
+    Ownership records;
     FleetWatch watch{
         feed.fleet[0].mmsi, o.realtime,
-        [&](const msgs::FleetState_& s, Clock::time_point at) { own.saw(s.clock_id(), at); }};
+        [&](const msgs::FleetState_& s, Clock::time_point at) { records.saw(s.clock_id(), at); },
+        [&](std::uint64_t clock, Clock::time_point at) { own.saw(clock, at); }};
     if (!watch.open(uri, true, reader_lease_s)) return;
     auto standby = start_waked(o.waked, config(5));
     if (!standby) return;
@@ -722,6 +846,7 @@ void failover(const Options& o, const wake::dds::DdsUri& uri, double reader_leas
         std::this_thread::sleep_for(2s);  // the primary serving
         const std::uint64_t primary_clock = own.owner();
         const std::size_t changes = own.count();
+        const std::size_t records_changes = records.count();
         const auto killed = Clock::now();
         primary->proc->signal(SIGKILL);
         const auto change =
@@ -734,10 +859,16 @@ void failover(const Options& o, const wake::dds::DdsUri& uri, double reader_leas
             continue;
         }
         gaps_s.push_back(change->gap_s);
+        const auto record = records.wait_change(records_changes, 5s);
         std::printf(
-            "  round %d: gap %.3f s (last primary sample to first standby sample), "
-            "%.3f s after the kill\n",
-            round + 1, change->gap_s, std::chrono::duration<double>(change->at - killed).count());
+            "  round %d: gap %.3f s (last primary Births_ part to the standby's first), "
+            "%.3f s after the kill; FleetState_ records: %s\n",
+            round + 1, change->gap_s, std::chrono::duration<double>(change->at - killed).count(),
+            record ? (std::to_string(record->gap_s) + " s gap, " +
+                      std::to_string(std::chrono::duration<double>(record->at - killed).count()) +
+                      " s after the kill")
+                         .c_str()
+                   : "no change within 5 s");
         std::fflush(stdout);
     }
     stop_waked(*standby);
@@ -788,8 +919,14 @@ int main(int argc, char** argv) {
                    "a failover round with the client's reader QoS first (default true)");
     std::string reader_uri;
     app.add_option("--reader", reader_uri, "be one DDS reader of the fan-out (its child process)");
+    std::string raw_reader_uri;
+    app.add_option("--raw-reader", raw_reader_uri, "be one raw DDS reader (its child process)");
+    app.add_option("--raw-readers", o.raw_readers,
+                   "the fan-out's DDS readers take samples and count (true, as the TCP clients "
+                   "do) or are DdsFeeds that rebuild every particle (false)");
     CLI11_PARSE(app, argc, argv);
     if (!reader_uri.empty()) return run_reader(reader_uri);
+    if (!raw_reader_uri.empty()) return run_raw_reader(raw_reader_uri);
     std::sort(o.readers.begin(), o.readers.end());
 
     const bool in_netns = netns && enter_netns();

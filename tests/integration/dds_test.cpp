@@ -10,7 +10,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -250,7 +252,9 @@ void settle(FeedClient& feed, int publishers, std::uint64_t frames) {
 // run of ticks equal throughout, with a wake on every vessel.
 TEST(Dds, FeedRebuildsExactlyWhatTheTcpBirthsStreamCarries) {
     const std::string out = dds_uri("exact");
-    WakedProcess w = start_publisher({"udp://127.0.0.1:0"}, out, "live_set_period_s = 0.5\n");
+    // Parts of 1 kB at most: the harbour's tick in several Births_ samples, put together again.
+    WakedProcess w = start_publisher({"udp://127.0.0.1:0"}, out,
+                                     "live_set_period_s = 0.5\nbirths_part_bytes = 1000\n");
     ASSERT_NE(w.stream_port, 0);
     const auto sim = start_sim("harbour.toml", w.source_port);
     TcpBirthsClient tcp{w.stream_port};
@@ -305,6 +309,7 @@ TEST(Dds, FeedRebuildsExactlyWhatTheTcpBirthsStreamCarries) {
     EXPECT_GT(compared_particles, 1000U);
     EXPECT_EQ(tcp.out_of_step, 0U);
     const auto& st = dds.feed->stats();
+    EXPECT_GT(st.births_parts, st.ticks + st.ticks / 2) << "the ticks came in one part each";
     std::printf(
         "dds: equal for %d ticks at %zu particles; births %llu, late %llu, lost %llu, "
         "live sets %llu\n",
@@ -349,6 +354,40 @@ TEST(Dds, LateJoinerSeesTheFleetAndItsWakesAtOnce) {
     EXPECT_EQ(with_wake.size(), 3U) << "vessels with a wake in the first frame";
     std::printf("late joiner: first frame after %.3f s, %zu particles (publisher %zu)\n", waited_s,
                 late.live.live(), tcp_live);
+}
+
+// What a tick costs the domain: a vessel's record only when it changes (here: when the
+// bridge simulator's sentences or reports about it come) and once a fleet period, not every
+// tick; the tick's births and poses in one Births_ sample where they fit its part size (the
+// harbour's three vessels bear about 20 kB a tick), not one a vessel.
+TEST(Dds, RecordsFollowChangesAndATickIsOnePart) {
+    const std::string out = dds_uri("rates");
+    WakedProcess w = start_publisher({"udp://127.0.0.1:0"}, out,
+                                     "fleet_period_s = 1.0\nbirths_part_bytes = 60000\n");
+    ASSERT_NE(w.stream_port, 0);
+    const auto sim = start_sim("harbour.toml", w.source_port);
+    FeedClient feed{out};  // a births reader, so that Births_ are written
+    settle(feed, 1, 120);
+    const auto sample = [&] {
+        const std::string m = wake::testing::http_get(w.metrics_port, "/metrics");
+        const std::string of = "wake_dds_samples_written_total{output=\"" + out + "\",topic=";
+        return std::array<double, 3>{wake::testing::metric(m, "wake_tick_duration_seconds_count"),
+                                     wake::testing::metric(m, of + "\"rt/wake/fleet\"}"),
+                                     wake::testing::metric(m, of + "\"rt/wake/births\"}")};
+    };
+    const auto before = sample();
+    for (int i = 0; i < 180; ++i) ASSERT_TRUE(feed.read(5s));  // 90 ticks: fleet and births
+    const auto after = sample();
+    const double ticks = after[0] - before[0];
+    const double records = after[1] - before[1];
+    const double parts = after[2] - before[2];
+    const double seconds = ticks / 60.0;
+    ASSERT_GT(ticks, 60.0);
+    EXPECT_GE(records, 3.0 * std::floor(seconds)) << "each vessel at least once a fleet period";
+    EXPECT_LT(records, 3.0 * ticks / 4.0) << "records every tick, or nearly";
+    EXPECT_NEAR(parts, ticks, 2.0) << "one part a tick";
+    std::printf("%.0f ticks: %.0f records (%.2f a vessel a second), %.0f Births_ parts\n", ticks,
+                records, records / 3.0 / seconds, parts);
 }
 
 // A reader that stops reading loses births, and the daemon's tick goes on: a TCP births client
@@ -402,7 +441,7 @@ TEST(Dds, StandbyTakesOverWhenThePrimaryIsKilled) {
     // The standby publishes too (its writers' counts move), yet the reader hears the primary
     // alone.
     double written = 0.0;
-    while (written < 60.0 && Clock::now() < deadline + 10s) {
+    while (written < 6.0 && Clock::now() < deadline + 10s) {
         const std::string m = wake::testing::http_get(standby.metrics_port, "/metrics");
         written = wake::testing::metric(
             m, "wake_dds_samples_written_total{output=\"" + out + "\",topic=\"rt/wake/fleet\"}");
@@ -410,7 +449,7 @@ TEST(Dds, StandbyTakesOverWhenThePrimaryIsKilled) {
             ASSERT_EQ(s.clock_id(), primary_clock) << "a weaker writer's sample got through";
         }
     }
-    ASSERT_GE(written, 60.0) << "the standby never published";
+    ASSERT_GE(written, 6.0) << "the standby never published";
     for (int i = 0; i < 10; ++i) {
         for (const auto& s : reader.take(100ms)) ASSERT_EQ(s.clock_id(), primary_clock);
     }

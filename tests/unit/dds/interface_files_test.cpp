@@ -47,14 +47,10 @@ Members idl_members(const std::string& idl, const std::string& name) {
 }
 
 std::string idl_type_of(const std::string& msg_type) {
-    static const std::map<std::string, std::string> scalars = {{"string", "string"},
-                                                               {"bool", "boolean"},
-                                                               {"uint8", "octet"},
-                                                               {"uint16", "unsigned short"},
-                                                               {"uint32", "unsigned long"},
-                                                               {"uint64", "unsigned long long"},
-                                                               {"float32", "float"},
-                                                               {"float64", "double"}};
+    static const std::map<std::string, std::string> scalars = {
+        {"string", "string"},         {"bool", "boolean"},         {"uint8", "octet"},
+        {"uint16", "unsigned short"}, {"uint32", "unsigned long"}, {"uint64", "unsigned long long"},
+        {"float32", "float"},         {"float64", "double"}};
     if (msg_type.ends_with("[]")) {
         return "sequence<" + idl_type_of(msg_type.substr(0, msg_type.size() - 2)) + ">";
     }
