@@ -7,6 +7,11 @@
   A profile present replaces the code's defaults for its channel whole; ownership, its
   strength and the liveliness lease that waked's configuration sets are applied over it.
 
+  One default is the code's alone, as Fast DDS 2.9's XML has no flow controllers: live sets
+  are written in asynchronous mode through a flow controller of 256 KiB per 10 ms, so that
+  repairs to readers that cannot keep up cost waked that much at most. A wake.live_set.writer
+  profile here replaces that too (its writes then go at once, at any rate).
+
   Channels: wake.fleet (rt/wake/fleet), wake.births (rt/wake/births), wake.live_set
   (rt/wake/live_set), wake.ship_state (rt/wake/ship_state); each .writer and .reader.
   The participant profile (wake.participant) is left out on purpose: without it a

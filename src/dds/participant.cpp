@@ -13,6 +13,7 @@
 
 #include <fastcdr/exceptions/Exception.h>
 
+#include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -35,6 +36,9 @@ namespace msgs = wake_msgs::msg::dds_;
 
 constexpr const char* profile_prefix = "wake.";
 constexpr std::uint32_t socket_buffer_bytes = 4U << 20;
+constexpr const char* live_set_flow_name = "wake.live_set.flow";
+// 25.6 MB/s: a thousand vessels' live sets to sixteen readers take about 18.
+constexpr std::int32_t live_set_bytes_per_10ms = 256 * 1024;
 
 Locator_t udp_locator(const std::string& address, std::uint32_t port) {
     Locator_t l;
@@ -190,6 +194,14 @@ common::SetupResult<std::unique_ptr<Participant>> Participant::open(
         factory->get_participant_qos_from_profile(std::string{profile_prefix} + "participant",
                                                   qos) == ReturnCode_t::RETCODE_OK;
     qos.name(std::string{name});
+    // Live sets, large and reliable, are sent (and resent to a reader that lost some) at a
+    // bounded rate, so that readers that cannot keep up cost waked their repairs up to it and
+    // no more.
+    auto live_flow = std::make_shared<eprosima::fastdds::rtps::FlowControllerDescriptor>();
+    live_flow->name = live_set_flow_name;
+    live_flow->max_bytes_per_period = live_set_bytes_per_10ms;
+    live_flow->period_ms = 10;
+    qos.flow_controllers().push_back(live_flow);
     if (!from_profile) {
         // UDPv4 alone (no shared memory: its segments outlive a process killed with -9), on
         // the interfaces the URI names, or on loopback with unicast discovery to 127.0.0.1.
@@ -310,6 +322,10 @@ fdds::DataWriterQos Participant::writer_qos(Channel c, const WriterTuning& tunin
                 // Fast DDS's default heartbeat is 3 s: a late reader (Cyclone DDS's above all)
                 // would wait that long for what the writer holds.
                 q.reliable_writer_qos().times.heartbeatPeriod = Duration_t{0.1};
+                if (c == Channel::live_set) {
+                    q.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
+                    q.publish_mode().flow_controller_name = live_set_flow_name;
+                }
                 break;
         }
     }
@@ -351,7 +367,12 @@ fdds::DataReaderQos Participant::reader_qos(Channel c, const ReaderTuning& tunin
               c == Channel::births ? std::min(tuning.max_instances, max_shards)
                                    : tuning.max_instances,
               q.history().depth);
-        if (c == Channel::births && !uri_.multicast.empty()) {
+        // Births and live sets, the bulk of the bytes, go once to the group whatever the
+        // readers (live sets reliable over multicast: each reader acknowledges by unicast and
+        // is repaired alone; a late joiner's history comes by unicast). Records stay unicast:
+        // many small reliable samples, whose acknowledgements from every reader cost more on
+        // a group than the copies they save.
+        if ((c == Channel::births || c == Channel::live_set) && !uri_.multicast.empty()) {
             q.endpoint().multicast_locator_list.push_back(
                 udp_locator(uri_.multicast, user_multicast_port(uri_.domain)));
         }
