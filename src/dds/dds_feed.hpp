@@ -4,9 +4,10 @@
 // of them a live-set snapshot), so that wake-view, wake-tap and client::LiveSet read a domain
 // as they read a stream and know no difference.
 //
-// DDS delivers per vessel, not per tick, and a best-effort births sample may be lost or come
-// late; a publisher may die and its standby take over with a clock of its own. So the feed
-// keeps its own tick, and:
+// DDS delivers a vessel's record when it changes and a shard's tick in parts, each vessel's
+// entry (its pose at the tick and its births) in one of them; a best-effort part may be lost
+// or come late; a publisher may die and its standby take over with a clock of its own. So the
+// feed keeps its own tick, and:
 // - Each publisher's ticks are mapped onto the feed's, the wall clock's ticks since 1970
 //   (clock_id → offset, set by the source time of the first sample of that clock): shards and
 //   a standby that started at other times line up within a tick. A publisher of another step, or a
@@ -17,6 +18,8 @@
 // - A vessel's LiveSet_ replaces what the feed handed over of it (the births it had taken
 //   since are handed over again after it, aged); births lost in between are counted, and the
 //   picture is short of them until they would have died or the next live set.
+// - A vessel's FleetState in the frame of tick T is its record with the pose of its entry of T
+//   (or the newest before), and its entries are taken from the shard its record names alone.
 // Readers of both ownership kinds are made: SHARED writers (one waked) and EXCLUSIVE ones (hot
 // standby, shards) are read alike.
 #pragma once
