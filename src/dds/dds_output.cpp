@@ -151,6 +151,26 @@ private:
     std::atomic<std::int64_t> fleet_alive_{0}, births_alive_{0}, live_alive_{0};
 };
 
+// What changes from tick to tick, into a FleetState_ or a VesselBirths_ (the same members).
+template <class Sample>
+void set_pose(const stream::SnapshotVessel& v, Sample& s) {
+    s.has_position(v.has_position);
+    s.lat_deg(v.lat_deg);
+    s.lon_deg(v.lon_deg);
+    s.east_m(v.east_m);
+    s.north_m(v.north_m);
+    s.has_heading(v.has_heading);
+    s.heading_deg(v.heading_deg);
+    s.has_speed(v.has_speed);
+    s.speed_kn(v.speed_kn);
+    s.length_m(v.length_m);
+    s.beam_m(v.beam_m);
+    s.age_s(v.age_s);
+    s.stale(v.stale);
+    s.emitting(v.emitting);
+    s.position_is_antenna(v.position_is_antenna);
+}
+
 stream::SnapshotContent nothing() {
     stream::SnapshotContent c;
     c.positions = false;
@@ -163,6 +183,12 @@ constexpr std::size_t max_queued_batches = 16;
 // what an entry holds beside its key and runs (its pose, flags and sequence lengths).
 constexpr std::size_t max_births_parts = births_depth;
 constexpr std::size_t entry_overhead_bytes = 112;
+
+// About what an entry takes in its part, as CDR serializes it.
+std::size_t entry_bytes(const msgs::VesselBirths_& e) {
+    return entry_overhead_bytes + e.key().size() + e.run_emitters().size() +
+           4 * e.run_counts().size() + e.particles().size();
+}
 
 common::SetupResult<> DdsOutput::start() {
     auto uri = parse_dds_uri(uri_);
@@ -277,21 +303,7 @@ stream::SnapshotContent DdsOutput::publish_fleet(const stream::Snapshot& snap) {
             s.origin_lon_deg(snap.origin_lon_deg);
             s.mmsi(v.mmsi);
             s.name(v.name);
-            s.has_position(v.has_position);
-            s.lat_deg(v.lat_deg);
-            s.lon_deg(v.lon_deg);
-            s.east_m(v.east_m);
-            s.north_m(v.north_m);
-            s.has_heading(v.has_heading);
-            s.heading_deg(v.heading_deg);
-            s.has_speed(v.has_speed);
-            s.speed_kn(v.speed_kn);
-            s.length_m(v.length_m);
-            s.beam_m(v.beam_m);
-            s.age_s(v.age_s);
-            s.stale(v.stale);
-            s.emitting(v.emitting);
-            s.position_is_antenna(v.position_is_antenna);
+            set_pose(v, s);
             s.sources(v.sources);
         }
         for (auto it = records_.begin(); it != records_.end();) {
@@ -339,21 +351,7 @@ void DdsOutput::publish_particles(const stream::Snapshot& snap) {
         Batch::VesselParts& p = b.parts[i];
         msgs::VesselBirths_& e = p.entry;
         e.key(v.key);
-        e.has_position(v.has_position);
-        e.lat_deg(v.lat_deg);
-        e.lon_deg(v.lon_deg);
-        e.east_m(v.east_m);
-        e.north_m(v.north_m);
-        e.has_heading(v.has_heading);
-        e.heading_deg(v.heading_deg);
-        e.has_speed(v.has_speed);
-        e.speed_kn(v.speed_kn);
-        e.length_m(v.length_m);
-        e.beam_m(v.beam_m);
-        e.age_s(v.age_s);
-        e.stale(v.stale);
-        e.emitting(v.emitting);
-        e.position_is_antenna(v.position_is_antenna);
+        set_pose(v, e);
         e.continues(v.births_continue);
         if (v.births_continue && !v.births_parts.empty()) p.births = v.births_parts.front();
         if (v.has_live && !v.live_parts.empty()) p.live = v.live_parts.front();
@@ -457,8 +455,7 @@ void DdsOutput::write_births(Batch& b) {
             parse_.vessels_size() == 1) {
             from_vessel_births(parse_.vessels(0), e);
         }
-        bytes += entry_overhead_bytes + e.key().size() + e.run_emitters().size() +
-                 4 * e.run_counts().size() + e.particles().size();
+        bytes += entry_bytes(e);
         if (p.live.empty() || !parse_.ParseFromString(p.live) || parse_.vessels_size() != 1) {
             continue;
         }
@@ -490,9 +487,7 @@ void DdsOutput::write_births(Batch& b) {
     std::size_t filled = 0;
     for (std::size_t k = 0; k < parts; ++k) births_samples_[k].vessels().clear();
     for (Batch::VesselParts& p : b.parts) {
-        const std::size_t n = entry_overhead_bytes + p.entry.key().size() +
-                              p.entry.run_emitters().size() + 4 * p.entry.run_counts().size() +
-                              p.entry.particles().size();
+        const std::size_t n = entry_bytes(p.entry);
         if (filled > 0 && filled + n > part_bytes && part + 1 < parts) {
             ++part;
             filled = 0;

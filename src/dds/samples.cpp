@@ -33,6 +33,26 @@ SampleError check_clock(double time_s, double step_s) {
     return SampleError::none;
 }
 
+// What changes from tick to tick, a FleetState_'s or a VesselBirths_'s (the same members),
+// presence for presence.
+template <class Sample>
+void set_pose(const Sample& in, v1::FleetState_Vessel& out) {
+    if (in.has_position()) {
+        out.set_lat_deg(in.lat_deg());
+        out.set_lon_deg(in.lon_deg());
+        out.set_east_m(in.east_m());
+        out.set_north_m(in.north_m());
+    }
+    if (in.has_heading()) out.set_heading_deg(in.heading_deg());
+    if (in.has_speed()) out.set_speed_kn(in.speed_kn());
+    out.set_length_m(in.length_m());
+    out.set_beam_m(in.beam_m());
+    out.set_age_s(in.age_s());
+    out.set_stale(in.stale());
+    out.set_emitting(in.emitting());
+    out.set_position_is_antenna(in.position_is_antenna());
+}
+
 template <class Sample>
 void copy_runs(const Sample& in, v1::BirthsFrame_VesselBirths& out) {
     out.set_key(in.key());
@@ -93,20 +113,7 @@ SampleError to_vessel(const msgs::FleetState_& in, v1::FleetState_Vessel& out) {
     out.set_key(in.key());
     out.set_mmsi(in.mmsi());
     out.set_name(in.name());
-    if (in.has_position()) {
-        out.set_lat_deg(in.lat_deg());
-        out.set_lon_deg(in.lon_deg());
-        out.set_east_m(in.east_m());
-        out.set_north_m(in.north_m());
-    }
-    if (in.has_heading()) out.set_heading_deg(in.heading_deg());
-    if (in.has_speed()) out.set_speed_kn(in.speed_kn());
-    out.set_length_m(in.length_m());
-    out.set_beam_m(in.beam_m());
-    out.set_age_s(in.age_s());
-    out.set_stale(in.stale());
-    out.set_emitting(in.emitting());
-    out.set_position_is_antenna(in.position_is_antenna());
+    set_pose(in, out);
     for (const std::string& s : in.sources()) out.add_sources(s);
     return SampleError::none;
 }
@@ -151,20 +158,7 @@ void pose_into(const msgs::VesselBirths_& in, v1::FleetState_Vessel& out) {
     out.clear_north_m();
     out.clear_heading_deg();
     out.clear_speed_kn();
-    if (in.has_position()) {
-        out.set_lat_deg(in.lat_deg());
-        out.set_lon_deg(in.lon_deg());
-        out.set_east_m(in.east_m());
-        out.set_north_m(in.north_m());
-    }
-    if (in.has_heading()) out.set_heading_deg(in.heading_deg());
-    if (in.has_speed()) out.set_speed_kn(in.speed_kn());
-    out.set_length_m(in.length_m());
-    out.set_beam_m(in.beam_m());
-    out.set_age_s(in.age_s());
-    out.set_stale(in.stale());
-    out.set_emitting(in.emitting());
-    out.set_position_is_antenna(in.position_is_antenna());
+    set_pose(in, out);
 }
 
 SampleError to_vessel_births(const msgs::LiveSet_& in, std::uint64_t age,
