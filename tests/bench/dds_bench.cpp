@@ -98,7 +98,7 @@ double cpu_seconds(pid_t pid) {
 }
 
 /// Bytes lo has sent: the first "transmit" column of its line in /proc/net/dev.
-double lo_tx_bytes() {
+double tx_bytes(const std::string& interface = "lo") {
     std::ifstream in{"/proc/net/dev"};
     std::string line;
     while (std::getline(in, line)) {
@@ -106,7 +106,7 @@ double lo_tx_bytes() {
         if (colon == std::string::npos) continue;
         std::string name = line.substr(0, colon);
         name.erase(0, name.find_first_not_of(' '));
-        if (name != "lo") continue;
+        if (name != interface) continue;
         std::istringstream fields{line.substr(colon + 1)};
         double v = 0.0;
         for (int i = 0; i < 9 && fields >> v; ++i) {
@@ -119,8 +119,18 @@ double lo_tx_bytes() {
 /// UDP datagrams the kernel dropped for a full receive buffer (RcvbufErrors of the Udp line in
 /// /proc/net/snmp, per network namespace): a reader that did not take its socket's datagrams
 /// in time.
-double udp_receive_buffer_errors() {
-    std::ifstream in{"/proc/net/snmp"};
+double udp_receive_buffer_errors(const std::string& netns = {}) {
+    // Another namespace's, through `ip netns exec` (a file of /proc/net is the reader's own).
+    std::stringstream text;
+    if (netns.empty()) {
+        text << std::ifstream{"/proc/net/snmp"}.rdbuf();
+    } else if (FILE* f = ::popen(("ip netns exec " + netns + " cat /proc/net/snmp").c_str(), "r")) {
+        char buf[4096];
+        std::size_t n = 0;
+        while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.write(buf, static_cast<long>(n));
+        (void)::pclose(f);
+    }
+    std::istream& in = text;
     std::string names;
     std::string values;
     while (std::getline(in, names)) {
@@ -301,7 +311,32 @@ struct Options {
     bool client_round = true;
     std::string base_uri;  // dds://D?partition=P
     bool raw_readers = true;
+    bool link = false;       // the DDS arms again, readers across a veth link
+    std::string link_netns;  // the readers' namespace there, and waked's end of the link
+    std::string link_if;
 };
+
+/// The link arms' network: a namespace for the readers joined to the benchmark's by a veth
+/// pair, 10.78.0.1/24 here and 10.78.0.2/24 there, multicast routed over it (as
+/// tests/integration/dds_netns_test.sh makes its two). False where it cannot be made.
+bool make_link(Options& o) {
+    const std::string id = std::to_string(::getpid());
+    o.link_netns = "wake-bench-" + id;
+    o.link_if = "wbA" + id;
+    const std::string peer = "wbB" + id;
+    const std::string script =
+        "ip netns add " + o.link_netns + " && ip link add " + o.link_if + " type veth peer name " +
+        peer + " && ip link set " + peer + " netns " + o.link_netns +
+        " && ip addr add 10.78.0.1/24 dev " + o.link_if + " && ip link set " + o.link_if +
+        " up && ip route add 224.0.0.0/4 dev " + o.link_if + " metric 10 && ip netns exec " +
+        o.link_netns + " sh -c 'ip link set lo up && ip addr add 10.78.0.2/24 dev " + peer +
+        " && ip link set " + peer + " up && ip route add 224.0.0.0/4 dev " + peer + "'";
+    return std::system(script.c_str()) == 0;
+}
+
+void remove_link(const Options& o) {
+    if (!o.link_netns.empty()) (void)std::system(("ip netns del " + o.link_netns).c_str());
+}
 
 std::string common_config(std::size_t vessels) {
     return "max_vessels = " + std::to_string(vessels + 16) + "\nthreads = \"auto\"\n";
@@ -429,21 +464,29 @@ int run_raw_reader(const std::string& uri_text) {
     }
 }
 
+/// iproute2's `ip`, by its path (readers are spawned without a search of PATH).
+std::string ip_tool() {
+    for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
+        if (::access(p, X_OK) == 0) return p;
+    }
+    return "ip";
+}
+
 struct DdsReader {
     std::unique_ptr<wake::testing::Process> proc;
     std::string log;
     wake::dds::DdsFeed::Stats stats;  // the last it printed
     bool ended = false;
 
-    DdsReader(const std::string& uri, std::size_t index, bool raw) {
+    DdsReader(const std::string& uri, std::size_t index, bool raw, const std::string& netns) {
         log = (std::filesystem::temp_directory_path() /
                ("wake-bench-dds-" + std::to_string(::getpid()) + "-" + std::to_string(index) +
                 ".log"))
                   .string();
-        proc = std::make_unique<wake::testing::Process>(
-            std::vector<std::string>{std::filesystem::read_symlink("/proc/self/exe").string(),
-                                     raw ? "--raw-reader" : "--reader", uri},
-            log);
+        std::vector<std::string> argv{std::filesystem::read_symlink("/proc/self/exe").string(),
+                                      raw ? "--raw-reader" : "--reader", uri};
+        if (!netns.empty()) argv.insert(argv.begin(), {ip_tool(), "netns", "exec", netns});
+        proc = std::make_unique<wake::testing::Process>(argv, log);
     }
     ~DdsReader() {
         proc.reset();
@@ -481,6 +524,7 @@ struct DdsReader {
 struct Readers {
     enum class Kind { dds, tcp } kind;
     bool raw = false;    // dds: raw readers, not DdsFeeds
+    std::string netns;   // dds: the readers' network namespace, if not waked's
     std::string uri;     // dds
     std::uint16_t port;  // tcp
     std::atomic<bool> stop{false};
@@ -499,7 +543,7 @@ struct Readers {
     [[nodiscard]] std::size_t size() const { return kind == Kind::dds ? dds.size() : tcp.size(); }
     void add() {
         if (kind == Kind::dds) {
-            dds.push_back(std::make_unique<DdsReader>(uri, dds.size(), raw));
+            dds.push_back(std::make_unique<DdsReader>(uri, dds.size(), raw, netns));
             return;
         }
         tcp.push_back(std::make_unique<wake::bench::ClientCounts>());
@@ -571,19 +615,22 @@ struct Step {
 
 /// One arm: a fresh waked, its readers added step by step, each step measured.
 std::vector<Step> run_arm(const Options& o, const char* name, Readers::Kind kind,
-                          const std::string& reader_uri) {
+                          const std::string& reader_uri, const std::string& output_uri = {},
+                          bool across = false) {
     const bool raw = kind == Readers::Kind::dds && o.raw_readers;
+    const std::string out = output_uri.empty() ? o.base_uri : output_uri;
+    const std::string wire = across ? o.link_if : "lo";
     std::printf("\n%s: waked with %zu vessels%s; readers at nice 19\n", name, o.vessels,
                 kind == Readers::Kind::dds
-                    ? (", --output " + o.base_uri +
+                    ? (", --output " + out +
                        (raw ? "; raw readers (samples taken and counted)" : "; DdsFeed readers"))
                           .c_str()
                     : ", births-mode TCP clients (INT16)");
     std::fflush(stdout);
     std::vector<Step> steps;
-    auto w = start_waked(
-        o.waked, common_config(o.vessels) +
-                     (kind == Readers::Kind::dds ? dds_output_config(o.base_uri) : std::string{}));
+    auto w = start_waked(o.waked,
+                         common_config(o.vessels) +
+                             (kind == Readers::Kind::dds ? dds_output_config(out) : std::string{}));
     if (!w) return steps;
     const pid_t pid = w->proc->pid();
     Feed feed{o.vessels, o.probe_hz, o.realtime};
@@ -591,6 +638,7 @@ std::vector<Step> run_arm(const Options& o, const char* name, Readers::Kind kind
     std::this_thread::sleep_for(std::chrono::duration<double>(o.warm_s));  // the wakes grow
     Readers readers{kind, reader_uri, w->stream_port};
     readers.raw = raw;
+    if (across) readers.netns = o.link_netns;
     for (const int n : o.readers) {
         while (readers.size() < static_cast<std::size_t>(n)) readers.add();
         const auto deadline = Clock::now() + 30s;
@@ -598,15 +646,17 @@ std::vector<Step> run_arm(const Options& o, const char* name, Readers::Kind kind
         std::this_thread::sleep_for(std::chrono::duration<double>(o.settle_s));
         const double cpu0 = cpu_seconds(pid);
         const double ticks0 = ticks_of(*w);
-        const double tx0 = lo_tx_bytes();
-        const double drops0 = udp_receive_buffer_errors();
+        const double tx0 = tx_bytes(wire);
+        const double drops0 =
+            udp_receive_buffer_errors() + (across ? udp_receive_buffer_errors(o.link_netns) : 0.0);
         const Readers::Sum r0 = readers.sum();
         const auto t0 = Clock::now();
         std::this_thread::sleep_for(std::chrono::duration<double>(o.duration_s));
         const double cpu1 = cpu_seconds(pid);
         const double ticks1 = ticks_of(*w);
-        const double tx1 = lo_tx_bytes();
-        const double drops1 = udp_receive_buffer_errors();
+        const double tx1 = tx_bytes(wire);
+        const double drops1 =
+            udp_receive_buffer_errors() + (across ? udp_receive_buffer_errors(o.link_netns) : 0.0);
         const Readers::Sum r1 = readers.sum();
         const double dt = seconds_since(t0);
         Step s;
@@ -628,11 +678,11 @@ std::vector<Step> run_arm(const Options& o, const char* name, Readers::Kind kind
         s.received_mb_s = (r1.bytes - r0.bytes) / dt / 1e6;
         s.failed = r1.failed;
         std::printf(
-            "  %2d readers: waked %.3f CPU ms/tick (%.1f ticks/s), lo %.1f MB/s, %.1f frames/s "
+            "  %2d readers: waked %.3f CPU ms/tick (%.1f ticks/s), %s %.1f MB/s, %.1f frames/s "
             "per reader, births lost %.0f (%.3f %% of %s), resyncs %.0f, late %.0f",
-            n, s.cpu_per_tick_ms, s.ticks_per_s, s.wire_mb_s, s.frames_per_reader_s, s.lost,
-            100.0 * s.lost_share, kind == Readers::Kind::dds && !raw ? "vessel-ticks" : "ticks",
-            s.resyncs, s.late);
+            n, s.cpu_per_tick_ms, s.ticks_per_s, wire.c_str(), s.wire_mb_s, s.frames_per_reader_s,
+            s.lost, 100.0 * s.lost_share,
+            kind == Readers::Kind::dds && !raw ? "vessel-ticks" : "ticks", s.resyncs, s.late);
         if (kind == Readers::Kind::tcp) std::printf(", received %.1f MB/s", s.received_mb_s);
         std::printf(", UDP receive-buffer drops %.0f/s", s.udp_drops_s);
         if (s.failed > 0) std::printf(" (%d readers ended or failed)", s.failed);
@@ -692,10 +742,31 @@ void fanout(const Options& o) {
                             o.base_uri + "&multicast=239.255.0.1");
     }
     const auto tcp = run_arm(o, "TCP births", Readers::Kind::tcp, {});
+    // Across the link: waked speaks on its end of the veth pair, the readers on theirs, births
+    // and live sets by unicast or by the group (lo's counters then count what crossed the
+    // link: the veth's tx).
+    std::vector<Step> link_unicast;
+    std::vector<Step> link_multicast;
+    if (o.link) {
+        // Multicast by the link now: lo's route for the groups would take what waked sends
+        // there (Fast DDS names no outgoing interface for it).
+        (void)std::system("ip route del 224.0.0.0/4 dev lo");
+        const std::string here = o.base_uri + "&interface=10.78.0.1";
+        const std::string there = o.base_uri + "&interface=10.78.0.2";
+        link_unicast = run_arm(o, "DDS across the link, unicast", Readers::Kind::dds,
+                               there + "&multicast=off", here, true);
+        link_multicast = run_arm(o, "DDS across the link, births by multicast", Readers::Kind::dds,
+                                 there + "&multicast=239.255.0.1", here, true);
+        (void)std::system("ip route add 224.0.0.0/4 dev lo");
+    }
     std::printf("\nfan-out targets (the same run):\n");
     print_ratio("DDS, unicast", dds, true);
     print_ratio("DDS, births multicast", multicast, true);
     print_ratio("TCP births", tcp, false);
+    if (o.link) {
+        print_ratio("DDS link, unicast", link_unicast, true);
+        print_ratio("DDS link, multicast", link_multicast, true);
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -921,6 +992,9 @@ int main(int argc, char** argv) {
     app.add_option("--reader", reader_uri, "be one DDS reader of the fan-out (its child process)");
     std::string raw_reader_uri;
     app.add_option("--raw-reader", raw_reader_uri, "be one raw DDS reader (its child process)");
+    app.add_option("--link", o.link,
+                   "the DDS arms again with the readers in a namespace of their own across a "
+                   "veth link (default false; root)");
     app.add_option("--raw-readers", o.raw_readers,
                    "the fan-out's DDS readers take samples and count (true, as the TCP clients "
                    "do) or are DdsFeeds that rebuild every particle (false)");
@@ -952,7 +1026,13 @@ int main(int argc, char** argv) {
     const auto wants = [&](const char* p) {
         return std::find(parts.begin(), parts.end(), p) != parts.end();
     };
+    if (o.link && !(in_netns && make_link(o))) {
+        std::fprintf(stderr, "wake-bench-dds: cannot make the veth link (root, ip?)\n");
+        remove_link(o);
+        o.link = false;
+    }
     if (wants("fanout")) fanout(o);
+    remove_link(o);
     if (wants("latency")) latency(o, *uri);
     if (wants("failover")) {
         // As a client's reader (DdsFeed's QoS) once: a round takes the participant's lease.

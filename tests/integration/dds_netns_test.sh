@@ -121,8 +121,8 @@ check_reader() {
 check_reader "reader 1" "$work/tap1.jsonl" "$work/tap1.err" "$frames"
 check_reader "reader 2" "$work/tap2.jsonl" "$work/tap2.err" "$frames"
 
-# Births went by multicast: one datagram a vessel a tick reached B's group, not one a reader
-# by unicast. Discovery's own multicast announcements are a few a second.
+# Births went by multicast: each tick's parts (one datagram each) reached B's group, not one a
+# reader by unicast. Discovery's own multicast announcements are a few a second.
 ticks=$(sed -n 's/.* ticks=\([0-9]*\).*/\1/p' "$work/tap1.err")
 grown=$((mcast_after - mcast_before))
 echo "multicast datagrams into B while the readers read: $grown ($ticks ticks)"
