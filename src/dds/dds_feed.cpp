@@ -231,6 +231,16 @@ void DdsFeed::drain() {
             m.keys[info.instance_handle] = fleet.key();
         }
     }
+    // A births entry or a live set checked and decoded once (decodes()): one that fails is
+    // refused alone, counted, and never reaches the births sync.
+    const auto valid = [&](const auto& sample, std::uint64_t tick, double step_s,
+                           v1::BirthsFrame_VesselBirths& vb) {
+        if (to_vessel_births(sample, 0, vb) == SampleError::none && decodes(vb, tick, step_s)) {
+            return true;
+        }
+        ++stats_.bad_samples;
+        return false;
+    };
     // A sample's tick on the feed's clock (its source time, the sample's clock), or none,
     // counted, where it is foreign.
     const auto rebased = [&](std::uint64_t clock_id, std::uint64_t tick,
@@ -244,7 +254,7 @@ void DdsFeed::drain() {
         return t;
     };
     msgs::Births_ births;
-    std::vector<std::pair<std::size_t, v1::BirthsFrame_VesselBirths>> valid;
+    std::vector<std::pair<std::size_t, v1::BirthsFrame_VesselBirths>> taken;
     for (fdds::DataReader* r : m.births) {
         while (r->take_next_sample(&births, &info) == ReturnCode_t::RETCODE_OK) {
             if (!info.valid_data) continue;
@@ -252,17 +262,12 @@ void DdsFeed::drain() {
                 ++stats_.bad_samples;
                 continue;
             }
-            // Each entry checked and decoded once (decodes()): a rogue writer's entry is
-            // refused alone, and never reaches the births sync.
-            valid.clear();
+            taken.clear();
             for (std::size_t k = 0; k < births.vessels().size(); ++k) {
                 v1::BirthsFrame_VesselBirths vb;
-                if (to_vessel_births(births.vessels()[k], 0, vb) != SampleError::none ||
-                    !decodes(vb, births.tick(), births.step_s())) {
-                    ++stats_.bad_samples;
-                    continue;
+                if (valid(births.vessels()[k], births.tick(), births.step_s(), vb)) {
+                    taken.emplace_back(k, std::move(vb));
                 }
-                valid.emplace_back(k, std::move(vb));
             }
             if (has_origin_ && (births.origin_lat_deg() != origin_lat_deg_ ||
                                 births.origin_lon_deg() != origin_lon_deg_)) {
@@ -274,7 +279,7 @@ void DdsFeed::drain() {
             if (!t) continue;
             ++stats_.births_parts;
             stats_.payload_bytes += msgs::Births_::getCdrSerializedSize(births);
-            for (auto& [k, vb] : valid) {
+            for (auto& [k, vb] : taken) {
                 const msgs::VesselBirths_& e = births.vessels()[k];
                 ++stats_.births_samples;
                 VesselState& v = vessels_[e.key()];
@@ -303,11 +308,7 @@ void DdsFeed::drain() {
         while (r->take_next_sample(&live, &info) == ReturnCode_t::RETCODE_OK) {
             if (!info.valid_data) continue;
             v1::BirthsFrame_VesselBirths vb;
-            if (to_vessel_births(live, 0, vb) != SampleError::none ||
-                !decodes(vb, live.tick(), live.step_s())) {
-                ++stats_.bad_samples;
-                continue;
-            }
+            if (!valid(live, live.tick(), live.step_s(), vb)) continue;
             const std::optional<std::uint64_t> t =
                 rebased(live.clock_id(), live.tick(), live.step_s());
             if (!t) continue;

@@ -118,6 +118,10 @@ private:
     void count(Counter c, std::uint64_t n = 1) {
         counters_[c].fetch_add(n, std::memory_order_relaxed);
     }
+    // One sample, counted as `written` or as a failure.
+    void write(fdds::DataWriter* w, void* sample, Counter written) {
+        count(w->write(sample) ? written : write_failures);
+    }
 
     std::string uri_;
     DdsOutputOptions options_;
@@ -404,11 +408,7 @@ void DdsOutput::keep_alive(fdds::DataWriter* w, std::atomic<std::int64_t>& last,
 
 void DdsOutput::write_fleet(const Batch& b) {
     for (const msgs::FleetState_& s : b.fleet) {
-        if (fleet_->write(const_cast<msgs::FleetState_*>(&s))) {
-            count(fleet_written);
-        } else {
-            count(write_failures);
-        }
+        write(fleet_, const_cast<msgs::FleetState_*>(&s), fleet_written);
     }
     keep_alive(fleet_, fleet_alive_, !b.fleet.empty());
     if (!b.has_fleet) {
@@ -428,13 +428,7 @@ void DdsOutput::write_fleet(const Batch& b) {
 }
 
 void DdsOutput::write_births(Batch& b) {
-    for (msgs::FleetState_& s : b.refresh) {
-        if (fleet_->write(&s)) {
-            count(fleet_written);
-        } else {
-            count(write_failures);
-        }
-    }
+    for (msgs::FleetState_& s : b.refresh) write(fleet_, &s, fleet_written);
     // Births are volatile: with no reader matched they would reach nobody, now or later, so
     // they are not written (the lease is asserted all the same). Live sets are, for readers
     // to come.
@@ -465,11 +459,7 @@ void DdsOutput::write_births(Batch& b) {
         live_sample_.time_s(b.time_s);
         live_sample_.step_s(b.step_s);
         from_vessel_births(parse_.vessels(0), live_sample_);
-        if (live_->write(&live_sample_)) {
-            count(live_sets_written);
-        } else {
-            count(write_failures);
-        }
+        write(live_, &live_sample_, live_sets_written);
         wrote_live = true;
     }
     keep_alive(live_, live_alive_, wrote_live);
@@ -507,11 +497,7 @@ void DdsOutput::write_births(Batch& b) {
         s.origin_lon_deg(b.origin_lon_deg);
         s.part(static_cast<std::uint16_t>(k));
         s.parts(static_cast<std::uint16_t>(used));
-        if (births_->write(&s)) {
-            count(births_written);
-        } else {
-            count(write_failures);
-        }
+        write(births_, &s, births_written);
     }
     keep_alive(births_, births_alive_, true);
 }

@@ -291,14 +291,11 @@ fdds::DataWriterQos Participant::writer_qos(Channel c, const WriterTuning& tunin
     fdds::DataWriterQos q = publisher().get_default_datawriter_qos();
     if (publisher().get_datawriter_qos_from_profile(profile_name(c, "writer"), q) !=
         ReturnCode_t::RETCODE_OK) {
+        // Keep-last 1 a vessel; births one instance a shard, a tick's parts each.
+        const bool births = c == Channel::births;
         q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-        q.history().depth = 1;
-        limit(q.resource_limits(), 100000, 1);
-        if (c == Channel::births) {
-            // One instance a shard, a tick's parts each.
-            q.history().depth = births_depth;
-            limit(q.resource_limits(), max_shards, births_depth);
-        }
+        q.history().depth = births ? births_depth : 1;
+        limit(q.resource_limits(), births ? max_shards : 100000, q.history().depth);
         // Every write goes at once, from the writing thread (SYNCHRONOUS, Fast DDS's
         // default): a tick is a few Births_ parts of kilobytes and the records that changed,
         // so there is nothing for an asynchronous writer's thread to gather into fewer
