@@ -61,6 +61,9 @@ packages=(
     # DDS (the dds:// output, source and clients): Fast DDS and its IDL compiler, which runs on
     # Java; Cyclone DDS, a second vendor, reads and writes the same topics in the interop tests
     libfastrtps-dev fastddsgen default-jre-headless cyclonedds-dev cyclonedds-tools
+    # The web port (http://): websocketpp for HTTP and WebSocket; the page's tests drive
+    # Debian's chromium headless (puppeteer-core, from web/package-lock.json; node as for canboatjs)
+    libwebsocketpp-dev chromium
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.
@@ -101,9 +104,26 @@ ensure_canboatjs() {
         "@canboat/canboatjs@$canboatjs_version"
 }
 
+# The browser page (web/): its pinned packages from web/package-lock.json, then the page built
+# into web/dist, which waked embeds. The build is deterministic and web/dist is committed, so
+# rebuilding leaves the tree as it is, and a machine without npm builds from web/dist as it is.
+ensure_web() {
+    if ! command -v npm >/dev/null; then
+        log "no npm: waked embeds web/dist as committed"
+        return 0
+    fi
+    if [ ! -d "$root/web/node_modules" ] ||
+        [ "$root/web/package-lock.json" -nt "$root/web/node_modules/.package-lock.json" ]; then
+        log "installing the page's packages (npm ci in web/)"
+        npm ci --prefix "$root/web" --no-audit --no-fund --loglevel=error
+    fi
+    node "$root/web/build.mjs"
+}
+
 build() {
     ensure_packages
     ensure_canboatjs
+    ensure_web
     cmake --preset release >/dev/null
     cmake --build --preset release
 }

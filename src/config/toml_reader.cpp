@@ -98,6 +98,27 @@ TableReader& TableReader::text(std::string_view key, std::string& out) {
     return *this;
 }
 
+TableReader& TableReader::texts(std::string_view key, std::vector<std::string>& out) {
+    seen_.emplace_back(key);
+    const toml::node* n = table_.get(key);
+    if (problem_ || n == nullptr) return *this;
+    const toml::array* a = n->as_array();
+    std::vector<std::string> read;
+    if (a != nullptr) {
+        for (const toml::node& e : *a) {
+            const auto v = e.value_exact<std::string>();
+            if (!v) break;
+            read.push_back(*v);
+        }
+    }
+    if (a == nullptr || read.size() != a->size()) {
+        (void)fail(key, "expected an array of strings");
+    } else {
+        out = std::move(read);
+    }
+    return *this;
+}
+
 TableReader& TableReader::flag(std::string_view key, bool& out) {
     seen_.emplace_back(key);
     const toml::node* n = table_.get(key);

@@ -37,6 +37,8 @@ public:
     TableReader& count(std::string_view key, std::uint32_t& out, std::uint32_t min,
                        std::uint32_t max);
     TableReader& text(std::string_view key, std::string& out);
+    /// An array of strings.
+    TableReader& texts(std::string_view key, std::vector<std::string>& out);
     /// true or false.
     TableReader& flag(std::string_view key, bool& out);
     TableReader& choice(std::string_view key, const std::vector<std::string_view>& allowed,

@@ -21,5 +21,5 @@ target_link_libraries(wake_daemon_core PRIVATE PkgConfig::SYSTEMD)
 wake_target_defaults(wake_daemon_core)
 
 add_executable(waked waked_main.cpp)
-target_link_libraries(waked PRIVATE wake_daemon_core wake::dds wake::version CLI11::CLI11)
+target_link_libraries(waked PRIVATE wake_daemon_core wake::dds wake::web wake::version CLI11::CLI11)
 wake_target_defaults(waked)

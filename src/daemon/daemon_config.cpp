@@ -378,4 +378,20 @@ SetupResult<> override_outputs(DaemonConfig& config, const std::vector<std::stri
     return {};
 }
 
+SetupResult<> add_output(DaemonConfig& config, const std::string& uri) {
+    SetupResult<const stream::OutputKind*> kind = stream::find_output_kind(uri);
+    if (!kind) return SetupError{uri + ": " + kind.error().message};
+    if (*kind == &stream::tcp_output_kind()) {
+        return SetupError{uri + ": the stream server is --stream, not an output"};
+    }
+    const bool listed = std::any_of(config.outputs.begin(), config.outputs.end(),
+                                    [&](const OutputConfig& o) { return o.uri == uri; });
+    if (listed) return {};  // the file's, with its options
+    SetupResult<std::shared_ptr<const stream::OutputOptions>> options =
+        (*kind)->read_options(nullptr);
+    if (!options) return SetupError{uri + ": " + options.error().message};
+    config.outputs.push_back({uri, *kind, std::move(options).value()});
+    return {};
+}
+
 }  // namespace wake::daemon

@@ -105,5 +105,8 @@ struct DaemonConfig {
 /// tcp://, which is --stream).
 [[nodiscard]] SetupResult<> override_outputs(DaemonConfig& config,
                                              const std::vector<std::string>& uris);
+/// Adds `uri` to the outputs with its kind's defaults (--web), unless listed already (then
+/// it keeps the file's options).
+[[nodiscard]] SetupResult<> add_output(DaemonConfig& config, const std::string& uri);
 
 }  // namespace wake::daemon

@@ -45,7 +45,7 @@ Pipeline::Pipeline(asio::io_context& io, const DaemonConfig& config)
     for (const SourceConfig& s : config_.sources) {
         source_info_.push_back({s.uri, s.priority, s.own_key, s.own_class});
     }
-    const stream::OutputContext context{io_.get_executor(), log_to_spdlog};
+    const stream::OutputContext context{io_.get_executor(), log_to_spdlog, config_.stream_options};
     stream::TcpOutputOptions stream_options;
     stream_options.server = config_.stream_options;
     outputs_.push_back(stream::tcp_output_kind().make(config_.stream, stream_options, context));

@@ -21,6 +21,7 @@
 #include "dds/dds_output.hpp"
 #include "dds/dds_source.hpp"
 #include "version/version.hpp"
+#include "web/web_output.hpp"
 #ifdef WAKE_HAVE_VIEW
 #include <asio/post.hpp>
 
@@ -55,6 +56,10 @@ int main(int argc, char** argv) {
     app.add_option("--output", outputs,
                    "output URI, repeatable (dds://DOMAIN[?partition=NAME]); replaces the file's "
                    "list");
+    std::vector<std::string> webs;
+    app.add_option("--web", webs,
+                   "web port, http://HOST:PORT, repeatable: the viewer page, the stream over "
+                   "WebSocket and the JSON API (docs/viewer.md); added to the file's outputs");
     app.add_option("--metrics", metrics, "metrics endpoint, http://HOST:PORT, or \"\" for none");
     app.add_option("--log-level", log_level, "debug, info, warn or error");
     std::string clock;
@@ -133,6 +138,8 @@ int main(int argc, char** argv) {
     // DDS (docs/daemon.md, "Distribution"): an output and a source, both dds://.
     (void)wake::stream::register_output_kind(&wake::dds::dds_output_kind());
     (void)wake::ingest::register_source_kind(&wake::dds::dds_source_kind());
+    // The web port (docs/viewer.md, "In a browser"): an output, http://.
+    (void)wake::stream::register_output_kind(&wake::web::web_output_kind());
 #ifdef WAKE_HAVE_VIEW
     // The view is an output of the daemon's like any other (view:), its kind known to waked
     // alone: the window lives on this thread, the ticks on the daemon's.
@@ -157,6 +164,12 @@ int main(int argc, char** argv) {
     if (!outputs.empty()) {
         if (const auto overridden = wake::daemon::override_outputs(config, outputs); !overridden) {
             std::cerr << error_prefix << "--output: " << overridden.error().message << '\n';
+            return 2;
+        }
+    }
+    for (const std::string& w : webs) {
+        if (const auto added = wake::daemon::add_output(config, w); !added) {
+            std::cerr << error_prefix << "--web: " << added.error().message << '\n';
             return 2;
         }
     }

@@ -20,6 +20,7 @@
 #include "common/setup_error.hpp"
 #include "net/log_sink.hpp"
 #include "stream/output.hpp"
+#include "stream/stream_server.hpp"
 
 namespace wake::config {
 class TableReader;
@@ -37,6 +38,9 @@ struct OutputOptions {
 struct OutputContext {
     asio::any_io_executor executor;
     net::LogSink log;
+    /// The stream port's limits (the configuration's stream_* keys), for any output that
+    /// serves clients the same way (the web port).
+    StreamServerOptions stream_limits{};
 };
 
 class OutputKind {

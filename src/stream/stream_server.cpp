@@ -106,14 +106,43 @@ const char* disconnect_reason_name(DisconnectReason r) noexcept {
     return "?";
 }
 
+namespace {
+
+/// The stream port's transport: the socket, as it is.
+class SocketTransport final : public ClientTransport {
+public:
+    explicit SocketTransport(asio::ip::tcp::socket socket) : socket_(std::move(socket)) {}
+    void async_read_some(asio::mutable_buffer into, Handler done) override {
+        socket_.async_read_some(into, std::move(done));
+    }
+    void async_write(std::span<const asio::const_buffer> buffers, Handler done) override {
+        // The span is the caller's, gone when this returns: the operation keeps a copy.
+        asio::async_write(socket_, std::vector<asio::const_buffer>(buffers.begin(), buffers.end()),
+                          std::move(done));
+    }
+    void close() noexcept override {
+        std::error_code ignored;
+        socket_.close(ignored);
+    }
+
+private:
+    asio::ip::tcp::socket socket_;
+};
+
+}  // namespace
+
+std::unique_ptr<ClientTransport> socket_transport(asio::ip::tcp::socket socket) {
+    return std::make_unique<SocketTransport>(std::move(socket));
+}
+
 // One connection. Owned by the server's list while open; its pending handlers keep it alive
 // after removal and return at once once it is closed.
 class StreamServer::Connection : public std::enable_shared_from_this<Connection> {
 public:
-    Connection(StreamServer& server, asio::ip::tcp::socket socket, std::uint64_t id,
+    Connection(StreamServer& server, std::unique_ptr<ClientTransport> transport, std::uint64_t id,
                std::string peer, asio::ip::address address)
         : server_(&server),
-          socket_(std::move(socket)),
+          transport_(std::move(transport)),
           address_(std::move(address)),
           connected_at_(Clock::now()) {
         stats_.id = id;
@@ -140,14 +169,16 @@ public:
     /// Closed by the server to make room (or for another reason of its own).
     void evict(DisconnectReason reason, const std::string& detail) { fail(reason, detail); }
 
-    void start() { read_next(); }
+    void start() {
+        transport_->start();
+        read_next();
+    }
 
     /// The server is going away: close without reporting back.
     void detach() noexcept {
         closed_ = true;
         server_ = nullptr;
-        std::error_code ignored;
-        socket_.close(ignored);
+        transport_->close();
     }
 
     [[nodiscard]] bool births() const noexcept { return births_; }
@@ -262,10 +293,10 @@ private:
 
     void read_next() {
         const std::span<std::uint8_t> space = reader_.prepare();
-        socket_.async_read_some(asio::buffer(space.data(), space.size()),
-                                [self = shared_from_this()](std::error_code ec, std::size_t n) {
-                                    self->on_read(ec, n);
-                                });
+        transport_->async_read_some(asio::buffer(space.data(), space.size()),
+                                    [self = shared_from_this()](std::error_code ec, std::size_t n) {
+                                        self->on_read(ec, n);
+                                    });
     }
 
     void on_read(std::error_code ec, std::size_t n) {
@@ -568,18 +599,19 @@ private:
                                                         particles_started_ && in_flight_.particles
                                                             ? asio::buffer(*in_flight_.particles)
                                                             : asio::const_buffer{}};
-        asio::async_write(socket_, buffers,
-                          [self = shared_from_this()](std::error_code ec, std::size_t n) {
-                              self->on_write(ec, n);
-                          });
+        transport_->async_write(buffers,
+                                [self = shared_from_this()](std::error_code ec, std::size_t n) {
+                                    self->on_write(ec, n);
+                                });
     }
 
     void write_particles() {
         particles_started_ = true;
-        asio::async_write(socket_, asio::buffer(*in_flight_.particles),
-                          [self = shared_from_this()](std::error_code ec, std::size_t n) {
-                              self->on_write(ec, n);
-                          });
+        const std::array<asio::const_buffer, 1> buffers{asio::buffer(*in_flight_.particles)};
+        transport_->async_write(buffers,
+                                [self = shared_from_this()](std::error_code ec, std::size_t n) {
+                                    self->on_write(ec, n);
+                                });
     }
 
     void on_write(std::error_code ec, std::size_t n) {
@@ -619,13 +651,12 @@ private:
         closed_ = true;
         StreamServer* server = server_;
         server_ = nullptr;
-        std::error_code ignored;
-        socket_.close(ignored);
+        transport_->close();
         server->remove(*this, reason, detail);  // may drop the list's reference to this
     }
 
     StreamServer* server_;
-    asio::ip::tcp::socket socket_;
+    std::unique_ptr<ClientTransport> transport_;
     asio::ip::address address_;
     Clock::time_point connected_at_;
     Clock::time_point write_started_{};
@@ -661,16 +692,18 @@ private:
 };
 
 StreamServer::StreamServer(asio::any_io_executor executor, asio::ip::tcp::endpoint listen,
-                           StreamServerOptions options, LogSink log)
+                           StreamServerOptions options, LogSink log, std::string name,
+                           TransportFactory transport)
     : executor_(std::move(executor)),
       options_(options),
+      name_(std::move(name)),
+      transport_(transport ? std::move(transport) : TransportFactory{socket_transport}),
       log_(std::move(log)),
       // Every cap of the stream port evicts or refuses by its own rules (make_room), so the
       // listener's plain cap is left off.
-      listener_(executor_, std::move(listen),
-                {.name = "stream", .accept_retry_delay = accept_retry_delay},
-                {.on_accept = [this](asio::ip::tcp::socket socket) { admit(std::move(socket)); }},
-                log_),
+      listener_(
+          executor_, std::move(listen), {.name = name_, .accept_retry_delay = accept_retry_delay},
+          {.on_accept = [this](asio::ip::tcp::socket socket) { admit(std::move(socket)); }}, log_),
       sweep_timer_(executor_),
       peer_log_(peer_log_lines, peer_log_interval) {}
 
@@ -680,7 +713,7 @@ StreamServer::~StreamServer() {
 
 std::error_code StreamServer::start() {
     if (const std::error_code ec = listener_.start()) return ec;
-    log(LogLevel::info, "stream listening on tcp://" + endpoint_text(local_endpoint()));
+    log(LogLevel::info, name_ + " listening on tcp://" + endpoint_text(local_endpoint()));
     schedule_sweep();
     return {};
 }
@@ -705,7 +738,7 @@ void StreamServer::admit(asio::ip::tcp::socket socket) {
     const std::string peer = peer_ec ? std::string{"?"} : endpoint_text(peer_ep);
     if (const std::optional<DisconnectReason> refused = make_room(peer_ep.address())) {
         ++stats_.disconnects[static_cast<std::size_t>(*refused)];
-        log_peer(LogLevel::warn, "stream refused " + peer + ": " +
+        log_peer(LogLevel::warn, name_ + " refused " + peer + ": " +
                                      disconnect_reason_name(*refused) + ", " +
                                      std::to_string(connections_.size()) + " clients");
         std::error_code ignored;
@@ -718,8 +751,8 @@ void StreamServer::admit(asio::ip::tcp::socket socket) {
     if (options_.send_buffer_bytes > 0) {
         socket.set_option(asio::socket_base::send_buffer_size(options_.send_buffer_bytes), ignored);
     }
-    auto connection =
-        std::make_shared<Connection>(*this, std::move(socket), next_id_++, peer, peer_ep.address());
+    auto connection = std::make_shared<Connection>(*this, transport_(std::move(socket)), next_id_++,
+                                                   peer, peer_ep.address());
     ++stats_.clients_accepted;
     connections_.push_back(connection);
     log_peer(LogLevel::info, "client " + std::to_string(next_id_ - 1) + " connected from " + peer);

@@ -34,6 +34,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -84,6 +85,32 @@ enum class ResubscribeOutcome : std::uint8_t {
 };
 inline constexpr std::size_t resubscribe_outcome_count = 3;
 [[nodiscard]] const char* resubscribe_outcome_name(ResubscribeOutcome o) noexcept;
+
+/// What a connection reads and writes through: the accepted TCP socket itself (the stream
+/// port), or a protocol over it (the web port's WebSocket, web/web_transport.hpp). The
+/// connection sees a byte stream of delimited messages either way. Every handler runs on the
+/// server's executor, never inside the call that started it.
+class ClientTransport {
+public:
+    using Handler = std::function<void(std::error_code, std::size_t)>;
+    virtual ~ClientTransport() = default;
+    /// Starts what the transport does before the stream's bytes (a handshake); the plain
+    /// socket has nothing to do.
+    virtual void start() {}
+    /// Reads some of the stream's bytes into `into`.
+    virtual void async_read_some(asio::mutable_buffer into, Handler done) = 0;
+    /// Writes all of `buffers` (kept alive by the caller until `done`); `done` is given the
+    /// stream bytes written.
+    virtual void async_write(std::span<const asio::const_buffer> buffers, Handler done) = 0;
+    /// Closes the socket; handlers pending complete with an error.
+    virtual void close() noexcept = 0;
+};
+
+/// Makes the transport of an accepted connection; null: the socket itself.
+using TransportFactory = std::function<std::unique_ptr<ClientTransport>(asio::ip::tcp::socket)>;
+
+/// The plain socket as a transport (the stream port's).
+[[nodiscard]] std::unique_ptr<ClientTransport> socket_transport(asio::ip::tcp::socket socket);
 
 struct StreamServerOptions {
     /// Whole ticks waiting per client beyond the one being written. 4 ticks at 60 Hz is 67 ms
@@ -171,8 +198,11 @@ struct StreamServerStats {
 
 class StreamServer {
 public:
+    /// `name` is the port's in log lines ("stream", "web"); `transport` makes each accepted
+    /// connection's (null: the socket itself).
     StreamServer(asio::any_io_executor executor, asio::ip::tcp::endpoint listen,
-                 StreamServerOptions options = {}, LogSink log = {});
+                 StreamServerOptions options = {}, LogSink log = {}, std::string name = "stream",
+                 TransportFactory transport = {});
     ~StreamServer();
     StreamServer(const StreamServer&) = delete;
     StreamServer& operator=(const StreamServer&) = delete;
@@ -246,6 +276,8 @@ private:
 
     asio::any_io_executor executor_;
     StreamServerOptions options_;
+    std::string name_;
+    TransportFactory transport_;
     LogSink log_;
     net::TcpListener listener_;       // binding, the accept back-off, accept errors
     asio::steady_timer sweep_timer_;  // subscribe and write deadlines

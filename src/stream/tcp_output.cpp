@@ -1,6 +1,8 @@
 // The stream server as an output; see tcp_output.hpp.
 #include "stream/tcp_output.hpp"
 
+#include <cctype>
+
 #include "common/host_port.hpp"
 #include "metrics/registry.hpp"
 #include "stream/stream_uri.hpp"
@@ -68,59 +70,65 @@ std::string TcpOutput::bound_uri() const {
 }
 
 void TcpOutput::add_metrics(metrics::Registry& registry) const {
+    add_stream_server_metrics(registry, *server_, "wake_stream", "Stream");
+}
+
+void add_stream_server_metrics(metrics::Registry& registry, const StreamServer& server,
+                               const std::string& prefix, const std::string& port) {
     using metrics::Type;
-    registry.family("wake_stream_frames_total", Type::counter,
-                    "Stream frames per client and outcome");
-    registry.family("wake_stream_clients", Type::gauge, "Stream clients connected");
-    registry.family("wake_stream_frames_dropped_total", Type::counter,
+    const auto f = [prefix](const char* suffix) { return prefix + suffix; };
+    std::string lower = port;
+    if (!lower.empty())
+        lower[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(lower[0])));
+    registry.family(f("_frames_total"), Type::counter, port + " frames per client and outcome");
+    registry.family(f("_clients"), Type::gauge, port + " clients connected");
+    registry.family(f("_frames_dropped_total"), Type::counter,
                     "Frames dropped for slow clients, all clients");
-    registry.family("wake_stream_bytes_total", Type::counter, "Stream bytes written, all clients");
-    registry.family("wake_stream_live_sets_total", Type::counter,
+    registry.family(f("_bytes_total"), Type::counter, port + " bytes written, all clients");
+    registry.family(f("_live_sets_total"), Type::counter,
                     "Live-set snapshots queued for births clients (subscribing, or after lost "
                     "ticks)");
-    registry.family("wake_stream_resubscribes_total", Type::counter,
+    registry.family(f("_resubscribes_total"), Type::counter,
                     "Subscribes on connections already subscribed, by outcome (births changes "
                     "deferred to stream_resubscribe_interval_s)");
-    registry.family("wake_stream_client_live_sets_total", Type::counter,
+    registry.family(f("_client_live_sets_total"), Type::counter,
                     "Live-set snapshots queued, per births client");
-    registry.family("wake_stream_disconnects_total", Type::counter,
-                    "Stream clients disconnected, per reason");
-    registry.family("wake_stream_accept_errors_total", Type::counter,
-                    "Failed accepts on the stream port (EMFILE: descriptors exhausted)");
-    registry.family("wake_stream_log_lines_suppressed_total", Type::counter,
-                    "Stream log lines about peers left out by the rate limit");
-    registry.add_collector([this](metrics::Samples& m) {
-        const std::vector<ClientStats> clients = server_->client_stats();
+    registry.family(f("_disconnects_total"), Type::counter,
+                    port + " clients disconnected, per reason");
+    registry.family(f("_accept_errors_total"), Type::counter,
+                    "Failed accepts on the " + lower + " port (EMFILE: descriptors exhausted)");
+    registry.family(f("_log_lines_suppressed_total"), Type::counter,
+                    port + " log lines about peers left out by the rate limit");
+    registry.add_collector([&server, f](metrics::Samples& m) {
+        const std::vector<ClientStats> clients = server.client_stats();
         for (const ClientStats& c : clients) {
             const std::string client =
                 "client=\"" + std::to_string(c.id) + "\",peer=\"" + metrics::escape(c.peer) + "\"";
-            m.add("wake_stream_frames_total", static_cast<double>(c.frames_sent),
+            m.add(f("_frames_total"), static_cast<double>(c.frames_sent),
                   client + ",outcome=\"sent\"");
-            m.add("wake_stream_frames_total", static_cast<double>(c.frames_dropped),
+            m.add(f("_frames_total"), static_cast<double>(c.frames_dropped),
                   client + ",outcome=\"dropped\"");
             if (c.births) {
-                m.add("wake_stream_client_live_sets_total", static_cast<double>(c.live_sets_sent),
-                      client);
+                m.add(f("_client_live_sets_total"), static_cast<double>(c.live_sets_sent), client);
             }
         }
-        const StreamServerStats st = server_->stats();
-        m.add("wake_stream_clients", static_cast<double>(st.clients_connected));
-        m.add("wake_stream_frames_dropped_total", static_cast<double>(st.frames_dropped));
-        m.add("wake_stream_bytes_total", static_cast<double>(st.bytes_sent));
-        m.add("wake_stream_live_sets_total", static_cast<double>(st.live_sets_sent));
+        const StreamServerStats st = server.stats();
+        m.add(f("_clients"), static_cast<double>(st.clients_connected));
+        m.add(f("_frames_dropped_total"), static_cast<double>(st.frames_dropped));
+        m.add(f("_bytes_total"), static_cast<double>(st.bytes_sent));
+        m.add(f("_live_sets_total"), static_cast<double>(st.live_sets_sent));
         for (std::size_t o = 0; o < resubscribe_outcome_count; ++o) {
-            m.add("wake_stream_resubscribes_total", static_cast<double>(st.resubscribes[o]),
+            m.add(f("_resubscribes_total"), static_cast<double>(st.resubscribes[o]),
                   std::string{"outcome=\""} +
                       resubscribe_outcome_name(static_cast<ResubscribeOutcome>(o)) + "\"");
         }
         for (std::size_t r = 0; r < disconnect_reason_count; ++r) {
-            m.add("wake_stream_disconnects_total", static_cast<double>(st.disconnects[r]),
+            m.add(f("_disconnects_total"), static_cast<double>(st.disconnects[r]),
                   std::string{"reason=\""} +
                       disconnect_reason_name(static_cast<DisconnectReason>(r)) + "\"");
         }
-        m.add("wake_stream_accept_errors_total", static_cast<double>(st.accept_errors));
-        m.add("wake_stream_log_lines_suppressed_total",
-              static_cast<double>(st.log_lines_suppressed));
+        m.add(f("_accept_errors_total"), static_cast<double>(st.accept_errors));
+        m.add(f("_log_lines_suppressed_total"), static_cast<double>(st.log_lines_suppressed));
     });
 }
 

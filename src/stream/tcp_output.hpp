@@ -39,6 +39,12 @@ private:
     std::unique_ptr<StreamServer> server_;
 };
 
+/// A stream server's metric families, `prefix` + "_clients" and so on ("wake_stream" for the
+/// stream port), `port` naming it in their help ("Stream"); `server` outlives the registry's
+/// scrapes.
+void add_stream_server_metrics(metrics::Registry& registry, const StreamServer& server,
+                               const std::string& prefix, const std::string& port);
+
 /// tcp://HOST:PORT, a listening address (a port of 0: the kernel's choice).
 [[nodiscard]] const OutputKind& tcp_output_kind();
 

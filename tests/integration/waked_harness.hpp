@@ -120,6 +120,7 @@ struct WakedProcess {
     std::uint16_t stream_port = 0;
     std::uint16_t source_port = 0;
     std::uint16_t metrics_port = 0;
+    std::string outputs;        ///< the readiness line's outputs= (comma-separated URIs)
     std::filesystem::path dir;  ///< its configuration and stderr.log
     bool keep_dir = false;      ///< set where something went wrong, to look at the log after
 
@@ -129,6 +130,7 @@ struct WakedProcess {
           stream_port(o.stream_port),
           source_port(o.source_port),
           metrics_port(o.metrics_port),
+          outputs(std::move(o.outputs)),
           dir(std::move(o.dir)),
           keep_dir(o.keep_dir) {
         o.dir.clear();
@@ -183,12 +185,13 @@ inline bool read_ready(WakedProcess& w, std::chrono::milliseconds timeout) {
     const auto line = w.proc->read_line(timeout);
     if (!line) return false;
     const std::regex ready{R"(^waked ready stream=tcp://127\.0\.0\.1:(\d+) sources=(\S+) )"
-                           R"(metrics=http://127\.0\.0\.1:(\d+)(?: outputs=\S+)?$)"};
+                           R"(metrics=http://127\.0\.0\.1:(\d+)(?: outputs=(\S+))?$)"};
     const std::regex udp{R"((?:^|,)udp://127\.0\.0\.1:(\d+)(?:,|$))"};
     std::smatch m;
     if (!std::regex_match(*line, m, ready)) return false;
     w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
     w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
+    w.outputs = m[4];
     const std::string bound = m[2];
     std::smatch p;
     if (std::regex_search(bound, p, udp)) {

@@ -1,0 +1,158 @@
+// HTTP and WebSocket over websocketpp's iostream transport; see ws_engine.hpp. Compiled as
+// C++17 (src/web/CMakeLists.txt).
+#include "web/ws_engine.hpp"
+
+#include <websocketpp/concurrency/none.hpp>
+#include <websocketpp/config/core.hpp>
+#include <websocketpp/server.hpp>
+
+namespace wake::web {
+
+namespace {
+
+namespace wspp = websocketpp;
+
+// websocketpp's `core` configuration, single-threaded (every call comes from the caller's one
+// thread) and silent (the owner logs what matters, rate-limited).
+struct Config : wspp::config::core {
+    using type = Config;
+    using concurrency_type = wspp::concurrency::none;
+    using elog_type = wspp::log::basic<concurrency_type, wspp::log::elevel>;
+    using alog_type = wspp::log::basic<concurrency_type, wspp::log::alevel>;
+    struct transport_config : wspp::config::core::transport_config {
+        using concurrency_type = type::concurrency_type;
+        using elog_type = type::elog_type;
+        using alog_type = type::alog_type;
+        using request_type = type::request_type;
+        using response_type = type::response_type;
+    };
+    using transport_type = wspp::transport::iostream::endpoint<transport_config>;
+    static const wspp::log::level elog_level = wspp::log::elevel::none;
+    static const wspp::log::level alog_level = wspp::log::alevel::none;
+    // A request has no body here: GET alone is served.
+    static const size_t max_http_body_size = 0;
+    // No permessage-deflate: births are already compact and compressing them for each client
+    // would cost the tick's thread what the shared encoding saves.
+    static const bool enable_extensions = false;
+};
+
+using Server = wspp::server<Config>;
+
+}  // namespace
+
+struct WsEngine::Impl {
+    WsCallbacks callbacks;
+    Server server;
+    Server::connection_ptr con;
+    bool over = false;
+
+    void finish(const std::string& why) {
+        if (over) return;
+        over = true;
+        if (callbacks.closed) callbacks.closed(why);
+    }
+};
+
+namespace {
+
+HttpRequest request_of(const Server::connection_ptr& con, bool upgrade) {
+    HttpRequest r;
+    r.method = con->get_request().get_method();
+    r.resource = con->get_resource();
+    r.host = con->get_request_header("Host");
+    r.origin = con->get_request_header("Origin");
+    r.upgrade = upgrade;
+    return r;
+}
+
+void apply_response(const Server::connection_ptr& con, const HttpResponse& response) {
+    con->set_status(static_cast<wspp::http::status_code::value>(response.status));
+    if (!response.content_type.empty()) con->replace_header("Content-Type", response.content_type);
+    for (const auto& [name, value] : response.headers) con->replace_header(name, value);
+    con->set_body(response.body);
+}
+
+}  // namespace
+
+WsEngine::WsEngine(WsCallbacks callbacks, std::size_t max_message_bytes)
+    : impl_(std::make_unique<Impl>()) {
+    Impl& m = *impl_;
+    m.callbacks = std::move(callbacks);
+    m.server.clear_access_channels(wspp::log::alevel::all);
+    m.server.clear_error_channels(wspp::log::elevel::all);
+    m.server.set_max_message_size(max_message_bytes);
+    m.server.set_user_agent("waked");
+    m.con = m.server.get_connection();
+    Impl* self = impl_.get();
+    m.con->set_vector_write_handler(
+        [self](wspp::connection_hdl, const std::vector<wspp::transport::buffer>& bufs) {
+            for (const auto& b : bufs) self->callbacks.output(b.buf, b.len);
+            return std::error_code{};
+        });
+    m.con->set_write_handler([self](wspp::connection_hdl, const char* data, size_t size) {
+        self->callbacks.output(data, size);
+        return std::error_code{};
+    });
+    m.con->set_shutdown_handler([self](wspp::connection_hdl) {
+        self->finish("shut down");
+        return std::error_code{};
+    });
+    m.con->set_http_handler([self](wspp::connection_hdl) {
+        const std::optional<HttpResponse> response =
+            self->callbacks.http(request_of(self->con, false));
+        if (response) {
+            apply_response(self->con, *response);
+        } else {
+            (void)self->con->defer_http_response();
+        }
+    });
+    m.con->set_validate_handler([self](wspp::connection_hdl) {
+        const std::optional<HttpResponse> refusal =
+            self->callbacks.upgrade(request_of(self->con, true));
+        if (!refusal) return true;
+        apply_response(self->con, *refusal);
+        return false;
+    });
+    m.con->set_message_handler([self](wspp::connection_hdl, Server::message_ptr msg) {
+        self->callbacks.message(std::move(msg->get_raw_payload()));
+    });
+    m.con->set_close_handler([self](wspp::connection_hdl) {
+        self->finish("closed: " + self->con->get_remote_close_reason());
+    });
+    m.con->set_fail_handler(
+        [self](wspp::connection_hdl) { self->finish("failed: " + self->con->get_ec().message()); });
+}
+
+WsEngine::~WsEngine() = default;
+
+void WsEngine::start() {
+    impl_->con->start();
+}
+
+std::size_t WsEngine::feed(const char* data, std::size_t size) {
+    if (impl_->over) return 0;
+    return impl_->con->read_some(data, size);
+}
+
+void WsEngine::eof() {
+    if (impl_->over) return;
+    impl_->con->eof();
+    impl_->finish("end of stream");
+}
+
+void WsEngine::respond(const HttpResponse& response) {
+    if (impl_->over) return;
+    apply_response(impl_->con, response);
+    impl_->con->send_http_response();
+}
+
+bool WsEngine::send(const char* data, std::size_t size) {
+    if (!open()) return false;
+    return !impl_->con->send(data, size, wspp::frame::opcode::binary);
+}
+
+bool WsEngine::open() const noexcept {
+    return !impl_->over && impl_->con->get_state() == wspp::session::state::open;
+}
+
+}  // namespace wake::web
