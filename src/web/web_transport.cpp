@@ -30,8 +30,9 @@ struct State : std::enable_shared_from_this<State> {
         : socket(std::move(s)), site(std::move(st)) {}
 
     struct Chunk {
-        std::string bytes;
-        Handler done;  // null: the engine's own (a handshake, a pong, a close)
+        std::string bytes;  // the engine's (a handshake, a pong, a close), or a frame's header
+        std::vector<asio::const_buffer> payload;  // a data frame's: the connection's buffers
+        Handler done;                             // null: the engine's own
         std::size_t stream_bytes = 0;
     };
 
@@ -86,8 +87,19 @@ struct State : std::enable_shared_from_this<State> {
     /// connection's write it completes), and the writing started.
     void flush_collected(Handler done, std::size_t stream_bytes) {
         if (collected.empty() && !done) return;
-        out.push_back({std::move(collected), std::move(done), stream_bytes});
+        out.push_back({std::move(collected), {}, std::move(done), stream_bytes});
         collected.clear();
+        write_next();
+    }
+
+    /// A data frame: the library's header, then the connection's own buffers as they are (no
+    /// copy: a tick's births go to every client from the one encoding, as on the stream port).
+    void write_frame(std::string header, std::span<const asio::const_buffer> buffers, Handler done,
+                     std::size_t stream_bytes) {
+        flush_collected(nullptr, 0);  // what the engine wrote before goes first
+        out.push_back({std::move(header),
+                       std::vector<asio::const_buffer>(buffers.begin(), buffers.end()),
+                       std::move(done), stream_bytes});
         write_next();
     }
 
@@ -97,8 +109,13 @@ struct State : std::enable_shared_from_this<State> {
             return;
         }
         writing = true;
+        Chunk& c = out.front();
+        std::vector<asio::const_buffer> buffers;
+        buffers.reserve(1 + c.payload.size());
+        buffers.push_back(asio::buffer(c.bytes));
+        buffers.insert(buffers.end(), c.payload.begin(), c.payload.end());
         asio::async_write(
-            socket, asio::buffer(out.front().bytes),
+            socket, std::move(buffers),
             [self = shared_from_this()](std::error_code ec, std::size_t) { self->on_written(ec); });
     }
 
@@ -233,24 +250,20 @@ public:
         // them.
         std::size_t size = 0;
         for (const asio::const_buffer& b : buffers) size += b.size();
-        payload_.clear();
-        payload_.reserve(size);
-        for (const asio::const_buffer& b : buffers) {
-            payload_.append(static_cast<const char*>(b.data()), b.size());
-        }
-        if (s.closed || !s.engine || !s.engine->send(payload_.data(), payload_.size())) {
+        std::string header =
+            s.closed || !s.engine ? std::string{} : s.engine->binary_frame_header(size);
+        if (header.empty()) {
             asio::post(s.socket.get_executor(),
                        [done = std::move(done)] { done(asio::error::broken_pipe, 0); });
             return;
         }
-        s.flush_collected(std::move(done), size);
+        s.write_frame(std::move(header), buffers, std::move(done), size);
     }
 
     void close() noexcept override { state_->close(); }
 
 private:
     std::shared_ptr<State> state_;
-    std::string payload_;  // kept between writes for its capacity
 };
 
 }  // namespace

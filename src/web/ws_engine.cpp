@@ -151,6 +151,15 @@ bool WsEngine::send(const char* data, std::size_t size) {
     return !impl_->con->send(data, size, wspp::frame::opcode::binary);
 }
 
+std::string WsEngine::binary_frame_header(std::size_t payload_bytes) const {
+    if (!open()) return {};
+    // A server's frames are not masked (RFC 6455, 5.1).
+    const wspp::frame::basic_header basic{wspp::frame::opcode::binary, payload_bytes,
+                                          /*fin=*/true, /*mask=*/false};
+    const wspp::frame::extended_header extended{payload_bytes};
+    return wspp::frame::prepare_header(basic, extended);
+}
+
 bool WsEngine::open() const noexcept {
     return !impl_->over && impl_->con->get_state() == wspp::session::state::open;
 }

@@ -70,6 +70,10 @@ public:
     void respond(const HttpResponse& response);
     /// A binary message (false if the connection is not open for messages).
     bool send(const char* data, std::size_t size);
+    /// The header of an unfragmented binary frame of `payload_bytes` from the server (websocketpp's
+    /// frame::prepare_header), for a caller that writes the payload itself beside it, straight
+    /// from its own buffers; empty if the connection is not open for messages.
+    [[nodiscard]] std::string binary_frame_header(std::size_t payload_bytes) const;
     /// Whether the WebSocket is open (after the handshake, before a close).
     [[nodiscard]] bool open() const noexcept;
 

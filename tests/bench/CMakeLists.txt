@@ -84,3 +84,16 @@ target_include_directories(wake-bench-dds PRIVATE ${PROJECT_SOURCE_DIR}/tests/in
 target_compile_definitions(wake-bench-dds PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
 add_dependencies(wake-bench-dds waked)
 wake_target_defaults(wake-bench-dds)
+
+# What browser clients of the web port cost waked, beside TCP clients (docs/performance.md,
+# "The web port").
+if(TARGET wake_test_ws_client)
+add_executable(wake-bench-web web_bench.cpp)
+target_link_libraries(wake-bench-web PRIVATE wake_test_ws_client wake::stream wake::codec
+                      CLI11::CLI11)
+target_include_directories(wake-bench-web PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration
+                           ${PROJECT_SOURCE_DIR}/tests/web)
+target_compile_definitions(wake-bench-web PRIVATE WAKED_BIN="$<TARGET_FILE:waked>")
+add_dependencies(wake-bench-web waked)
+wake_target_defaults(wake-bench-web)
+endif()
