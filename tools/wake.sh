@@ -128,6 +128,9 @@ build() {
     cmake --build --preset release
 }
 
+# The demo's web port: the page at http://127.0.0.1:8080/.
+demo_web=http://127.0.0.1:8080
+
 demo() {
     build
     local out="$root/out/demo" bin="$root/build/release"
@@ -142,7 +145,8 @@ demo() {
     # Then the whole chain: waked, the bridge simulator feeding it, wake-tap watching.
     local pids=()
     trap 'kill "${pids[@]}" 2>/dev/null; wait 2>/dev/null' EXIT
-    "$bin/src/daemon/waked" --config config/demo.toml > "$out/waked.out" 2> "$out/waked.log" &
+    "$bin/src/daemon/waked" --config config/demo.toml --web "$demo_web" > "$out/waked.out" \
+        2> "$out/waked.log" &
     local waked_pid=$!
     pids+=("$waked_pid")
     local tries=0
@@ -158,7 +162,7 @@ demo() {
     source=$(sed -n 's/.* sources=udp:\/\/\([^ ,]*\).*/\1/p' <<< "$ready")
     echo "$ready"
     "$bin/tools/wake-bridge-sim/wake-bridge-sim" --scenario config/scenarios/harbour.toml \
-        --udp "$source" --seconds 60 2> "$out/bridge-sim.log" &
+        --udp "$source" --seconds 90 2> "$out/bridge-sim.log" &
     pids+=($!)
     # Two frames per simulated second for 30 s, then the picture.
     "$bin/tools/wake-tap/wake-tap" "$stream" --json --rate 2 --frames 60 --encoding int16-delta \
@@ -177,6 +181,20 @@ demo() {
                 --camera follow:own --after-frames 10 >> "$out/view.log"
         fi
     fi
+    # The page (docs/viewer.md, "In a browser"): opened where there is a display, otherwise a
+    # screenshot of it in headless Chromium (web/tools/smoke.mjs), a top view and one following
+    # the own ship.
+    if [ -n "${DISPLAY:-}" ] && [ -z "${WAKE_DEMO_HEADLESS:-}" ]; then
+        log "the page: $demo_web/ (close the browser to finish)"
+        chromium "$demo_web/?camera=follow:own" 2> /dev/null || xdg-open "$demo_web/" || true
+    elif [ -d web/node_modules ] && command -v chromium > /dev/null; then
+        node web/tools/smoke.mjs "$demo_web/?camera=top&half=300" --wait-state streaming \
+            --screenshot "$out/page-top.png" > "$out/page.log" 2>&1 ||
+            log "the page's screenshot failed: $out/page.log"
+        node web/tools/smoke.mjs "$demo_web/?camera=follow:own" --wait-state streaming \
+            --screenshot "$out/page-follow.png" >> "$out/page.log" 2>&1 ||
+            log "the page's screenshot failed: $out/page.log"
+    fi
     kill -TERM "${pids[@]}" 2>/dev/null
     wait 2>/dev/null
     trap - EXIT
@@ -188,6 +206,10 @@ demo() {
     if [ -f "$out/view-top.png" ]; then
         echo "  wake-view, top view:                       $out/view-top.png"
         echo "  wake-view, following the own ship:         $out/view-follow.png"
+    fi
+    if [ -f "$out/page-top.png" ]; then
+        echo "  the page ($demo_web/), top view:           $out/page-top.png"
+        echo "  the page, following the own ship:          $out/page-follow.png"
     fi
     echo "  last frame: $(tail -n 1 "$out/tap.jsonl" | cut -c1-600)"
     echo "  logs: $out/waked.log, $out/bridge-sim.log"
