@@ -355,42 +355,44 @@ SetupResult<> override_sources(DaemonConfig& config, const std::vector<std::stri
     return {};
 }
 
+namespace {
+
+/// `uri` as an output of the command line: the file's entry where it lists it (with its
+/// options), else its kind's defaults; the stream server is no output.
+SetupResult<OutputConfig> command_line_output(const DaemonConfig& config, const std::string& uri) {
+    SetupResult<const stream::OutputKind*> kind = stream::find_output_kind(uri);
+    if (!kind) return SetupError{uri + ": " + kind.error().message};
+    if (*kind == &stream::tcp_output_kind()) {
+        return SetupError{uri + ": the stream server is --stream, not an output"};
+    }
+    const auto known = std::find_if(config.outputs.begin(), config.outputs.end(),
+                                    [&](const OutputConfig& o) { return o.uri == uri; });
+    if (known != config.outputs.end()) return *known;
+    SetupResult<std::shared_ptr<const stream::OutputOptions>> options =
+        (*kind)->read_options(nullptr);
+    if (!options) return SetupError{uri + ": " + options.error().message};
+    return OutputConfig{uri, *kind, std::move(options).value()};
+}
+
+}  // namespace
+
 SetupResult<> override_outputs(DaemonConfig& config, const std::vector<std::string>& uris) {
     std::vector<OutputConfig> out;
     for (const std::string& uri : uris) {
-        SetupResult<const stream::OutputKind*> kind = stream::find_output_kind(uri);
-        if (!kind) return SetupError{uri + ": " + kind.error().message};
-        if (*kind == &stream::tcp_output_kind()) {
-            return SetupError{uri + ": the stream server is --stream, not an output"};
-        }
-        const auto known = std::find_if(config.outputs.begin(), config.outputs.end(),
-                                        [&](const OutputConfig& o) { return o.uri == uri; });
-        if (known != config.outputs.end()) {
-            out.push_back(*known);
-            continue;
-        }
-        SetupResult<std::shared_ptr<const stream::OutputOptions>> options =
-            (*kind)->read_options(nullptr);
-        if (!options) return SetupError{uri + ": " + options.error().message};
-        out.push_back({uri, *kind, std::move(options).value()});
+        SetupResult<OutputConfig> o = command_line_output(config, uri);
+        if (!o) return std::move(o).error();
+        out.push_back(std::move(o).value());
     }
     config.outputs = std::move(out);
     return {};
 }
 
 SetupResult<> add_output(DaemonConfig& config, const std::string& uri) {
-    SetupResult<const stream::OutputKind*> kind = stream::find_output_kind(uri);
-    if (!kind) return SetupError{uri + ": " + kind.error().message};
-    if (*kind == &stream::tcp_output_kind()) {
-        return SetupError{uri + ": the stream server is --stream, not an output"};
-    }
+    SetupResult<OutputConfig> o = command_line_output(config, uri);
+    if (!o) return std::move(o).error();
     const bool listed = std::any_of(config.outputs.begin(), config.outputs.end(),
-                                    [&](const OutputConfig& o) { return o.uri == uri; });
-    if (listed) return {};  // the file's, with its options
-    SetupResult<std::shared_ptr<const stream::OutputOptions>> options =
-        (*kind)->read_options(nullptr);
-    if (!options) return SetupError{uri + ": " + options.error().message};
-    config.outputs.push_back({uri, *kind, std::move(options).value()});
+                                    [&](const OutputConfig& c) { return c.uri == uri; });
+    if (!listed) config.outputs.push_back(std::move(o).value());  // else the file's, as it is
     return {};
 }
 

@@ -168,6 +168,10 @@ int main(int argc, char** argv) {
         }
     }
     for (const std::string& w : webs) {
+        if (w.rfind("http://", 0) != 0) {
+            std::cerr << error_prefix << "--web: expected http://HOST:PORT, got " << w << '\n';
+            return 2;
+        }
         if (const auto added = wake::daemon::add_output(config, w); !added) {
             std::cerr << error_prefix << "--web: " << added.error().message << '\n';
             return 2;

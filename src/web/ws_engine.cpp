@@ -2,9 +2,10 @@
 // C++17 (src/web/CMakeLists.txt).
 #include "web/ws_engine.hpp"
 
-#include <websocketpp/concurrency/none.hpp>
 #include <websocketpp/config/core.hpp>
 #include <websocketpp/server.hpp>
+
+#include "web/wspp_config.hpp"
 
 namespace wake::web {
 
@@ -12,23 +13,8 @@ namespace {
 
 namespace wspp = websocketpp;
 
-// websocketpp's `core` configuration, single-threaded (every call comes from the caller's one
-// thread) and silent (the owner logs what matters, rate-limited).
-struct Config : wspp::config::core {
-    using type = Config;
-    using concurrency_type = wspp::concurrency::none;
-    using elog_type = wspp::log::basic<concurrency_type, wspp::log::elevel>;
-    using alog_type = wspp::log::basic<concurrency_type, wspp::log::alevel>;
-    struct transport_config : wspp::config::core::transport_config {
-        using concurrency_type = type::concurrency_type;
-        using elog_type = type::elog_type;
-        using alog_type = type::alog_type;
-        using request_type = type::request_type;
-        using response_type = type::response_type;
-    };
-    using transport_type = wspp::transport::iostream::endpoint<transport_config>;
-    static const wspp::log::level elog_level = wspp::log::elevel::none;
-    static const wspp::log::level alog_level = wspp::log::alevel::none;
+// The server's configuration: quiet and single-threaded (wspp_config.hpp).
+struct Config : QuietConfig<wspp::config::core> {
     // A request has no body here: GET alone is served.
     static const size_t max_http_body_size = 0;
     // No permessage-deflate: births are already compact and compressing them for each client

@@ -68,6 +68,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using wake::bench::Clock;
+using wake::bench::cpu_seconds;
 using wake::bench::percentile;
 using wake::bench::seconds_since;
 namespace fdds = eprosima::fastdds::dds;
@@ -77,24 +78,6 @@ constexpr double period_ms = 1e3 / 60.0;
 
 const char* verdict(bool met) {
     return met ? "met" : "NOT met";
-}
-
-/// CPU seconds (user + system) of `pid` so far: /proc/PID/stat fields 14 and 15 (proc(5)),
-/// counted after the parenthesised command name, which may hold spaces.
-double cpu_seconds(pid_t pid) {
-    std::ifstream in{"/proc/" + std::to_string(pid) + "/stat"};
-    std::string text{std::istreambuf_iterator<char>{in}, {}};
-    const std::size_t paren = text.rfind(')');
-    if (paren == std::string::npos) return std::nan("");
-    std::istringstream fields{text.substr(paren + 2)};
-    std::string f;
-    double utime = 0.0;
-    double stime = 0.0;
-    for (int i = 3; i <= 15 && fields >> f; ++i) {
-        if (i == 14) utime = std::stod(f);
-        if (i == 15) stime = std::stod(f);
-    }
-    return (utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
 /// Bytes lo has sent: the first "transmit" column of its line in /proc/net/dev.

@@ -3,8 +3,13 @@
 // (the bucket a quantile falls in, which is as precise as a histogram can say).
 #pragma once
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +23,22 @@ inline double percentile(std::vector<double> v, double q) {
     std::sort(v.begin(), v.end());
     const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
     return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+}
+
+/// CPU seconds (user + system) of process `pid` so far: /proc/PID/stat fields 14 and 15
+/// (proc(5)), counted after the parenthesised command name, which may hold spaces.
+inline double cpu_seconds(pid_t pid) {
+    std::ifstream in{"/proc/" + std::to_string(pid) + "/stat"};
+    const std::string text{std::istreambuf_iterator<char>{in}, {}};
+    const std::size_t paren = text.rfind(')');
+    if (paren == std::string::npos) return std::nan("");
+    std::istringstream fields{text.substr(paren + 2)};
+    std::string f;
+    double ticks = 0.0;
+    for (int i = 3; i <= 15 && fields >> f; ++i) {
+        if (i >= 14) ticks += std::stod(f);
+    }
+    return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
 /// The mean of `v`; NaN for no samples.

@@ -332,6 +332,36 @@ struct ClientCounts {
     std::atomic<bool> failed{false};
 };
 
+/// Counts one ServerMessage a client read: a frame, its particles or births, a births tick lost
+/// since `last_tick` (`any`: a frame came before).
+inline void count_message(const v1::ServerMessage& m, ClientCounts& counts,
+                          std::uint64_t& last_tick, bool& any) {
+    ++counts.messages;
+    if (m.has_particles()) {
+        ++counts.frames;
+        std::uint64_t n = 0;
+        for (const auto& v : m.particles().vessels()) {
+            for (const auto& r : v.runs()) n += r.count();
+        }
+        counts.particles += n;
+    } else if (m.has_births()) {
+        ++counts.frames;
+        const auto& b = m.births();
+        if (b.live_set()) {
+            ++counts.live_sets;
+        } else if (any && b.tick() != last_tick + 1) {
+            counts.tick_gaps += b.tick() - last_tick - 1;
+        }
+        any = true;
+        last_tick = b.tick();
+        std::uint64_t n = 0;
+        for (const auto& v : b.vessels()) {
+            for (const std::uint32_t r : v.run_counts()) n += r;
+        }
+        counts.particles += n;
+    }
+}
+
 /// Subscribes with `sub` to the stream on loopback `port` and reads (at nice 19) until `stop`,
 /// counting into `counts`.
 inline void read_stream(std::uint16_t port, const v1::Subscribe& sub, ClientCounts& counts,
@@ -358,31 +388,8 @@ inline void read_stream(std::uint16_t port, const v1::Subscribe& sub, ClientCoun
             counts.failed = true;
             return;
         }
-        ++counts.messages;
         counts.bytes = c.bytes_received();
-        if (m.has_particles()) {
-            ++counts.frames;
-            std::uint64_t n = 0;
-            for (const auto& v : m.particles().vessels()) {
-                for (const auto& r : v.runs()) n += r.count();
-            }
-            counts.particles += n;
-        } else if (m.has_births()) {
-            ++counts.frames;
-            const auto& b = m.births();
-            if (b.live_set()) {
-                ++counts.live_sets;
-            } else if (any && b.tick() != last_tick + 1) {
-                counts.tick_gaps += b.tick() - last_tick - 1;
-            }
-            any = true;
-            last_tick = b.tick();
-            std::uint64_t n = 0;
-            for (const auto& v : b.vessels()) {
-                for (const std::uint32_t r : v.run_counts()) n += r;
-            }
-            counts.particles += n;
-        }
+        count_message(m, counts, last_tick, any);
     }
 }
 

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "codec/nmea0183_writer.hpp"
+#include "figures.hpp"
 #include "stream/stream_client.hpp"
 #include "wake/v1/stream.pb.h"
 #include "waked_harness.hpp"
@@ -35,21 +36,7 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-
-/// User and system CPU seconds of process `pid` so far (proc(5), fields 14 and 15).
-double cpu_seconds(pid_t pid) {
-    std::ifstream in{"/proc/" + std::to_string(pid) + "/stat"};
-    std::string stat{std::istreambuf_iterator<char>{in}, {}};
-    const auto close = stat.rfind(')');
-    if (close == std::string::npos) return std::nan("");
-    std::istringstream fields{stat.substr(close + 2)};
-    std::string f;
-    double ticks = 0.0;
-    for (int i = 3; i <= 15 && fields >> f; ++i) {
-        if (i >= 14) ticks += std::stod(f);
-    }
-    return ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
-}
+using wake::bench::cpu_seconds;
 
 /// The own ship's RMC and HDT at `t` seconds: 18 kn due east from the origin.
 std::string own_ship(double t) {

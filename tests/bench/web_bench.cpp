@@ -27,33 +27,20 @@
 #include <thread>
 #include <vector>
 
+#include "figures.hpp"
 #include "moving_fleet.hpp"
 #include "stream/wire.hpp"
 #include "wake/v1/stream.pb.h"
 #include "waked_harness.hpp"
 #include "ws_client.hpp"
+#include "ws_messages.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 using wake::bench::ClientCounts;
-
-/// CPU seconds (user + system) of `pid` so far: /proc/PID/stat fields 14 and 15 (proc(5)).
-double cpu_seconds(pid_t pid) {
-    std::ifstream in{"/proc/" + std::to_string(pid) + "/stat"};
-    std::string s{std::istreambuf_iterator<char>{in}, {}};
-    const std::size_t close = s.rfind(')');
-    if (close == std::string::npos) return std::nan("");
-    std::istringstream f{s.substr(close + 2)};
-    std::string field;
-    double utime = 0.0, stime = 0.0;
-    for (int i = 3; i <= 15 && f >> field; ++i) {
-        if (i == 14) utime = std::stod(field);
-        if (i == 15) stime = std::stod(field);
-    }
-    return (utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
-}
+using wake::bench::cpu_seconds;
 
 wake::v1::Subscribe births_subscription() {
     wake::v1::Subscribe s;
@@ -80,6 +67,7 @@ void read_web(std::uint16_t port, ClientCounts& counts, const std::atomic<bool>&
     std::uint64_t last_tick = 0;
     bool any = false;
     std::uint64_t bytes = 0;
+    std::vector<std::string> bodies;
     while (!stop.load(std::memory_order_relaxed)) {
         const auto payload = ws->receive(200ms);
         if (!payload) {
@@ -91,28 +79,17 @@ void read_web(std::uint16_t port, ClientCounts& counts, const std::atomic<bool>&
         }
         bytes += payload->size();
         counts.bytes = bytes;
-        wake::stream::FrameReader reader{wake::stream::max_server_message_bytes};
-        const auto space = reader.prepare(payload->size());
-        std::copy(payload->begin(), payload->end(), space.begin());
-        reader.commit(payload->size());
-        for (;;) {
-            const auto next = reader.next();
-            if (next.status != wake::stream::FrameReader::Status::message) break;
-            if (!m.ParseFromArray(next.body.data(), static_cast<int>(next.body.size()))) {
+        bodies.clear();
+        if (!wake::testing::delimited_bodies(*payload, bodies)) {
+            counts.failed = true;
+            return;
+        }
+        for (const std::string& body : bodies) {
+            if (!m.ParseFromString(body)) {
                 counts.failed = true;
                 return;
             }
-            ++counts.messages;
-            if (!m.has_births()) continue;
-            ++counts.frames;
-            const auto& b = m.births();
-            if (b.live_set()) {
-                ++counts.live_sets;
-            } else if (any && b.tick() != last_tick + 1) {
-                counts.tick_gaps += b.tick() - last_tick - 1;
-            }
-            any = true;
-            last_tick = b.tick();
+            wake::bench::count_message(m, counts, last_tick, any);
         }
     }
 }

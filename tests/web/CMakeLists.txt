@@ -3,6 +3,7 @@ find_package(nlohmann_json REQUIRED)
 
 # The tests' WebSocket client, over websocketpp as C++17 (ws_client.hpp).
 add_library(wake_test_ws_client STATIC ws_client.cpp)
+target_include_directories(wake_test_ws_client PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(wake_test_ws_client SYSTEM PRIVATE ${WAKE_WEBSOCKETPP_INCLUDE})
 set_target_properties(wake_test_ws_client PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
                       CXX_EXTENSIONS OFF)

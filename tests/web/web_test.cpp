@@ -27,6 +27,7 @@
 #include "wake/v1/stream.pb.h"
 #include "waked_harness.hpp"
 #include "ws_client.hpp"
+#include "ws_messages.hpp"
 
 namespace {
 
@@ -170,20 +171,8 @@ struct WsBirths {
                 0ms, std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now())));
             if (!payload) return false;
             ++messages;
-            wake::stream::FrameReader reader{wake::stream::max_server_message_bytes};
-            const auto space = reader.prepare(payload->size());
-            std::copy(payload->begin(), payload->end(), space.begin());
-            reader.commit(payload->size());
-            for (;;) {
-                const auto next = reader.next();
-                if (next.status != wake::stream::FrameReader::Status::message) {
-                    // A message ends where its last delimited message does: nothing left over.
-                    EXPECT_EQ(next.status, wake::stream::FrameReader::Status::need_more);
-                    break;
-                }
-                pending.emplace_back(reinterpret_cast<const char*>(next.body.data()),
-                                     next.body.size());
-            }
+            // A message ends where its last delimited message does: nothing left over.
+            EXPECT_TRUE(wake::testing::delimited_bodies(*payload, pending));
         }
         const bool parsed = out.ParseFromString(pending.front());
         pending.erase(pending.begin());

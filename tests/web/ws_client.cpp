@@ -11,8 +11,9 @@
 #include <deque>
 
 #include <websocketpp/client.hpp>
-#include <websocketpp/concurrency/none.hpp>
 #include <websocketpp/config/core_client.hpp>
+
+#include "web/wspp_config.hpp"
 
 namespace wake::testing {
 
@@ -20,21 +21,7 @@ namespace {
 
 namespace wspp = websocketpp;
 
-struct Config : wspp::config::core_client {
-    using type = Config;
-    using concurrency_type = wspp::concurrency::none;
-    using elog_type = wspp::log::basic<concurrency_type, wspp::log::elevel>;
-    using alog_type = wspp::log::basic<concurrency_type, wspp::log::alevel>;
-    struct transport_config : wspp::config::core_client::transport_config {
-        using concurrency_type = type::concurrency_type;
-        using elog_type = type::elog_type;
-        using alog_type = type::alog_type;
-        using request_type = type::request_type;
-        using response_type = type::response_type;
-    };
-    using transport_type = wspp::transport::iostream::endpoint<transport_config>;
-    static const wspp::log::level elog_level = wspp::log::elevel::none;
-    static const wspp::log::level alog_level = wspp::log::alevel::none;
+struct Config : web::QuietConfig<wspp::config::core_client> {
     // Births live sets run to megabytes.
     static const size_t max_message_size = 256000000;
 };
