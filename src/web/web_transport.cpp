@@ -22,6 +22,9 @@ constexpr std::size_t read_chunk_bytes = 16 * 1024;
 // Message payloads waiting for the connection to read them; beyond this the socket is not
 // read until it has (the connection reads all the time, so this is only a bound).
 constexpr std::size_t max_inbound_bytes = 256 * 1024;
+// What the engine wrote (pongs, a close) waiting for the socket; beyond this the socket is not
+// read until it has gone out, so that a peer sending pings and reading nothing holds no more.
+constexpr std::size_t max_engine_bytes_queued = 256 * 1024;
 
 // One connection's state, shared by the transport and its handlers in flight, so that a
 // handler completing after the transport is gone finds it closed.
@@ -50,6 +53,7 @@ struct State : std::enable_shared_from_this<State> {
     Handler pending_read;
     std::string collected;  // the engine's output since the last chunk
     std::deque<Chunk> out;
+    std::size_t engine_bytes_queued = 0;  // the engine's own chunks' bytes in `out`
     bool writing = false;
 
     void start() {
@@ -87,6 +91,7 @@ struct State : std::enable_shared_from_this<State> {
     /// connection's write it completes), and the writing started.
     void flush_collected(Handler done, std::size_t stream_bytes) {
         if (collected.empty() && !done) return;
+        engine_bytes_queued += collected.size();
         out.push_back({std::move(collected), {}, std::move(done), stream_bytes});
         collected.clear();
         write_next();
@@ -124,17 +129,20 @@ struct State : std::enable_shared_from_this<State> {
         if (out.empty()) return;  // closed meanwhile: each chunk was completed there
         Chunk c = std::move(out.front());
         out.pop_front();
+        if (c.payload.empty()) engine_bytes_queued -= c.bytes.size();
         if (c.done) c.done(ec, ec ? 0 : c.stream_bytes);
         if (ec) {
             close();
             return;
         }
         write_next();
+        read_socket();  // if it had paused for what the engine wrote
     }
 
     void read_socket() {
         if (reading || closed || over) return;
         if (inbound.size() - inbound_at >= max_inbound_bytes) return;
+        if (engine_bytes_queued >= max_engine_bytes_queued) return;
         reading = true;
         socket.async_read_some(asio::buffer(read_buffer),
                                [self = shared_from_this()](std::error_code ec, std::size_t n) {

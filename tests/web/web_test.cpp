@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -425,6 +426,29 @@ TEST(Web, GarbageOnTheSocketIsCountedAndSurvived) {
     bad->send(std::string{"\x05\xff\xff\xff\xff\xff", 6});
     EXPECT_FALSE(bad->receive(2s));
     EXPECT_TRUE(bad->closed());
+    // Pings by the megabyte, their pongs never read: what waked holds for them stays bounded
+    // (it stops reading the socket), and the client is closed once it stops reading at all.
+    const auto rss_kb = [&] {
+        std::ifstream proc_status{"/proc/" + std::to_string(web.w.proc->pid()) + "/status"};
+        std::string line;
+        while (std::getline(proc_status, line)) {
+            if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6));
+        }
+        return std::nan("");
+    };
+    auto pinger = WsClient::connect(web.port, {}, 5s, status);
+    ASSERT_TRUE(pinger);
+    const double rss_before = rss_kb();
+    // A masked ping of 125 bytes (RFC 6455, 5.5.2), a thousand to a write.
+    std::string ping{"\x89\xfd\x01\x02\x03\x04", 6};
+    ping += std::string(125, 'p');
+    std::string pings;
+    for (int i = 0; i < 1000; ++i) pings += ping;
+    std::size_t sent = 0;
+    for (int i = 0; i < 400 && pinger->send_raw_for(pings, 200ms); ++i) sent += pings.size();
+    const double rss_after = rss_kb();
+    EXPECT_LT(rss_after - rss_before, 8.0 * 1024) << "kB grown after " << sent << " bytes of pings";
+    pinger.reset();
     // The daemon goes on: a new client is served the stream.
     const auto sim = start_sim(web.w.source_port);
     WsBirths good{web.port};

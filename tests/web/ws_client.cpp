@@ -139,6 +139,21 @@ bool WsClient::send_raw(const std::string& bytes) {
     return impl_->write_all(bytes.data(), bytes.size());
 }
 
+bool WsClient::send_raw_for(const std::string& bytes, std::chrono::milliseconds timeout) {
+    const char* data = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+        pollfd p{impl_->fd, POLLOUT, 0};
+        if (::poll(&p, 1, static_cast<int>(timeout.count())) <= 0) return false;
+        const ssize_t n = ::send(impl_->fd, data, left, MSG_NOSIGNAL | MSG_DONTWAIT);
+        if (n < 0 && (errno == EAGAIN || errno == EINTR)) continue;
+        if (n <= 0) return false;
+        data += n;
+        left -= static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
 std::optional<std::string> WsClient::receive(std::chrono::milliseconds timeout) {
     // At least one look at the socket, so that a timeout of 0 takes what has come.
     const auto until = Clock::now() + timeout;

@@ -31,6 +31,9 @@ public:
     bool send(const std::string& payload);
     /// Raw bytes on the socket, past the protocol (garbage for the server).
     bool send_raw(const std::string& bytes);
+    /// The same, giving up (false) when the socket takes nothing for `timeout` (the peer
+    /// stopped reading).
+    bool send_raw_for(const std::string& bytes, std::chrono::milliseconds timeout);
     /// The next message's payload within `timeout`; none on timeout or once closed.
     std::optional<std::string> receive(std::chrono::milliseconds timeout);
     /// Whether the server closed the connection (seen by a receive).
