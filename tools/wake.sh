@@ -68,7 +68,7 @@ packages=(
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.
 fuzz_packages=(clang-14 libclang-rt-14-dev)
-fuzz_targets=(codec_decoder can_decoder ship_state_datagram client_message server_message http_request
+fuzz_targets=(codec_decoder can_decoder ship_state_datagram client_message server_message http_request web_request
               daemon_config scenario modbus_answer)
 
 log() { printf 'wake.sh: %s\n' "$*" >&2; }

@@ -6,11 +6,21 @@ find_package(nlohmann_json REQUIRED)
 # one file that includes it is a library of its own, built as C++17 (ws_engine.hpp).
 find_path(WAKE_WEBSOCKETPP_INCLUDE websocketpp/server.hpp REQUIRED)
 add_library(wake_ws_engine STATIC ws_engine.cpp)
-target_include_directories(wake_ws_engine PRIVATE ${PROJECT_SOURCE_DIR}/src)
+wake_module_include_root(wake_ws_engine web)
 target_include_directories(wake_ws_engine SYSTEM PRIVATE ${WAKE_WEBSOCKETPP_INCLUDE})
 set_target_properties(wake_ws_engine PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
                       CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
 target_compile_options(wake_ws_engine PRIVATE -Wall -Wextra)
+# The sanitizers and the fuzzers' coverage reach into it as into every other library
+# (cmake/WakeWarnings.cmake): it parses what any peer sends.
+if(WAKE_SANITIZE OR WAKE_BUILD_FUZZ)
+    target_compile_options(wake_ws_engine PRIVATE -fsanitize=address,undefined
+                           -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    target_link_options(wake_ws_engine PUBLIC -fsanitize=address,undefined)
+endif()
+if(WAKE_BUILD_FUZZ)
+    target_compile_options(wake_ws_engine PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 # The page's files (web/dist, committed; rebuilt from web/src by web/build.mjs where npm is
 # present) as a C++ source, remade when one of them changes.
