@@ -31,3 +31,28 @@ add_test(NAME WebPage.DecodesAndPlacesParticlesAsTheClientLibraryDoes
                  $<TARGET_FILE:wake-births-positions>)
 set_tests_properties(WebPage.DecodesAndPlacesParticlesAsTheClientLibraryDoes PROPERTIES
                      LABELS conformance TIMEOUT 120)
+
+# The page in Debian's Chromium against real waked and wake-bridge-sim processes
+# (browser/page.test.mjs), one CTest test per test of the file. Run from web/, whose
+# node_modules holds puppeteer-core (tools/wake.sh installs it with `npm ci`).
+find_program(WAKE_NODE node)
+if(NOT WAKE_NODE)
+    set(WAKE_NODE node)  # ctest then says that it finds no node
+endif()
+set(wake_browser_tests StreamsTheFleet ReconnectsAfterWakedRestarts ServesNothingOutsideItsAssets
+    RefusesASecondOrigin FiftySocketsAtOnce)
+set(wake_browser_env WAKED_BIN=$<TARGET_FILE:waked>
+    WAKE_BRIDGE_SIM_BIN=$<TARGET_FILE:wake-bridge-sim> WAKE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    CHROMIUM=/usr/bin/chromium)
+# The comparison with wake-view needs wake-view (WAKE_BUILD_RENDER).
+if(TARGET wake-view)
+    list(APPEND wake_browser_tests DrawsWhatWakeViewDraws)
+    list(APPEND wake_browser_env WAKE_VIEW_BIN=$<TARGET_FILE:wake-view>)
+endif()
+foreach(name IN LISTS wake_browser_tests)
+    add_test(NAME WebBrowser.${name}
+             COMMAND ${WAKE_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/browser/page.test.mjs
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+    set_tests_properties(WebBrowser.${name} PROPERTIES LABELS integration TIMEOUT 300
+                         ENVIRONMENT "${wake_browser_env};WAKE_BROWSER_TEST=${name}")
+endforeach()
