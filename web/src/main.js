@@ -4,8 +4,8 @@
 //
 // window.wakeViewer holds the page's state for tests and scripts; document.body.dataset.state
 // says 'connecting', 'streaming' (a births frame has been drawn) or 'error' (no WebGL2, or a
-// shader that did not build). Nothing is written to the console: what goes wrong is in
-// wakeViewer.errors and on screen.
+// shader that did not build); with ?bench=N, 'bench' and then 'bench-done' (bench.js).
+// Nothing is written to the console: what goes wrong is in wakeViewer.errors and on screen.
 
 import { BirthsFeed, recordWords, vesselLabel } from './feed.js';
 import { Outcome } from './births_sync.js';
@@ -17,6 +17,7 @@ import { Hud } from './hud.js';
 import { StreamConnection, streamUrl } from './connection.js';
 import { fleetFromJson } from './proto.js';
 import { paramsForView, viewFromParams } from './view_url.js';
+import { benchFromParams, runBench } from './bench.js';
 
 const maxErrors = 100;
 const pollMs = 2000;
@@ -447,6 +448,18 @@ canvas.addEventListener('webglcontextrestored', () => {
     connection.socket?.close();
 });
 
-if (setUpGl()) requestAnimationFrame(frame);
-connection.start();
-poll();
+const bench = benchFromParams(params);
+if (bench) {
+    // ?bench=N: the sprite pass timed on synthetic particles (bench.js), with no stream.
+    if (setUpGl()) {
+        document.body.dataset.state = 'bench';
+        runBench(gl, renderer, bench).then((result) => {
+            state.bench = result;
+            document.body.dataset.state = 'bench-done';
+        }, (e) => fail(`the benchmark failed: ${e.message}`));
+    }
+} else {
+    if (setUpGl()) requestAnimationFrame(frame);
+    connection.start();
+    poll();
+}
