@@ -181,7 +181,9 @@ private:
         // (curl, scripts) send none and are not a page of another site.
         if (request.origin.empty()) return std::nullopt;
         const std::string origin = lower(request.origin);
+        // The page's own origin, served here or through a proxy that adds TLS in front.
         if (origin == "http://" + lower(request.host) ||
+            origin == "https://" + lower(request.host) ||
             std::find(origins_.begin(), origins_.end(), origin) != origins_.end()) {
             return std::nullopt;
         }

@@ -8,7 +8,8 @@
 // Only GET (and HEAD) of those paths and the assets are served; anything else is 404 or 405.
 // A request whose Host is not an address, localhost or a name in `allowed_hosts` is refused
 // (421), which keeps a page of another site from reaching the port by DNS rebinding; a
-// request or handshake with an Origin other than the page's own (or one of `allowed_origins`)
+// request or handshake with an Origin other than the page's own (http:// or https:// and its Host,
+// or one of `allowed_origins`)
 // is refused (403). docs/viewer.md, "In a browser", has the user's view.
 #pragma once
 

@@ -233,6 +233,8 @@ TEST(Web, RefusesForeignOriginsAndHostNames) {
     EXPECT_EQ(get(web.port, "/api/fleet", "Origin: http://evil.example\r\n").status, 403);
     // Its own page may, and so may an allowed origin, and a client with no Origin (a script).
     EXPECT_TRUE(WsClient::connect(web.port, ws_options("http://127.0.0.1:" + port), 5s, status));
+    // The same page behind a proxy that adds TLS.
+    EXPECT_TRUE(WsClient::connect(web.port, ws_options("https://127.0.0.1:" + port), 5s, status));
     EXPECT_TRUE(
         WsClient::connect(web.port, ws_options("http://instructor.example:8080"), 5s, status));
     EXPECT_TRUE(WsClient::connect(web.port, {}, 5s, status));
