@@ -115,10 +115,8 @@ public:
     void async_read_some(asio::mutable_buffer into, Handler done) override {
         socket_.async_read_some(into, std::move(done));
     }
-    void async_write(std::span<const asio::const_buffer> buffers, Handler done) override {
-        // The span is the caller's, gone when this returns: the operation keeps a copy.
-        asio::async_write(socket_, std::vector<asio::const_buffer>(buffers.begin(), buffers.end()),
-                          std::move(done));
+    void async_write(Buffers buffers, Handler done) override {
+        asio::async_write(socket_, buffers, std::move(done));
     }
     void close() noexcept override {
         std::error_code ignored;
@@ -595,10 +593,10 @@ private:
         writing_ = true;
         write_started_ = Clock::now();
         particles_started_ = !in_flight_.awaiting;
-        const std::array<asio::const_buffer, 2> buffers{asio::buffer(*in_flight_.fleet),
-                                                        particles_started_ && in_flight_.particles
-                                                            ? asio::buffer(*in_flight_.particles)
-                                                            : asio::const_buffer{}};
+        const ClientTransport::Buffers buffers{asio::buffer(*in_flight_.fleet),
+                                               particles_started_ && in_flight_.particles
+                                                   ? asio::buffer(*in_flight_.particles)
+                                                   : asio::const_buffer{}};
         transport_->async_write(buffers,
                                 [self = shared_from_this()](std::error_code ec, std::size_t n) {
                                     self->on_write(ec, n);
@@ -607,7 +605,8 @@ private:
 
     void write_particles() {
         particles_started_ = true;
-        const std::array<asio::const_buffer, 1> buffers{asio::buffer(*in_flight_.particles)};
+        const ClientTransport::Buffers buffers{asio::buffer(*in_flight_.particles),
+                                               asio::const_buffer{}};
         transport_->async_write(buffers,
                                 [self = shared_from_this()](std::error_code ec, std::size_t n) {
                                     self->on_write(ec, n);

@@ -34,7 +34,6 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -99,9 +98,12 @@ public:
     virtual void start() {}
     /// Reads some of the stream's bytes into `into`.
     virtual void async_read_some(asio::mutable_buffer into, Handler done) = 0;
-    /// Writes all of `buffers` (kept alive by the caller until `done`); `done` is given the
-    /// stream bytes written.
-    virtual void async_write(std::span<const asio::const_buffer> buffers, Handler done) = 0;
+    /// A write's buffers: a frame's FleetState and its particles, or one of them (the other
+    /// empty). A fixed pair, so that a write allocates nothing.
+    using Buffers = std::array<asio::const_buffer, 2>;
+    /// Writes all of `buffers` (their bytes kept alive by the caller until `done`); `done` is
+    /// given the stream bytes written.
+    virtual void async_write(Buffers buffers, Handler done) = 0;
     /// Closes the socket; handlers pending complete with an error.
     virtual void close() noexcept = 0;
 };

@@ -34,8 +34,8 @@ struct State : std::enable_shared_from_this<State> {
 
     struct Chunk {
         std::string bytes;  // the engine's (a handshake, a pong, a close), or a frame's header
-        std::vector<asio::const_buffer> payload;  // a data frame's: the connection's buffers
-        Handler done;                             // null: the engine's own
+        stream::ClientTransport::Buffers payload{};  // a data frame's: the connection's buffers
+        Handler done;                                // null: the engine's own
         std::size_t stream_bytes = 0;
     };
 
@@ -65,7 +65,7 @@ struct State : std::enable_shared_from_this<State> {
                 const auto s = weak.lock();
                 if (!s || s->closed || !s->engine) return;
                 s->engine->respond(response);
-                s->flush_collected(nullptr, 0);
+                s->flush_collected();
             });
         };
         cb.upgrade = [this](const HttpRequest& r) { return site->upgrade(r); };
@@ -87,24 +87,22 @@ struct State : std::enable_shared_from_this<State> {
         read_socket();
     }
 
-    /// What the engine wrote since the last call, as a chunk for the socket (with `done`, the
-    /// connection's write it completes), and the writing started.
-    void flush_collected(Handler done, std::size_t stream_bytes) {
-        if (collected.empty() && !done) return;
+    /// What the engine wrote since the last call (a handshake, a response, a pong, a close), as
+    /// a chunk for the socket, and the writing started.
+    void flush_collected() {
+        if (collected.empty()) return;
         engine_bytes_queued += collected.size();
-        out.push_back({std::move(collected), {}, std::move(done), stream_bytes});
+        out.push_back({std::move(collected), {}, nullptr, 0});
         collected.clear();
         write_next();
     }
 
     /// A data frame: the library's header, then the connection's own buffers as they are (no
     /// copy: a tick's births go to every client from the one encoding, as on the stream port).
-    void write_frame(std::string header, std::span<const asio::const_buffer> buffers, Handler done,
-                     std::size_t stream_bytes) {
-        flush_collected(nullptr, 0);  // what the engine wrote before goes first
-        out.push_back({std::move(header),
-                       std::vector<asio::const_buffer>(buffers.begin(), buffers.end()),
-                       std::move(done), stream_bytes});
+    void write_frame(std::string header, const stream::ClientTransport::Buffers& buffers,
+                     Handler done, std::size_t stream_bytes) {
+        flush_collected();  // what the engine wrote before goes first
+        out.push_back({std::move(header), buffers, std::move(done), stream_bytes});
         write_next();
     }
 
@@ -114,13 +112,11 @@ struct State : std::enable_shared_from_this<State> {
             return;
         }
         writing = true;
-        Chunk& c = out.front();
-        std::vector<asio::const_buffer> buffers;
-        buffers.reserve(1 + c.payload.size());
-        buffers.push_back(asio::buffer(c.bytes));
-        buffers.insert(buffers.end(), c.payload.begin(), c.payload.end());
+        const Chunk& c = out.front();
+        const std::array<asio::const_buffer, 3> buffers{asio::buffer(c.bytes), c.payload[0],
+                                                        c.payload[1]};
         asio::async_write(
-            socket, std::move(buffers),
+            socket, buffers,
             [self = shared_from_this()](std::error_code ec, std::size_t) { self->on_written(ec); });
     }
 
@@ -129,7 +125,7 @@ struct State : std::enable_shared_from_this<State> {
         if (out.empty()) return;  // closed meanwhile: each chunk was completed there
         Chunk c = std::move(out.front());
         out.pop_front();
-        if (c.payload.empty()) engine_bytes_queued -= c.bytes.size();
+        if (!c.done) engine_bytes_queued -= c.bytes.size();
         if (c.done) c.done(ec, ec ? 0 : c.stream_bytes);
         if (ec) {
             close();
@@ -156,7 +152,7 @@ struct State : std::enable_shared_from_this<State> {
         if (ec) {
             engine->eof();
             over = true;
-            flush_collected(nullptr, 0);
+            flush_collected();
             complete_read();
             return;
         }
@@ -175,7 +171,7 @@ struct State : std::enable_shared_from_this<State> {
             at += took;
         }
         unfed.erase(0, at);
-        flush_collected(nullptr, 0);
+        flush_collected();
     }
 
     /// Gives the connection's pending read what there is: message bytes, or the end.
@@ -252,7 +248,7 @@ public:
         s.complete_read();
     }
 
-    void async_write(std::span<const asio::const_buffer> buffers, Handler done) override {
+    void async_write(Buffers buffers, Handler done) override {
         State& s = *state_;
         // One WebSocket message per write: whole delimited messages, as the connection writes
         // them.
