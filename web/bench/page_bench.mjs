@@ -10,7 +10,8 @@
 // WebGL2 on llvmpipe without --ignore-gpu-blocklist, and a browser may fall back to another GL
 // unasked, so the renderer WebGL reports is checked against the backend asked for. Prints one
 // tab-separated line: particles, median ms, frames timed, the median of the warm-up frames,
-// WebGL's renderer. Exits 1 on any failure.
+// WebGL's renderer. Exits 1 on any failure. WAKE_CHROMIUM_ARGS adds Chromium switches (space
+// separated), e.g. --enable-features=PartitionAllocLargeEmptySlotSpanRing.
 
 import puppeteer from 'puppeteer-core';
 import { spawn } from 'node:child_process';
@@ -107,7 +108,7 @@ let status = 1;
 const browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     headless: chosen.headless,
-    args: [...chosen.args, '--no-sandbox', '--disable-dev-shm-usage', '--window-size=1280,800'],
+    args: [...chosen.args, ...(process.env.WAKE_CHROMIUM_ARGS ? process.env.WAKE_CHROMIUM_ARGS.split(' ') : []), '--no-sandbox', '--disable-dev-shm-usage', '--window-size=1280,800'],
 });
 try {
     const page = await browser.newPage();
