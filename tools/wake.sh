@@ -64,12 +64,14 @@ packages=(
     # The web port (http://): websocketpp for HTTP and WebSocket; the page's tests drive
     # Debian's chromium headless (puppeteer-core, from web/package-lock.json; node as for canboatjs)
     libwebsocketpp-dev chromium
+    # The Signal K source (signalk://, signalks://): libcurl for its HTTP, OpenSSL for TLS
+    libcurl4-openssl-dev libssl-dev
 )
 
 # What `fuzz` needs besides: clang and its libFuzzer/sanitizer runtimes.
 fuzz_packages=(clang-14 libclang-rt-14-dev)
 fuzz_targets=(codec_decoder can_decoder ship_state_datagram client_message server_message http_request web_request
-              daemon_config scenario modbus_answer)
+              daemon_config scenario modbus_answer signalk_delta dis_pdu)
 
 log() { printf 'wake.sh: %s\n' "$*" >&2; }
 
@@ -104,6 +106,24 @@ ensure_canboatjs() {
         "@canboat/canboatjs@$canboatjs_version"
 }
 
+# The peers of the Signal K and DIS sources' tests and benchmarks: signalk-server, the reference
+# Signal K server (tests/interop/signalk/signalk_server.mjs starts it), and open-dis, a DIS 6/7
+# codec (tests/interop/dis/open_dis.mjs), from the npm registry into build/npm-peers, a prefix of
+# their own: an `npm install --no-save` into build/npm would prune canboatjs. The tests need
+# them, so a failed install stops here as canboatjs's does.
+signalk_server_version=2.23.0
+open_dis_version=1.3.6
+ensure_peers() {
+    local dir="$root/build/npm-peers"
+    grep -qs "\"version\": \"$signalk_server_version\"" "$dir/node_modules/signalk-server/package.json" &&
+        grep -qs "\"version\": \"$open_dis_version\"" "$dir/node_modules/open-dis/package.json" && return 0
+    command -v npm >/dev/null || ensure_packages nodejs npm
+    log "installing signalk-server@$signalk_server_version and open-dis@$open_dis_version into $dir"
+    mkdir -p "$dir"
+    npm install --prefix "$dir" --no-audit --no-fund --no-save --loglevel=error \
+        "signalk-server@$signalk_server_version" "open-dis@$open_dis_version"
+}
+
 # The browser page (web/): its pinned packages from web/package-lock.json, then the page built
 # into web/dist, which waked embeds. The build is deterministic and web/dist is committed, so
 # rebuilding leaves the tree as it is, and a machine without npm builds from web/dist as it is.
@@ -123,6 +143,7 @@ ensure_web() {
 build() {
     ensure_packages
     ensure_canboatjs
+    ensure_peers
     ensure_web
     cmake --preset release >/dev/null
     cmake --build --preset release

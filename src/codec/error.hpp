@@ -52,6 +52,15 @@ enum class Error : std::uint8_t {
     fast_packet_lost,  ///< a fast packet left unfinished: a frame missing, a new one begun, a
                        ///< timeout
     fast_packet_too_long,  ///< a fast packet announcing more than 223 bytes, or frames beyond it
+    // DIS (IEEE 1278.1 PDUs on UDP).
+    bad_pdu,          ///< a PDU whose header, length or fields do not parse
+    unsupported_pdu,  ///< a protocol version or PDU type this module does not decode
+    other_exercise,   ///< a PDU of another exercise than the source's: ignored
+    not_surface,      ///< an entity other than a surface platform (kind 1, domain 3): ignored
+    // Signal K (JSON deltas and full models over HTTP and WebSocket).
+    bad_json,             ///< not JSON, or nested deeper than the parser allows
+    bad_delta,            ///< JSON, but not a delta or model of the shape Signal K defines
+    unsupported_context,  ///< a context other than a vessel's (aircraft, aton, sar): ignored
 };
 
 /// The reason as a snake_case word, for counters and `{"reason": ...}` lines.
@@ -121,6 +130,20 @@ enum class Error : std::uint8_t {
             return "fast_packet_lost";
         case Error::fast_packet_too_long:
             return "fast_packet_too_long";
+        case Error::bad_pdu:
+            return "bad_pdu";
+        case Error::unsupported_pdu:
+            return "unsupported_pdu";
+        case Error::other_exercise:
+            return "other_exercise";
+        case Error::not_surface:
+            return "not_surface";
+        case Error::bad_json:
+            return "bad_json";
+        case Error::bad_delta:
+            return "bad_delta";
+        case Error::unsupported_context:
+            return "unsupported_context";
     }
     return "?";
 }
@@ -132,7 +155,6 @@ enum class Error : std::uint8_t {
 inline constexpr std::size_t max_name_bytes = 64;
 
 /// Number of reasons, for per-reason counter arrays indexed by `static_cast<size_t>(Error)`.
-inline constexpr std::size_t error_count =
-    static_cast<std::size_t>(Error::fast_packet_too_long) + 1;
+inline constexpr std::size_t error_count = static_cast<std::size_t>(Error::unsupported_context) + 1;
 
 }  // namespace wake::codec

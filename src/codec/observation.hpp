@@ -143,6 +143,10 @@ struct Observation {
     /// answering (a Modbus slave that times out), so what was last heard of it is stale now.
     /// Every other field is empty.
     bool link_lost = false;
+    /// Not a report but news of the vessel itself: its sender says it has left (a DIS Remove
+    /// Entity PDU, or its entity deactivated or timed out), so it is dropped now, wake and all.
+    /// Every other field is empty.
+    bool removed = false;
 
     /// Fields the message carried that were dropped as unbelievable; the sources count them
     /// (`wake_fields_dropped_total{field,reason}`).

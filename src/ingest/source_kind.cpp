@@ -5,8 +5,10 @@
 
 #include "common/kind_table.hpp"
 #include "ingest/can_source.hpp"
+#include "ingest/dis_source.hpp"
 #include "ingest/log_source.hpp"
 #include "ingest/modbus_source.hpp"
+#include "ingest/signalk_source.hpp"
 #include "ingest/udp_source.hpp"
 #include "uri/uri.hpp"
 
@@ -16,9 +18,10 @@ namespace {
 
 /// The kinds of this module: one line each.
 std::span<const SourceKind* const> builtin_kinds() {
-    static const std::array<const SourceKind*, 6> kinds = {
+    static const std::array<const SourceKind*, 9> kinds = {
         &udp_source_kind(),  &can_source_kind(),        &candump_source_kind(),
-        &file_source_kind(), &modbus_tcp_source_kind(), &modbus_rtu_source_kind()};
+        &file_source_kind(), &modbus_tcp_source_kind(), &modbus_rtu_source_kind(),
+        &dis_source_kind(),  &signalk_source_kind(),    &signalks_source_kind()};
     return kinds;
 }
 

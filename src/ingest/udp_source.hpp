@@ -17,6 +17,7 @@
 #include "codec/decoder.hpp"
 #include "ingest/source_base.hpp"
 #include "ingest/source_kind.hpp"
+#include "ingest/udp_receiver.hpp"
 
 namespace wake::ingest {
 
@@ -61,18 +62,12 @@ public:
 private:
     /// start()'s work: the operating system's reason when it cannot open.
     [[nodiscard]] std::error_code open_feed();
-    void receive();
-    void drain();
-    void handle(std::size_t bytes);
-    [[nodiscard]] std::string find_bound_uri() const;
+    void handle(std::string_view datagram);
 
     UdpSourceOptions options_;
-    asio::ip::udp::socket socket_;
+    UdpReceiver receiver_;
     codec::Decoder decoder_;
-    std::string bound_uri_;                // found by start(), read-only afterwards
-    std::uint32_t kernel_drops_seen_ = 0;  // SO_RXQ_OVFL's running count, as last read
-    // The largest UDP payload over IPv4 (65,535 − 8 − 20 bytes).
-    std::array<char, 65507> buffer_{};
+    std::string bound_uri_;  // found by start(), read-only afterwards
 };
 
 }  // namespace wake::ingest

@@ -289,6 +289,17 @@ void Tracker::apply_static(TrackedVessel& t, const codec::Observation& obs, int 
 
 std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const SourceInfo& source,
                                             double now_s) {
+    if (obs.removed) {
+        // Its sender says it is gone: dropped now, not after remove_after_s.
+        const std::string key = key_of(obs, source);
+        if (const auto it = entries_.find(key); it != entries_.end()) {
+            if (it->second.lru != lru_.end()) lru_.erase(it->second.lru);
+            entries_.erase(it);
+            fleet_.remove(key);
+            ++removals_;
+        }
+        return std::nullopt;
+    }
     if (obs.link_lost) {
         // Its reporter is gone: what the model has of it is stale, whatever its age. A vessel
         // never heard of is not made for this.

@@ -161,6 +161,8 @@ public:
         return rejects_;
     }
     [[nodiscard]] std::uint64_t evictions() const noexcept { return evictions_; }
+    /// Vessels dropped because their sender said they left (Observation::removed).
+    [[nodiscard]] std::uint64_t removals() const noexcept { return removals_; }
     [[nodiscard]] std::uint64_t accepted() const noexcept { return accepted_; }
     /// Vessels now farther from the origin than world_radius_m.
     [[nodiscard]] std::size_t beyond_radius() const noexcept;
@@ -202,6 +204,7 @@ private:
     std::array<std::uint64_t, reject_reason_count> rejects_{};
     std::array<std::uint64_t, codec::dropped_field_count> field_drops_{};
     std::uint64_t evictions_ = 0;
+    std::uint64_t removals_ = 0;
     std::uint64_t accepted_ = 0;
 };
 

@@ -18,6 +18,8 @@ void add_tracker_metrics(metrics::Registry& registry, const Tracker& tracker) {
                     "Vessels farther from the origin than world_radius_km: tracked, not emitting");
     registry.family("wake_vessel_evictions_total", Type::counter,
                     "Vessels evicted to stay within max_vessels");
+    registry.family("wake_vessel_removals_total", Type::counter,
+                    "Vessels dropped because their sender said they left (DIS)");
     registry.add_collector([&tracker](metrics::Samples& m) {
         for (std::size_t r = 0; r < reject_reason_count; ++r) {
             if (tracker.rejects()[r] == 0) continue;
@@ -35,6 +37,7 @@ void add_tracker_metrics(metrics::Registry& registry, const Tracker& tracker) {
         }
         m.add("wake_vessels_beyond_radius", static_cast<double>(tracker.beyond_radius()));
         m.add("wake_vessel_evictions_total", static_cast<double>(tracker.evictions()));
+        m.add("wake_vessel_removals_total", static_cast<double>(tracker.removals()));
     });
 }
 

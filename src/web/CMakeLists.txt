@@ -5,7 +5,7 @@ find_package(nlohmann_json REQUIRED)
 # websocketpp 0.8.2 (header-only, Debian's libwebsocketpp-dev) does not compile as C++20: the
 # one file that includes it is a library of its own, built as C++17 (ws_engine.hpp).
 find_path(WAKE_WEBSOCKETPP_INCLUDE websocketpp/server.hpp REQUIRED)
-add_library(wake_ws_engine STATIC ws_engine.cpp)
+add_library(wake_ws_engine STATIC ws_engine.cpp ws_client_engine.cpp)
 wake_module_include_root(wake_ws_engine web)
 target_include_directories(wake_ws_engine SYSTEM PRIVATE ${WAKE_WEBSOCKETPP_INCLUDE})
 set_target_properties(wake_ws_engine PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON

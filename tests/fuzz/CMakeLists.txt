@@ -37,6 +37,8 @@ wake_fuzz_target(can_decoder SOURCES can_decoder.cpp LIBS wake::codec
     EXTRA_CORPORA ${wake_shared_corpora}/canboat)
 wake_fuzz_target(ship_state_datagram SOURCES ship_state_datagram.cpp LIBS wake::codec wake::proto)
 wake_fuzz_target(modbus_answer SOURCES modbus_answer.cpp LIBS wake::codec)
+wake_fuzz_target(signalk_delta SOURCES signalk_delta.cpp LIBS wake::codec)
+wake_fuzz_target(dis_pdu SOURCES dis_pdu.cpp LIBS wake::codec)
 wake_fuzz_target(client_message SOURCES client_message.cpp LIBS wake::stream)
 wake_fuzz_target(web_request SOURCES web_request.cpp LIBS wake_ws_engine)
 wake_fuzz_target(server_message SOURCES server_message.cpp LIBS wake::stream)

@@ -6,8 +6,10 @@ encodes the protobuf seeds from text format. The files are committed; rerun this
 changing it, and commit what changes. Peer captures (../shared/corpora) are not copied here:
 the codec target reads them where they lie (tests/fuzz/CMakeLists.txt, tools/wake.sh fuzz).
 """
+import math
 import pathlib
 import shutil
+import struct
 import subprocess
 
 root = pathlib.Path(__file__).resolve().parent
@@ -197,3 +199,97 @@ scenarios = {
 }
 for name, c in scenarios.items():
     write("scenario", name, c)
+
+# dis_pdu: one datagram each. Entity State PDUs (IEEE 1278.1-2012 §7.2.2, 144 bytes and 16 per
+# variable parameter record) of DIS 6 and 7, surface platforms and not, every dead-reckoning
+# family; a Remove Entity (§7.5.3, 28 bytes); several PDUs bundled; truncated and lying ones.
+# Positions by the closed-form WGS84 formulas, orientations from the body axes at the place.
+shutil.rmtree(root / "corpus" / "dis_pdu", ignore_errors=True)
+
+
+def dis_place(lat_deg, lon_deg, h_m=0.0):
+    a, f = 6378137.0, 1 / 298.257223563
+    e2 = f * (2 - f)
+    lat, lon = math.radians(lat_deg), math.radians(lon_deg)
+    n = a / math.sqrt(1 - e2 * math.sin(lat) ** 2)
+    return ((n + h_m) * math.cos(lat) * math.cos(lon), (n + h_m) * math.cos(lat) * math.sin(lon),
+            (n * (1 - e2) + h_m) * math.sin(lat))
+
+
+def dis_axes(lat_deg, lon_deg):
+    lat, lon = math.radians(lat_deg), math.radians(lon_deg)
+    north = (-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat))
+    east = (-math.sin(lon), math.cos(lon), 0.0)
+    down = (-math.cos(lat) * math.cos(lon), -math.cos(lat) * math.sin(lon), -math.sin(lat))
+    return north, east, down
+
+
+def dis_ship(lat_deg, lon_deg, heading_deg, speed_mps):
+    """Euler angles (psi, theta, phi) and world velocity of a level ship on a heading."""
+    north, east, down = dis_axes(lat_deg, lon_deg)
+    h = math.radians(heading_deg)
+    x = [math.cos(h) * n + math.sin(h) * e for n, e in zip(north, east)]
+    y = [-math.sin(h) * n + math.cos(h) * e for n, e in zip(north, east)]
+    z = list(down)
+    angles = (math.atan2(x[1], x[0]), -math.asin(x[2]), math.atan2(y[2], z[2]))
+    return angles, tuple(speed_mps * c for c in x)
+
+
+def dis_entity_state(version=7, exercise=1, entity=(1, 1, 1), kind=(1, 3, 225, 4, 0, 0, 0),
+                     place=(52.0, 4.0, 0.0), heading_deg=90.0, speed_mps=5.0, algorithm=2,
+                     angular=(0.0, 0.0, 0.0), accel=(0.0, 0.0, 0.0), appearance=0,
+                     marking=b"DDG 51", records=0, body=False, status=0):
+    angles, velocity = dis_ship(place[0], place[1], heading_deg, speed_mps)
+    if body:
+        velocity = (speed_mps, 0.0, 0.0)
+    length = 144 + 16 * records
+    pdu = struct.pack(">BBBBIHBB", version, exercise, 1, 1, 0x10000001, length,
+                      status if version >= 7 else 0, 0)
+    pdu += struct.pack(">HHHBB", *entity, 2, records)
+    pdu += struct.pack(">BBHBBBB", *kind) + struct.pack(">BBHBBBB", *kind)
+    pdu += struct.pack(">3f", *velocity) + struct.pack(">3d", *dis_place(*place))
+    pdu += struct.pack(">3f", *angles) + struct.pack(">I", appearance)
+    pdu += struct.pack(">B15x3f3f", algorithm, *accel, *angular)
+    pdu += struct.pack(">B11sI", 1, marking, 0)
+    for i in range(records):
+        pdu += struct.pack(">BBHIq", 0, 0, 0, 4096 + i, 0)  # an articulated part
+    assert len(pdu) == length
+    return pdu
+
+
+def dis_remove_entity(receiving=(1, 1, 1)):
+    return struct.pack(">BBBBIHBBHHHHHHI", 7, 1, 12, 5, 0x10000001, 28, 0, 0, 0xFFFF, 0xFFFF,
+                       0xFFFF, *receiving, 7)
+
+
+dis_seeds = {
+    "es-v7-destroyer-rvw": dis_entity_state(algorithm=4, angular=(0.0, 0.0, 0.02),
+                                            accel=(0.1, 0.0, 0.0), status=0x20),
+    "es-v6-ferry-fpw": dis_entity_state(version=6, entity=(3, 7, 42), kind=(1, 3, 13, 80, 4, 0, 0),
+                                        place=(-33.9, 151.2, 0.0), heading_deg=200.0,
+                                        speed_mps=8.0, marking=b"MANLY"),
+    "es-v7-sailboat-rvb": dis_entity_state(kind=(1, 3, 222, 85, 2, 0, 0), place=(40.6, -73.8, 0.0),
+                                           heading_deg=45.0, speed_mps=3.0, algorithm=8,
+                                           angular=(0.0, 0.0, -0.05), accel=(0.2, 0.0, 0.0),
+                                           body=True, marking=b"SLOOP"),
+    "es-v7-tug-fpb-antimeridian": dis_entity_state(kind=(1, 3, 0, 83, 3, 0, 0),
+                                                   place=(10.0, 179.9999, 0.0), heading_deg=270.0,
+                                                   speed_mps=4.0, algorithm=6, body=True,
+                                                   marking=b"TUG"),
+    "es-v7-aircraft": dis_entity_state(kind=(1, 2, 225, 1, 3, 0, 0), place=(52.1, 4.2, 9000.0),
+                                       speed_mps=230.0, algorithm=5, marking=b"F16"),
+    "es-v7-articulated": dis_entity_state(records=2, marking=b"CVN 68",
+                                          kind=(1, 3, 225, 1, 1, 0, 0)),
+    "es-v7-deactivated": dis_entity_state(appearance=1 << 23),
+    "es-v7-equator-north": dis_entity_state(place=(0.0, 0.0, 0.0), heading_deg=0.0, algorithm=3,
+                                            angular=(0.0, 0.0, 0.01)),
+    "remove-entity": dis_remove_entity(),
+}
+dis_seeds["bundle"] = (dis_seeds["es-v7-destroyer-rvw"] + dis_seeds["remove-entity"] +
+                       dis_seeds["es-v7-sailboat-rvb"])
+dis_seeds["truncated-es"] = dis_seeds["es-v7-destroyer-rvw"][:100]
+dis_seeds["truncated-header"] = dis_seeds["es-v7-destroyer-rvw"][:8]
+dis_seeds["es-length-lies"] = (dis_seeds["es-v6-ferry-fpw"][:8] + struct.pack(">H", 400) +
+                               dis_seeds["es-v6-ferry-fpw"][10:])
+for name, pdu in dis_seeds.items():
+    write("dis_pdu", name, pdu)

@@ -67,6 +67,25 @@ wake_target_defaults(waked_modbus_test)
 add_dependencies(waked_modbus_test waked wake-bridge-sim)
 gtest_discover_tests(waked_modbus_test PROPERTIES LABELS integration TIMEOUT 120)
 
+# The DIS feed against open-dis (npm, installed by tools/wake.sh into build/npm-peers) and
+# wake-bridge-sim --dis.
+find_program(WAKE_NODE node)
+if(NOT WAKE_NODE)
+    set(WAKE_NODE node)  # the tests then say that they find no node
+endif()
+set(WAKE_NPM_PEERS ${PROJECT_SOURCE_DIR}/build/npm-peers)
+find_package(nlohmann_json REQUIRED)
+add_executable(waked_dis_test dis_test.cpp)
+target_link_libraries(waked_dis_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
+                      wake::codec nlohmann_json::nlohmann_json)
+target_compile_definitions(waked_dis_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_NODE="${WAKE_NODE}"
+    WAKE_NPM_PEERS="${WAKE_NPM_PEERS}" WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(waked_dis_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+wake_target_defaults(waked_dis_test)
+add_dependencies(waked_dis_test waked wake-bridge-sim)
+gtest_discover_tests(waked_dis_test PROPERTIES LABELS integration TIMEOUT 120)
+
 # wake-bridge-sim as a Modbus gateway, read by mbpoll over loopback TCP and over a socat pty pair
 # (tools/wake.sh installs both; a missing one fails the test, it does not skip it).
 find_program(WAKE_MBPOLL mbpoll)

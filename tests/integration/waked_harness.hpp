@@ -121,6 +121,7 @@ struct WakedProcess {
     std::uint16_t source_port = 0;
     std::uint16_t metrics_port = 0;
     std::string outputs;        ///< the readiness line's outputs= (comma-separated URIs)
+    std::string sources;        ///< the readiness line's sources= (comma-separated, as bound)
     std::filesystem::path dir;  ///< its configuration and stderr.log
     bool keep_dir = false;      ///< set where something went wrong, to look at the log after
 
@@ -131,6 +132,7 @@ struct WakedProcess {
           source_port(o.source_port),
           metrics_port(o.metrics_port),
           outputs(std::move(o.outputs)),
+          sources(std::move(o.sources)),
           dir(std::move(o.dir)),
           keep_dir(o.keep_dir) {
         o.dir.clear();
@@ -192,6 +194,7 @@ inline bool read_ready(WakedProcess& w, std::chrono::milliseconds timeout) {
     w.stream_port = static_cast<std::uint16_t>(std::stoi(m[1]));
     w.metrics_port = static_cast<std::uint16_t>(std::stoi(m[3]));
     w.outputs = m[4];
+    w.sources = m[2];
     const std::string bound = m[2];
     std::smatch p;
     if (std::regex_search(bound, p, udp)) {

@@ -565,6 +565,7 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
          "file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
          "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
          "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS], "
+         "dis://HOST[:PORT][?exercise=N], signalk://HOST[:PORT], signalks://HOST[:PORT], "
          "dds://DOMAIN[?partition=NAME])\n"},
         {"sources = [\"udp://127.0.0.1\"]\n",
          ":1: sources: \"udp://127.0.0.1\": missing :PORT after the host\n"},
@@ -585,6 +586,7 @@ TEST(Waked, SourceTablesAreReadByTheirKindAndTheDaemon) {
               "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
               "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
               "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS], "
+              "dis://HOST[:PORT][?exercise=N], signalk://HOST[:PORT], signalks://HOST[:PORT], "
               "dds://DOMAIN[?partition=NAME])\n");
     fs::remove_all(dir);
 }

@@ -7,6 +7,7 @@ find_package(CLI11 REQUIRED)
 
 add_library(wake_bridge_sim_lib
     bridge_sim.cpp
+    dis_writer.cpp
     faults.cpp
     modbus_faults.cpp
     modbus_image.cpp

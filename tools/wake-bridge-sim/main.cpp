@@ -30,6 +30,7 @@
 #include "config/modbus_map.hpp"
 #include "config/toml_reader.hpp"
 #include "dds_writer.hpp"
+#include "dis_writer.hpp"
 #include "ingest/can_socket.hpp"
 #include "ingest/can_source.hpp"
 #include "modbus_image.hpp"
@@ -280,6 +281,23 @@ int main(int argc, char** argv) {
     app.add_option("--dds", dds_uri,
                    "publish every vessel's ShipState_ each step into a DDS domain, "
                    "dds://DOMAIN[?partition=NAME] (what waked's dds:// source reads)");
+    std::string dis_endpoint;
+    app.add_option("--dis", dis_endpoint,
+                   "send every vessel's Entity State PDU (IEEE 1278.1 DIS) each step to HOST:PORT "
+                   "(unicast, broadcast or multicast; what waked's dis:// source reads)");
+    unsigned dis_exercise = 1;
+    app.add_option("--dis-exercise", dis_exercise, "DIS exercise id (default 1)")
+        ->check(CLI::Range(0, 255));
+    unsigned dis_version = 7;
+    app.add_option("--dis-version", dis_version, "DIS protocol version: 7 (default) or 6")
+        ->check(CLI::IsMember({6, 7}));
+    unsigned dis_site = 1;
+    unsigned dis_application = 1;
+    app.add_option("--dis-site", dis_site, "DIS site number of the entities (default 1)")
+        ->check(CLI::Range(1, 65534));
+    app.add_option("--dis-application", dis_application,
+                   "DIS application number of the entities (default 1)")
+        ->check(CLI::Range(1, 65534));
     app.add_option("--format", format_text, "nmea | iec61162-450 | proto (--udp)")
         ->check(CLI::IsMember({"nmea", "iec61162-450", "proto"}));
     app.add_option("--faults", faults_text,
@@ -302,9 +320,10 @@ int main(int argc, char** argv) {
     }
 
     const bool modbus = !modbus_tcp.empty() || !modbus_rtu.empty();
-    if (endpoint.empty() && can_uri.empty() && candump_file.empty() && !modbus && dds_uri.empty()) {
+    if (endpoint.empty() && can_uri.empty() && candump_file.empty() && !modbus && dds_uri.empty() &&
+        dis_endpoint.empty()) {
         std::cerr << "wake-bridge-sim: give at least one output: --udp, --can, --candump, "
-                     "--modbus-tcp, --modbus-rtu or --dds\n";
+                     "--modbus-tcp, --modbus-rtu, --dds or --dis\n";
         return 2;
     }
     if (modbus_hold && (!modbus || seconds <= 0.0)) {
@@ -347,7 +366,8 @@ int main(int argc, char** argv) {
                   << modbus_unit << '\n';
         return 2;
     }
-    const bool log_only = endpoint.empty() && can_uri.empty() && !modbus && dds_uri.empty();
+    const bool log_only =
+        endpoint.empty() && can_uri.empty() && !modbus && dds_uri.empty() && dis_endpoint.empty();
     if (log_only && speedup_option->count() == 0) speedup = 0.0;
     if (log_only && seconds <= 0.0 && !(speedup > 0.0 && std::isfinite(speedup))) {
         std::cerr << "wake-bridge-sim: --candump alone runs as fast as it computes: give "
@@ -441,6 +461,29 @@ int main(int argc, char** argv) {
         }
         sender = std::move(opened).value();
     }
+    std::optional<bs::UdpSender> dis_sender;
+    if (!dis_endpoint.empty()) {
+        auto opened = bs::UdpSender::open(dis_endpoint);
+        if (!opened) {
+            std::cerr << "wake-bridge-sim: --dis: " << opened.error().message << '\n';
+            return 2;
+        }
+        dis_sender = std::move(opened).value();
+    }
+    const bs::DisWriter dis_writer{{.version = static_cast<std::uint8_t>(dis_version),
+                                    .exercise = static_cast<std::uint8_t>(dis_exercise),
+                                    .site = static_cast<std::uint16_t>(dis_site),
+                                    .application = static_cast<std::uint16_t>(dis_application)}};
+    // Every vessel's PDU at the player's time, one datagram each.
+    const auto send_dis = [&](const wake::model::ScenarioPlayer& p, bool last) {
+        const std::vector<bs::ShipStateFields> states = sim->ship_states(p);
+        for (std::size_t i = 0; i < states.size(); ++i) {
+            const std::vector<std::uint8_t> pdu =
+                dis_writer.pdu(i, states[i], sim->vessels()[i].ship_type, p.time_s(), last);
+            (void)dis_sender->send(
+                std::string_view{reinterpret_cast<const char*>(pdu.data()), pdu.size()});
+        }
+    };
     std::unique_ptr<bs::DdsShipWriter> dds_writer;
     if (!dds_uri.empty()) {
         auto opened = bs::DdsShipWriter::open(dds_uri);
@@ -519,6 +562,10 @@ int main(int argc, char** argv) {
     if (!can_uri.empty()) std::cerr << ' ' << can_uri;
     if (!candump_file.empty()) std::cerr << " candump:" << candump_file;
     if (dds_writer) std::cerr << ' ' << dds_uri;
+    if (dis_sender) {
+        std::cerr << " dis:" << dis_endpoint << " dis-exercise=" << dis_exercise
+                  << " dis-version=" << dis_version;
+    }
     if (modbus_server) {
         if (!modbus_tcp.empty()) std::cerr << ' ' << modbus_server->tcp_endpoint();
         if (!modbus_rtu.empty()) std::cerr << ' ' << modbus_server->rtu_endpoint();
@@ -567,8 +614,16 @@ int main(int argc, char** argv) {
             if (then) then(p);
         };
     }
+    if (dis_sender) {
+        sinks.state = [&, then = std::move(sinks.state)](const wake::model::ScenarioPlayer& p) {
+            send_dis(p, false);
+            if (then) then(p);
+        };
+    }
     const bs::RunStats stats =
         bs::run_bridge_sim(player, *sim, run, sinks, wake::common::stop_requested());
+    // A simulation leaving the exercise says so: each entity's last PDU marks it deactivated.
+    if (dis_sender) send_dis(player, true);
     if (modbus_server && modbus_hold && !wake::common::stop_requested().load()) {
         // What each block holds, then the line that says so, so that a reader knows the truth
         // before it polls.
@@ -601,6 +656,7 @@ int main(int argc, char** argv) {
               << " reordered=" << f.reordered << " send_errors=" << stats.send_failures
               << " can_frames=" << stats.can_frames
               << " can_send_errors=" << stats.can_send_failures;
+    if (dis_sender) std::cerr << " dis_send_errors=" << dis_sender->errors();
     if (modbus_server && !modbus_tcp.empty()) {
         print_modbus_counts(std::cerr, "modbus_tcp_", modbus_server->tcp_counts());
     }

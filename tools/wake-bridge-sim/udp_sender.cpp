@@ -58,6 +58,15 @@ common::SetupResult<UdpSender> UdpSender::open(std::string_view host_port) {
             return refused;
         }
     }
+    // A broadcast address (DIS exercises are broadcast on their LAN) is refused with EACCES
+    // unless the socket may broadcast (socket(7), SO_BROADCAST); harmless for any other.
+    const int broadcast = 1;
+    if (::setsockopt(fd, SOL_SOCKET, SO_BROADCAST, &broadcast, sizeof broadcast) != 0) {
+        common::SetupError refused{std::string("SO_BROADCAST: ") + std::strerror(errno),
+                                   common::SetupError::Kind::unreadable};
+        ::close(fd);
+        return refused;
+    }
     return UdpSender{fd, *to, multicast};
 }
 

@@ -35,3 +35,11 @@ foreach(log ${decode_replay_logs})
          -P ${PROJECT_SOURCE_DIR}/tests/replay/decode_golden.cmake)
 endforeach()
 add_custom_target(regold-decode ${regold_commands} DEPENDS wake-decode VERBATIM)
+
+# DIS: Entity State and Remove Entity PDUs against hand-built bytes, the geodesy against
+# closed-form WGS84 numbers, dead reckoning against hand-computed paths, the entity-type table.
+wake_unit_test(codec_dis_test SOURCES dis_test.cpp dis_geo_test.cpp LIBS wake::codec)
+
+# Signal K: deltas, hello, endpoints and full models in the shapes signalk-server 2.x sends,
+# unit conversions against hand numbers, and hostile JSON (depth, size, types).
+wake_unit_test(codec_signalk_test SOURCES signalk_test.cpp LIBS wake::codec)

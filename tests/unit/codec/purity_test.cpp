@@ -11,7 +11,7 @@ TEST(DecodeModulePurity, IncludesNothingForbidden) {
     wake::testing::expect_no_forbidden_includes(
         "codec",
         std::string{wake::testing::impure_includes} +
-            "|toml\\+\\+/|nlohmann/|model/|raster/|config/|ingest/|stream/|daemon/|render/",
+            "|toml\\+\\+/|model/|raster/|config/|ingest/|stream/|daemon/|render/",
         10);
 }
 

@@ -70,13 +70,15 @@ TEST(SourceKinds, FindTheKindByItsSchemeAndCheckTheUri) {
               "unsupported scheme 'tcp' (sources are udp://HOST:PORT, can://IFNAME, "
               "candump:PATH[?speed=X|max][&loop=N|i], file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
               "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
-              "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])");
+              "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS], "
+              "dis://HOST[:PORT][?exercise=N], signalk://HOST[:PORT], signalks://HOST[:PORT])");
     EXPECT_EQ(
         setup_message(find_source_kind("127.0.0.1:10110")),
         "expected a URI (udp://HOST:PORT, can://IFNAME, candump:PATH[?speed=X|max][&loop=N|i], "
         "file:PATH[?speed=X|max][&rate=N][&loop=N|i], "
         "modbus-tcp://HOST[:PORT][?unit=ID&map=NAME&interval_ms=MS], "
-        "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS])");
+        "modbus-rtu:DEVICE[?baud=B&parity=N|E|O&unit=ID&map=NAME&interval_ms=MS], "
+        "dis://HOST[:PORT][?exercise=N], signalk://HOST[:PORT], signalks://HOST[:PORT])");
     // Its defaults, without a table.
     const auto options = udp->read_options(SourceSetting{"udp://127.0.0.1:10110"});
     ASSERT_TRUE(options) << setup_message(options);
