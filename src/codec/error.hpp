@@ -47,10 +47,11 @@ enum class Error : std::uint8_t {
     // Our own protobuf ShipState datagrams (proto/wake/v1/ship_state.proto).
     bad_record,  ///< a record whose length or protobuf encoding does not parse
     // CAN frames and NMEA 2000 (candump logs, SocketCAN).
-    bad_frame,         ///< a line or frame that is not a CAN frame (syntax, length, standard id)
-    unsupported_pgn,   ///< a PGN this module does not decode (or an RTR, error or CAN FD frame)
-    fast_packet_lost,  ///< a fast packet left unfinished: a frame missing, a new one begun, a
-                       ///< timeout
+    bad_frame,        ///< a line or frame that is not a CAN frame (syntax, length, standard id), or
+                      ///< WebSocket frames that break RFC 6455 (a Signal K server's stream)
+    unsupported_pgn,  ///< a PGN this module does not decode (or an RTR, error or CAN FD frame)
+    fast_packet_lost,      ///< a fast packet left unfinished: a frame missing, a new one begun, a
+                           ///< timeout
     fast_packet_too_long,  ///< a fast packet announcing more than 223 bytes, or frames beyond it
     // DIS (IEEE 1278.1 PDUs on UDP).
     bad_pdu,          ///< a PDU whose header, length or fields do not parse

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -77,6 +78,7 @@ public:
             double max_ms = s.reconnect_max_s * 1e3;
             double timeout_ms = s.request_timeout_s * 1e3;
             double max_message = static_cast<double>(s.limits.max_message_bytes);
+            double keepalive_ms = s.keepalive_s * 1e3;
             std::string token_file;
             if (common::SetupResult<> read =
                     t->text("token", s.token)
@@ -86,7 +88,8 @@ public:
                         .number("reconnect_first_ms", first_ms, 10.0, 600000.0)
                         .number("reconnect_max_ms", max_ms, 10.0, 3600000.0)
                         .number("request_timeout_ms", timeout_ms, 100.0, 600000.0)
-                        .number("max_message_bytes", max_message, 1024.0, 268435456.0)
+                        .number("max_message_bytes", max_message, 1024.0, 67108864.0)
+                        .number("keepalive_ms", keepalive_ms, 100.0, 3600000.0)
                         .status();
                 !read) {
                 return std::move(read).error();
@@ -117,6 +120,7 @@ public:
             s.reconnect_max_s = max_ms / 1e3;
             s.request_timeout_s = timeout_ms / 1e3;
             s.limits.max_message_bytes = static_cast<std::size_t>(max_message);
+            s.keepalive_s = keepalive_ms / 1e3;
         }
         return std::shared_ptr<const SourceOptions>{std::move(o)};
     }
@@ -141,6 +145,7 @@ void curl_once() {
 struct Body {
     std::string* out;
     std::size_t max;
+    CURL* curl;
     bool too_big = false;
 };
 
@@ -150,6 +155,15 @@ std::size_t write_body(char* data, std::size_t size, std::size_t n, void* user) 
     if (b->out->size() + bytes > b->max) {
         b->too_big = true;
         return 0;  // curl ends the transfer (CURLE_WRITE_ERROR)
+    }
+    if (b->out->empty()) {
+        // The whole body at once where its length is announced: a string doubling its way to
+        // 16 MiB would hold the old and the new buffer at once.
+        curl_off_t length = -1;
+        if (curl_easy_getinfo(b->curl, CURLINFO_CONTENT_LENGTH_DOWNLOAD_T, &length) == CURLE_OK &&
+            length > 0 && static_cast<std::size_t>(length) <= b->max) {
+            b->out->reserve(static_cast<std::size_t>(length));
+        }
     }
     b->out->append(data, bytes);
     return bytes;
@@ -177,6 +191,7 @@ SignalKSource::SignalKSource(SignalKSourceOptions options, asio::any_io_executor
       options_(std::move(options)),
       executor_(executor),
       timer_(executor),
+      keepalive_(executor),
       tls_context_(asio::ssl::context::tls_client),
       parser_(options_.limits) {
     curl_once();
@@ -216,22 +231,23 @@ void SignalKSource::interrupt() noexcept {
     interrupted_.store(true, std::memory_order_release);
 }
 
-std::string SignalKSource::get(const std::string& url, std::string& body, long& status,
-                               std::size_t max_bytes) {
+std::string SignalKSource::get(const std::string& url, std::string& body, std::size_t max_bytes) {
     body.clear();
-    status = 0;
+    long status = 0;
     CURL* curl = curl_easy_init();
     if (curl == nullptr) return "curl_easy_init failed";
-    Body sink{&body, max_bytes};
+    Body sink{&body, max_bytes, curl};
     curl_slist* headers = nullptr;
     headers = curl_slist_append(headers, "Accept: application/json");
     const std::string auth = "Authorization: Bearer " + options_.token;
-    if (!options_.token.empty()) headers = curl_slist_append(headers, auth.c_str());
+    if (token_for(url)) headers = curl_slist_append(headers, auth.c_str());
     const auto timeout_ms = static_cast<long>(options_.request_timeout_s * 1e3);
     curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
     curl_easy_setopt(curl, CURLOPT_HTTPHEADER, headers);
     curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, write_body);
     curl_easy_setopt(curl, CURLOPT_WRITEDATA, &sink);
+    // Refused from its Content-Length before any of it is read, where the server sends one.
+    curl_easy_setopt(curl, CURLOPT_MAXFILESIZE_LARGE, static_cast<curl_off_t>(max_bytes));
     curl_easy_setopt(curl, CURLOPT_NOPROGRESS, 0L);
     curl_easy_setopt(curl, CURLOPT_XFERINFOFUNCTION, progress);
     curl_easy_setopt(curl, CURLOPT_XFERINFODATA, &interrupted_);
@@ -253,7 +269,12 @@ std::string SignalKSource::get(const std::string& url, std::string& body, long& 
     curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
     curl_slist_free_all(headers);
     curl_easy_cleanup(curl);
-    if (sink.too_big) return "GET " + url + ": longer than " + std::to_string(max_bytes) + " bytes";
+    if (sink.too_big || rc == CURLE_FILESIZE_EXCEEDED) {
+        // What the server sent is refused as any over-long input is: counted.
+        counters().add_reject(codec::Error::too_long);
+        counters().add_line();
+        return "GET " + url + ": longer than " + std::to_string(max_bytes) + " bytes";
+    }
     if (rc != CURLE_OK) return "GET " + url + ": " + curl_easy_strerror(rc);
     if (status != 200) return "GET " + url + ": HTTP " + std::to_string(status);
     return {};
@@ -278,9 +299,11 @@ void SignalKSource::attempt() {
         (options_.host.find(':') != std::string::npos ? "[" + options_.host + "]" : options_.host) +
         ":" + std::to_string(options_.port);
     std::string body;
-    long status = 0;
+    // A connection's parser starts afresh: what the last server said of its self and hulls is
+    // not this one's.
+    parser_ = sk::Parser{options_.limits};
     // 1. Where things are (Signal K v1 §"Server discovery": GET /signalk).
-    if (std::string why = get(base + "/signalk", body, status, 1 << 16); !why.empty()) {
+    if (std::string why = get(base + "/signalk", body, 1 << 16); !why.empty()) {
         lost(why);
         return;
     }
@@ -294,8 +317,7 @@ void SignalKSource::attempt() {
     }
     // 2. Everything known now.
     if (!endpoints->http_url.empty()) {
-        if (std::string why =
-                get(endpoints->http_url, body, status, options_.limits.max_document_bytes);
+        if (std::string why = get(endpoints->http_url, body, options_.limits.max_document_bytes);
             !why.empty()) {
             lost(why);
             return;
@@ -354,14 +376,20 @@ void SignalKSource::connect_stream(const std::string& ws_url) {
                     backoff_s_ = 0.0;
                     engine_->send_text(sk::subscribe_message());
                     set_live();
+                    keep_alive(g);
                 };
                 cb.message = [this](std::string payload) {
                     take(parser_.parse_message(payload), payload.size());
                 };
-                cb.closed = [this, g](const std::string& why, int http_status, bool too_big) {
+                cb.closed = [this, g](const std::string& why, int http_status, int close_code) {
                     if (g != generation_) return;
-                    if (too_big) {
-                        counters().add_reject(codec::Error::too_long);
+                    // The peer's fault, which this side closed for (RFC 6455 §7.4.1), counted as
+                    // the input it was: a message over the limit, text that is not UTF-8 (so not
+                    // JSON), frames that break the protocol.
+                    if (close_code != 0) {
+                        counters().add_reject(close_code == 1009   ? codec::Error::too_long
+                                              : close_code == 1007 ? codec::Error::bad_json
+                                                                   : codec::Error::bad_frame);
                         counters().add_line();
                     }
                     // Ends the connection from within the engine's own call: the rest after it.
@@ -375,8 +403,9 @@ void SignalKSource::connect_stream(const std::string& ws_url) {
                 engine_ = std::make_unique<web::WsClientEngine>(std::move(cb),
                                                                 options_.limits.max_message_bytes);
                 std::vector<std::pair<std::string, std::string>> headers;
-                if (!options_.token.empty())
+                if (token_for(ws_url)) {
                     headers.emplace_back("Authorization", "Bearer " + options_.token);
+                }
                 // Signal K v1 §"Subscription protocol": nothing until the client asks.
                 const std::string target =
                     ws_url + (ws_url.find('?') == std::string::npos ? "?" : "&") + "subscribe=none";
@@ -419,6 +448,7 @@ void SignalKSource::read() {
                                            : "reading the stream: " + e.message());
             return;
         }
+        heard_ = true;
         unfed_.append(buffer_.data(), n);
         std::size_t at = 0;
         while (at < unfed_.size() && g == generation_) {
@@ -468,6 +498,7 @@ void SignalKSource::write_pending() {
 }
 
 void SignalKSource::close_stream() noexcept {
+    keepalive_.cancel();
     engine_.reset();
     tls_.reset();
     if (socket_) {
@@ -479,6 +510,57 @@ void SignalKSource::close_stream() noexcept {
     writing_.clear();
     unfed_.clear();
     write_busy_ = false;
+}
+
+bool SignalKSource::token_for(const std::string& url) const {
+    if (options_.token.empty()) return false;
+    // Only to the server configured: an endpoints document naming another host gets no token.
+    const std::size_t at = url.find("://");
+    if (at == std::string::npos) return false;
+    const std::size_t end = url.find_first_of("/?", at + 3);
+    const common::SetupResult<uri::Uri> u =
+        uri::parse("x://" + url.substr(at + 3, end == std::string::npos ? end : end - at - 3));
+    return u && u->host == options_.host;
+}
+
+std::string SignalKSource::silence() const {
+    char text[64];
+    std::snprintf(text, sizeof text, "nothing from the server for %.3g s",
+                  2 * options_.keepalive_s);
+    return text;
+}
+
+void SignalKSource::keep_alive(std::uint64_t g) {
+    // A server gone without a word (its machine off, a cable out) leaves the socket open: a
+    // ping when nothing came for keepalive_s, and the connection given up when nothing came
+    // for another.
+    heard_ = false;
+    pinged_ = false;
+    keepalive_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(options_.keepalive_s)));
+    keepalive_.async_wait([this, g](const std::error_code& e) {
+        if (e || g != generation_ || !running_ || !engine_) return;
+        if (heard_) {
+            keep_alive(g);
+            return;
+        }
+        if (pinged_) {
+            lost(silence());
+            return;
+        }
+        pinged_ = true;
+        engine_->ping();
+        keepalive_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(options_.keepalive_s)));
+        keepalive_.async_wait([this, g](const std::error_code& e2) {
+            if (e2 || g != generation_ || !running_) return;
+            if (heard_) {
+                keep_alive(g);
+            } else {
+                lost(silence());
+            }
+        });
+    });
 }
 
 void SignalKSource::lost(const std::string& why) {

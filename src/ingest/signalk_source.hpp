@@ -57,6 +57,9 @@ struct SignalKSourceOptions {
     double reconnect_max_s = 30.0;
     /// HTTP: the time a request may take in all.
     double request_timeout_s = 10.0;
+    /// The stream: a ping after this long without a byte from the server, and the connection
+    /// given up after as long again.
+    double keepalive_s = 15.0;
     codec::signalk::Limits limits{};
 };
 
@@ -81,14 +84,19 @@ private:
     void write_pending();
     void lost(const std::string& why);
     void take(const codec::signalk::Outcome& outcome, std::size_t bytes);
-    /// GET `url` into `body`: "" or why not.
-    [[nodiscard]] std::string get(const std::string& url, std::string& body, long& status,
-                                  std::size_t max_bytes);
+    /// GET `url` into `body`: "" or why not (a body over `max_bytes` counted as too_long).
+    [[nodiscard]] std::string get(const std::string& url, std::string& body, std::size_t max_bytes);
+    /// Whether `url` gets the access token: only on the configured host.
+    [[nodiscard]] bool token_for(const std::string& url) const;
+    void keep_alive(std::uint64_t generation);
+    /// The reason given when the keep-alive gives up.
+    [[nodiscard]] std::string silence() const;
     void close_stream() noexcept;
 
     SignalKSourceOptions options_;
     asio::any_io_executor executor_;
     asio::steady_timer timer_;
+    asio::steady_timer keepalive_;
     asio::ssl::context tls_context_;
     std::unique_ptr<asio::ip::tcp::socket> socket_;
     std::unique_ptr<asio::ssl::stream<asio::ip::tcp::socket&>> tls_;
@@ -100,6 +108,8 @@ private:
     std::string unfed_;  // read, not yet taken by the engine
     std::array<char, 65536> buffer_{};
     double backoff_s_ = 0.0;
+    bool heard_ = false;  // a byte came since the keep-alive last looked
+    bool pinged_ = false;
     std::uint64_t generation_ = 0;  // bumped per connection: late completions of an old one see it
     bool running_ = false;
     std::atomic<bool> interrupted_{false};

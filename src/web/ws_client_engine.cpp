@@ -30,12 +30,12 @@ struct WsClientEngine::Impl {
     bool is_open = false;
     bool over = false;
 
-    void finish(const std::string& why, bool too_big) {
+    void finish(const std::string& why, int local_close_code) {
         if (over) return;
         over = true;
         is_open = false;
         const int status = con ? static_cast<int>(con->get_response_code()) : 0;
-        if (callbacks.closed) callbacks.closed(why, status, too_big);
+        if (callbacks.closed) callbacks.closed(why, status, local_close_code);
     }
 };
 
@@ -75,20 +75,27 @@ bool WsClientEngine::start(const std::string& uri,
         if (self->callbacks.opened) self->callbacks.opened();
     });
     m.con->set_fail_handler([self](wspp::connection_hdl) {
-        self->finish("handshake failed: " + self->con->get_ec().message(), false);
+        self->finish("handshake failed: " + self->con->get_ec().message(), 0);
     });
     m.con->set_close_handler([self](wspp::connection_hdl) {
         const std::error_code why = self->con->get_ec();
-        const bool too_big =
-            why ==
-                wspp::processor::error::make_error_code(wspp::processor::error::message_too_big) ||
-            self->con->get_local_close_code() == wspp::close::status::message_too_big;
+        // A close this side began for the peer's fault carries its code; one the peer began
+        // (or a clean close of ours) counts as none.
+        int code = static_cast<int>(self->con->get_local_close_code());
+        if (why ==
+            wspp::processor::error::make_error_code(wspp::processor::error::message_too_big)) {
+            code = wspp::close::status::message_too_big;
+        }
+        if (code == wspp::close::status::normal || code == wspp::close::status::going_away ||
+            code == wspp::close::status::blank || code == wspp::close::status::no_status) {
+            code = 0;
+        }
         std::string reason = "closed";
         if (why) reason += ": " + why.message();
         if (!self->con->get_remote_close_reason().empty()) {
             reason += " (" + self->con->get_remote_close_reason() + ")";
         }
-        self->finish(reason, too_big);
+        self->finish(reason, code);
     });
     m.con->set_message_handler([self](wspp::connection_hdl, Client::message_ptr msg) {
         if (self->callbacks.message) self->callbacks.message(std::move(msg->get_raw_payload()));
@@ -105,12 +112,18 @@ std::size_t WsClientEngine::feed(const char* data, std::size_t size) {
 void WsClientEngine::eof() {
     if (!impl_->con || impl_->over) return;
     impl_->con->eof();
-    impl_->finish("the server closed the connection", false);
+    impl_->finish("the server closed the connection", 0);
 }
 
 bool WsClientEngine::send_text(const std::string& text) {
     if (!impl_->is_open) return false;
     return !impl_->con->send(text, wspp::frame::opcode::text);
+}
+
+void WsClientEngine::ping() {
+    if (!impl_->is_open) return;
+    std::error_code ignored;
+    impl_->con->ping("", ignored);
 }
 
 void WsClientEngine::close() {

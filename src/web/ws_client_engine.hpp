@@ -24,9 +24,12 @@ struct WsClientCallbacks {
     std::function<void()> opened;
     /// A message's payload (text or binary).
     std::function<void(std::string payload)> message;
-    /// Over: refused (the HTTP status), closed by either side, or a protocol error, such as a
-    /// message over the limit (`too_big`). Nothing more is written after it.
-    std::function<void(const std::string& why, int http_status, bool too_big)> closed;
+    /// Over: refused (`http_status`, 0 if no answer came), closed by either side, or a protocol
+    /// error of the peer's, which closes it from this side with an RFC 6455 §7.4.1 code
+    /// (`local_close_code`: 1009 a message over the limit, 1007 a text message that is not
+    /// UTF-8, 1002 frames that break the protocol; 0 when it was not this side that closed).
+    /// Nothing more is written after it.
+    std::function<void(const std::string& why, int http_status, int local_close_code)> closed;
 };
 
 class WsClientEngine {
@@ -47,6 +50,8 @@ public:
     void eof();
     /// A text message (false if the connection is not open).
     bool send_text(const std::string& text);
+    /// A ping (its pong, or anything else the peer sends, shows it is there).
+    void ping();
     /// Starts the closing handshake (going away).
     void close();
     [[nodiscard]] bool open() const noexcept;

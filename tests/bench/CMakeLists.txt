@@ -17,6 +17,12 @@ target_compile_definitions(wake-bench-decode PRIVATE WAKE_DECODE_BIN="$<TARGET_F
 add_dependencies(wake-bench-decode wake-decode wake-replay)
 wake_target_defaults(wake-bench-decode)
 
+# DIS PDUs and Signal K deltas decoded on one core; beside open-dis and signalk-server in
+# dis_signalk_peers.sh.
+add_executable(wake-bench-dis-signalk dis_signalk_bench.cpp)
+target_link_libraries(wake-bench-dis-signalk PRIVATE wake::codec CLI11::CLI11)
+wake_target_defaults(wake-bench-dis-signalk)
+
 # Datagram in to first particle frame out, through the real waked.
 add_executable(wake-bench-latency latency_bench.cpp)
 target_link_libraries(wake-bench-latency PRIVATE wake::stream wake::codec CLI11::CLI11)

@@ -86,6 +86,32 @@ wake_target_defaults(waked_dis_test)
 add_dependencies(waked_dis_test waked wake-bridge-sim)
 gtest_discover_tests(waked_dis_test PROPERTIES LABELS integration TIMEOUT 120)
 
+# The signalk:// source against a hostile Signal K server (tests/interop/signalk/hostile_server.mjs,
+# node with the ws package of the peers' prefix): bad deltas, a 100 MB message, broken HTTP.
+add_executable(waked_signalk_hostile_test signalk_hostile_test.cpp)
+target_link_libraries(waked_signalk_hostile_test PRIVATE GTest::gtest GTest::gtest_main
+                      wake::stream wake::codec nlohmann_json::nlohmann_json)
+target_compile_definitions(waked_signalk_hostile_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_NODE="${WAKE_NODE}" WAKE_NPM_PEERS="${WAKE_NPM_PEERS}"
+    WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(waked_signalk_hostile_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+wake_target_defaults(waked_signalk_hostile_test)
+add_dependencies(waked_signalk_hostile_test waked)
+gtest_discover_tests(waked_signalk_hostile_test PROPERTIES LABELS integration TIMEOUT 120)
+
+# The Signal K feed against signalk-server (npm, build/npm-peers), beside a udp:// waked fed the
+# same datagrams.
+add_executable(waked_signalk_test signalk_test.cpp)
+target_link_libraries(waked_signalk_test PRIVATE GTest::gtest GTest::gtest_main wake::stream
+                      wake::codec)
+target_compile_definitions(waked_signalk_test PRIVATE WAKED_BIN="$<TARGET_FILE:waked>"
+    WAKE_BRIDGE_SIM_BIN="$<TARGET_FILE:wake-bridge-sim>" WAKE_NODE="${WAKE_NODE}"
+    WAKE_NPM_PEERS="${WAKE_NPM_PEERS}" WAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(waked_signalk_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+wake_target_defaults(waked_signalk_test)
+add_dependencies(waked_signalk_test waked wake-bridge-sim)
+gtest_discover_tests(waked_signalk_test PROPERTIES LABELS integration TIMEOUT 180)
+
 # wake-bridge-sim as a Modbus gateway, read by mbpoll over loopback TCP and over a socat pty pair
 # (tools/wake.sh installs both; a missing one fails the test, it does not skip it).
 find_program(WAKE_MBPOLL mbpoll)

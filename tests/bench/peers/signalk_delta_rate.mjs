@@ -22,7 +22,7 @@ import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-const prefix = process.env.WAKE_NPM_PEERS || path.resolve(here, '../../../build/npm-peers');
+const prefix = path.resolve(process.env.WAKE_NPM_PEERS || path.join(here, '../../../build/npm-peers'));
 const WebSocket = createRequire(path.join(prefix, 'node_modules/signalk-server/package.json'))('ws');
 
 function fail(problem) {

@@ -65,7 +65,7 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '../../..');
 
 // open-dis's two builds, each in a context of its own (see above).
-export function load_open_dis(prefix = process.env.WAKE_NPM_PEERS || path.join(root, 'build/npm-peers')) {
+export function load_open_dis(prefix = path.resolve(process.env.WAKE_NPM_PEERS || path.join(root, 'build/npm-peers'))) {
     const dir = path.join(prefix, 'node_modules/open-dis');
     // Each build runs as the body of a function that declares `dis`, so its classes land on that
     // local rather than on the global object. (A vm context of its own per build isolates them

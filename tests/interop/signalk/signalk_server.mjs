@@ -48,7 +48,7 @@ function usage(problem) {
 
 const options = {
     udp_port: 0, http_port: 0, mmsi: null, token_required: false,
-    prefix: process.env.WAKE_NPM_PEERS || path.join(root, 'build/npm-peers'), ready_timeout_s: 60,
+    prefix: path.resolve(process.env.WAKE_NPM_PEERS || path.join(root, 'build/npm-peers')), ready_timeout_s: 60,
 };
 const argv = process.argv.slice(2);
 for (let i = 0; i < argv.length; ++i) {
