@@ -46,6 +46,13 @@ add_test(NAME Waked.JoinsAMulticastGroupInANetworkNamespace
 set_tests_properties(Waked.JoinsAMulticastGroupInANetworkNamespace PROPERTIES
                      LABELS integration TIMEOUT 60)
 
+# DIS as exercises reach it: broadcast on a veth LAN and multicast, in a network namespace.
+add_test(NAME Waked.DisBroadcastAndMulticastInANetworkNamespace
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dis_netns_test.sh $<TARGET_FILE:waked>
+                 $<TARGET_FILE:wake-bridge-sim> $<TARGET_FILE:wake-tap> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Waked.DisBroadcastAndMulticastInANetworkNamespace PROPERTIES
+                     LABELS integration TIMEOUT 60)
+
 # waked's DDS output read from another network namespace over a veth pair, births by multicast.
 add_test(NAME Waked.DdsAcrossNetworkNamespaces
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds_netns_test.sh $<TARGET_FILE:waked>

@@ -3,18 +3,21 @@
 // datagrams go to the server's input and to a second waked's udp:// source, and the two waked
 // must track the same fleet (positions within 1 m, headings within 0.1°, the same names and
 // sizes), for wake-bridge-sim's harbour and for real devices' logs in ../shared/corpora; the
-// server restarted under it; a server that wants an access token. All on loopback.
+// server restarted under it; a server that wants an access token; signalks:// against the server
+// with TLS on (its own self-signed certificate, trusted or not). All on loopback.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -51,7 +54,9 @@ fs::path make_dir(const std::string& tag) {
 /// signalk_server.mjs running, and where.
 struct Server {
     std::unique_ptr<Process> proc;
-    std::uint16_t http = 0;
+    std::uint16_t http = 0;   ///< without --tls
+    std::uint16_t https = 0;  ///< with --tls
+    std::string ca_file;      ///< with --tls: the server's certificate, to trust
     std::uint16_t udp = 0;
     pid_t server_pid = 0;  ///< the node running signalk-server, below the launcher
     std::string token;
@@ -66,13 +71,16 @@ Server start_server(const fs::path& dir, std::vector<std::string> args = {}) {
                                        std::vector<std::string>{"WAKE_NPM_PEERS=" + peers});
     const auto line = s.proc->read_line(90s);
     static const std::regex ready{
-        R"(^signalk ready http=127\.0\.0\.1:(\d+) udp=(\d+) pid=\d+ server_pid=(\d+) self=\S+(?: token=(\S+))?$)"};
+        R"(^signalk ready (?:http=127\.0\.0\.1:(\d+)|https=127\.0\.0\.1:(\d+) ca=(\S+)) )"
+        R"(udp=(\d+) pid=\d+ server_pid=(\d+) self=\S+(?: token=(\S+))?$)"};
     std::smatch m;
     if (line && std::regex_match(*line, m, ready)) {
-        s.http = static_cast<std::uint16_t>(std::stoi(m[1]));
-        s.udp = static_cast<std::uint16_t>(std::stoi(m[2]));
-        s.server_pid = static_cast<pid_t>(std::stoi(m[3]));
-        s.token = m[4];
+        if (m[1].matched) s.http = static_cast<std::uint16_t>(std::stoi(m[1]));
+        if (m[2].matched) s.https = static_cast<std::uint16_t>(std::stoi(m[2]));
+        s.ca_file = m[3];
+        s.udp = static_cast<std::uint16_t>(std::stoi(m[4]));
+        s.server_pid = static_cast<pid_t>(std::stoi(m[5]));
+        s.token = m[6];
     }
     return s;
 }
@@ -224,10 +232,12 @@ void expect_same_fleet(const wake::v1::FleetState& signalk, const wake::v1::Flee
 
 const std::string config = "log_interval_s = 0.5\n[origin]\nlat = 51.95\nlon = 4.05\n";
 
-/// waked on a signalk:// source with `table` as its keys.
+/// waked on a signalk:// source (signalks:// with `tls`) with `table` as its keys.
 wake::testing::WakedProcess start_signalk_waked(std::uint16_t http, const std::string& table = {},
-                                                const std::string& origin = config) {
-    const std::string uri = "signalk://127.0.0.1:" + std::to_string(http);
+                                                const std::string& origin = config,
+                                                bool tls = false) {
+    const std::string uri =
+        std::string{tls ? "signalks" : "signalk"} + "://127.0.0.1:" + std::to_string(http);
     return wake::testing::start_waked_with_config(
         waked_bin, "sources = [\"" + uri + "\"]\n" + origin + "[source.\"" + uri + "\"]\n" + table,
         uri);
@@ -412,6 +422,175 @@ TEST(SignalKSecurity, AServerThatWantsATokenGetsTheConfiguredOne) {
     EXPECT_EQ(
         metric(http_get(w.metrics_port, "/metrics"), "wake_source_up{source=\"" + uri + "\"}"),
         1.0);
+    stop_server(server);
+    fs::remove_all(dir);
+}
+
+/// The reason of the source's state once it is `state` and its reason is no longer the first
+/// attempt's "connecting", within `timeout`; empty if it did not get there.
+std::string state_reason(std::uint16_t metrics_port, const std::string& uri,
+                         const std::string& state, std::chrono::milliseconds timeout) {
+    const std::string prefix =
+        "wake_source_state{source=\"" + uri + "\",state=\"" + state + "\",reason=\"";
+    const auto deadline = Clock::now() + timeout;
+    while (Clock::now() < deadline) {
+        std::istringstream body{http_get(metrics_port, "/metrics")};
+        std::string line;
+        while (std::getline(body, line)) {
+            if (line.rfind(prefix, 0) != 0 || !line.ends_with("\"} 1")) continue;
+            std::string reason = line.substr(prefix.size(), line.size() - prefix.size() - 4);
+            if (reason != "connecting") return reason;
+        }
+    }
+    return {};
+}
+
+/// Whether `watch` sees the own ship with a position within `timeout`.
+bool tracks_own_ship(FleetWatch& watch, std::chrono::milliseconds timeout) {
+    return watch
+        .until(
+            [](const wake::v1::FleetState& f) {
+                const auto* v = wake::testing::find(f, "own");
+                return v != nullptr && v->has_lat_deg();
+            },
+            timeout)
+        .has_value();
+}
+
+/// A self-signed certificate of the same names as the server's, from a key of its own: a CA
+/// that did not sign the server's certificate.
+fs::path another_ca(const fs::path& dir) {
+    const fs::path cert = dir / "other-ca.pem";
+    Process openssl{
+        {"openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-days", "2", "-subj",
+         "/CN=wake-test", "-addext", "subjectAltName=IP:127.0.0.1,DNS:localhost", "-keyout",
+         (dir / "other-ca-key.pem").string(), "-out", cert.string()},
+        (dir / "openssl.log").string()};
+    const auto status = openssl.wait_exit(30s);
+    return status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0 ? cert : fs::path{};
+}
+
+TEST(SignalKTls, TracksThroughTlsWithTheServersCertificate) {
+    // signalks:// with the server's certificate as ca_file and tls_verify on (its default): the
+    // GETs over HTTPS, the stream over the wss:// URL the endpoints document names, and the
+    // same own ship as a udp:// waked fed the same datagrams.
+    const fs::path dir = make_dir("tls");
+    Server server = start_server(dir, {"--tls", "--mmsi", "244121341"});
+    ASSERT_NE(server.https, 0) << "see " << dir / "signalk.log";
+    ASSERT_EQ(server.http, 0);
+    ASSERT_TRUE(fs::exists(server.ca_file)) << server.ca_file;
+    const std::string uri = "signalks://127.0.0.1:" + std::to_string(server.https);
+    const std::string origin = "log_interval_s = 0.5\n[origin]\nlat = 50.21\nlon = -8.11\n";
+    auto via =
+        start_signalk_waked(server.https, "ca_file = \"" + server.ca_file + "\"\n", origin, true);
+    ASSERT_NE(via.stream_port, 0);
+    auto direct = wake::testing::start_waked_with_config(waked_bin, origin);
+    ASSERT_NE(direct.source_port, 0);
+    FleetWatch a{via.stream_port};
+    FleetWatch b{direct.stream_port};
+    const auto deadline = Clock::now() + 15s;
+    while (Clock::now() < deadline && metric(http_get(via.metrics_port, "/metrics"),
+                                             "wake_source_up{source=\"" + uri + "\"}") != 1.0) {
+    }
+    ASSERT_EQ(
+        metric(http_get(via.metrics_port, "/metrics"), "wake_source_up{source=\"" + uri + "\"}"),
+        1.0)
+        << "not live: " << state_reason(via.metrics_port, uri, "reconnecting", 0ms);
+    const Tee tee{{server.udp, direct.source_port}};
+    relay_log(corpora + "/gpsd-daemon/saab-r4.log", tee, 2ms);
+    ASSERT_TRUE(settled(via.metrics_port, 800ms, 15s));
+    EXPECT_TRUE(tracks_own_ship(a, 2s));
+    const auto [signalk, udp] = latest(a, b);
+    expect_same_fleet(signalk, udp, 1);
+    const std::string label = "{source=\"" + uri + "\"";
+    const std::string body = http_get(via.metrics_port, "/metrics");
+    EXPECT_EQ(metric(body, "wake_source_up" + label + "}"), 1.0);
+    EXPECT_EQ(metric(body, "wake_source_state" + label + ",state=\"live\""), 1.0);
+    EXPECT_GT(metric(body, "wake_sentences_total" + label + ",sentence=\"delta\"}"), 10.0);
+    EXPECT_EQ(wake::testing::metric_sum(body, "wake_rejects_total" + label), 0.0);
+    EXPECT_EQ(metric(body, "wake_source_reconnects_total" + label + "}"), 0.0);
+    stop_server(server);
+    fs::remove_all(dir);
+}
+
+TEST(SignalKTls, ACertificateNotTrustedIsRefused) {
+    // The server's self-signed certificate, trusted by neither the system's CAs nor a ca_file of
+    // another key: no connection, a reason that names the certificate, nothing tracked.
+    const fs::path dir = make_dir("tls-untrusted");
+    Server server = start_server(dir, {"--tls"});
+    ASSERT_NE(server.https, 0) << "see " << dir / "signalk.log";
+    const fs::path other = another_ca(dir);
+    ASSERT_FALSE(other.empty()) << "see " << dir / "openssl.log";
+    const std::string uri = "signalks://127.0.0.1:" + std::to_string(server.https);
+    const std::string retry = "reconnect_first_ms = 100\nreconnect_max_ms = 300\n";
+    auto none = start_signalk_waked(server.https, retry, config, true);
+    auto wrong = start_signalk_waked(server.https, retry + "ca_file = \"" + other.string() + "\"\n",
+                                     config, true);
+    ASSERT_NE(none.stream_port, 0);
+    ASSERT_NE(wrong.stream_port, 0);
+    FleetWatch watch_none{none.stream_port};
+    FleetWatch watch_wrong{wrong.stream_port};
+    const Tee tee{{server.udp}};
+    relay_log(corpora + "/gpsd-daemon/saab-r4.log", tee, 1ms);
+    for (auto* w : {&none, &wrong}) {
+        SCOPED_TRACE(w == &none ? "without ca_file" : "with another CA as ca_file");
+        const std::string reason = state_reason(w->metrics_port, uri, "reconnecting", 10s);
+        EXPECT_TRUE(reason.starts_with("GET https://127.0.0.1:" + std::to_string(server.https) +
+                                       "/signalk: "))
+            << reason;
+        EXPECT_NE(reason.find("certificate"), std::string::npos) << reason;
+        const std::string label = "{source=\"" + uri + "\"";
+        const std::string body = http_get(w->metrics_port, "/metrics");
+        EXPECT_EQ(metric(body, "wake_source_up" + label + "}"), 0.0);
+        EXPECT_GE(metric(body, "wake_source_reconnects_total" + label + "}"), 1.0);
+        EXPECT_EQ(metric(body, "wake_lines_total" + label + "}"), 0.0);
+    }
+    EXPECT_FALSE(tracks_own_ship(watch_none, 1s));
+    EXPECT_FALSE(tracks_own_ship(watch_wrong, 1s));
+    stop_server(server);
+    fs::remove_all(dir);
+}
+
+TEST(SignalKTls, ACertificateForAnotherNameIsRefusedUnlessTlsVerifyIsOff) {
+    // A certificate trusted (ca_file) but naming another host: refused by the host-name check.
+    // tls_verify = false, which exists for a test's own self-signed server like this one, checks
+    // neither the certificate nor its name, and the source connects (HTTPS and wss://).
+    const fs::path dir = make_dir("tls-name");
+    Server server = start_server(dir, {"--tls", "--tls-names", "DNS:elsewhere.invalid"});
+    ASSERT_NE(server.https, 0) << "see " << dir / "signalk.log";
+    const std::string uri = "signalks://127.0.0.1:" + std::to_string(server.https);
+    const std::string label = "{source=\"" + uri + "\"";
+    auto named = start_signalk_waked(
+        server.https, "reconnect_first_ms = 100\nca_file = \"" + server.ca_file + "\"\n", config,
+        true);
+    auto unchecked = start_signalk_waked(server.https, "tls_verify = false\n", config, true);
+    ASSERT_NE(named.stream_port, 0);
+    ASSERT_NE(unchecked.stream_port, 0);
+    FleetWatch watch_named{named.stream_port};
+    FleetWatch watch_unchecked{unchecked.stream_port};
+    const auto deadline = Clock::now() + 15s;
+    while (Clock::now() < deadline && metric(http_get(unchecked.metrics_port, "/metrics"),
+                                             "wake_source_up" + label + "}") != 1.0) {
+    }
+    ASSERT_EQ(metric(http_get(unchecked.metrics_port, "/metrics"), "wake_source_up" + label + "}"),
+              1.0)
+        << "tls_verify = false: not live: "
+        << state_reason(unchecked.metrics_port, uri, "reconnecting", 0ms);
+    const Tee tee{{server.udp}};
+    relay_log(corpora + "/gpsd-daemon/saab-r4.log", tee, 1ms);
+    EXPECT_TRUE(tracks_own_ship(watch_unchecked, 15s));
+    EXPECT_EQ(wake::testing::metric_sum(http_get(unchecked.metrics_port, "/metrics"),
+                                        "wake_rejects_total" + label),
+              0.0);
+
+    const std::string reason = state_reason(named.metrics_port, uri, "reconnecting", 10s);
+    EXPECT_TRUE(
+        reason.starts_with("GET https://127.0.0.1:" + std::to_string(server.https) + "/signalk: "))
+        << reason;
+    EXPECT_NE(reason.find("certificate"), std::string::npos) << reason;
+    EXPECT_EQ(metric(http_get(named.metrics_port, "/metrics"), "wake_source_up" + label + "}"),
+              0.0);
+    EXPECT_FALSE(tracks_own_ship(watch_named, 1s));
     stop_server(server);
     fs::remove_all(dir);
 }
