@@ -265,6 +265,10 @@ std::string SignalKSource::get(const std::string& url, std::string& body, std::s
         if (!options_.ca_file.empty())
             curl_easy_setopt(curl, CURLOPT_CAINFO, options_.ca_file.c_str());
     }
+    // curl's own account of a failure ("SSL certificate problem: self-signed certificate"),
+    // more than curl_easy_strerror's name of its kind.
+    char error[CURL_ERROR_SIZE] = {};
+    curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, error);
     const CURLcode rc = curl_easy_perform(curl);
     curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
     curl_slist_free_all(headers);
@@ -275,7 +279,9 @@ std::string SignalKSource::get(const std::string& url, std::string& body, std::s
         counters().add_line();
         return "GET " + url + ": longer than " + std::to_string(max_bytes) + " bytes";
     }
-    if (rc != CURLE_OK) return "GET " + url + ": " + curl_easy_strerror(rc);
+    if (rc != CURLE_OK) {
+        return "GET " + url + ": " + (error[0] != '\0' ? error : curl_easy_strerror(rc));
+    }
     if (status != 200) return "GET " + url + ": HTTP " + std::to_string(status);
     return {};
 }
@@ -422,7 +428,10 @@ void SignalKSource::connect_stream(const std::string& ws_url) {
             tls_ =
                 std::make_unique<asio::ssl::stream<asio::ip::tcp::socket&>>(*socket_, tls_context_);
             // SNI, and the certificate's name checked against the host (RFC 6125).
-            SSL_set_tlsext_host_name(tls_->native_handle(), host.c_str());
+            // (RFC 6066 §3: a name, never an address literal.)
+            std::error_code not_address;
+            (void)asio::ip::make_address(host, not_address);
+            if (not_address) SSL_set_tlsext_host_name(tls_->native_handle(), host.c_str());
             if (options_.tls_verify)
                 tls_->set_verify_callback(asio::ssl::host_name_verification(host));
             tls_->async_handshake(asio::ssl::stream_base::client,

@@ -1,5 +1,6 @@
 #!/usr/bin/env node
-// A signalk-server 2.23.0 for one test: the peer that waked's signalk:// source reads.
+// A signalk-server 2.23.0 for one test: the peer that waked's signalk:// (and, with --tls,
+// signalks://) source reads.
 //
 // It writes a fresh configuration directory (mktemp) whose settings.json has one input, NMEA 0183
 // over UDP, so that NMEA 0183 and AIS sentences sent to 127.0.0.1:UDP become Signal K deltas;
@@ -12,6 +13,7 @@
 //
 // (the second with --tls: then the server's one listener speaks TLS, and PATH is a copy of its
 // self-signed certificate, the trust anchor for a client; there is no plain HTTP port).
+//
 // pid is this launcher's: SIGTERM (or SIGINT) to it stops the server and removes the
 // configuration directory. self is the server's own vessel context (vessels.urn:mrn:...). The
 // server's own output goes to stderr.
@@ -179,7 +181,9 @@ const child = spawn(process.execPath, ['--require', path.join(here, 'loopback.cj
     cwd: config_dir,
     stdio: ['ignore', 'pipe', 'inherit'],
     env: {
-        ...Object.fromEntries(Object.entries(process.env).filter(([name]) => !['PORT', 'SSLPORT', 'EXTERNALPORT'].includes(name))),
+        // Not the server's own port variables (dist/ports.js; SSLPORT alone would turn TLS on).
+        ...Object.fromEntries(Object.entries(process.env)
+            .filter(([name]) => !['PORT', 'SSLPORT', 'EXTERNALPORT'].includes(name))),
         SIGNALK_NODE_CONFIG_DIR: config_dir,
         SIGNALK_DISABLE_SERVER_UPDATES: 'true',
         LISTEN_FDS: '1',
