@@ -76,10 +76,11 @@ struct FieldDrop {
 };
 
 /// The fields one observation dropped: a fixed record, so that decoding allocates nothing for
-/// it. No sentence or message drops more than five (RMC: time, SOG, COG, date, variation).
+/// it. Room for each field once: an NMEA 0183 sentence drops at most five (RMC: time, SOG, COG,
+/// date, variation), but a Signal K update may carry every path at once.
 class FieldDrops {
 public:
-    static constexpr std::size_t capacity = 6;
+    static constexpr std::size_t capacity = dropped_field_count;
     void add(DroppedField field, DropReason reason) noexcept {
         assert(size_ < capacity);
         if (size_ < capacity) items_[size_++] = {field, reason};

@@ -474,6 +474,34 @@ TEST(SignalKHull, AnAntennaOutsideItsHullDropsTheDimensions) {
 
 // --- Conversions and ranges ----------------------------------------------------------------
 
+TEST(SignalKDelta, EveryFieldDroppedInOneUpdateIsNamed) {
+    // One update of eight unbelievable values: each dropped, and each named for the counts
+    // (more than an NMEA 0183 sentence ever drops).
+    const std::string values =
+        R"([{"path":"navigation.position","value":{"latitude":200,"longitude":4}},)"
+        R"({"path":"navigation.headingTrue","value":7},)"
+        R"({"path":"navigation.headingMagnetic","value":7},)"
+        R"({"path":"navigation.magneticVariation","value":4},)"
+        R"({"path":"navigation.courseOverGroundTrue","value":1e300},)"
+        R"({"path":"navigation.speedOverGround","value":-1},)"
+        R"({"path":"navigation.speedThroughWater","value":1e308},)"
+        R"({"path":"navigation.rateOfTurn","value":1e308}])";
+    Parser p;
+    const Outcome o = p.parse_message(delta("", values));
+    EXPECT_TRUE(o.rejects.empty());
+    ASSERT_EQ(o.observations.size(), 1U);
+    const Observation& ob = o.observations[0];
+    EXPECT_EQ(ob.dropped.size(), 8U);
+    for (const DroppedField f :
+         {DroppedField::position, DroppedField::heading_true, DroppedField::heading_magnetic,
+          DroppedField::magnetic_variation, DroppedField::cog, DroppedField::sog, DroppedField::stw,
+          DroppedField::rate_of_turn}) {
+        EXPECT_TRUE(ob.dropped.contains(f)) << dropped_field_name(f);
+    }
+    EXPECT_FALSE(ob.lat_deg || ob.heading_true_deg || ob.heading_magnetic_deg || ob.sog_kn ||
+                 ob.stw_kn || ob.cog_true_deg || ob.rot_deg_per_min || ob.magnetic_variation_deg);
+}
+
 TEST(SignalKDelta, AnglesWrapAndRangesDrop) {
     struct Case {
         const char* legend;
