@@ -1,13 +1,11 @@
 // DIS source; see dis_source.hpp.
 #include "ingest/dis_source.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <span>
 #include <utility>
 
-#include "common/host_port.hpp"
 #include "config/toml_reader.hpp"
 #include "uri/uri.hpp"
 
@@ -210,9 +208,13 @@ std::string DisSource::bound_uri() const {
     return bound_uri_.empty() ? uri() : bound_uri_;
 }
 
-codec::Observation DisSource::observation_of(const dis::EntityState& s) const {
+const dis::EntityClass* DisSource::class_of(const dis::EntityType& type) const {
+    return dis::match_entity_class(options_.entity_classes, type);
+}
+
+codec::Observation DisSource::observation_of(const dis::EntityState& s, const dis::EntityClass* c) {
     codec::Observation obs = dis::observation_of(s);
-    if (const dis::EntityClass* c = dis::match_entity_class(options_.entity_classes, s.type)) {
+    if (c != nullptr) {
         // The PDU's location is the entity's origin, which DIS puts at its centre (IEEE
         // 1278.1-2012 §6.2.79, "entity coordinate system").
         obs.to_bow_m = obs.to_stern_m = c->length_m / 2.0;
@@ -265,12 +267,17 @@ void DisSource::entity_state(dis::EntityState&& pdu, double now) {
         hand_on(removal(pdu.id), now);
         return;
     }
-    codec::Observation obs = observation_of(pdu);
-    if (const auto it = entities_.find(pdu.id); it != entities_.end()) {
-        it->second = {std::move(pdu), now};
+    // The table is searched once per entity and type, not for every PDU and reckoning.
+    const auto it = entities_.find(pdu.id);
+    const dis::EntityClass* c = it != entities_.end() && it->second.state.type == pdu.type
+                                    ? it->second.entity_class
+                                    : class_of(pdu.type);
+    codec::Observation obs = observation_of(pdu, c);
+    if (it != entities_.end()) {
+        it->second = {std::move(pdu), now, c};
     } else if (entities_.size() < options_.max_entities) {
         const dis::EntityId id = pdu.id;
-        entities_.emplace(id, Entity{std::move(pdu), now});
+        entities_.emplace(id, Entity{std::move(pdu), now, c});
     }
     hand_on(std::move(obs), now);
 }
@@ -323,7 +330,9 @@ void DisSource::reckon() {
             continue;
         }
         if (age > 0.0) {
-            hand_on_uncounted(observation_of(dis::extrapolate(it->second.state, age)), now);
+            hand_on_uncounted(
+                observation_of(dis::extrapolate(it->second.state, age), it->second.entity_class),
+                now);
         }
         ++it;
     }

@@ -68,11 +68,15 @@ private:
     struct Entity {
         codec::dis::EntityState state;
         double arrived_s = 0.0;
+        const codec::dis::EntityClass* entity_class = nullptr;  ///< state.type's, or none
     };
     void handle(std::string_view datagram);
     void entity_state(codec::dis::EntityState&& pdu, double now);
     void remove_entity(const codec::dis::RemoveEntity& pdu, double now);
-    [[nodiscard]] codec::Observation observation_of(const codec::dis::EntityState& s) const;
+    [[nodiscard]] const codec::dis::EntityClass* class_of(const codec::dis::EntityType& type) const;
+    /// The PDU's observation, sized by its entity class `c` (none: unsized).
+    [[nodiscard]] static codec::Observation observation_of(const codec::dis::EntityState& s,
+                                                           const codec::dis::EntityClass* c);
     [[nodiscard]] static codec::Observation removal(const codec::dis::EntityId& id);
     void schedule();
     void reckon();

@@ -286,14 +286,14 @@ std::string SignalKSource::get(const std::string& url, std::string& body, std::s
     return {};
 }
 
-void SignalKSource::take(const sk::Outcome& outcome, std::size_t bytes) {
+void SignalKSource::take(sk::Outcome&& outcome, std::size_t bytes) {
     const double now = now_s();
     for (const codec::Error e : outcome.rejects) {
         counters().add_reject(e);
         counters().add_line();
     }
-    for (const codec::Observation& obs : outcome.observations) {
-        hand_on(codec::Observation{obs}, now);
+    for (codec::Observation& obs : outcome.observations) {
+        hand_on(std::move(obs), now);
         counters().add_line();
     }
     counters().add_datagram(bytes);
@@ -382,6 +382,7 @@ void SignalKSource::connect_stream(const std::string& ws_url) {
                     backoff_s_ = 0.0;
                     engine_->send_text(sk::subscribe_message());
                     set_live();
+                    heard_ = false;  // the handshake's bytes are not the stream's
                     keep_alive(g);
                 };
                 cb.message = [this](std::string payload) {
@@ -477,7 +478,8 @@ void SignalKSource::read() {
 }
 
 void SignalKSource::write_pending() {
-    if (write_busy_ || pending_.empty() || !socket_) return;
+    // One write at a time: writing_ holds what is on its way.
+    if (!writing_.empty() || pending_.empty() || !socket_) return;
     // What the engine writes is small (the handshake, the subscription, pongs); a peer that
     // stops reading them is dropped rather than buffered for.
     constexpr std::size_t max_pending = 1 << 20;
@@ -487,11 +489,9 @@ void SignalKSource::write_pending() {
     }
     writing_.swap(pending_);
     pending_.clear();
-    write_busy_ = true;
     const std::uint64_t g = generation_;
     const auto done = [this, g](const std::error_code& e, std::size_t) {
         if (g != generation_) return;
-        write_busy_ = false;
         writing_.clear();
         if (e) {
             lost("writing to the stream: " + e.message());
@@ -518,7 +518,8 @@ void SignalKSource::close_stream() noexcept {
     pending_.clear();
     writing_.clear();
     unfed_.clear();
-    write_busy_ = false;
+    heard_ = false;
+    pinged_ = false;
 }
 
 bool SignalKSource::token_for(const std::string& url) const {
@@ -543,32 +544,21 @@ void SignalKSource::keep_alive(std::uint64_t g) {
     // A server gone without a word (its machine off, a cable out) leaves the socket open: a
     // ping when nothing came for keepalive_s, and the connection given up when nothing came
     // for another.
-    heard_ = false;
-    pinged_ = false;
     keepalive_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(options_.keepalive_s)));
     keepalive_.async_wait([this, g](const std::error_code& e) {
         if (e || g != generation_ || !running_ || !engine_) return;
         if (heard_) {
-            keep_alive(g);
-            return;
-        }
-        if (pinged_) {
+            heard_ = false;
+            pinged_ = false;
+        } else if (pinged_) {
             lost(silence());
             return;
+        } else {
+            pinged_ = true;
+            engine_->ping();
         }
-        pinged_ = true;
-        engine_->ping();
-        keepalive_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-            std::chrono::duration<double>(options_.keepalive_s)));
-        keepalive_.async_wait([this, g](const std::error_code& e2) {
-            if (e2 || g != generation_ || !running_) return;
-            if (heard_) {
-                keep_alive(g);
-            } else {
-                lost(silence());
-            }
-        });
+        keep_alive(g);
     });
 }
 

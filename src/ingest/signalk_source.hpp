@@ -83,7 +83,7 @@ private:
     void read();
     void write_pending();
     void lost(const std::string& why);
-    void take(const codec::signalk::Outcome& outcome, std::size_t bytes);
+    void take(codec::signalk::Outcome&& outcome, std::size_t bytes);
     /// GET `url` into `body`: "" or why not (a body over `max_bytes` counted as too_long).
     [[nodiscard]] std::string get(const std::string& url, std::string& body, std::size_t max_bytes);
     /// Whether `url` gets the access token: only on the configured host.
@@ -103,13 +103,12 @@ private:
     std::unique_ptr<web::WsClientEngine> engine_;
     codec::signalk::Parser parser_;
     std::string pending_;  // what the engine wrote, not yet on the socket
-    std::string writing_;  // on its way
-    bool write_busy_ = false;
-    std::string unfed_;  // read, not yet taken by the engine
+    std::string writing_;  // on its way; empty: no write under way
+    std::string unfed_;    // read, not yet taken by the engine
     std::array<char, 65536> buffer_{};
     double backoff_s_ = 0.0;
-    bool heard_ = false;  // a byte came since the keep-alive last looked
-    bool pinged_ = false;
+    bool heard_ = false;            // a byte came since the keep-alive last looked
+    bool pinged_ = false;           // the keep-alive pinged and has heard nothing since
     std::uint64_t generation_ = 0;  // bumped per connection: late completions of an old one see it
     bool running_ = false;
     std::atomic<bool> interrupted_{false};

@@ -1,10 +1,7 @@
 // UDP source; see udp_source.hpp.
 #include "ingest/udp_source.hpp"
 
-#include <charconv>
-
 #include "codec/ship_state_datagram.hpp"
-#include "common/host_port.hpp"
 #include "config/toml_reader.hpp"
 #include "uri/uri.hpp"
 

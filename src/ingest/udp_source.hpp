@@ -7,7 +7,6 @@
 // call while it runs: name(), bound_uri(), state(), stats() and ais_stats().
 #pragma once
 
-#include <array>
 #include <memory>
 #include <string>
 

@@ -179,6 +179,11 @@ TrackedVessel* Tracker::admit(const std::string& key, double now_s) {
     return &t;
 }
 
+Tracker::Map::iterator Tracker::forget(Map::iterator it) {
+    if (it->second.lru != lru_.end()) lru_.erase(it->second.lru);
+    return entries_.erase(it);
+}
+
 void Tracker::touch(Map::iterator it) {
     if (it->second.lru == lru_.end()) return;  // pinned
     lru_.splice(lru_.end(), lru_, it->second.lru);
@@ -293,8 +298,7 @@ std::optional<RejectReason> Tracker::ingest(const codec::Observation& obs, const
         // Its sender says it is gone: dropped now, not after remove_after_s.
         const std::string key = key_of(obs, source);
         if (const auto it = entries_.find(key); it != entries_.end()) {
-            if (it->second.lru != lru_.end()) lru_.erase(it->second.lru);
-            entries_.erase(it);
+            forget(it);
             fleet_.remove(key);
             ++removals_;
         }
@@ -494,8 +498,7 @@ void Tracker::prune() {
             ++it;
             continue;
         }
-        if (it->second.lru != lru_.end()) lru_.erase(it->second.lru);
-        it = entries_.erase(it);
+        it = forget(it);
     }
 }
 

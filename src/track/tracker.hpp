@@ -185,6 +185,8 @@ private:
     /// The vessel with `key`, admitted if new (nullptr: no room, every vessel pinned).
     TrackedVessel* admit(const std::string& key, double now_s);
     void touch(Map::iterator it);
+    /// Drops an entry and its place in the LRU order; the one after it.
+    Map::iterator forget(Map::iterator it);
     void apply_static(TrackedVessel& t, const codec::Observation& obs, int priority, double now_s);
     void apply_class(TrackedVessel& t);
     [[nodiscard]] const KnownVessel* known_for(const TrackedVessel& t) const;

@@ -31,6 +31,7 @@ using namespace std::chrono_literals;
 using json = nlohmann::json;
 using wake::testing::FleetWatch;
 using wake::testing::http_get;
+using wake::testing::metres_between;
 using wake::testing::metric;
 using wake::testing::Process;
 
@@ -97,13 +98,6 @@ Euler orientation_of(double h, double lat, double lon) {
     const Xyz y0{-std::sin(psi), std::cos(psi), 0.0};  // y after yaw and pitch, before roll
     const Xyz z0 = cross(bow, y0);
     return {psi, theta, std::atan2(dot(starboard, z0), dot(starboard, y0))};
-}
-
-double metres_between(double lat1, double lon1, double lat2, double lon2) {
-    constexpr double m_per_deg = 111'320.0;
-    const double dn = (lat2 - lat1) * m_per_deg;
-    const double de = (lon2 - lon1) * m_per_deg * std::cos(lat1 * deg);
-    return std::hypot(dn, de);
 }
 
 std::vector<std::string> node_env() {

@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using wake::testing::FleetWatch;
 using wake::testing::http_get;
+using wake::testing::metres_between;
 using wake::testing::metric;
 using wake::testing::Process;
 
@@ -112,14 +113,6 @@ bool metrics_until(std::uint16_t metrics_port, Pred pred, std::chrono::milliseco
         if (pred(http_get(metrics_port, "/metrics"))) return true;
     }
     return false;
-}
-
-/// Metres between two nearby fixes (an equirectangular approximation, ample over metres).
-double metres_between(double lat1, double lon1, double lat2, double lon2) {
-    constexpr double m_per_deg = 111'320.0;
-    const double dn = (lat2 - lat1) * m_per_deg;
-    const double de = (lon2 - lon1) * m_per_deg * std::cos(lat1 * M_PI / 180.0);
-    return std::hypot(dn, de);
 }
 
 const std::string origin = "origin = { lat = 51.95, lon = 4.05 }\nlog_interval_s = 0.5\n";

@@ -18,7 +18,6 @@
 #include <fstream>
 #include <functional>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <regex>
 #include <set>
@@ -40,6 +39,7 @@ using namespace std::chrono_literals;
 using json = nlohmann::json;
 using wake::testing::FleetWatch;
 using wake::testing::http_get;
+using wake::testing::metres_between;
 using wake::testing::metric;
 using wake::testing::Process;
 
@@ -53,15 +53,6 @@ const std::string peers = WAKE_NPM_PEERS;
 const std::string vessel_key = "244000001";
 /// The bound on waked's growth in resident memory while it is attacked.
 constexpr double max_growth_bytes = 64.0 * 1024 * 1024;
-
-constexpr double deg = std::numbers::pi / 180.0;
-
-double metres_between(double lat1, double lon1, double lat2, double lon2) {
-    constexpr double m_per_deg = 111'320.0;
-    const double dn = (lat2 - lat1) * m_per_deg;
-    const double de = (lon2 - lon1) * m_per_deg * std::cos(lat1 * deg);
-    return std::hypot(dn, de);
-}
 
 fs::path make_dir(const std::string& tag) {
     const fs::path d = fs::temp_directory_path() /
@@ -136,29 +127,26 @@ wake::testing::WakedProcess start_signalk_waked(const std::vector<const Hostile*
                                                    uris);
 }
 
-/// Resident memory and its peak (VmRSS, VmHWM of /proc/PID/status), in bytes.
-struct Memory {
-    double rss = 0, peak = 0;
-};
-Memory memory_of(pid_t pid) {
-    std::ifstream in{"/proc/" + std::to_string(pid) + "/status"};
-    Memory m;
-    std::string line;
-    while (std::getline(in, line)) {
-        std::istringstream fields{line};
-        std::string name;
-        double kb = 0;
-        fields >> name >> kb;
-        if (name == "VmRSS:") m.rss = kb * 1024;
-        if (name == "VmHWM:") m.peak = kb * 1024;
-    }
-    return m;
-}
+using wake::testing::Memory;
+using wake::testing::memory_of;
+
 std::string mib(double bytes) {
     std::ostringstream s;
     s.precision(1);
     s << std::fixed << bytes / (1024.0 * 1024.0) << " MiB";
     return s.str();
+}
+
+/// Records waked's memory before and after as the test's properties (`prefix` before each
+/// name), and expects neither what it holds nor its peak to have grown past max_growth_bytes:
+/// the peak too, since input buffered whole and freed would pass the first.
+void expect_memory_bounded(const std::string& prefix, const Memory& before, const Memory& after,
+                           const std::string& peak_note = {}) {
+    ::testing::Test::RecordProperty(prefix + "rss_before_bytes", std::to_string(before.rss));
+    ::testing::Test::RecordProperty(prefix + "rss_after_bytes", std::to_string(after.rss));
+    ::testing::Test::RecordProperty(prefix + "rss_peak_bytes", std::to_string(after.peak));
+    EXPECT_LT(after.rss - before.rss, max_growth_bytes);
+    EXPECT_LT(after.peak - before.rss, max_growth_bytes) << peak_note;
 }
 
 /// A counter that may not be exposed yet (wake_rejects_total shows only reasons seen): 0 then.
@@ -316,11 +304,7 @@ TEST(SignalKHostile, BadDeltasAreCountedAndTheGoodOnesKept) {
     std::cout << "waked RSS: " << mib(before.rss) << " before, " << mib(live.rss)
               << " with the model, " << mib(after.rss) << " after the bad sequence; peak "
               << mib(after.peak) << "\n";
-    RecordProperty("rss_before_bytes", std::to_string(before.rss));
-    RecordProperty("rss_after_bytes", std::to_string(after.rss));
-    RecordProperty("rss_peak_bytes", std::to_string(after.peak));
-    EXPECT_LT(after.rss - before.rss, max_growth_bytes);
-    EXPECT_LT(after.peak - before.rss, max_growth_bytes);
+    expect_memory_bounded("", before, after);
     if (!HasFailure()) {
         w.keep_dir = false;
         fs::remove_all(dir);
@@ -374,12 +358,7 @@ void refuses_100_mib_and_reconnects(const std::string& script) {
               << " after the 100 MiB message; peak " << mib(after.peak) << "; "
               << stats["connections"].size() << " connections, the first closed with "
               << stats["connections"][0]["closed"].dump() << "\n";
-    ::testing::Test::RecordProperty(script + "_rss_before_bytes", std::to_string(before.rss));
-    ::testing::Test::RecordProperty(script + "_rss_after_bytes", std::to_string(after.rss));
-    ::testing::Test::RecordProperty(script + "_rss_peak_bytes", std::to_string(after.peak));
-    // The peak too: a message buffered whole and freed would pass the first.
-    EXPECT_LT(after.rss - before.rss, max_growth_bytes);
-    EXPECT_LT(after.peak - before.rss, max_growth_bytes) << "the 100 MiB message was buffered";
+    expect_memory_bounded(script + "_", before, after, "the 100 MiB message was buffered");
     if (!::testing::Test::HasFailure()) {
         w.keep_dir = false;
         fs::remove_all(dir);
@@ -539,11 +518,7 @@ TEST(SignalKHostile, ABrokenServerIsRetriedWithBackoff) {
     const Memory after = memory_of(w.proc->pid());
     std::cout << "waked RSS: " << mib(before.rss) << " before, " << mib(after.rss)
               << " after; peak " << mib(after.peak) << "\n";
-    RecordProperty("rss_before_bytes", std::to_string(before.rss));
-    RecordProperty("rss_after_bytes", std::to_string(after.rss));
-    RecordProperty("rss_peak_bytes", std::to_string(after.peak));
-    EXPECT_LT(after.rss - before.rss, max_growth_bytes);
-    EXPECT_LT(after.peak - before.rss, max_growth_bytes);
+    expect_memory_bounded("", before, after);
     if (!HasFailure()) {
         w.keep_dir = false;
         fs::remove_all(dir);

@@ -33,6 +33,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using wake::testing::FleetWatch;
 using wake::testing::http_get;
+using wake::testing::metres_between;
 using wake::testing::metric;
 using wake::testing::Process;
 using Clock = std::chrono::steady_clock;
@@ -188,13 +189,6 @@ bool settled(std::uint16_t metrics_port, std::chrono::milliseconds quiet,
         }
     }
     return false;
-}
-
-double metres_between(double lat1, double lon1, double lat2, double lon2) {
-    constexpr double m_per_deg = 111'320.0;
-    const double dn = (lat2 - lat1) * m_per_deg;
-    const double de = (lon2 - lon1) * m_per_deg * std::cos(lat1 * M_PI / 180.0);
-    return std::hypot(dn, de);
 }
 
 double angle_between(double a, double b) {

@@ -50,6 +50,33 @@ inline std::string own_ship_datagram(double heading_deg, double speed_kn) {
            nmea_sentence(hdt) + nmea_sentence(vhw) + nmea_sentence("TIROT,0.0,A");
 }
 
+/// Metres between two nearby fixes (an equirectangular approximation, ample over metres).
+inline double metres_between(double lat1, double lon1, double lat2, double lon2) {
+    constexpr double m_per_deg = 111'320.0;
+    const double dn = (lat2 - lat1) * m_per_deg;
+    const double de = (lon2 - lon1) * m_per_deg * std::cos(lat1 * M_PI / 180.0);
+    return std::hypot(dn, de);
+}
+
+/// Resident memory and its peak (VmRSS, VmHWM of /proc/PID/status), in bytes.
+struct Memory {
+    double rss = 0, peak = 0;
+};
+inline Memory memory_of(pid_t pid) {
+    std::ifstream in{"/proc/" + std::to_string(pid) + "/status"};
+    Memory m;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream fields{line};
+        std::string name;
+        double kb = 0;
+        fields >> name >> kb;
+        if (name == "VmRSS:") m.rss = kb * 1024;
+        if (name == "VmHWM:") m.peak = kb * 1024;
+    }
+    return m;
+}
+
 /// The body of `GET path` (HTTP/1.0, status line and headers included) from a loopback port.
 inline std::string http_get(std::uint16_t port, const std::string& path) {
     asio::io_context io;

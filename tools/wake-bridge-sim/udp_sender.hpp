@@ -1,6 +1,7 @@
 // The one socket the bridge simulator needs: an unconnected IPv4 UDP socket that sends each
-// datagram to one endpoint, unicast, broadcast or multicast. Plain POSIX, so the tool builds wherever the
-// model does; send failures are counted, never fatal (a listener that is not up yet is normal).
+// datagram to one endpoint, unicast, broadcast or multicast. Plain POSIX, so the tool builds
+// wherever the model does; send failures are counted, never fatal (a listener that is not up yet is
+// normal).
 #pragma once
 
 #include <netinet/in.h>
